@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.16)
+project(stereo-vp VERSION 0.1 LANGUAGES CXX)
+
+# Debian's libsystemc-dev was built as C++17: its API symbol
+# (sc_api_version_2_3_4_cxx201703L) only links from C++17 code.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  # x86-64-v2 gives POPCNT for the census Hamming distances; the hot kernels
+  # add an AVX2 clone chosen at run time.
+  add_compile_options(-march=x86-64-v2)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SYSTEMC REQUIRED IMPORTED_TARGET systemc)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d videoio)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark QUIET)
+
+enable_testing()
+include(GoogleTest)
+
+set(SVP_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "the shared/ folder with reference/ (tests skip without it)")
+
+add_subdirectory(models)
+add_subdirectory(sw)
+add_subdirectory(platform)
+add_subdirectory(tests)

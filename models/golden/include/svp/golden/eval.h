@@ -1,0 +1,26 @@
+#pragma once
+// Disparity accuracy against ground truth (Middlebury style).
+#include <string>
+#include <vector>
+#include <opencv2/core.hpp>
+
+namespace svp {
+
+struct EvalOptions {
+    double gt_scale = 1.0;            // ground truth value / gt_scale = disparity in pixels
+    std::vector<double> thresholds{1.0, 5.0};  // "bad T": |d - gt| > T
+    int x_min = 0;                    // ignore columns x < x_min
+    cv::Mat mask;                     // optional: nonzero = evaluate
+};
+
+struct EvalResult {
+    long pixels = 0;                  // pixels with known ground truth (and in the mask)
+    double rmse = 0;
+    std::vector<double> bad_pct;      // per threshold, percent of `pixels`
+    long invalid = 0;                 // of those, where the disparity is 0 (invalid)
+};
+
+// Ground truth 0 = unknown. Disparity 0 (invalid) counts as a prediction of 0.
+EvalResult evaluate(const cv::Mat& disparity, const cv::Mat& gt, const EvalOptions& opt);
+
+}  // namespace svp

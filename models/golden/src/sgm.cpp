@@ -1,0 +1,162 @@
+#include "svp/golden/sgm.h"
+
+#include <algorithm>
+#include <atomic>
+#include <thread>
+#include <vector>
+#include "svp/golden/error.h"
+
+namespace svp {
+
+RowRange section_rows(int height, int blocks, int k) {
+    return {int((int64_t(k) * height) / blocks), int((int64_t(k + 1) * height) / blocks)};
+}
+
+RowRange section_input_rows(int height, int blocks, int k, int radius) {
+    RowRange out = section_rows(height, blocks, k);
+    return {std::max(0, out.begin - radius), std::min(height, out.end + radius)};
+}
+
+namespace {
+
+// One cost vector per pixel with a 255 pad on both ends, so the d-1 and d+1
+// terms at d = 0 and d = D-1 can never win the min (SPEC 4 leaves them out).
+constexpr uint8_t kPad = 255;
+
+// S(d) += T_q(d) for one causal neighbour q (SPEC 4). q[0] and q[D+1] are pads.
+__attribute__((target_clones("avx2", "default")))
+void add_transition(uint16_t* __restrict s, const uint8_t* __restrict q, int d_count, uint16_t mq,
+                    uint16_t p1, uint16_t cap) {
+    for (int d = 0; d < d_count; ++d) {
+        uint16_t here = q[d + 1];
+        uint16_t side = uint16_t(std::min<uint16_t>(q[d], q[d + 2]) + p1);
+        uint16_t t = std::min(std::min(here, side), cap);
+        s[d] = uint16_t(s[d] + t - mq);
+    }
+}
+
+// L(p,d) = min(C + (S >> 2), 255); returns min_d L and writes the first argmin.
+__attribute__((target_clones("avx2", "default")))
+uint8_t finish_vector(const uint16_t* __restrict cost, const uint16_t* __restrict s, uint8_t* __restrict l,
+                      int d_count, int* argmin) {
+    uint8_t m = 255;
+    for (int d = 0; d < d_count; ++d) {
+        uint16_t v = std::min<uint16_t>(uint16_t(cost[d] + (s[d] >> 2)), 255);
+        l[d] = uint8_t(v);
+        m = std::min<uint8_t>(m, uint8_t(v));
+    }
+    int a = 0;
+    while (l[a] != m) ++a;
+    *argmin = a;
+    return m;
+}
+
+template <bool Wide>
+void cost_vector(const CensusImage& left, const CensusImage& right, int x, int y, int d_count,
+                 uint16_t cmax, uint16_t* cost) {
+    const int r = left.window / 2;
+    if (!left.valid(x, y)) {
+        std::fill(cost, cost + d_count, cmax);
+        return;
+    }
+    const CensusCode cl = left.at(x, y);
+    const CensusCode* rrow = &right.code[size_t(y) * right.width];
+    const int d_ok = std::min(d_count, x - r + 1);  // x - d >= r
+    for (int d = 0; d < d_ok; ++d) {
+        const CensusCode& cr = rrow[x - d];
+        int h = __builtin_popcountll(cl.lo ^ cr.lo);
+        if (Wide) h += __builtin_popcountll(cl.hi ^ cr.hi);
+        cost[d] = uint16_t(h);
+    }
+    std::fill(cost + std::max(d_ok, 0), cost + d_count, cmax);
+}
+
+template <bool Wide>
+void sgm_section_impl(const CensusImage& left, const CensusImage& right, const SgmConfig& cfg,
+                      RowRange rows, uint8_t* out) {
+    const int w = left.width, dn = cfg.disparities;
+    const size_t stride = size_t((dn + 2 + 15) & ~15);
+    std::vector<uint8_t> prev(size_t(w) * stride, kPad), cur(size_t(w) * stride, kPad);
+    std::vector<uint8_t> prev_min(w, 255), cur_min(w, 255);
+    std::vector<uint16_t> cost(dn), s(dn);
+    const uint16_t p1 = uint16_t(cfg.p1), p2 = uint16_t(cfg.p2), cmax = uint16_t(cfg.cmax());
+
+    for (int y = rows.begin; y < rows.end; ++y) {
+        const bool has_above = y > rows.begin;
+        uint8_t* drow = out + size_t(y - rows.begin) * w;
+        for (int x = 0; x < w; ++x) {
+            cost_vector<Wide>(left, right, x, y, dn, cmax, cost.data());
+            std::fill(s.begin(), s.end(), uint16_t(0));
+            auto add = [&](const std::vector<uint8_t>& buf, const std::vector<uint8_t>& mins, int qx) {
+                const uint16_t mq = mins[qx];
+                add_transition(s.data(), &buf[size_t(qx) * stride], dn, mq, p1, uint16_t(mq + p2));
+            };
+            if (x > 0) add(cur, cur_min, x - 1);                // left
+            if (has_above) {
+                if (x > 0) add(prev, prev_min, x - 1);          // top-left
+                add(prev, prev_min, x);                         // top
+                if (x + 1 < w) add(prev, prev_min, x + 1);      // top-right
+            }
+            int arg = 0;
+            cur_min[x] = finish_vector(cost.data(), s.data(), &cur[size_t(x) * stride + 1], dn, &arg);
+            drow[x] = left.valid(x, y) ? uint8_t(arg) : 0;
+        }
+        std::swap(prev, cur);
+        std::swap(prev_min, cur_min);
+    }
+}
+
+void check_pair(const cv::Mat& left, const cv::Mat& right, const SgmConfig& cfg) {
+    cfg.validate();
+    if (left.type() != CV_8UC1 || right.type() != CV_8UC1)
+        throw Error("stereo inputs must be 8-bit grey");
+    if (left.size() != right.size())
+        throw Error("left is " + std::to_string(left.cols) + "x" + std::to_string(left.rows) +
+                    " but right is " + std::to_string(right.cols) + "x" + std::to_string(right.rows));
+    if (left.cols != cfg.width || left.rows != cfg.height)
+        throw Error("images are " + std::to_string(left.cols) + "x" + std::to_string(left.rows) +
+                    " but the configuration expects " + std::to_string(cfg.width) + "x" +
+                    std::to_string(cfg.height));
+}
+
+template <typename F>
+void parallel_for(int n, unsigned threads, F&& f) {
+    if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+    threads = std::min<unsigned>(threads, unsigned(n));
+    std::atomic<int> next{0};
+    auto worker = [&] {
+        for (int i; (i = next++) < n;) f(i);
+    };
+    std::vector<std::thread> pool;
+    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
+    worker();
+    for (auto& t : pool) t.join();
+}
+
+}  // namespace
+
+void sgm_section(const CensusImage& left, const CensusImage& right, const SgmConfig& cfg,
+                 RowRange rows, uint8_t* out) {
+    if (cfg.window > 8) sgm_section_impl<true>(left, right, cfg, rows, out);
+    else sgm_section_impl<false>(left, right, cfg, rows, out);
+}
+
+cv::Mat sgm_disparity(const cv::Mat& left, const cv::Mat& right, const SgmConfig& cfg,
+                      unsigned threads) {
+    check_pair(left, right, cfg);
+    cv::Mat disp(cfg.height, cfg.width, CV_8UC1, cv::Scalar(0));
+    parallel_for(cfg.blocks, threads, [&](int k) {
+        sgm_block(left, right, cfg, k, disp.ptr<uint8_t>(section_rows(cfg.height, cfg.blocks, k).begin));
+    });
+    return disp;
+}
+
+void sgm_block(const cv::Mat& left, const cv::Mat& right, const SgmConfig& cfg, int k,
+               uint8_t* out_rows) {
+    const RowRange in = section_input_rows(cfg.height, cfg.blocks, k, cfg.radius());
+    const CensusImage cl = census_transform(left, cfg.window, in.begin, in.end);
+    const CensusImage cr = census_transform(right, cfg.window, in.begin, in.end);
+    sgm_section(cl, cr, cfg, section_rows(cfg.height, cfg.blocks, k), out_rows);
+}
+
+}  // namespace svp

@@ -1,0 +1,103 @@
+// `stereo-vp match | remap | eval`: the golden models alone, no simulation.
+#include "commands.h"
+
+#include <cstdio>
+#include <iostream>
+#include <opencv2/imgproc.hpp>
+#include "svp/golden/error.h"
+#include "svp/golden/eval.h"
+#include "svp/golden/image_io.h"
+#include "svp/golden/remap.h"
+#include "svp/golden/sgm.h"
+
+namespace svp::cli {
+
+SgmConfig sgm_config_from_sets(const std::vector<std::string>& sets, int width, int height) {
+    SgmConfig cfg;
+    cfg.width = width;
+    cfg.height = height;
+    for (const std::string& kv : sets) {
+        auto eq = kv.find('=');
+        if (eq == std::string::npos || eq == 0) throw Error("--set '" + kv + "': expected KEY=VALUE");
+        const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
+        if (!cfg.set(key, value))
+            throw Error("unknown key '" + key + "' (match takes sgm.disparities, sgm.window, sgm.p1, sgm.p2, sgm.blocks)");
+    }
+    cfg.validate();
+    return cfg;
+}
+
+void add_golden_commands(CLI::App& app) {
+    {
+        auto* cmd = app.add_subcommand("match", "golden disparity of a rectified pair (no SystemC)");
+        auto left = std::make_shared<std::string>(), right = std::make_shared<std::string>(),
+             out = std::make_shared<std::string>();
+        auto sets = std::make_shared<std::vector<std::string>>();
+        auto threads = std::make_shared<unsigned>(0);
+        cmd->add_option("--left", *left, "left (reference) image")->required();
+        cmd->add_option("--right", *right, "right image")->required();
+        cmd->add_option("--set", *sets, "KEY=VALUE (sgm.disparities, sgm.window, sgm.p1, sgm.p2, sgm.blocks)");
+        cmd->add_option("--out", *out, "disparity PNG/PGM")->required();
+        cmd->add_option("--threads", *threads, "worker threads for the sections (0 = all cores)");
+        cmd->callback([=] {
+            const cv::Mat l = read_grey(*left), r = read_grey(*right);
+            if (l.size() != r.size())
+                throw Error("left " + *left + " is " + std::to_string(l.cols) + "x" + std::to_string(l.rows) +
+                            " but right " + *right + " is " + std::to_string(r.cols) + "x" + std::to_string(r.rows));
+            const SgmConfig cfg = sgm_config_from_sets(*sets, l.cols, l.rows);
+            write_image(*out, sgm_disparity(l, r, cfg, *threads));
+        });
+    }
+    {
+        auto* cmd = app.add_subcommand("remap", "fixed-point remap of one image (bit-exact with cv::remap)");
+        auto in = std::make_shared<std::string>(), map = std::make_shared<std::string>(),
+             out = std::make_shared<std::string>();
+        cmd->add_option("--in", *in, "raw image")->required();
+        cmd->add_option("--map", *map, "OpenCV FileStorage map (map1/map2 or rmap0/rmap1)")->required();
+        cmd->add_option("--out", *out, "rectified PNG/PGM")->required();
+        cmd->callback([=] {
+            const cv::Mat src = read_grey(*in);
+            const FixedMap m = load_map(*map);
+            if (m.width() != src.cols || m.height() != src.rows)
+                throw Error(*map + ": map is " + std::to_string(m.width()) + "x" + std::to_string(m.height()) +
+                            " but " + *in + " is " + std::to_string(src.cols) + "x" + std::to_string(src.rows));
+            write_image(*out, remap_fixed(src, m));
+        });
+    }
+    {
+        auto* cmd = app.add_subcommand("eval", "accuracy of a disparity map against ground truth");
+        auto disp = std::make_shared<std::string>(), gt = std::make_shared<std::string>(),
+             mask = std::make_shared<std::string>();
+        auto opt = std::make_shared<EvalOptions>();
+        auto json = std::make_shared<bool>(false);
+        cmd->add_option("--disparity", *disp, "8-bit disparity image")->required();
+        cmd->add_option("--gt", *gt, "ground-truth image (0 = unknown)")->required();
+        cmd->add_option("--gt-scale", opt->gt_scale, "ground-truth value per pixel of disparity")->required();
+        cmd->add_option("--mask", *mask, "evaluate only where the mask is nonzero");
+        cmd->add_option("--x-min", opt->x_min, "ignore columns left of this");
+        cmd->add_option("--threshold", opt->thresholds, "bad-pixel thresholds in pixels (default 1 5)");
+        cmd->add_flag("--json", *json, "print one JSON object");
+        cmd->callback([=] {
+            EvalOptions o = *opt;
+            const cv::Mat d = read_unchanged(*disp), g = read_unchanged(*gt);
+            if (!mask->empty()) {
+                o.mask = read_unchanged(*mask);
+                if (o.mask.depth() != CV_8U) throw Error(*mask + ": mask must be 8-bit");
+            }
+            const EvalResult r = evaluate(d, g, o);
+            if (*json) {
+                std::printf("{\"pixels\": %ld, \"rmse\": %.4f, \"invalid\": %ld", r.pixels, r.rmse, r.invalid);
+                for (size_t i = 0; i < o.thresholds.size(); ++i)
+                    std::printf(", \"bad_%g_pct\": %.4f", o.thresholds[i], r.bad_pct[i]);
+                std::printf("}\n");
+            } else {
+                std::printf("pixels %ld  rmse %.3f", r.pixels, r.rmse);
+                for (size_t i = 0; i < o.thresholds.size(); ++i)
+                    std::printf("  bad>%g %.2f%%", o.thresholds[i], r.bad_pct[i]);
+                std::printf("  invalid %ld\n", r.invalid);
+            }
+        });
+    }
+}
+
+}  // namespace svp::cli

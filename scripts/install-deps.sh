@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Installs the Debian packages stereo-vp builds against, when any is missing.
+# Only Debian's own packages are used; nothing is downloaded at build time.
+set -euo pipefail
+PKGS=(build-essential cmake pkg-config libsystemc-dev libopencv-dev libyaml-cpp-dev
+      nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev gnuplot-nox)
+missing=()
+for p in "${PKGS[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+[ "$(id -u)" -ne 0 ] && SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

@@ -1,0 +1,1 @@
+# firmware: added with the virtual platform
