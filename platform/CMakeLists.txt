@@ -1,4 +1,10 @@
+add_library(svp_platform STATIC
+  src/platform_config.cpp src/resources.cpp src/soc.cpp src/report.cpp src/power.cpp src/run.cpp)
+target_include_directories(svp_platform PUBLIC src)
+target_link_libraries(svp_platform PUBLIC svp_models svp_firmware yaml-cpp nlohmann_json::nlohmann_json)
+target_compile_definitions(svp_platform PUBLIC SVP_PLATFORM_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
 add_executable(stereo-vp src/main.cpp src/cmd_golden.cpp src/cmd_platform.cpp)
-target_link_libraries(stereo-vp PRIVATE svp_golden CLI11::CLI11)
+target_link_libraries(stereo-vp PRIVATE svp_platform svp_golden CLI11::CLI11)
 # build/stereo-vp, where SPEC section 12 says it is
 set_target_properties(stereo-vp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

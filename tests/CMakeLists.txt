@@ -1,2 +1,5 @@
 # end-to-end tests of the stereo-vp command line
 add_test(NAME cli_smoke COMMAND $<TARGET_FILE:stereo-vp> --help)
+# bad input: non-zero exit, one line on stderr naming the problem, nothing written
+add_test(NAME cli_bad_input
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh $<TARGET_FILE:stereo-vp>)

@@ -1,10 +1,16 @@
 // stereo-vp: the command line of SPEC section 12.
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include "commands.h"
 #include "svp/golden/error.h"
 
+// libsystemc.so refers to sc_main; stereo-vp has its own main and builds
+// the platform inside the `run` command instead.
+extern "C" int sc_main(int, char**) { return 1; }
+
 int main(int argc, char** argv) {
+    setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 0);
     CLI::App app{"stereo-vp: virtual platform of the single-storage SGM stereo SoC"};
     app.require_subcommand(1);
     svp::cli::add_golden_commands(app);

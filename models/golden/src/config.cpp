@@ -48,18 +48,28 @@ void SgmConfig::validate() const {
     if (blocks > height)
         throw Error("sgm.blocks = " + std::to_string(blocks) + " is more than the " +
                     std::to_string(height) + " image rows");
+    check_range("sgm.out_col_shift", out_col_shift, -64, 64);
+    check_range("sgm.section_overlap", section_overlap, 0, height);
     if (disparities > width)
         throw Error("sgm.disparities = " + std::to_string(disparities) +
                     " is larger than the image width " + std::to_string(width));
 }
 
 bool SgmConfig::set(const std::string& key, const std::string& value) {
+    if (key == "sgm.census_compare") {
+        if (value == "lt") census_compare = CensusCompare::Lt;
+        else if (value == "le") census_compare = CensusCompare::Le;
+        else throw Error("sgm.census_compare: '" + value + "' is not lt or le");
+        return true;
+    }
     int* field = nullptr;
     if (key == "sgm.disparities") field = &disparities;
     else if (key == "sgm.window") field = &window;
     else if (key == "sgm.p1") field = &p1;
     else if (key == "sgm.p2") field = &p2;
     else if (key == "sgm.blocks") field = &blocks;
+    else if (key == "sgm.out_col_shift") field = &out_col_shift;
+    else if (key == "sgm.section_overlap") field = &section_overlap;
     else return false;
     *field = parse_int(value, key);
     return true;

@@ -1,5 +1,6 @@
 #include "svp/golden/image_io.h"
 
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -34,7 +35,17 @@ static std::string temp_name(const std::string& path) {
                                p.extension().string())).string();
 }
 
+// SPEC 1: images are written losslessly, so only lossless formats are taken
+// (imwrite would otherwise happily write a lossy .jpg).
+static bool lossless_extension(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return ext == ".png" || ext == ".pgm" || ext == ".ppm" || ext == ".pnm";
+}
+
 void write_image(const std::string& path, const cv::Mat& img) {
+    if (!lossless_extension(path))
+        throw Error(path + ": cannot write image (use .png or .pgm in an existing folder)");
     const std::string tmp = temp_name(path);
     bool ok = false;
     try {

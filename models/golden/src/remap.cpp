@@ -1,6 +1,8 @@
 #include "svp/golden/remap.h"
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 #include "svp/golden/error.h"
@@ -40,6 +42,13 @@ FixedMap fixed_from_float(const cv::Mat& mapx, const cv::Mat& mapy) {
     return m;
 }
 
+// Checked before cv::FileStorage::open, which logs its own line to stderr for
+// a missing file (the command line promises one line naming the problem).
+static void check_readable(const std::string& path) {
+    if (!std::filesystem::is_regular_file(path)) throw Error(path + ": no such file");
+    if (!std::ifstream(path)) throw Error(path + ": cannot read file");
+}
+
 static FixedMap from_pair(const cv::Mat& a, const cv::Mat& b, const std::string& path) {
     if (a.empty()) throw Error(path + ": no map1/rmap0 matrix");
     FixedMap m;
@@ -67,6 +76,7 @@ static FixedMap from_pair(const cv::Mat& a, const cv::Mat& b, const std::string&
 }
 
 FixedMap load_map(const std::string& path) {
+    check_readable(path);
     cv::FileStorage fs;
     try {
         if (!fs.open(path, cv::FileStorage::READ)) throw Error(path + ": cannot open map file");
@@ -104,6 +114,7 @@ static cv::Mat read_mat(const cv::FileStorage& fs, const char* a, const char* b,
 }
 
 StereoMaps maps_from_calibration(const std::string& path) {
+    check_readable(path);
     cv::FileStorage fs;
     try {
         if (!fs.open(path, cv::FileStorage::READ)) throw Error(path + ": cannot open calibration file");

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <thread>
 #include <vector>
+#include <opencv2/core.hpp>
 #include "svp/golden/error.h"
 
 namespace svp {
@@ -151,8 +152,48 @@ cv::Mat sgm_disparity(const cv::Mat& left, const cv::Mat& right, const SgmConfig
     return disp;
 }
 
+// The hardware-matching options (config.h), all outside the per-pixel loops:
+// census_compare = Le is run as the SPEC census of the inverted images
+// (255 - I(q) < 255 - I(p) <=> I(q) > I(p), the complement of I(q) <= I(p); a
+// complement leaves every Hamming distance, so every cost, unchanged);
+// section_overlap aggregates extra rows above the section and drops them;
+// out_col_shift moves each output row afterwards.
+static void sgm_block_hw(const cv::Mat& left, const cv::Mat& right, const SgmConfig& cfg, int k,
+                         uint8_t* out_rows) {
+    const int w = cfg.width, r = cfg.radius();
+    const RowRange out = section_rows(cfg.height, cfg.blocks, k);
+    const RowRange agg{std::max(0, out.begin - cfg.section_overlap), out.end};
+    const RowRange in{std::max(0, agg.begin - r), std::min(cfg.height, agg.end + r)};
+    cv::Mat l = left, rt = right;  // shared headers: never write through them
+    if (cfg.census_compare == SgmConfig::CensusCompare::Le) {
+        cv::Mat li, ri;
+        cv::bitwise_not(left, li);
+        cv::bitwise_not(right, ri);
+        l = li;
+        rt = ri;
+    }
+    const CensusImage cl = census_transform(l, cfg.window, in.begin, in.end);
+    const CensusImage cr = census_transform(rt, cfg.window, in.begin, in.end);
+    std::vector<uint8_t> buf(size_t(agg.size()) * w);
+    sgm_section(cl, cr, cfg, agg, buf.data());
+    const int s = cfg.out_col_shift;
+    for (int y = out.begin; y < out.end; ++y) {
+        const uint8_t* src = &buf[size_t(y - agg.begin) * w];
+        uint8_t* dst = out_rows + size_t(y - out.begin) * w;
+        for (int x = 0; x < w; ++x) {
+            const int xs = x - s;
+            dst[x] = (xs >= 0 && xs < w) ? src[xs] : 0;
+        }
+    }
+}
+
 void sgm_block(const cv::Mat& left, const cv::Mat& right, const SgmConfig& cfg, int k,
                uint8_t* out_rows) {
+    if (cfg.census_compare != SgmConfig::CensusCompare::Lt || cfg.out_col_shift != 0 ||
+        cfg.section_overlap != 0) {
+        sgm_block_hw(left, right, cfg, k, out_rows);
+        return;
+    }
     const RowRange in = section_input_rows(cfg.height, cfg.blocks, k, cfg.radius());
     const CensusImage cl = census_transform(left, cfg.window, in.begin, in.end);
     const CensusImage cr = census_transform(right, cfg.window, in.begin, in.end);

@@ -14,6 +14,26 @@ struct SgmConfig {
     int p2 = 96;
     int blocks = 5;        // N sections, one per SGM block
 
+    // --- Hardware-matching options (see README "Agreement with the FPGA").
+    // The defaults are the SPEC behaviour; the others reproduce what the
+    // authors' board dumps (reference/fpga/outputs) show.
+
+    // Census comparison. Lt (SPEC 2): bit = I(q) < I(p). Le: bit = I(q) <= I(p)
+    // (equivalently, for the costs, I(q) > I(p): complementing every code
+    // leaves all Hamming distances unchanged). Key sgm.census_compare = lt | le.
+    enum class CensusCompare { Lt, Le };
+    CensusCompare census_compare = CensusCompare::Lt;
+    // Output column alignment: the disparity of centre column x is written at
+    // column x + out_col_shift (columns with no source are 0). The board's
+    // output is r = window/2 columns late (its census window trails the pixel
+    // stream), i.e. out_col_shift = r. Key sgm.out_col_shift, -64..64.
+    int out_col_shift = 0;
+    // Rows each block aggregates above its section before its first output row
+    // (warm-up, results discarded; SPEC 6: 0 = fresh start at the section).
+    // The board dumps show no seams at the section boundaries. Key
+    // sgm.section_overlap, 0..height.
+    int section_overlap = 0;
+
     int radius() const { return window / 2; }
     int cmax() const { return window * window - 1; }
 

@@ -1,0 +1,51 @@
+#pragma once
+// Camera capture path (USB camera -> v4l2 -> DDR on the board), as one
+// device: every 1/fps it writes a left and a right frame into the next of
+// the slots the firmware gave it, through the PS DDR port, then publishes the
+// frame. Registers (PS peripheral, at USB0's address):
+//   0x00 CTRL bit0 streaming; 0x04 SEQ frames completed (RO); 0x08 SLOT slot
+//   of the last one (RO); 0x0C IRQ_STATUS bit0 frame (W1C); 0x10 IRQ_ENABLE;
+//   0x14 NSLOTS; 0x20 + 8i SLOT_LEFT[i], 0x24 + 8i SLOT_RIGHT[i] (i < 4).
+#include <cstdint>
+#include <memory>
+#include <vector>
+#include <systemc>
+#include <tlm>
+#include <tlm_utils/simple_initiator_socket.h>
+#include <tlm_utils/simple_target_socket.h>
+#include "camera/frame_source.h"
+#include "svp/vp/provenance.h"
+
+namespace svp {
+
+class Camera : public sc_core::sc_module {
+  public:
+    tlm_utils::simple_target_socket<Camera> s_axi;
+    tlm_utils::simple_initiator_socket<Camera> m_axi;
+    sc_core::sc_signal<bool, sc_core::SC_MANY_WRITERS> irq;
+
+    // usb_mb_s: rate the frames arrive at (USB 2.0 bulk, ~35 MB/s in practice)
+    Camera(sc_core::sc_module_name name, std::unique_ptr<FrameSource> source, double fps, Provenance* provenance,
+           double usb_mb_s = 35);
+    uint64_t frames() const { return seq_; }
+    const std::vector<sc_core::sc_time>& capture_times() const { return captured_; }
+    double fps() const { return fps_; }
+
+  private:
+    void thread();
+    void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
+    unsigned transport_dbg(tlm::tlm_generic_payload& gp);
+    bool access(tlm::tlm_generic_payload& gp, bool side_effects);
+
+    std::unique_ptr<FrameSource> source_;
+    double fps_;
+    double usb_mb_s_;
+    Provenance* provenance_;
+    uint32_t ctrl_ = 0, irq_status_ = 0, irq_enable_ = 0, nslots_ = 0, slot_ = 0;
+    uint32_t seq_ = 0;
+    uint32_t left_[4] = {0, 0, 0, 0}, right_[4] = {0, 0, 0, 0};
+    sc_core::sc_event started_;
+    std::vector<sc_core::sc_time> captured_;
+};
+
+}  // namespace svp

@@ -1,0 +1,87 @@
+#pragma once
+// AXI view of a TLM-2.0 generic payload: how the bytes of one transaction
+// move on the bus. Interconnect and DDR read it to price the transaction;
+// without it a transaction is one sequential burst.
+#include <cstdint>
+#include <string>
+#include <systemc>
+#include <tlm>
+
+namespace svp {
+
+enum class AxiPattern {
+    burst,      // INCR bursts of consecutive beats (DMA, line fetch)
+    dependent,  // single beats, each issued after the previous returned (HLS scalar reads in a loop)
+    posted,     // single-beat writes the master does not wait for
+    random,     // independent single beats, pipelined (outstanding), scattered addresses
+};
+
+struct AxiExt : tlm::tlm_extension<AxiExt> {
+    AxiPattern pattern = AxiPattern::burst;
+    uint32_t beats = 0;       // single-beat patterns: number of beats (0 = length / beat_bytes)
+    uint32_t beat_bytes = 0;  // bytes per beat used (0 = bus width)
+    int master = -1;          // set by the interconnect: index of the requesting master
+    sc_core::sc_time spread = sc_core::SC_ZERO_TIME;  // random/posted: time the beats are spread over
+    tlm::tlm_extension_base* clone() const override { return new AxiExt(*this); }
+    void copy_from(const tlm::tlm_extension_base& e) override { *this = static_cast<const AxiExt&>(e); }
+};
+
+// Statistics of one AXI port (bytes and busy time), for the report.
+struct PortStats {
+    uint64_t read_bytes = 0, write_bytes = 0, transactions = 0;
+    sc_core::sc_time busy = sc_core::SC_ZERO_TIME;
+    void count(const tlm::tlm_generic_payload& gp, const sc_core::sc_time& occupied) {
+        (gp.is_read() ? read_bytes : write_bytes) += gp.get_data_length();
+        ++transactions;
+        busy += occupied;
+    }
+};
+
+// Text of a TLM response for error messages.
+inline const char* response_name(tlm::tlm_response_status s) {
+    switch (s) {
+        case tlm::TLM_OK_RESPONSE: return "OKAY";
+        case tlm::TLM_ADDRESS_ERROR_RESPONSE: return "DECERR (no slave at this address)";
+        case tlm::TLM_GENERIC_ERROR_RESPONSE: return "SLVERR";
+        case tlm::TLM_COMMAND_ERROR_RESPONSE: return "SLVERR (command not supported)";
+        case tlm::TLM_BURST_ERROR_RESPONSE: return "SLVERR (burst)";
+        case tlm::TLM_BYTE_ENABLE_ERROR_RESPONSE: return "SLVERR (byte enable)";
+        default: return "incomplete";
+    }
+}
+
+// One blocking AXI transaction from `initiator` through `socket`; an error
+// response is reported with SC_REPORT_ERROR naming the initiator and the
+// address, which stops the run (no AXI error passes silently).
+template <typename Socket>
+void axi_transport(Socket& socket, const std::string& initiator, tlm::tlm_command cmd, uint64_t addr,
+                   void* data, uint32_t len, sc_core::sc_time& delay, AxiPattern pattern = AxiPattern::burst,
+                   uint32_t beats = 0, uint32_t beat_bytes = 0,
+                   const sc_core::sc_time& spread = sc_core::SC_ZERO_TIME) {
+    tlm::tlm_generic_payload gp;
+    AxiExt ext;
+    ext.pattern = pattern;
+    ext.beats = beats;
+    ext.beat_bytes = beat_bytes;
+    ext.spread = spread;
+    gp.set_command(cmd);
+    gp.set_address(addr);
+    gp.set_data_ptr(static_cast<unsigned char*>(data));
+    gp.set_data_length(len);
+    gp.set_streaming_width(len);
+    gp.set_byte_enable_ptr(nullptr);
+    gp.set_dmi_allowed(false);
+    gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+    gp.set_extension(&ext);
+    socket->b_transport(gp, delay);
+    gp.clear_extension(&ext);
+    if (gp.get_response_status() != tlm::TLM_OK_RESPONSE) {
+        char buf[256];
+        std::snprintf(buf, sizeof buf, "%s: %s of %u bytes at 0x%08llx got %s", initiator.c_str(),
+                      cmd == tlm::TLM_READ_COMMAND ? "read" : "write", len, (unsigned long long)addr,
+                      response_name(gp.get_response_status()));
+        SC_REPORT_ERROR("svp/axi", buf);
+    }
+}
+
+}  // namespace svp

@@ -1,0 +1,106 @@
+#include "ddr.h"
+
+#include <cstdlib>
+#include <cstring>
+
+namespace svp {
+
+static int pieces(uint32_t beats) { return int((beats + SharedLink::kSpreadBeats - 1) / SharedLink::kSpreadBeats); }
+
+using sc_core::sc_time;
+using sc_core::SC_NS;
+
+Ddr::Ddr(sc_core::sc_module_name name, const DdrTiming& timing, const std::vector<std::string>& port_names,
+         uint64_t base)
+    : sc_module(name), timing_(timing), base_(base), stats_(port_names.size()), names_(port_names) {
+    // calloc: the kernel hands out zero pages lazily, so 512 MiB costs only what is touched.
+    mem_ = static_cast<uint8_t*>(std::calloc(kSize, 1));
+    if (!mem_) SC_REPORT_FATAL("svp/ddr", "cannot allocate 512 MiB of DDR storage");
+    for (size_t i = 0; i < port_names.size(); ++i) {
+        auto s = std::make_unique<tlm_utils::simple_target_socket_tagged<Ddr>>(port_names[i].c_str());
+        s->register_b_transport(this, &Ddr::b_transport, int(i));
+        s->register_transport_dbg(this, &Ddr::transport_dbg, int(i));
+        s->register_get_direct_mem_ptr(this, &Ddr::get_direct_mem_ptr, int(i));
+        ports.push_back(std::move(s));
+    }
+}
+
+Ddr::~Ddr() { std::free(mem_); }
+
+bool Ddr::decode(tlm::tlm_generic_payload& gp, uint64_t& offset) const {
+    const uint64_t a = gp.get_address(), len = gp.get_data_length();
+    if (a < base_ || a - base_ + len > kSize) {
+        gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
+        return false;
+    }
+    if (gp.get_byte_enable_ptr()) {
+        gp.set_response_status(tlm::TLM_BYTE_ENABLE_ERROR_RESPONSE);
+        return false;
+    }
+    offset = a - base_;
+    return true;
+}
+
+void Ddr::b_transport(int port, tlm::tlm_generic_payload& gp, sc_time& delay) {
+    uint64_t off;
+    if (!decode(gp, off)) return;
+    const uint32_t len = gp.get_data_length();
+    if (gp.is_read()) std::memcpy(gp.get_data_ptr(), mem_ + off, len);
+    else std::memcpy(mem_ + off, gp.get_data_ptr(), len);
+
+    // Price the transaction on the shared DDR data bus.
+    const AxiExt* ext = gp.get_extension<AxiExt>();
+    const AxiPattern pattern = ext ? ext->pattern : AxiPattern::burst;
+    const double peak = timing_.peak_bytes_per_s();
+    const sc_time latency(gp.is_read() ? timing_.read_latency_ns + timing_.load_latency_ns
+                                       : timing_.write_latency_ns, SC_NS);
+    const sc_time now = sc_core::sc_time_stamp() + delay;
+    sc_time occupy, extra;
+    if (pattern == AxiPattern::burst) {
+        occupy = sc_time(len / (peak * timing_.burst_efficiency), sc_core::SC_SEC);
+        // a burst stream fed at a lower rate (camera over USB) is spread over its span
+        const sc_time spread = ext ? ext->spread : sc_core::SC_ZERO_TIME;
+        const sc_time wait = bus_.book_spread(now, occupy, spread, pieces(len / 8));
+        extra = wait + latency + std::max(occupy, spread);
+    } else {
+        const uint32_t beats = ext && ext->beats ? ext->beats : std::max<uint32_t>(1, len / 8);
+        // every single access costs at least one DDR burst on the bus
+        const sc_time one(timing_.min_access_bytes() / (peak * timing_.single_efficiency), sc_core::SC_SEC);
+        occupy = one * double(beats);
+        if (pattern == AxiPattern::dependent) {
+            // one beat per round trip: the bus is used in short pieces over the whole span
+            const sc_time wait = bus_.book_spread(now, occupy, (latency + one) * double(beats), pieces(beats));
+            extra = wait + (latency + one) * double(beats);
+        } else {
+            const sc_time spread = ext ? ext->spread : sc_core::SC_ZERO_TIME;
+            const sc_time wait = bus_.book_spread(now, occupy, spread, pieces(beats));
+            if (pattern == AxiPattern::posted) extra = wait;  // the master does not wait for posted writes
+            else extra = wait + latency + occupy;           // random: pipelined, latency paid once
+        }
+    }
+    delay += extra;
+    stats_[port].count(gp, occupy);
+    gp.set_dmi_allowed(true);
+    gp.set_response_status(tlm::TLM_OK_RESPONSE);
+}
+
+unsigned Ddr::transport_dbg(int, tlm::tlm_generic_payload& gp) {
+    uint64_t off;
+    if (!decode(gp, off)) return 0;
+    if (gp.is_read()) std::memcpy(gp.get_data_ptr(), mem_ + off, gp.get_data_length());
+    else std::memcpy(mem_ + off, gp.get_data_ptr(), gp.get_data_length());
+    gp.set_response_status(tlm::TLM_OK_RESPONSE);
+    return gp.get_data_length();
+}
+
+bool Ddr::get_direct_mem_ptr(int, tlm::tlm_generic_payload&, tlm::tlm_dmi& dmi) {
+    dmi.allow_read_write();
+    dmi.set_dmi_ptr(mem_);
+    dmi.set_start_address(base_);
+    dmi.set_end_address(base_ + kSize - 1);
+    dmi.set_read_latency(sc_time(timing_.read_latency_ns, SC_NS));
+    dmi.set_write_latency(sc_time(timing_.write_latency_ns, SC_NS));
+    return true;
+}
+
+}  // namespace svp

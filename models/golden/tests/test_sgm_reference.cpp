@@ -1,0 +1,443 @@
+// A deliberately plain reference of SPEC sections 2-6, written from the SPEC
+// text alone: no packing, no SIMD, no shortcuts, and nothing from the code
+// under test (svp::*) except that the tests feed both the same pixels.
+// Images are std::vector<int>, row-major; everything is computed the long way.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "svp/golden/census.h"
+#include "svp/golden/config.h"
+#include "svp/golden/sgm.h"
+
+namespace ref {
+
+struct Image {
+    int width = 0, height = 0;
+    std::vector<int> pixel;  // row-major, 0..255
+    Image() = default;
+    Image(int w, int h, int fill = 0) : width(w), height(h), pixel(size_t(w) * h, fill) {}
+    int at(int x, int y) const { return pixel[size_t(y) * width + x]; }
+    int& at(int x, int y) { return pixel[size_t(y) * width + x]; }
+};
+
+// SPEC 2. Bits are kept one per byte (a plain int per bit would need
+// hundreds of MB at 640x480 with w = 9; a char holds 0/1 just as plainly).
+struct Census {
+    int width = 0, height = 0, window = 0, radius = 0, nbits = 0;
+    std::vector<char> bits;  // width*height*nbits, bit k of pixel (x,y) at [(y*W+x)*nbits + k]
+    bool valid(int x, int y) const {
+        return x >= radius && x < width - radius && y >= radius && y < height - radius;
+    }
+    int bit(int x, int y, int k) const { return bits[(size_t(y) * width + x) * nbits + k]; }
+};
+
+inline Census census(const Image& img, int window) {
+    Census c;
+    c.width = img.width;
+    c.height = img.height;
+    c.window = window;
+    c.radius = window / 2;
+    c.nbits = window * window - 1;
+    c.bits.assign(size_t(c.width) * c.height * c.nbits, 0);
+    const int r = c.radius;
+    for (int y = 0; y < img.height; ++y) {
+        for (int x = 0; x < img.width; ++x) {
+            if (!c.valid(x, y)) continue;  // no census code: bits stay 0, never read
+            int k = 0;
+            for (int dy = -r; dy <= r; ++dy) {
+                for (int dx = -r; dx <= r; ++dx) {
+                    if (dx == 0 && dy == 0) continue;
+                    int b = img.at(x + dx, y + dy) < img.at(x, y) ? 1 : 0;
+                    c.bits[(size_t(y) * c.width + x) * c.nbits + k] = char(b);
+                    k = k + 1;
+                }
+            }
+        }
+    }
+    return c;
+}
+
+// SPEC 3.
+inline int cost(const Census& left, const Census& right, int x, int y, int d) {
+    const int cmax = left.window * left.window - 1;
+    if (!left.valid(x, y)) return cmax;
+    if (x - d < left.radius) return cmax;
+    int count = 0;
+    for (int k = 0; k < left.nbits; ++k)
+        if (left.bit(x, y, k) != right.bit(x - d, y, k)) count = count + 1;
+    return count;
+}
+
+struct Params {
+    int disparities = 92, window = 7, p1 = 8, p2 = 96, blocks = 5;
+};
+
+// SPEC 6: output rows of block k.
+inline int section_first_row(int height, int blocks, int k) {
+    return int((long long)k * height / blocks);
+}
+
+// SPEC 4-6. Returns the disparity image, row-major.
+// `saturated`, when given, counts the entries that hit the 255 cap.
+inline std::vector<int> sgm(const Image& left_img, const Image& right_img, const Params& p,
+                            long* saturated = nullptr) {
+    const int W = left_img.width, H = left_img.height, D = p.disparities;
+    const Census left = census(left_img, p.window);
+    const Census right = census(right_img, p.window);
+    std::vector<int> disparity(size_t(W) * H, 0);
+
+    for (int k = 0; k < p.blocks; ++k) {
+        const int first = section_first_row(H, p.blocks, k);
+        const int last = section_first_row(H, p.blocks, k + 1);  // exclusive
+        // One cost vector L(p, .) per pixel of the section.
+        std::vector<int> L(size_t(last - first) * W * D, 0);
+        auto L_at = [&](int x, int y, int d) -> int& {
+            return L[(size_t(y - first) * W + x) * D + d];
+        };
+
+        for (int y = first; y < last; ++y) {
+            for (int x = 0; x < W; ++x) {
+                std::vector<int> S(D, 0);
+                const int qx_list[4] = {x - 1, x - 1, x, x + 1};
+                const int qy_list[4] = {y, y - 1, y - 1, y - 1};
+                for (int n = 0; n < 4; ++n) {
+                    const int qx = qx_list[n], qy = qy_list[n];
+                    const bool inside = qx >= 0 && qx < W && qy >= first && qy < last;
+                    std::vector<int> Lq(D, 255);  // outside: as if all 255
+                    if (inside)
+                        for (int d = 0; d < D; ++d) Lq[d] = L_at(qx, qy, d);
+                    int M = Lq[0];
+                    for (int d = 1; d < D; ++d) M = std::min(M, Lq[d]);
+                    for (int d = 0; d < D; ++d) {
+                        int t = Lq[d];
+                        if (d > 0) t = std::min(t, Lq[d - 1] + p.p1);
+                        if (d < D - 1) t = std::min(t, Lq[d + 1] + p.p1);
+                        t = std::min(t, M + p.p2);
+                        S[d] = S[d] + (t - M);
+                    }
+                }
+                int best_d = 0, best_L = 1 << 30;
+                for (int d = 0; d < D; ++d) {
+                    int value = cost(left, right, x, y, d) + (S[d] >> 2);
+                    if (value > 255) {
+                        value = 255;
+                        if (saturated) *saturated += 1;
+                    }
+                    L_at(x, y, d) = value;
+                    if (value < best_L) {  // strict: the smallest d wins a tie
+                        best_L = value;
+                        best_d = d;
+                    }
+                }
+                disparity[size_t(y) * W + x] = left.valid(x, y) ? best_d : 0;
+            }
+        }
+    }
+    return disparity;
+}
+
+// ---- deterministic test inputs (own mapping from mt19937 to ranges) ----
+
+inline int uniform(std::mt19937& rng, int lo, int hi) {  // inclusive
+    return lo + int(rng() % uint32_t(hi - lo + 1));
+}
+
+inline Image noise(std::mt19937& rng, int w, int h, int levels = 256) {
+    Image img(w, h);
+    for (int& v : img.pixel) v = uniform(rng, 0, levels - 1);
+    return img;
+}
+
+// Box blur with a (2*rad+1)^2 window, edges clamped: textured but correlated.
+inline Image smooth(const Image& in, int rad) {
+    Image out(in.width, in.height);
+    for (int y = 0; y < in.height; ++y)
+        for (int x = 0; x < in.width; ++x) {
+            int sum = 0, n = 0;
+            for (int dy = -rad; dy <= rad; ++dy)
+                for (int dx = -rad; dx <= rad; ++dx) {
+                    int xx = std::clamp(x + dx, 0, in.width - 1);
+                    int yy = std::clamp(y + dy, 0, in.height - 1);
+                    sum += in.at(xx, yy);
+                    n += 1;
+                }
+            out.at(x, y) = (sum + n / 2) / n;
+        }
+    return out;
+}
+
+// right(x, y) = left(x + shift(x, y), y); columns without a source get noise.
+// shift_left / shift_right apply left / right of column `split`.
+inline Image shifted(std::mt19937& rng, const Image& left, int shift_left, int shift_right, int split,
+                     int jitter = 0) {
+    Image right(left.width, left.height);
+    for (int y = 0; y < left.height; ++y)
+        for (int x = 0; x < left.width; ++x) {
+            int s = x < split ? shift_left : shift_right;
+            int sx = x + s;
+            int v = sx >= 0 && sx < left.width ? left.at(sx, y) : uniform(rng, 0, 255);
+            if (jitter > 0) v = std::clamp(v + uniform(rng, -jitter, jitter), 0, 255);
+            right.at(x, y) = v;
+        }
+    return right;
+}
+
+}  // namespace ref
+
+namespace {
+
+cv::Mat to_mat(const ref::Image& img) {
+    cv::Mat m(img.height, img.width, CV_8UC1);
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) m.at<uint8_t>(y, x) = uint8_t(img.at(x, y));
+    return m;
+}
+
+svp::SgmConfig to_config(const ref::Params& p, int w, int h) {
+    svp::SgmConfig c;
+    c.width = w;
+    c.height = h;
+    c.disparities = p.disparities;
+    c.window = p.window;
+    c.p1 = p.p1;
+    c.p2 = p.p2;
+    c.blocks = p.blocks;
+    return c;
+}
+
+std::string describe(const ref::Params& p, int w, int h, const std::string& kind) {
+    std::ostringstream s;
+    s << w << "x" << h << " " << kind << " D=" << p.disparities << " w=" << p.window << " P1=" << p.p1
+      << " P2=" << p.p2 << " N=" << p.blocks;
+    return s.str();
+}
+
+// Number of differing pixels; the first few are reported.
+long compare(const cv::Mat& fast, const std::vector<int>& expected, int w, int h) {
+    long bad = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            int got = fast.at<uint8_t>(y, x), want = expected[size_t(y) * w + x];
+            if (got != want && ++bad <= 5)
+                ADD_FAILURE() << "pixel (" << x << ", " << y << "): sgm_disparity " << got
+                              << ", reference " << want;
+        }
+    return bad;
+}
+
+}  // namespace
+
+// SPEC 2: the census codes of svp::census_transform against the plain bits.
+TEST(SgmReference, CensusMatchesPlainBits) {
+    std::mt19937 rng(12345);
+    for (int window : {3, 5, 7, 9}) {
+        for (int levels : {256, 3}) {  // 3 levels: many equal neighbours (strict <)
+            const int w = ref::uniform(rng, 12, 40), h = ref::uniform(rng, 10, 30);
+            const ref::Image img = ref::noise(rng, w, h, levels);
+            const ref::Census want = ref::census(img, window);
+            const svp::CensusImage got = svp::census_transform(to_mat(img), window);
+            SCOPED_TRACE("window " + std::to_string(window) + " levels " + std::to_string(levels));
+            ASSERT_EQ(got.width, w);
+            ASSERT_EQ(got.height, h);
+            long bad = 0;
+            for (int y = 0; y < h; ++y)
+                for (int x = 0; x < w; ++x) {
+                    EXPECT_EQ(got.valid(x, y), want.valid(x, y)) << x << "," << y;
+                    if (!want.valid(x, y)) continue;
+                    for (int k = 0; k < want.nbits; ++k) {
+                        const svp::CensusCode& c = got.at(x, y);
+                        int b = k < 64 ? int((c.lo >> k) & 1) : int((c.hi >> (k - 64)) & 1);
+                        if (b != want.bit(x, y, k)) ++bad;
+                    }
+                    // nothing beyond bit w*w-2
+                    const svp::CensusCode& c = got.at(x, y);
+                    if (want.nbits < 64) {
+                        EXPECT_EQ(c.lo >> want.nbits, 0u);
+                    }
+                    EXPECT_EQ(want.nbits <= 64 ? c.hi : c.hi >> (want.nbits - 64), 0u);
+                }
+            EXPECT_EQ(bad, 0);
+        }
+    }
+}
+
+// SPEC 3-6 against sgm_disparity on ~50 random cases.
+TEST(SgmReference, RandomCasesBitExact) {
+    std::mt19937 rng(20240613);
+    const int windows[4] = {3, 5, 7, 9};
+    const char* kinds[4] = {"noise", "smooth+shift", "two-shifts+jitter", "3-level noise"};
+    const int cases = 50;
+    long total_pixels = 0;
+    for (int i = 0; i < cases; ++i) {
+        const int w = ref::uniform(rng, 20, 80);
+        const int h = ref::uniform(rng, 4, 60);
+        ref::Params p;
+        p.window = windows[ref::uniform(rng, 0, 3)];
+        switch (i % 4) {
+            case 0: p.disparities = 1 + (i % 8 == 0 ? 0 : ref::uniform(rng, 0, 3)); break;
+            case 1: p.disparities = std::min(w, 256); break;
+            case 2: p.disparities = ref::uniform(rng, 1, std::min(w, 256)); break;
+            default: p.disparities = ref::uniform(rng, 1, std::min(w, 24)); break;
+        }
+        switch (i % 6) {
+            case 0: p.p1 = 0; p.p2 = 0; break;
+            case 1: p.p1 = 255; p.p2 = 255; break;
+            case 2: p.p1 = 0; p.p2 = 255; break;
+            case 3: p.p1 = p.p2 = ref::uniform(rng, 0, 255); break;
+            case 4: p.p1 = ref::uniform(rng, 0, 20); p.p2 = ref::uniform(rng, p.p1, 120); break;
+            default: p.p1 = ref::uniform(rng, 0, 255); p.p2 = ref::uniform(rng, p.p1, 255); break;
+        }
+        p.blocks = ref::uniform(rng, 1, std::min(8, h));
+
+        const int kind = (i / 2) % 4;
+        ref::Image left, right;
+        if (kind == 0) {
+            left = ref::noise(rng, w, h);
+            right = ref::noise(rng, w, h);
+        } else if (kind == 1) {
+            left = ref::smooth(ref::noise(rng, w, h), 1);
+            const int s = ref::uniform(rng, 0, std::max(0, std::min(p.disparities - 1, 20)));
+            right = ref::shifted(rng, left, s, s, w);
+        } else if (kind == 2) {
+            left = ref::smooth(ref::noise(rng, w, h), 2);
+            const int s0 = ref::uniform(rng, 0, 12), s1 = ref::uniform(rng, 0, 12);
+            right = ref::shifted(rng, left, s0, s1, ref::uniform(rng, 0, w), 2);
+        } else {
+            left = ref::noise(rng, w, h, 3);
+            right = ref::shifted(rng, left, 2, 2, w);
+            for (int j = 0; j < w; ++j) right.pixel[ref::uniform(rng, 0, w * h - 1)] = ref::uniform(rng, 0, 2);
+        }
+
+        const std::string what = describe(p, w, h, kinds[kind]);
+        SCOPED_TRACE("case " + std::to_string(i) + ": " + what);
+        const cv::Mat lm = to_mat(left), rm = to_mat(right);
+        const svp::SgmConfig cfg = to_config(p, w, h);
+        ASSERT_NO_THROW(cfg.validate());
+        const std::vector<int> want = ref::sgm(left, right, p);
+        const unsigned threads = unsigned(i % 3);  // 0 = all cores, 1, 2
+        const cv::Mat got = svp::sgm_disparity(lm, rm, cfg, threads);
+        ASSERT_EQ(got.type(), CV_8UC1);
+        ASSERT_EQ(got.cols, w);
+        ASSERT_EQ(got.rows, h);
+        EXPECT_EQ(compare(got, want, w, h), 0);
+
+        // Each block alone (what one SGM block computes) gives its rows.
+        if (i % 5 == 0) {
+            for (int k = 0; k < p.blocks; ++k) {
+                const svp::RowRange rows = svp::section_rows(h, p.blocks, k);
+                ASSERT_EQ(rows.begin, ref::section_first_row(h, p.blocks, k));
+                ASSERT_EQ(rows.end, ref::section_first_row(h, p.blocks, k + 1));
+                std::vector<uint8_t> buf(size_t(rows.size()) * w + 1, 0xAB);
+                svp::sgm_block(lm, rm, cfg, k, buf.data());
+                EXPECT_EQ(buf.back(), 0xAB) << "sgm_block wrote past its rows";
+                long bad = 0;
+                for (int y = rows.begin; y < rows.end; ++y)
+                    for (int x = 0; x < w; ++x)
+                        if (buf[size_t(y - rows.begin) * w + x] != want[size_t(y) * w + x]) ++bad;
+                EXPECT_EQ(bad, 0) << "block " << k;
+            }
+        }
+        total_pixels += long(w) * h;
+    }
+    EXPECT_GT(total_pixels, 0);
+}
+
+// Upper edges: D = 256 with w = 9 (80-bit codes, CMAX 80, saturation at 255).
+TEST(SgmReference, D256Window9) {
+    std::mt19937 rng(7);
+    const int w = 290, h = 14;
+    ref::Params p;
+    p.disparities = 256;
+    p.window = 9;
+    p.p1 = 40;
+    p.p2 = 255;
+    p.blocks = 2;
+    ref::Image left = ref::smooth(ref::noise(rng, w, h), 1);
+    ref::Image right = ref::shifted(rng, left, 200, 30, 240);
+    const std::vector<int> want = ref::sgm(left, right, p);
+    const cv::Mat got = svp::sgm_disparity(to_mat(left), to_mat(right), to_config(p, w, h));
+    EXPECT_EQ(compare(got, want, w, h), 0);
+    // the test means something: large disparities do occur
+    int maxd = 0;
+    for (int v : want) maxd = std::max(maxd, v);
+    EXPECT_GE(maxd, 150);
+}
+
+// The SPEC defaults at 640x480 (D = 92, w = 7, P1 = 8, P2 = 96, N = 5).
+TEST(SgmReference, Default640x480) {
+    std::mt19937 rng(640480);
+    const int w = 640, h = 480;
+    ref::Params p;  // defaults
+    ref::Image left = ref::smooth(ref::noise(rng, w, h), 1);
+    // a disparity that changes with the row band: 5, 40, 85
+    ref::Image right(w, h);
+    for (int y = 0; y < h; ++y) {
+        const int s = y < 160 ? 5 : y < 320 ? 40 : 85;
+        for (int x = 0; x < w; ++x)
+            right.at(x, y) = x + s < w ? left.at(x + s, y) : ref::uniform(rng, 0, 255);
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::vector<int> want = ref::sgm(left, right, p);
+    const auto t1 = std::chrono::steady_clock::now();
+    const cv::Mat got = svp::sgm_disparity(to_mat(left), to_mat(right), to_config(p, w, h));
+    const auto t2 = std::chrono::steady_clock::now();
+    EXPECT_EQ(compare(got, want, w, h), 0);
+    std::printf("reference %.2f s, sgm_disparity %.3f s\n",
+                std::chrono::duration<double>(t1 - t0).count(),
+                std::chrono::duration<double>(t2 - t1).count());
+    // the right disparities dominate each band
+    long right_d = 0;
+    for (int y = 10; y < h - 10; ++y)
+        for (int x = 100; x < w - 10; ++x) {
+            const int s = y < 160 ? 5 : y < 320 ? 40 : 85;
+            if (want[size_t(y) * w + x] == s) ++right_d;
+        }
+    EXPECT_GT(right_d, long(0.95 * (h - 20) * (w - 110)));
+}
+
+// The 255 cap of L matters only when capped entries feed a neighbour whose
+// M + P2 exceeds 255: boundaries between regions of different disparity on
+// sharp texture with w = 9 and large penalties.
+TEST(SgmReference, SaturationAtDisparityBoundaries) {
+    std::mt19937 rng(255);
+    const int w = 72, h = 40;
+    long saturated_total = 0, cases_saturating = 0;
+    for (int round = 0; round < 4; ++round) {
+        const ref::Image left = ref::noise(rng, w, h);
+        const int s0 = ref::uniform(rng, 0, 8), s1 = ref::uniform(rng, 9, 23);
+        ref::Image right(w, h);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                const int s = (y < h / 2) == (x < w / 2) ? s0 : s1;  // four quadrants
+                right.at(x, y) = x + s < w ? left.at(x + s, y) : ref::uniform(rng, 0, 255);
+            }
+        for (int p1 : {255, 120, 60, 0}) {
+            for (int p2 : {255, 180}) {
+                ref::Params p;
+                p.disparities = 24;
+                p.window = round % 2 ? 9 : 7;
+                p.p1 = std::min(p1, p2);
+                p.p2 = p2;
+                p.blocks = 1 + round;
+                SCOPED_TRACE("round " + std::to_string(round) + ": " + describe(p, w, h, "quadrants"));
+                long saturated = 0;
+                const std::vector<int> want = ref::sgm(left, right, p, &saturated);
+                saturated_total += saturated;
+                cases_saturating += saturated > 0;
+                const cv::Mat got = svp::sgm_disparity(to_mat(left), to_mat(right), to_config(p, w, h));
+                EXPECT_EQ(compare(got, want, w, h), 0);
+            }
+        }
+    }
+    // the cap is exercised (a reference without it fails this test)
+    EXPECT_GT(saturated_total, 10000);
+    EXPECT_GE(cases_saturating, 8);
+    std::printf("%ld of 32 cases reach the 255 cap, %ld entries in all\n", cases_saturating, saturated_total);
+}

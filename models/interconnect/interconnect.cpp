@@ -1,0 +1,95 @@
+#include "interconnect.h"
+
+#include <cmath>
+#include "svp/golden/error.h"
+
+namespace svp {
+
+static int pieces(uint32_t beats) { return int((beats + SharedLink::kSpreadBeats - 1) / SharedLink::kSpreadBeats); }
+
+using sc_core::sc_time;
+
+Interconnect::Interconnect(sc_core::sc_module_name name, const Clock& clock, const InterconnectTiming& timing)
+    : sc_module(name), s_axi("s_axi"), m_axi("m_axi"), clock_(clock), timing_(timing) {
+    s_axi.register_b_transport(this, &Interconnect::b_transport);
+    s_axi.register_transport_dbg(this, &Interconnect::transport_dbg);
+}
+
+void Interconnect::map(const AddressRange& r) {
+    for (const AddressRange& o : map_)
+        if (r.base < o.base + o.size && o.base < r.base + r.size) {
+            char buf[200];
+            std::snprintf(buf, sizeof buf, "%s: %s [0x%08llx, +0x%llx) overlaps %s [0x%08llx, +0x%llx)", name(),
+                          r.name.c_str(), (unsigned long long)r.base, (unsigned long long)r.size, o.name.c_str(),
+                          (unsigned long long)o.base, (unsigned long long)o.size);
+            throw Error(buf);
+        }
+    map_.push_back(r);
+}
+
+void Interconnect::grow(int id) {
+    if (id >= int(stats_.size())) {
+        stats_.resize(id + 1);
+        master_names_.resize(id + 1);
+    }
+}
+
+void Interconnect::name_master(int index, const std::string& n) {
+    grow(index);
+    master_names_[index] = n;
+}
+
+const AddressRange* Interconnect::decode(uint64_t addr, uint64_t len) const {
+    for (const AddressRange& r : map_)
+        if (r.contains(addr, len)) return &r;
+    return nullptr;
+}
+
+void Interconnect::b_transport(int id, tlm::tlm_generic_payload& gp, sc_time& delay) {
+    grow(id);
+    const AddressRange* r = decode(gp.get_address(), gp.get_data_length());
+    if (!r) {
+        gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);  // DECERR
+        return;
+    }
+    AxiExt* ext = gp.get_extension<AxiExt>();
+    const AxiPattern pattern = ext ? ext->pattern : AxiPattern::burst;
+    if (ext) ext->master = id;
+    const uint32_t len = gp.get_data_length();
+    const double bus = timing_.data_bytes;
+    uint32_t beats;
+    if (pattern == AxiPattern::burst) beats = uint32_t(std::ceil(len / bus));
+    else beats = ext && ext->beats ? ext->beats : std::max<uint32_t>(1, uint32_t(std::ceil(len / bus)));
+    const sc_time occupy = clock_.cycles(beats);
+    const sc_time now = sc_core::sc_time_stamp() + delay;
+    const sc_time lat = clock_.cycles(timing_.latency_cycles);
+    if (pattern == AxiPattern::burst) {
+        delay += link_.book_spread(now, occupy, sc_core::SC_ZERO_TIME, pieces(beats)) + lat + occupy;
+    } else if (pattern == AxiPattern::dependent) {
+        // one beat per round trip; the interconnect latency is paid per beat
+        delay += link_.book_spread(now, occupy, lat * double(beats), pieces(beats)) + lat * double(beats);
+    } else {
+        const sc_time wait = link_.book_spread(now, occupy, ext ? ext->spread : sc_core::SC_ZERO_TIME, pieces(beats));
+        delay += pattern == AxiPattern::posted ? wait : wait + lat + occupy;
+    }
+    stats_[id].count(gp, occupy);
+    const uint64_t addr = gp.get_address();
+    if (r->translate) gp.set_address(addr - r->base);
+    m_axi[r->port]->b_transport(gp, delay);
+    gp.set_address(addr);
+}
+
+unsigned Interconnect::transport_dbg(int, tlm::tlm_generic_payload& gp) {
+    const AddressRange* r = decode(gp.get_address(), gp.get_data_length());
+    if (!r) {
+        gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
+        return 0;
+    }
+    const uint64_t addr = gp.get_address();
+    if (r->translate) gp.set_address(addr - r->base);
+    const unsigned n = m_axi[r->port]->transport_dbg(gp);
+    gp.set_address(addr);
+    return n;
+}
+
+}  // namespace svp

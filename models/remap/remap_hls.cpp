@@ -1,0 +1,81 @@
+#include "remap/remap_hls.h"
+
+#include <opencv2/core.hpp>
+#include "svp/golden/remap.h"
+#include "svp/vp/axi.h"
+
+namespace svp {
+
+using sc_core::sc_time;
+
+RemapHls::RemapHls(sc_core::sc_module_name name, int width, int height, const RemapTiming& timing,
+                   const Clock& clock, Provenance* provenance)
+    : sc_module(name), ctrl("ctrl", {{"map_data", 0x10}, {"pin", 0x18}, {"pout", 0x20}}), m_axi("m_axi"),
+      busy("busy"), width_(width), height_(height), timing_(timing), clock_(clock), provenance_(provenance) {
+    SC_HAS_PROCESS(RemapHls);
+    SC_THREAD(thread);
+}
+
+void RemapHls::thread() {
+    for (;;) {
+        ctrl.wait_start();
+        const sc_time t0 = sc_core::sc_time_stamp();
+        busy.write(true);
+        run();
+        busy.write(false);
+        busy_cycles_ += clock_.to_cycles(sc_core::sc_time_stamp() - t0);
+        ++runs_;
+        ctrl.finish();
+    }
+}
+
+void RemapHls::run() {
+    const int w = width_, h = height_;
+    const uint64_t map_addr = ctrl.arg("map_data"), pin = ctrl.arg("pin"), pout = ctrl.arg("pout");
+    const uint64_t frame = uint64_t(w) * h;
+    // The raw frame is read at random; take it as it is at ap_start.
+    cv::Mat raw(h, w, CV_8UC1);
+    {
+        tlm::tlm_generic_payload gp;
+        gp.set_command(tlm::TLM_READ_COMMAND);
+        gp.set_address(pin);
+        gp.set_data_ptr(raw.data);
+        gp.set_data_length(uint32_t(frame));
+        gp.set_streaming_width(uint32_t(frame));
+        if (m_axi->transport_dbg(gp) != frame) {
+            char buf[160];
+            std::snprintf(buf, sizeof buf, "%s: read of the raw frame at 0x%08llx got DECERR", name(),
+                          (unsigned long long)pin);
+            SC_REPORT_ERROR("svp/axi", buf);
+        }
+    }
+    if (provenance_) provenance_->propagate(pin, frame, pout, frame);
+
+    qk_.reset();
+    std::vector<uint32_t> words(w);
+    std::vector<uint8_t> out(w), scratch;
+    for (int y = 0; y < h; ++y) {
+        sc_time t = qk_.get_local_time();
+        axi_transport(m_axi, name(), tlm::TLM_READ_COMMAND, map_addr + uint64_t(y) * w * 4, words.data(),
+                      uint32_t(w * 4), t);
+        // four scattered source reads per pixel (data already in the snapshot)
+        // two scattered source reads per pixel (x and x+1 share a beat, on rows
+        // y and y+1), pipelined behind the pixel loop (data from the snapshot)
+        const sc_time loop = clock_.cycles(w * timing_.cycles_per_pixel + timing_.row_overhead);
+        sc_time reads = t;
+        scratch.resize(size_t(2) * w);
+        axi_transport(m_axi, name(), tlm::TLM_READ_COMMAND, pin + uint64_t(std::min(y, h - 2)) * w, scratch.data(),
+                      uint32_t(2 * w), reads, AxiPattern::random, 2 * w, 2, loop);
+        const sc_time compute = qk_.get_local_time() + loop;
+        const FixedMap m = map_from_ddr(words.data(), w, 1);
+        remap_rows(raw, m, 0, 1, out.data());  // this row of the map = output row y
+        sc_time wr = std::max(reads, compute);
+        axi_transport(m_axi, name(), tlm::TLM_WRITE_COMMAND, pout + uint64_t(y) * w, out.data(), uint32_t(w), wr);
+        qk_.set(wr);
+        ++rows_;
+        if (qk_.need_sync()) qk_.sync();
+    }
+    qk_.sync();
+}
+
+}  // namespace svp

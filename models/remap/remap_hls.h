@@ -1,0 +1,66 @@
+#pragma once
+// remap_hls: rectification as an HLS IP (ap_ctrl_hs; map_data 0x10, pin 0x18,
+// pout 0x20) with an AXI master. Per output pixel it reads one 32-bit map
+// word (streamed in row bursts), fetches the four source pixels (two
+// scattered single reads of two pixels each, pipelined) and writes the
+// rectified row in a burst.
+// Function: the golden fixed-point remap on the map decoded from the DDR words.
+#include <cstdint>
+#include <vector>
+#include <systemc>
+#include <tlm>
+#include <tlm_utils/simple_initiator_socket.h>
+#include <tlm_utils/tlm_quantumkeeper.h>
+#include "hls_ctrl/hls_ctrl.h"
+#include "svp/vp/bram.h"
+#include "svp/vp/clock.h"
+#include "svp/vp/provenance.h"
+
+namespace svp {
+
+struct RemapTiming {
+    // Initiation interval of the pixel loop. The paper gives no remap
+    // throughput; 8 is an estimate (map word + two source beats per pixel on
+    // one m_axi port, outstanding reads limited), hidden behind the SGM
+    // blocks when the firmware double-buffers.
+    double cycles_per_pixel = 8;
+    double row_overhead = 8;
+};
+
+inline std::vector<OnChipMemory> remap_memories(int width) {
+    return {
+        {"map_row", uint64_t(width), 32, 1, "one row of map words from the burst read"},
+        {"out_row", uint64_t(width), 8, 1, "rectified row before its burst write"},
+        {"m_axi_read_fifo", 512, 32, 1, "HLS m_axi read data buffer (depth 512)"},
+        {"m_axi_write_fifo", 512, 32, 1, "HLS m_axi write data buffer (depth 512)"},
+    };
+}
+
+class RemapHls : public sc_core::sc_module {
+  public:
+    HlsCtrl ctrl;
+    tlm_utils::simple_initiator_socket<RemapHls> m_axi;
+    sc_core::sc_signal<bool> busy;
+
+    RemapHls(sc_core::sc_module_name name, int width, int height, const RemapTiming& timing, const Clock& clock,
+             Provenance* provenance);
+
+    std::vector<OnChipMemory> memories() const { return remap_memories(width_); }
+    uint64_t runs() const { return runs_; }
+    double busy_cycles() const { return busy_cycles_; }
+    uint64_t rows_processed() const { return rows_; }
+
+  private:
+    void thread();
+    void run();
+
+    int width_, height_;
+    RemapTiming timing_;
+    const Clock& clock_;
+    Provenance* provenance_;
+    tlm_utils::tlm_quantumkeeper qk_;
+    uint64_t runs_ = 0, rows_ = 0;
+    double busy_cycles_ = 0;
+};
+
+}  // namespace svp

@@ -1,0 +1,110 @@
+#include "sgm/sgm_block.h"
+
+#include <cstring>
+#include <opencv2/core.hpp>
+#include "svp/golden/sgm.h"
+#include "svp/vp/axi.h"
+
+namespace svp {
+
+using sc_core::sc_time;
+
+SgmBlock::SgmBlock(sc_core::sc_module_name name, int index, const SgmConfig& cfg, const SgmTiming& timing,
+                   const Clock& clock, Provenance* provenance)
+    : sc_module(name), ctrl("ctrl", {{"inL", 0x10}, {"inR", 0x18}, {"outD", 0x20}}), m_axi("m_axi"),
+      busy("busy"), index_(index), cfg_(cfg), timing_(timing), clock_(clock), provenance_(provenance) {
+    SC_HAS_PROCESS(SgmBlock);
+    SC_THREAD(thread);
+}
+
+void SgmBlock::thread() {
+    for (;;) {
+        ctrl.wait_start();
+        const sc_time t0 = sc_core::sc_time_stamp();
+        busy.write(true);
+        run();
+        busy.write(false);
+        busy_cycles_ += clock_.to_cycles(sc_core::sc_time_stamp() - t0);
+        ++runs_;
+        done_times_.push_back(sc_core::sc_time_stamp());
+        if (on_done) on_done(index_, ctrl.arg("outD"), runs_ - 1);
+        ctrl.finish();
+    }
+}
+
+void SgmBlock::run() {
+    const int w = cfg_.width, h = cfg_.height, r = cfg_.radius();
+    const RowRange out = section_rows(h, cfg_.blocks, index_);
+    const RowRange in = section_input_rows(h, cfg_.blocks, index_, r);
+    const uint64_t above = uint64_t(out.begin - in.begin) * w;
+    const uint64_t src_l = uint64_t(ctrl.arg("inL")) - above, src_r = uint64_t(ctrl.arg("inR")) - above;
+    const uint64_t dst = ctrl.arg("outD");
+    const uint64_t in_bytes = uint64_t(in.size()) * w, out_bytes = uint64_t(out.size()) * w;
+
+    // Function: snapshot the section's input as it is in DDR at ap_start and
+    // compute it on a worker thread while the timing below runs.
+    cv::Mat left(h, w, CV_8UC1, cv::Scalar(0)), right(h, w, CV_8UC1, cv::Scalar(0));
+    auto dbg_read = [&](uint64_t addr, uint8_t* p, uint64_t len) {
+        tlm::tlm_generic_payload gp;
+        gp.set_command(tlm::TLM_READ_COMMAND);
+        gp.set_address(addr);
+        gp.set_data_ptr(p);
+        gp.set_data_length(uint32_t(len));
+        gp.set_streaming_width(uint32_t(len));
+        gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+        if (m_axi->transport_dbg(gp) != len) {
+            char buf[160];
+            std::snprintf(buf, sizeof buf, "%s: read of %llu bytes at 0x%08llx got DECERR", name(),
+                          (unsigned long long)len, (unsigned long long)addr);
+            SC_REPORT_ERROR("svp/axi", buf);
+        }
+    };
+    dbg_read(src_l, left.ptr<uint8_t>(in.begin), in_bytes);
+    dbg_read(src_r, right.ptr<uint8_t>(in.begin), in_bytes);
+    if (provenance_) {
+        provenance_->propagate(src_l, in_bytes, dst, out_bytes);
+    }
+    const SgmConfig cfg = cfg_;
+    const int k = index_;
+    std::future<std::vector<uint8_t>> result = std::async(std::launch::async, [=] {
+        std::vector<uint8_t> o(size_t(out.size()) * w);
+        sgm_block(left, right, cfg, k, o.data());
+        return o;
+    });
+    std::vector<uint8_t> disparity;
+
+    // Timing: the HLS row/column loop, one AXI transaction per row and port.
+    qk_.reset();
+    std::vector<uint8_t> row_l(w), row_r(w);
+    const double pixel_cycles = cfg_.disparities + timing_.pipeline_depth + timing_.pixel_overhead;
+    int next_out = out.begin;
+    for (int y = in.begin; y < in.end; ++y) {
+        const uint64_t off = uint64_t(y - in.begin) * w;
+        sc_time dl = qk_.get_local_time(), dr = dl;
+        axi_transport(m_axi, name(), tlm::TLM_READ_COMMAND, src_l + off, row_l.data(), w, dl,
+                      AxiPattern::dependent, w, 1);
+        axi_transport(m_axi, name(), tlm::TLM_READ_COMMAND, src_r + off, row_r.data(), w, dr,
+                      AxiPattern::dependent, w, 1);
+        if (std::memcmp(row_l.data(), left.ptr<uint8_t>(y), w) || std::memcmp(row_r.data(), right.ptr<uint8_t>(y), w)) {
+            if (races_++ == 0)
+                SC_REPORT_WARNING("svp/sgm", (std::string(name()) + ": input rows changed while the block ran "
+                                              "(buffer race); the output uses the rows as at ap_start").c_str());
+        }
+        qk_.set(std::max(dl, dr) + clock_.cycles(w * pixel_cycles + timing_.row_overhead));
+        ++rows_;
+        // an output row is complete once the census window below it is in
+        while (next_out < out.end && (next_out + r <= y || y == in.end - 1)) {
+            if (disparity.empty()) disparity = result.get();
+            sc_time d = qk_.get_local_time();
+            axi_transport(m_axi, name(), tlm::TLM_WRITE_COMMAND, dst + uint64_t(next_out - out.begin) * w,
+                          disparity.data() + size_t(next_out - out.begin) * w, w, d, AxiPattern::posted, w, 1,
+                          clock_.cycles(w * pixel_cycles));  // one pixel per pixel loop
+            qk_.set(d);
+            ++next_out;
+        }
+        if (qk_.need_sync()) qk_.sync();
+    }
+    qk_.sync();
+}
+
+}  // namespace svp

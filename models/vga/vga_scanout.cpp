@@ -1,0 +1,126 @@
+#include "vga/vga_scanout.h"
+
+#include <algorithm>
+#include <cstring>
+#include <opencv2/imgproc.hpp>
+#include "svp/vp/axi.h"
+
+namespace svp {
+
+using sc_core::sc_time;
+
+VgaScanout::VgaScanout(sc_core::sc_module_name name, const VgaTiming& timing, Provenance* provenance,
+                       bool trace_lines)
+    : sc_module(name), s_axi_control("s_axi_control"), m_axi("m_axi"), hsync("hsync"), vsync("vsync"),
+      fetching("fetching"), timing_(timing), provenance_(provenance), trace_lines_(trace_lines),
+      screen_(timing.v_active, timing.h_active, CV_8UC3, cv::Scalar::all(0)) {
+    s_axi_control.register_b_transport(this, &VgaScanout::b_transport);
+    s_axi_control.register_transport_dbg(this, &VgaScanout::transport_dbg);
+    SC_HAS_PROCESS(VgaScanout);
+    SC_THREAD(thread);
+}
+
+bool VgaScanout::access(tlm::tlm_generic_payload& gp, bool side_effects) {
+    const uint64_t off = gp.get_address();
+    if (gp.get_data_length() != 4 || (off & 3)) {
+        gp.set_response_status(tlm::TLM_BURST_ERROR_RESPONSE);
+        return false;
+    }
+    uint32_t v = 0;
+    if (gp.is_write()) std::memcpy(&v, gp.get_data_ptr(), 4);
+    switch (off) {
+        case 0x00:
+            if (gp.is_read()) v = ctrl_;
+            else if (side_effects) ctrl_ = v & 3;
+            break;
+        case 0x04:
+            if (gp.is_read()) v = fb_base_;
+            else if (side_effects) fb_base_ = v;
+            break;
+        case 0x08: v = uint32_t(vblank_) | uint32_t(frames_ & 0xFFFF) << 16; break;
+        case 0x0C: v = uint32_t(std::min<uint64_t>(underflow_, 0xFFFFFFFF)); break;
+        case 0x10:
+            if (gp.is_read()) v = gain_;
+            else if (side_effects) gain_ = v & 0xFFFF;
+            break;
+        default:
+            if (off >= 0x10000) {
+                gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
+                return false;
+            }
+    }
+    if (gp.is_read()) std::memcpy(gp.get_data_ptr(), &v, 4);
+    gp.set_response_status(tlm::TLM_OK_RESPONSE);
+    return true;
+}
+
+void VgaScanout::b_transport(tlm::tlm_generic_payload& gp, sc_time&) { access(gp, true); }
+unsigned VgaScanout::transport_dbg(tlm::tlm_generic_payload& gp) { return access(gp, false) ? 4 : 0; }
+
+void VgaScanout::colour_line(int y, const uint8_t* src) {
+    cv::Vec3b* dst = screen_.ptr<cv::Vec3b>(y);
+    for (int x = 0; x < timing_.h_active; ++x) {
+        const int g = std::min(255, int(src[x]) * int(gain_) / 16);
+        int r = g, gr = g, b = g;
+        if (ctrl_ & 2) {  // jet: blue (far) -> red (near)
+            const double t = g / 255.0;
+            auto ramp = [](double v) { return int(255 * std::clamp(1.5 - std::abs(v), 0.0, 1.0)); };
+            r = ramp(4 * t - 3);
+            gr = ramp(4 * t - 2);
+            b = ramp(4 * t - 1);
+        }
+        // 4 bits per channel on the Zedboard's VGA DAC, shown as v * 17
+        dst[x] = cv::Vec3b(uint8_t((b >> 4) * 17), uint8_t((gr >> 4) * 17), uint8_t((r >> 4) * 17));
+    }
+}
+
+void VgaScanout::thread() {
+    const sc_time pixel(1.0 / timing_.pixel_mhz, sc_core::SC_US);
+    const sc_time line = pixel * double(timing_.h_total());
+    const int w = timing_.h_active;
+    std::vector<uint8_t> buf(w);
+    qk_.reset();
+    for (;;) {
+        // frame start: vertical active region begins; latch the framebuffer
+        qk_.sync();
+        vsync.write(false);
+        const uint32_t fb = fb_base_;
+        const bool on = (ctrl_ & 1) && fb != 0;
+        vblank_ = false;
+        if (on) {
+            ++frames_;
+            FrameTag tag = provenance_ ? provenance_->lookup(fb, uint64_t(w) * timing_.v_active) : FrameTag{};
+            if (scanouts_.empty() || scanouts_.back().fb != fb || scanouts_.back().tag.seq != tag.seq)
+                scanouts_.push_back({sc_core::sc_time_stamp(), fb, tag});
+        }
+        for (int y = 0; y < timing_.v_active; ++y) {
+            if (on) {
+                // the fetch for this line starts one line earlier (line FIFO of two)
+                sc_time d = qk_.get_local_time() - std::min(qk_.get_local_time(), line);
+                const sc_time issued = d;
+                axi_transport(m_axi, name(), tlm::TLM_READ_COMMAND, uint64_t(fb) + uint64_t(y) * w, buf.data(), w, d);
+                if (d - issued > line) ++underflow_;
+                colour_line(y, buf.data());
+            }
+            if (trace_lines_) {
+                qk_.sync();
+                hsync.write(true);
+                qk_.inc(pixel * double(timing_.h_sync));
+                qk_.sync();
+                hsync.write(false);
+                qk_.inc(line - pixel * double(timing_.h_sync));
+            } else {
+                qk_.inc(line);
+            }
+            if (qk_.need_sync()) qk_.sync();
+        }
+        qk_.sync();
+        vblank_ = true;
+        qk_.inc(line * double(timing_.v_front));
+        qk_.sync();
+        vsync.write(true);
+        qk_.inc(line * double(timing_.v_sync + timing_.v_back));
+    }
+}
+
+}  // namespace svp

@@ -1,0 +1,50 @@
+#pragma once
+// The platform description: a YAML file (platform/zedboard.yml) flattened
+// into dotted keys, every key known to a registry with its type and range,
+// `--set KEY=VALUE` overrides on top. Unknown keys and bad values are
+// refused before anything is built.
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace svp {
+
+struct KeySpec {
+    std::string key;
+    enum Kind { Int, Real, Text, Flag } kind;
+    std::string fallback;  // default when the file does not set it
+    double min = 0, max = 0;               // Int / Real
+    std::vector<std::string> choices;      // Text: allowed values (empty = any)
+    std::string help;
+};
+
+const std::vector<KeySpec>& key_registry();
+const KeySpec* find_key(const std::string& key);
+
+class PlatformConfig {
+  public:
+    // Defaults of every key, then the file (if any), then the overrides.
+    static PlatformConfig load(const std::string& path, const std::vector<std::string>& sets);
+    static PlatformConfig defaults();
+
+    void set(const std::string& key, const std::string& value, const std::string& origin);
+    const std::string& text(const std::string& key) const;
+    double real(const std::string& key) const;
+    int64_t integer(const std::string& key) const;
+    bool flag(const std::string& key) const;
+    const std::map<std::string, std::string>& values() const { return values_; }
+    const std::string& source() const { return source_; }
+    // Keys whose value came from a default rather than the file or --set.
+    std::vector<std::string> defaulted() const;
+
+  private:
+    std::map<std::string, std::string> values_;
+    std::map<std::string, std::string> origin_;
+    std::string source_ = "built-in defaults";
+};
+
+// Parses "0x43C00000", "1024", "1.5e3"; throws svp::Error naming `what`.
+double parse_number(const std::string& text, const std::string& what);
+
+}  // namespace svp

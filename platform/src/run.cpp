@@ -1,0 +1,166 @@
+#include "run.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+#include <opencv2/imgcodecs.hpp>
+#include "report.h"
+#include "resources.h"
+#include "soc.h"
+#include "svp/golden/error.h"
+#include "svp/golden/image_io.h"
+#include "svp/golden/scene.h"
+
+namespace fs = std::filesystem;
+
+namespace svp {
+
+std::string default_platform_file() {
+    for (const char* p : {SVP_PLATFORM_DIR "/zedboard.yml", "platform/zedboard.yml"})
+        if (fs::is_regular_file(p)) return p;
+    return "";
+}
+
+PlatformConfig load_platform(const std::string& path, const std::vector<std::string>& sets) {
+    return PlatformConfig::load(path.empty() ? default_platform_file() : path, sets);
+}
+
+namespace {
+
+// Output folder written all-or-nothing: files go to a hidden staging folder
+// that is moved into place only when the run succeeded.
+class Staging {
+  public:
+    explicit Staging(const std::string& out) : out_(out) {
+        if (out.empty()) return;
+        fs::path p = fs::absolute(out);
+        if (fs::exists(p) && !fs::is_directory(p)) throw Error(out + ": exists and is not a folder");
+        const fs::path parent = p.parent_path();
+        if (!fs::is_directory(parent)) throw Error(out + ": parent folder " + parent.string() + " does not exist");
+        dir_ = parent / ("." + p.filename().string() + ".partial-" + std::to_string(getpid()));
+        fs::remove_all(dir_);
+        fs::create_directory(dir_);
+    }
+    ~Staging() {
+        if (!dir_.empty()) fs::remove_all(dir_);
+    }
+    std::string path(const std::string& name) const { return (dir_ / name).string(); }
+    bool active() const { return !dir_.empty(); }
+    void commit() {
+        if (dir_.empty()) return;
+        fs::create_directories(out_);
+        for (const auto& e : fs::directory_iterator(dir_)) fs::rename(e.path(), fs::path(out_) / e.path().filename());
+        fs::remove_all(dir_);
+        dir_.clear();
+    }
+
+  private:
+    std::string out_;
+    fs::path dir_;
+};
+
+}  // namespace
+
+nlohmann::json run_platform(const RunRequest& req) {
+    std::vector<std::string> sets = req.sets;
+    if (req.frames > 0) sets.push_back("firmware.frames=" + std::to_string(req.frames));
+    const bool have_inputs = !req.left.empty() || !req.right.empty();
+    if (have_inputs && (req.left.empty() || req.right.empty())) throw Error("--left and --right go together");
+    if (have_inputs && req.calib.empty()) {
+        // a rectified pair: the camera delivers rectified frames, no remap
+        sets.insert(sets.begin(), "camera.mode=rectified");
+        sets.insert(sets.begin(), "remap.count=0");
+    }
+    PlatformConfig cfg = load_platform(req.platform, sets);
+    Staging stage(req.out);
+
+    RunInputs in;
+    const int w = int(cfg.integer("image.width")), h = int(cfg.integer("image.height"));
+    if (have_inputs) {
+        in.source = make_pair_source({{req.left, req.right}});
+    } else {
+        SceneOptions so;
+        so.width = w;
+        so.height = h;
+        so.max_disparity = std::min<int>(int(cfg.integer("sgm.disparities")) - 1, std::max(8, w / 8));
+        const Scene scene = make_scene(so);
+        if (cfg.text("camera.mode") == "raw") {
+            const std::string calib = stage.active() ? stage.path("builtin_calibration.yml")
+                                                     : (fs::temp_directory_path() / ("svp_calib_" + std::to_string(getpid()) + ".yml")).string();
+            RawScene raw = make_raw_scene(scene, calib);
+            in.source = make_memory_source({{raw.left_raw, raw.right_raw}}, "built-in scene (raw, distorted)");
+            const StereoMaps maps = maps_from_calibration(calib);
+            in.left_map = maps.left;
+            in.right_map = maps.right;
+            in.have_maps = true;
+            if (!stage.active()) fs::remove(calib);
+        } else {
+            in.source = make_memory_source({{scene.left, scene.right}}, "built-in scene (rectified)");
+        }
+    }
+    if (!req.calib.empty()) {
+        const StereoMaps maps = maps_from_calibration(req.calib);
+        in.left_map = maps.left;
+        in.right_map = maps.right;
+        in.have_maps = true;
+    }
+    if (in.source->size() != cv::Size(w, h))
+        throw Error("input frames are " + std::to_string(in.source->size().width) + "x" +
+                    std::to_string(in.source->size().height) + " but the platform is " + std::to_string(w) + "x" +
+                    std::to_string(h) + " (image.width/image.height)");
+    if (in.have_maps && (in.left_map.width() != w || in.left_map.height() != h))
+        throw Error("rectification maps are " + std::to_string(in.left_map.width()) + "x" +
+                    std::to_string(in.left_map.height()) + " but the platform is " + std::to_string(w) + "x" + std::to_string(h));
+    check_platform(cfg);
+    const Resources res = estimate_resources(cfg);
+
+    // What the remap hardware sees: the maps decoded back from their DDR words.
+    FixedMap seen_left, seen_right;
+    if (in.have_maps && cfg.text("camera.mode") == "raw") {
+        const auto wl = map_to_ddr(in.left_map), wr = map_to_ddr(in.right_map);
+        seen_left = map_from_ddr(wl.data(), w, h);
+        seen_right = map_from_ddr(wr.data(), w, h);
+    }
+    const auto first = in.source->frame(0);
+
+    const auto t0 = std::chrono::steady_clock::now();
+    Soc soc("soc", cfg, std::move(in));
+    try {
+        soc.simulate(sc_core::sc_time(3600, sc_core::SC_SEC));
+    } catch (const sc_core::sc_report& e) {
+        std::string msg = e.get_msg();
+        for (char& c : msg)
+            if (c == '\n') c = ' ';
+        throw Error("simulation stopped: " + msg);
+    }
+    if (!soc.cpu->finished()) throw Error("simulation stopped before the firmware finished");
+    if (soc.cpu->exit_code() != 0) throw Error("firmware exited with code " + std::to_string(soc.cpu->exit_code()));
+    RunStats stats;
+    stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    nlohmann::json report = make_report(soc, res, stats);
+
+    if (stage.active()) {
+        if (req.write_images) {
+            int i = 0;
+            for (const DisparityFrame& f : soc.frames()) {
+                char n[64];
+                std::snprintf(n, sizeof n, "disparity_%04d.png", i++);
+                write_image(stage.path(n), f.image);
+            }
+            write_image(stage.path("vga.png"), soc.vga->screen());
+            write_image(stage.path("camera_left_0000.png"), first.first);
+            write_image(stage.path("camera_right_0000.png"), first.second);
+            if (!seen_left.map1.empty()) {
+                save_map(stage.path("remap_left_map.yml"), seen_left);
+                save_map(stage.path("remap_right_map.yml"), seen_right);
+            }
+        }
+        write_text(stage.path("report.json"), report.dump(2) + "\n");
+        stage.commit();
+    }
+    return report;
+}
+
+}  // namespace svp

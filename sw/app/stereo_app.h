@@ -1,0 +1,38 @@
+#pragma once
+// The stereo application that runs on the ARM: the published driver's flow
+// (SPEC 8). Addresses come from the hardware description (xparameters.h on
+// the board); options from the command line / platform file.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+struct XParameters {
+    std::vector<uintptr_t> remap_base;  // remap_hls_0, remap_hls_1 (left, right)
+    std::vector<uintptr_t> sgm_base;    // SGM_GreyCost_0..N-1
+    std::vector<int> remap_irq, sgm_irq;
+    uintptr_t vga_base = 0, camera_base = 0;
+    int camera_irq = 0;
+    int width = 640, height = 480;
+};
+
+struct AppConfig {
+    int frames = 3;              // disparity frames to produce
+    bool double_buffer = true;   // remap frame n+1 while the SGM blocks work on frame n
+    bool use_irq = true;         // wait for ap_done by interrupt (else poll CTRL)
+    unsigned poll_us = 50;       // polling period
+    bool rectify = true;         // false: the camera delivers rectified frames (RealSense)
+    uint32_t buffer_base = 0x10000000;  // the one contiguous buffer
+    int camera_slots = 3;
+    bool vga_colour = false;
+    uint32_t vga_gain = 32;
+    std::string left_map_file = "left_map.bin", right_map_file = "right_map.bin";
+};
+
+// Runs the application; returns 0, or a negative code after printing why.
+int stereo_app(const XParameters& hw, const AppConfig& cfg);
+
+// Where stereo_app places its buffers (also used by tests and the report).
+struct BufferLayout {
+    uint32_t raw_left[4], raw_right[4], map_left, map_right, rect_left[2], rect_right[2], disparity[2], end;
+};
+BufferLayout buffer_layout(const XParameters& hw, const AppConfig& cfg);

@@ -1,0 +1,123 @@
+#!/usr/bin/env bash
+# Bad input to `stereo-vp match | remap | eval` (SPEC 12): each case must exit
+# non-zero with exactly one line on stderr naming the problem, and leave no
+# output file (nor a temporary) behind. Plus positive cases that succeed.
+#
+# usage: bash bad_input.sh /path/to/stereo-vp
+# Test images are generated here: plain-text PGM (P2) from a fixed-seed
+# Park-Miller generator in awk (exact in double arithmetic, so mawk and gawk
+# agree), maps as hand-written OpenCV FileStorage YAML.
+set -u
+SVP=$(readlink -f "${1:?usage: bad_input.sh STEREO_VP}")
+[ -x "$SVP" ] || { echo "not executable: $SVP"; exit 2; }
+WORK=$(mktemp -d)
+trap 'rm -rf "$WORK"' EXIT
+cd "$WORK" || exit 2
+mkdir out
+
+# pgm W H SEED SHIFT: noise texture; SHIFT > 0 gives right(x) = left(x + SHIFT).
+pgm() {
+    awk -v w="$1" -v h="$2" -v seed="$3" -v shift="$4" 'BEGIN {
+        s = seed; pitch = w + 64
+        for (i = 0; i < pitch * h; i++) { s = (s * 16807) % 2147483647; v[i] = s % 256 }
+        printf "P2\n%d %d\n255\n", w, h
+        for (y = 0; y < h; y++) {
+            line = ""
+            for (x = 0; x < w; x++) line = line " " v[y * pitch + x + shift]
+            print line
+        }
+    }'
+}
+# map W H: map1 (CV_16SC2) = identity, map2 (CV_16UC1) = some fractions.
+map() {
+    awk -v w="$1" -v h="$2" 'BEGIN {
+        printf "%%YAML:1.0\n---\nmap1: !!opencv-matrix\n   rows: %d\n   cols: %d\n   dt: \"2s\"\n   data: [", h, w
+        sep = " "
+        for (y = 0; y < h; y++) for (x = 0; x < w; x++) { printf "%s%d, %d", sep, x, y; sep = ", " }
+        printf " ]\nmap2: !!opencv-matrix\n   rows: %d\n   cols: %d\n   dt: w\n   data: [", h, w
+        sep = " "
+        for (i = 0; i < w * h; i++) { printf "%s%d", sep, (i % 7) * 33; sep = ", " }
+        printf " ]\n"
+    }'
+}
+
+pgm 64 48 1 0 > left.pgm
+pgm 64 48 1 4 > right.pgm     # the left texture shifted by 4 px
+pgm 40 48 2 0 > narrow.pgm
+echo "this is not an image" > junk.pgm
+map 64 48 > map64.yml
+map 32 24 > map32.yml
+
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+
+# expect_bad NAME KEYWORD OUTFILE ARGS...: KEYWORD (fixed string) must appear
+# in the single stderr line; OUTFILE ("" for none) must not exist afterwards.
+expect_bad() {
+    local name=$1 keyword=$2 outfile=$3 before=$failures
+    shift 3
+    "$SVP" "$@" > stdout.txt 2> stderr.txt
+    local rc=$? lines
+    lines=$(awk 'END { print NR }' stderr.txt)
+    local msg
+    msg=$(head -c 300 stderr.txt | tr '\n' '|')
+    [ "$rc" -ne 0 ] || fail "$name: exit status 0"
+    [ "$lines" -eq 1 ] || fail "$name: $lines lines on stderr: $msg"
+    grep -qiF -- "$keyword" stderr.txt || fail "$name: stderr does not name '$keyword': $msg"
+    if [ -n "$outfile" ] && [ -e "$outfile" ]; then fail "$name: $outfile was written"; fi
+    if [ -n "$(ls -A out)" ]; then fail "$name: left files in out/: $(ls -A out | tr '\n' ' ')"; fi
+    rm -rf out && mkdir out
+    [ "$failures" -ne "$before" ] || echo "ok   $name: rc $rc: $msg"
+}
+
+M="match --left left.pgm --right right.pgm --out out/d.png"
+expect_bad "missing left image"      "nope.pgm"        out/d.png match --left nope.pgm --right right.pgm --out out/d.png
+expect_bad "unreadable right image"  "junk.pgm"        out/d.png match --left left.pgm --right junk.pgm --out out/d.png
+expect_bad "left/right sizes differ" "40x48"           out/d.png match --left left.pgm --right narrow.pgm --out out/d.png
+expect_bad "D = 300"                 "sgm.disparities" out/d.png $M --set sgm.disparities=300
+expect_bad "D = 100 > width 64"      "sgm.disparities" out/d.png $M --set sgm.disparities=100
+expect_bad "D = 92 (default) > 64"   "sgm.disparities" out/d.png $M
+expect_bad "even window 6"           "sgm.window"      out/d.png $M --set sgm.disparities=16 --set sgm.window=6
+expect_bad "window 11 too large"     "sgm.window"      out/d.png $M --set sgm.disparities=16 --set sgm.window=11
+expect_bad "P1 > P2"                 "sgm.p1"          out/d.png $M --set sgm.disparities=16 --set sgm.p1=100 --set sgm.p2=50
+expect_bad "unknown key"             "foo.bar"         out/d.png $M --set sgm.disparities=16 --set foo.bar=1
+expect_bad "malformed value"         "sgm.p1"          out/d.png $M --set sgm.disparities=16 --set sgm.p1=abc
+expect_bad "blocks 0"                "sgm.blocks"      out/d.png $M --set sgm.disparities=16 --set sgm.blocks=0
+expect_bad "lossy output format"      "d.jpg"           out/d.jpg match --left left.pgm --right right.pgm --set sgm.disparities=16 --out out/d.jpg
+expect_bad "output folder missing"   "nodir/d.png"     ""        match --left left.pgm --right right.pgm --set sgm.disparities=16 --out nodir/d.png
+expect_bad "remap: map wrong size"   "map32.yml"       out/r.png remap --in left.pgm --map map32.yml --out out/r.png
+expect_bad "remap: missing map"      "nope.yml"        out/r.png remap --in left.pgm --map nope.yml --out out/r.png
+expect_bad "remap: map not YAML"     "junk.pgm"        out/r.png remap --in left.pgm --map junk.pgm --out out/r.png
+expect_bad "remap: missing image"    "nope.pgm"        out/r.png remap --in nope.pgm --map map64.yml --out out/r.png
+expect_bad "eval: sizes differ"      "40x48"           ""        eval --disparity left.pgm --gt narrow.pgm --gt-scale 1
+expect_bad "eval: missing gt"        "nope.pgm"        ""        eval --disparity left.pgm --gt nope.pgm --gt-scale 1
+
+# positive: match on the generated pair writes a PNG of the input size
+is_png() { [ "$(head -c 8 "$1" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ]; }
+if "$SVP" match --left left.pgm --right right.pgm --set sgm.disparities=16 --out out/d.png 2> stderr.txt; then
+    if [ -s out/d.png ] && is_png out/d.png; then
+        echo "ok   match writes a PNG ($(wc -c < out/d.png) bytes)"
+    else
+        fail "match: out/d.png missing or not a PNG"
+    fi
+    # its size is the input size: eval against a same-size image works
+    "$SVP" eval --disparity out/d.png --gt left.pgm --gt-scale 1 > /dev/null 2>&1 ||
+        fail "eval of the written disparity against a 64x48 image failed"
+else
+    fail "match on a valid pair failed: $(cat stderr.txt)"
+fi
+# positive: remap with a map of the right size
+if "$SVP" remap --in left.pgm --map map64.yml --out out/r.png 2> stderr.txt && is_png out/r.png; then
+    echo "ok   remap writes a PNG"
+else
+    fail "remap with a 64x48 map failed: $(cat stderr.txt)"
+fi
+# no temporaries left next to the outputs
+leftover=$(ls -A out | grep -v -x -e d.png -e r.png)
+[ -z "$leftover" ] || fail "temporary files left in out/: $leftover"
+
+if [ "$failures" -ne 0 ]; then
+    echo "$failures check(s) failed"
+    exit 1
+fi
+echo "all CLI checks passed"
