@@ -4,6 +4,12 @@ add_subdirectory(golden)
 add_library(svp_models STATIC
   ddr/ddr.cpp interconnect/interconnect.cpp hls_ctrl/hls_ctrl.cpp
   sgm/sgm_block.cpp remap/remap_hls.cpp vga/vga_scanout.cpp
-  camera/camera.cpp camera/frame_source.cpp intc/gic.cpp cpu/arm_cpu.cpp)
+  camera/camera.cpp camera/frame_source.cpp intc/gic.cpp cpu/arm_cpu.cpp
+  common/src/timeline.cpp)
 target_include_directories(svp_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} common/include)
 target_link_libraries(svp_models PUBLIC svp_golden svp_firmware PkgConfig::SYSTEMC)
+
+# Every executable that links the models gets the (unused) sc_main stub.
+add_library(svp_sc_main INTERFACE)
+target_sources(svp_sc_main INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/common/src/sc_main_stub.cpp)
+target_link_libraries(svp_models PUBLIC svp_sc_main)

@@ -5,10 +5,6 @@
 #include "commands.h"
 #include "svp/golden/error.h"
 
-// libsystemc.so refers to sc_main; stereo-vp has its own main and builds
-// the platform inside the `run` command instead.
-extern "C" int sc_main(int, char**) { return 1; }
-
 int main(int argc, char** argv) {
     setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 0);
     CLI::App app{"stereo-vp: virtual platform of the single-storage SGM stereo SoC"};

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstring>
 #include <thread>
 #include <vector>
 #include <opencv2/core.hpp>
@@ -24,9 +25,10 @@ namespace {
 // terms at d = 0 and d = D-1 can never win the min (SPEC 4 leaves them out).
 constexpr uint8_t kPad = 255;
 
+#define SVP_INLINE inline __attribute__((always_inline))
+
 // S(d) += T_q(d) for one causal neighbour q (SPEC 4). q[0] and q[D+1] are pads.
-__attribute__((target_clones("avx2", "default")))
-void add_transition(uint16_t* __restrict s, const uint8_t* __restrict q, int d_count, uint16_t mq,
+SVP_INLINE void add_transition(uint16_t* __restrict s, const uint8_t* __restrict q, int d_count, uint16_t mq,
                     uint16_t p1, uint16_t cap) {
     for (int d = 0; d < d_count; ++d) {
         uint16_t here = q[d + 1];
@@ -37,23 +39,17 @@ void add_transition(uint16_t* __restrict s, const uint8_t* __restrict q, int d_c
 }
 
 // L(p,d) = min(C + (S >> 2), 255); returns min_d L and writes the first argmin.
-__attribute__((target_clones("avx2", "default")))
-uint8_t finish_vector(const uint16_t* __restrict cost, const uint16_t* __restrict s, uint8_t* __restrict l,
-                      int d_count, int* argmin) {
+SVP_INLINE uint8_t finish_vector(const uint16_t* __restrict cost, const uint16_t* __restrict s,
+                                 uint8_t* __restrict l, int d_count, int* argmin) {
+    for (int d = 0; d < d_count; ++d) l[d] = uint8_t(std::min<uint16_t>(uint16_t(cost[d] + (s[d] >> 2)), 255));
     uint8_t m = 255;
-    for (int d = 0; d < d_count; ++d) {
-        uint16_t v = std::min<uint16_t>(uint16_t(cost[d] + (s[d] >> 2)), 255);
-        l[d] = uint8_t(v);
-        m = std::min<uint8_t>(m, uint8_t(v));
-    }
-    int a = 0;
-    while (l[a] != m) ++a;
-    *argmin = a;
+    for (int d = 0; d < d_count; ++d) m = std::min(m, l[d]);  // separate loop: a vector min reduction
+    *argmin = int(static_cast<const uint8_t*>(std::memchr(l, m, size_t(d_count))) - l);
     return m;
 }
 
 template <bool Wide>
-void cost_vector(const CensusImage& left, const CensusImage& right, int x, int y, int d_count,
+SVP_INLINE void cost_vector(const CensusImage& left, const CensusImage& right, int x, int y, int d_count,
                  uint16_t cmax, uint16_t* cost) {
     const int r = left.window / 2;
     if (!left.valid(x, y)) {
@@ -72,36 +68,56 @@ void cost_vector(const CensusImage& left, const CensusImage& right, int x, int y
     std::fill(cost + std::max(d_ok, 0), cost + d_count, cmax);
 }
 
+// One row of a section: costs, the four transitions, L and the disparity.
 template <bool Wide>
-void sgm_section_impl(const CensusImage& left, const CensusImage& right, const SgmConfig& cfg,
-                      RowRange rows, uint8_t* out) {
+SVP_INLINE void sgm_row(const CensusImage& left, const CensusImage& right, int y, bool has_above, int dn,
+                        size_t stride, uint16_t p1, uint16_t p2, uint16_t cmax, const uint8_t* prev,
+                        const uint8_t* prev_min, uint8_t* cur, uint8_t* cur_min, uint16_t* cost, uint16_t* s,
+                        uint8_t* drow) {
+    const int w = left.width;
+    for (int x = 0; x < w; ++x) {
+        cost_vector<Wide>(left, right, x, y, dn, cmax, cost);
+        std::fill(s, s + dn, uint16_t(0));
+        auto add = [&](const uint8_t* buf, const uint8_t* mins, int qx) {
+            const uint16_t mq = mins[qx];
+            add_transition(s, buf + size_t(qx) * stride, dn, mq, p1, uint16_t(mq + p2));
+        };
+        if (x > 0) add(cur, cur_min, x - 1);                // left
+        if (has_above) {
+            if (x > 0) add(prev, prev_min, x - 1);          // top-left
+            add(prev, prev_min, x);                         // top
+            if (x + 1 < w) add(prev, prev_min, x + 1);      // top-right
+        }
+        int arg = 0;
+        cur_min[x] = finish_vector(cost, s, cur + size_t(x) * stride + 1, dn, &arg);
+        drow[x] = left.valid(x, y) ? uint8_t(arg) : 0;
+    }
+}
+
+// The row loop compiled twice (AVX2 and baseline), chosen once at load time.
+#define SVP_ROW_ARGS                                                                                       \
+    const CensusImage &left, const CensusImage &right, int y, bool has_above, int dn, size_t stride,       \
+        uint16_t p1, uint16_t p2, uint16_t cmax, const uint8_t *prev, const uint8_t *prev_min, uint8_t *cur, \
+        uint8_t *cur_min, uint16_t *cost, uint16_t *s, uint8_t *drow
+__attribute__((target_clones("avx2", "default"))) void sgm_row_narrow(SVP_ROW_ARGS) {
+    sgm_row<false>(left, right, y, has_above, dn, stride, p1, p2, cmax, prev, prev_min, cur, cur_min, cost, s, drow);
+}
+__attribute__((target_clones("avx2", "default"))) void sgm_row_wide(SVP_ROW_ARGS) {
+    sgm_row<true>(left, right, y, has_above, dn, stride, p1, p2, cmax, prev, prev_min, cur, cur_min, cost, s, drow);
+}
+
+void sgm_section_impl(const CensusImage& left, const CensusImage& right, const SgmConfig& cfg, RowRange rows,
+                      uint8_t* out) {
     const int w = left.width, dn = cfg.disparities;
     const size_t stride = size_t((dn + 2 + 15) & ~15);
     std::vector<uint8_t> prev(size_t(w) * stride, kPad), cur(size_t(w) * stride, kPad);
     std::vector<uint8_t> prev_min(w, 255), cur_min(w, 255);
     std::vector<uint16_t> cost(dn), s(dn);
     const uint16_t p1 = uint16_t(cfg.p1), p2 = uint16_t(cfg.p2), cmax = uint16_t(cfg.cmax());
-
+    auto row = cfg.window > 8 ? sgm_row_wide : sgm_row_narrow;
     for (int y = rows.begin; y < rows.end; ++y) {
-        const bool has_above = y > rows.begin;
-        uint8_t* drow = out + size_t(y - rows.begin) * w;
-        for (int x = 0; x < w; ++x) {
-            cost_vector<Wide>(left, right, x, y, dn, cmax, cost.data());
-            std::fill(s.begin(), s.end(), uint16_t(0));
-            auto add = [&](const std::vector<uint8_t>& buf, const std::vector<uint8_t>& mins, int qx) {
-                const uint16_t mq = mins[qx];
-                add_transition(s.data(), &buf[size_t(qx) * stride], dn, mq, p1, uint16_t(mq + p2));
-            };
-            if (x > 0) add(cur, cur_min, x - 1);                // left
-            if (has_above) {
-                if (x > 0) add(prev, prev_min, x - 1);          // top-left
-                add(prev, prev_min, x);                         // top
-                if (x + 1 < w) add(prev, prev_min, x + 1);      // top-right
-            }
-            int arg = 0;
-            cur_min[x] = finish_vector(cost.data(), s.data(), &cur[size_t(x) * stride + 1], dn, &arg);
-            drow[x] = left.valid(x, y) ? uint8_t(arg) : 0;
-        }
+        row(left, right, y, y > rows.begin, dn, stride, p1, p2, cmax, prev.data(), prev_min.data(), cur.data(),
+            cur_min.data(), cost.data(), s.data(), out + size_t(y - rows.begin) * w);
         std::swap(prev, cur);
         std::swap(prev_min, cur_min);
     }
@@ -138,8 +154,7 @@ void parallel_for(int n, unsigned threads, F&& f) {
 
 void sgm_section(const CensusImage& left, const CensusImage& right, const SgmConfig& cfg,
                  RowRange rows, uint8_t* out) {
-    if (cfg.window > 8) sgm_section_impl<true>(left, right, cfg, rows, out);
-    else sgm_section_impl<false>(left, right, cfg, rows, out);
+    sgm_section_impl(left, right, cfg, rows, out);
 }
 
 cv::Mat sgm_disparity(const cv::Mat& left, const cv::Mat& right, const SgmConfig& cfg,

@@ -1,0 +1,202 @@
+// The virtual platform against the paper's figures, the model's own timing
+// formula, the golden model (bit-exactness) and bad input.
+#include <gtest/gtest.h>
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include "child.h"
+#include "cpu/arm_cpu.h"
+#include "resources.h"
+#include "soc.h"
+#include "bsp/bsp.h"
+#include "svp/golden/image_io.h"
+#include "svp/golden/remap.h"
+#include "svp/golden/sgm.h"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using svp::RunRequest;
+
+namespace {
+
+std::string tmpdir(const std::string& tag) {
+    const fs::path p = fs::temp_directory_path() / ("svp_vp_" + tag + "_" + std::to_string(getpid()));
+    fs::remove_all(p);
+    return p.string();
+}
+
+json run_ok(const RunRequest& req) {
+    const json r = svp::test::run_child(req);
+    EXPECT_TRUE(r["ok"].get<bool>()) << r.dump();
+    return r.value("report", json::object());
+}
+
+double fps_of(std::vector<std::string> sets, int frames = 3) {
+    RunRequest req;
+    req.sets = std::move(sets);
+    req.frames = frames;
+    return run_ok(req)["fps"].get<double>();
+}
+
+// Disparity frames out of the simulated DDR equal the golden model on the
+// same rectified input: computed here from the run's camera frame and the
+// maps the remap hardware decoded from DDR, with cv::remap (independent of
+// the remap model) and svp::sgm_disparity.
+void expect_bit_exact_builtin(const std::vector<std::string>& sets) {
+    RunRequest req;
+    req.sets = sets;
+    req.frames = 2;
+    req.out = tmpdir("exact");
+    const json rep = run_ok(req);
+    ASSERT_EQ(rep["frames"].get<int>(), 2);
+    svp::SgmConfig cfg;
+    for (const auto& s : sets) cfg.set(s.substr(0, s.find('=')), s.substr(s.find('=') + 1));
+    cv::Mat rect[2];
+    const char* side[2] = {"left", "right"};
+    for (int i = 0; i < 2; ++i) {
+        const cv::Mat raw = svp::read_grey(req.out + "/camera_" + side[i] + "_0000.png");
+        const svp::FixedMap m = svp::load_map(req.out + "/remap_" + side[i] + "_map.yml");
+        cv::remap(raw, rect[i], m.map1, m.map2, cv::INTER_LINEAR, cv::BORDER_CONSTANT, 0);
+    }
+    const cv::Mat want = svp::sgm_disparity(rect[0], rect[1], cfg);
+    for (int f = 0; f < 2; ++f) {
+        char n[64];
+        std::snprintf(n, sizeof n, "/disparity_%04d.png", f);
+        const cv::Mat got = svp::read_unchanged(req.out + n);
+        EXPECT_EQ(cv::countNonZero(got != want), 0) << "frame " << f;
+    }
+    fs::remove_all(req.out);
+}
+
+}  // namespace
+
+TEST(Figures, FiveBlocksNear10_5fps) {
+    const double fps = fps_of({});
+    EXPECT_NEAR(fps, 10.5, 0.05 * 10.5);
+}
+
+TEST(Figures, OneBlockNear2_1fps) {
+    const double fps = fps_of({"sgm.blocks=1"}, 2);
+    EXPECT_NEAR(fps, 2.1, 0.05 * 2.1);
+}
+
+TEST(Figures, BramOfTheDefaultDesign) {
+    const svp::Resources r = svp::estimate_resources(svp::load_platform("", {}));
+    EXPECT_NEAR(r.bram36, 132, 0.05 * 132);
+    EXPECT_TRUE(r.feasible);
+    for (const auto& m : r.modules)
+        if (m.name == "SGM_GreyCost_0") EXPECT_NEAR(100.0 * m.bram18 / 2 / r.device.bram36, 17, 1.5);
+}
+
+// The model's formula (sgm_timing.h): cycles/pixel = D + depth + overhead +
+// read round trip, round trip = SmartConnect latency + DDR latency + one DDR
+// access, in PL cycles. fps must move with DDR latency and PL clock as it says.
+namespace {
+double formula_cycles(double ddr_ns, double mhz) {
+    const double period_ns = 1e3 / mhz, one_access_ns = 32.0 / (4264e6 * 0.75) * 1e9;
+    return 92 + 20 + 5 + 12 + (ddr_ns + one_access_ns) / period_ns;
+}
+}  // namespace
+
+TEST(Formula, FpsFallsWithDdrLatency) {
+    const double base = fps_of({}), slow = fps_of({"ddr.read_latency_ns=600"});
+    const double predicted = formula_cycles(200, 100) / formula_cycles(600, 100);
+    EXPECT_LT(slow, base);
+    EXPECT_NEAR(slow / base, predicted, 0.03 * predicted);
+}
+
+TEST(Formula, FpsFollowsThePlClock) {
+    const double base = fps_of({}), half = fps_of({"pl.clock_mhz=50"});
+    const double predicted = 0.5 * formula_cycles(200, 100) / formula_cycles(200, 50);
+    EXPECT_NEAR(half / base, predicted, 0.03 * predicted);
+}
+
+TEST(BitExact, BuiltinSceneDefault) { expect_bit_exact_builtin({}); }
+
+TEST(BitExact, BuiltinSceneOtherKeys) {
+    expect_bit_exact_builtin({"sgm.blocks=3", "sgm.disparities=64", "sgm.window=5", "sgm.p1=4", "sgm.p2=60"});
+}
+
+TEST(BitExact, MiddleburyTeddyRectified) {
+    const std::string dir = std::string(SVP_SHARED_DIR) + "/reference/middlebury/Teddy";
+    if (!fs::exists(dir + "/im2.png")) GTEST_SKIP() << "no " << dir << " (shared reference data absent)";
+    RunRequest req;
+    req.left = dir + "/im2.png";
+    req.right = dir + "/im6.png";
+    req.sets = {"image.width=450", "image.height=375", "sgm.disparities=64", "sgm.blocks=4"};
+    req.frames = 2;
+    req.out = tmpdir("teddy");
+    run_ok(req);
+    svp::SgmConfig cfg;
+    cfg.width = 450;
+    cfg.height = 375;
+    cfg.disparities = 64;
+    cfg.blocks = 4;
+    const cv::Mat want = svp::sgm_disparity(svp::read_grey(req.left), svp::read_grey(req.right), cfg);
+    const cv::Mat got = svp::read_unchanged(req.out + "/disparity_0001.png");
+    EXPECT_EQ(cv::countNonZero(got != want), 0);
+    fs::remove_all(req.out);
+}
+
+TEST(Latency, ConsistentWithPeriodAndBuffering) {
+    RunRequest req;
+    req.frames = 4;
+    const json d = run_ok(req);
+    const double period = d["frame_period_ms"].get<double>();
+    // double buffering: a frame is rectified in one period and matched in the next
+    EXPECT_GT(d["latency_ms"]["min"].get<double>(), period);
+    EXPECT_LT(d["latency_ms"]["max"].get<double>(), 2 * period + 33.4 + 16.7 + 5);
+    req.sets = {"firmware.buffering=single"};
+    const json s = run_ok(req);
+    EXPECT_LT(s["fps"].get<double>(), d["fps"].get<double>());
+    EXPECT_LT(s["latency_ms"]["max"].get<double>(), s["frame_period_ms"].get<double>() + 33.4 + 16.7 + 5);
+}
+
+TEST(Faults, UnmappedRegisterAddressStopsTheRun) {
+    const json r = svp::test::in_child([] {
+        svp::PlatformConfig cfg = svp::load_platform("", {"camera.mode=rectified", "remap.count=0"});
+        svp::RunInputs in;
+        in.source = svp::make_memory_source({{cv::Mat(480, 640, CV_8UC1, cv::Scalar(0)), cv::Mat(480, 640, CV_8UC1, cv::Scalar(0))}}, "zeros");
+        svp::Soc soc("soc", cfg, std::move(in));
+        soc.cpu->set_firmware([] { return int(Xil_In32(0x44A00000)); });
+        try {
+            soc.simulate(sc_core::sc_time(1, sc_core::SC_SEC));
+        } catch (const sc_core::sc_report& e) {
+            throw svp::Error(e.get_msg());
+        }
+        return json::object();
+    });
+    ASSERT_FALSE(r["ok"].get<bool>());
+    const std::string e = r["error"];
+    EXPECT_NE(e.find("cpu"), std::string::npos) << e;
+    EXPECT_NE(e.find("0x44a00000"), std::string::npos) << e;
+    EXPECT_NE(e.find("DECERR"), std::string::npos) << e;
+}
+
+TEST(Faults, AcceleratorPointedOutsideDdrStopsTheRun) {
+    const json r = svp::test::in_child([] {
+        svp::PlatformConfig cfg = svp::load_platform("", {"camera.mode=rectified", "remap.count=0", "sgm.blocks=1"});
+        svp::RunInputs in;
+        in.source = svp::make_memory_source({{cv::Mat(480, 640, CV_8UC1, cv::Scalar(0)), cv::Mat(480, 640, CV_8UC1, cv::Scalar(0))}}, "zeros");
+        svp::Soc soc("soc", cfg, std::move(in));
+        const uintptr_t base = soc.xparameters().sgm_base[0];
+        soc.cpu->set_firmware([base] {
+            Xil_Out32(base + 0x10, 0x3F000000);  // inL beyond the 512 MiB of DDR
+            Xil_Out32(base + 0x18, 0x10000000);
+            Xil_Out32(base + 0x20, 0x10100000);
+            Xil_Out32(base + 0x00, 1);
+            while (!(Xil_In32(base) & 2)) bsp_usleep(100);
+            return 0;
+        });
+        try {
+            soc.simulate(sc_core::sc_time(1, sc_core::SC_SEC));
+        } catch (const sc_core::sc_report& e) {
+            throw svp::Error(e.get_msg());
+        }
+        return json::object();
+    });
+    ASSERT_FALSE(r["ok"].get<bool>());
+    const std::string e = r["error"];
+    EXPECT_NE(e.find("SGM_GreyCost_0"), std::string::npos) << e;
+    EXPECT_NE(e.find("0x3f000000"), std::string::npos) << e;
+}
