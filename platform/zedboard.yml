@@ -47,6 +47,7 @@ vga:
 camera:
   mode: raw              # ELP/ZED camera: raw frames, rectified by the remaps
   fps: 30
+  power_w: 0.6           # USB camera draw, constant in the power model (estimate)
   base: 0xE0002000
 firmware:
   frames: 3

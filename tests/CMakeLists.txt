@@ -3,3 +3,9 @@ add_test(NAME cli_smoke COMMAND $<TARGET_FILE:stereo-vp> --help)
 # bad input: non-zero exit, one line on stderr naming the problem, nothing written
 add_test(NAME cli_bad_input
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh $<TARGET_FILE:stereo-vp>)
+add_subdirectory(vp)
+add_subdirectory(bench)
+add_subdirectory(regress)
+add_subdirectory(traces)
+add_subdirectory(platform)
+add_subdirectory(sweep)

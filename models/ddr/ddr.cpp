@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 #include <cstring>
+#include "svp/vp/timeline.h"
 
 namespace svp {
 
@@ -79,6 +80,8 @@ void Ddr::b_transport(int port, tlm::tlm_generic_payload& gp, sc_time& delay) {
         }
     }
     delay += extra;
+    if (auto* t = Timeline::get(); t && t->want())
+        t->span(basename(), names_[port], gp.is_read() ? "read" : "write", now, extra, gp.get_address(), len);
     stats_[port].count(gp, occupy);
     gp.set_dmi_allowed(true);
     gp.set_response_status(tlm::TLM_OK_RESPONSE);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include "svp/golden/error.h"
+#include "svp/vp/timeline.h"
 
 namespace svp {
 
@@ -77,6 +78,9 @@ void Interconnect::b_transport(int id, tlm::tlm_generic_payload& gp, sc_time& de
     if (r->translate) gp.set_address(addr - r->base);
     m_axi[r->port]->b_transport(gp, delay);
     gp.set_address(addr);
+    if (auto* t = Timeline::get(); t && t->want())  // the master's view: issue to response, downstream included
+        t->span(basename(), master_names_[id].empty() ? "master " + std::to_string(id) : master_names_[id],
+                gp.is_read() ? "read" : "write", now, sc_core::sc_time_stamp() + delay - now, addr, len);
 }
 
 unsigned Interconnect::transport_dbg(int, tlm::tlm_generic_payload& gp) {

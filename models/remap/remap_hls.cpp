@@ -3,6 +3,7 @@
 #include <opencv2/core.hpp>
 #include "svp/golden/remap.h"
 #include "svp/vp/axi.h"
+#include "svp/vp/timeline.h"
 
 namespace svp {
 
@@ -23,6 +24,7 @@ void RemapHls::thread() {
         busy.write(true);
         run();
         busy.write(false);
+        if (auto* t = Timeline::get()) t->span("PL", basename(), "remap", t0, sc_core::sc_time_stamp() - t0);
         busy_cycles_ += clock_.to_cycles(sc_core::sc_time_stamp() - t0);
         ++runs_;
         ctrl.finish();

@@ -4,6 +4,7 @@
 #include <opencv2/core.hpp>
 #include "svp/golden/sgm.h"
 #include "svp/vp/axi.h"
+#include "svp/vp/timeline.h"
 
 namespace svp {
 
@@ -24,6 +25,7 @@ void SgmBlock::thread() {
         busy.write(true);
         run();
         busy.write(false);
+        if (auto* t = Timeline::get()) t->span("PL", basename(), "compute", t0, sc_core::sc_time_stamp() - t0);
         busy_cycles_ += clock_.to_cycles(sc_core::sc_time_stamp() - t0);
         ++runs_;
         done_times_.push_back(sc_core::sc_time_stamp());

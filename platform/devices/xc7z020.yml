@@ -5,3 +5,6 @@ ff: 106400
 bram36: 140
 dsp: 220
 lutram: 17400
+# PL static power, typical process, 25 C junction (XPE-style estimate for the
+# Artix-class fabric of the 7Z020; ~0.1-0.15 W). Used by platform/src/power.cpp.
+static_w: 0.12

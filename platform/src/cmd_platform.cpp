@@ -1,8 +1,10 @@
 // `stereo-vp run | sweep | regress`: the virtual platform.
 #include <cstdio>
 #include "commands.h"
+#include "regress.h"
 #include "report.h"
 #include "run.h"
+#include "sweep.h"
 #include "svp/golden/error.h"
 
 namespace svp::cli {
@@ -27,6 +29,8 @@ void add_platform_commands(CLI::App& app) {
         else std::printf("%s", summary_table(r).c_str());
         if (!req->out.empty()) std::printf("results in %s\n", req->out.c_str());
     });
+    add_sweep_command(app);
+    add_regress_command(app);
 }
 
 }  // namespace svp::cli

@@ -48,6 +48,7 @@ const std::vector<KeySpec>& key_registry() {
         {"camera.fps", K::Real, "30", 0.1, 1000, {}, "camera frame rate"},
         {"camera.mode", K::Text, "raw", 0, 0, {"raw", "rectified"}, "raw: remap rectifies; rectified: camera does (RealSense)"},
         {"camera.usb_mb_s", K::Real, "35", 0.1, 10000, {}, "rate frames arrive at (USB 2.0 bulk ~35 MB/s)"},
+        {"camera.power_w", K::Real, "0.6", 0, 100, {}, "camera draw, constant (USB 2.0 UVC stereo camera ~0.5-0.75 W at 5 V; power model)"},
         {"camera.base", K::Int, "0xE0002000", 0xE0000000, 0xE0300000, {}, "capture device registers (USB0)"},
         {"firmware.frames", K::Int, "3", 1, 100000, {}, "disparity frames to produce"},
         {"firmware.buffering", K::Text, "double", 0, 0, {"single", "double"}, "rectified-image buffering"},

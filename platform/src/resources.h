@@ -1,6 +1,9 @@
 #pragma once
 // Resource estimate of a platform configuration: BRAM from the memories each
-// PL block declares (SPEC 11 mapping), against the device's capacity.
+// PL block declares (SPEC 11 mapping); LUT/FF/DSP from the documented term
+// table in platform/devices/resource_model.yml (each term scales with the
+// parameter it depends on); all against the device's capacity.
+#include <map>
 #include <string>
 #include <vector>
 #include "platform_config.h"
@@ -11,16 +14,22 @@ namespace svp {
 struct Device {
     std::string name;
     double lut = 0, ff = 0, bram36 = 0, dsp = 0, lutram = 0;
+    double static_w = 0;  // PL static power (typical, 25 C)
 };
 
 // platform/devices/NAME.yml; throws svp::Error when unknown.
 Device load_device(const std::string& name);
+
+// platform/devices/resource_model.yml (the LUT/FF/DSP terms and the power coefficients).
+std::string resource_model_file();
 
 struct ModuleResources {
     std::string name;
     std::vector<OnChipMemory> memories;
     uint64_t bram18 = 0;
     double lut = 0, ff = 0, dsp = 0;
+    std::string kind;  // sgm, remap, vga, smartconnect, gp0_interconnect, ps7_glue, reset_irq
+    int index = 0;     // instance number within its kind
 };
 
 struct Resources {
@@ -30,9 +39,12 @@ struct Resources {
     double bram36 = 0, bram_pct = 0;
     double lut = 0, ff = 0, dsp = 0;
     bool feasible = true;
-    std::string reason;  // why not, when infeasible
+    std::string reason;  // why not, when infeasible (names every resource over capacity)
 };
 
 Resources estimate_resources(const PlatformConfig& cfg);
+
+// The quantities the model's terms scale with, for one module kind of a configuration.
+std::map<std::string, double> resource_scales(const PlatformConfig& cfg, const std::string& kind);
 
 }  // namespace svp

@@ -12,6 +12,7 @@
 #include "svp/golden/error.h"
 #include "svp/golden/image_io.h"
 #include "svp/golden/scene.h"
+#include "svp/vp/timeline.h"
 
 namespace fs = std::filesystem;
 
@@ -61,10 +62,103 @@ class Staging {
     fs::path dir_;
 };
 
+// --vcd / --timeline: each written under a hidden name next to its target
+// and renamed into place by commit(), so a failed run leaves neither behind.
+// Made after the Soc (the VCD refers to its signals) and destroyed before it.
+class TraceOutputs {
+  public:
+    TraceOutputs(const RunRequest& req, Soc& soc) : soc_(soc) {
+        // both targets checked before anything is created
+        std::string base;
+        if (!req.vcd.empty()) {
+            const std::string v = req.vcd;
+            vcd_ = v.size() >= 4 && v.compare(v.size() - 4, 4, ".vcd") == 0 ? v : v + ".vcd";
+            base = hidden(vcd_);  // SystemC appends ".vcd"
+        }
+        if (!req.timeline.empty()) {
+            timeline_ = req.timeline;
+            timeline_tmp_ = hidden(timeline_);
+        }
+        if (!req.vcd.empty()) {
+            vcd_tmp_ = base + ".vcd";
+            tf_ = sc_core::sc_create_vcd_trace_file(base.c_str());
+            if (!tf_) throw Error(vcd_ + ": cannot write the VCD");
+            // (quietly: the report may be JSON on stdout)
+            sc_core::sc_report_handler::set_actions("tracing timescale unit set", sc_core::SC_DO_NOTHING);
+            tf_->set_time_unit(1, sc_core::SC_PS);
+            auto hls = [&](const sc_core::sc_module& m, HlsCtrl& c, const sc_core::sc_signal<bool>& busy) {
+                const std::string n = m.name();
+                sc_core::sc_trace(tf_, c.ap_start, n + ".ap_start");
+                sc_core::sc_trace(tf_, c.ap_done, n + ".ap_done");
+                sc_core::sc_trace(tf_, c.ap_idle, n + ".ap_idle");
+                sc_core::sc_trace(tf_, c.ap_ready, n + ".ap_ready");
+                sc_core::sc_trace(tf_, c.interrupt, n + ".interrupt");
+                sc_core::sc_trace(tf_, busy, n + ".busy");
+            };
+            for (auto& r : soc.remaps) hls(*r, r->ctrl, r->busy);
+            for (auto& s : soc.sgms) hls(*s, s->ctrl, s->busy);
+            const std::string vn = soc.vga->name();
+            sc_core::sc_trace(tf_, soc.vga->hsync, vn + ".hsync");
+            sc_core::sc_trace(tf_, soc.vga->vsync, vn + ".vsync");
+            sc_core::sc_trace(tf_, soc.vga->fetching, vn + ".fetching");
+            sc_core::sc_trace(tf_, soc.camera->irq, std::string(soc.camera->name()) + ".irq");
+        }
+        if (!req.timeline.empty()) {
+            tl_ = std::make_unique<Timeline>();
+            Timeline::install(tl_.get());
+        }
+    }
+    ~TraceOutputs() {
+        close();
+        std::error_code ec;
+        if (!vcd_tmp_.empty()) fs::remove(vcd_tmp_, ec);
+        if (!timeline_tmp_.empty()) fs::remove(timeline_tmp_, ec);
+    }
+    // After the simulation: closes the VCD, adds the frame marks and writes the timeline (still hidden).
+    void finish() {
+        close();
+        if (!tl_) return;
+        const std::string fr = "frames";
+        int i = 0;
+        for (const sc_core::sc_time& t : soc_.camera->capture_times())
+            tl_->instant(fr, "camera", "capture " + std::to_string(i++), t);
+        i = 0;
+        for (const DisparityFrame& f : soc_.frames()) tl_->instant(fr, "disparity", "disparity " + std::to_string(i++) + " done", f.done);
+        for (const ScanoutEvent& e : soc_.vga->scanouts())
+            tl_->instant(fr, "vga", "scanout of camera frame " + std::to_string(e.tag.seq), e.time);
+        tl_->write(timeline_tmp_);
+    }
+    void commit() {
+        if (!vcd_tmp_.empty()) fs::rename(vcd_tmp_, vcd_);
+        if (!timeline_tmp_.empty()) fs::rename(timeline_tmp_, timeline_);
+        vcd_tmp_.clear();
+        timeline_tmp_.clear();
+    }
+
+  private:
+    static std::string hidden(const std::string& target) {
+        const fs::path p = fs::absolute(target);
+        if (fs::is_directory(p)) throw Error(target + ": is a folder");
+        if (!fs::is_directory(p.parent_path())) throw Error(target + ": parent folder " + p.parent_path().string() + " does not exist");
+        return (p.parent_path() / ("." + p.filename().string() + ".partial-" + std::to_string(getpid()))).string();
+    }
+    void close() {
+        if (tf_) sc_core::sc_close_vcd_trace_file(tf_);
+        tf_ = nullptr;
+        if (tl_) Timeline::install(nullptr);
+    }
+
+    Soc& soc_;
+    sc_core::sc_trace_file* tf_ = nullptr;
+    std::unique_ptr<Timeline> tl_;
+    std::string vcd_, vcd_tmp_, timeline_, timeline_tmp_;
+};
+
 }  // namespace
 
 nlohmann::json run_platform(const RunRequest& req) {
     std::vector<std::string> sets = req.sets;
+    if (!req.vcd.empty()) sets.insert(sets.begin(), "vga.trace_lines=true");  // hsync in the VCD; an explicit --set wins
     if (req.frames > 0) sets.push_back("firmware.frames=" + std::to_string(req.frames));
     const bool have_inputs = !req.left.empty() || !req.right.empty();
     if (have_inputs && (req.left.empty() || req.right.empty())) throw Error("--left and --right go together");
@@ -113,7 +207,13 @@ nlohmann::json run_platform(const RunRequest& req) {
     if (in.have_maps && (in.left_map.width() != w || in.left_map.height() != h))
         throw Error("rectification maps are " + std::to_string(in.left_map.width()) + "x" +
                     std::to_string(in.left_map.height()) + " but the platform is " + std::to_string(w) + "x" + std::to_string(h));
-    check_platform(cfg);
+    try {
+        check_platform(cfg);
+    } catch (const Error& e) {
+        // the capacity check is the last one check_platform makes: every
+        // other check has passed when it is the one that threw
+        if (!req.ignore_capacity || std::string(e.what()).rfind("the design does not fit the device: ", 0) != 0) throw;
+    }
     const Resources res = estimate_resources(cfg);
 
     // What the remap hardware sees: the maps decoded back from their DDR words.
@@ -127,6 +227,7 @@ nlohmann::json run_platform(const RunRequest& req) {
 
     const auto t0 = std::chrono::steady_clock::now();
     Soc soc("soc", cfg, std::move(in));
+    TraceOutputs traces(req, soc);
     try {
         soc.simulate(sc_core::sc_time(3600, sc_core::SC_SEC));
     } catch (const sc_core::sc_report& e) {
@@ -139,6 +240,7 @@ nlohmann::json run_platform(const RunRequest& req) {
     if (soc.cpu->exit_code() != 0) throw Error("firmware exited with code " + std::to_string(soc.cpu->exit_code()));
     RunStats stats;
     stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    traces.finish();
     nlohmann::json report = make_report(soc, res, stats);
 
     if (stage.active()) {
@@ -158,8 +260,17 @@ nlohmann::json run_platform(const RunRequest& req) {
             }
         }
         write_text(stage.path("report.json"), report.dump(2) + "\n");
+        std::string trace;  // firmware register accesses, one a line: time ns, R/W, address, value
+        for (const RegAccess& a : soc.cpu->register_trace()) {
+            char l[96];
+            std::snprintf(l, sizeof l, "%.3f %c 0x%08llx 0x%08x\n", a.time.to_seconds() * 1e9, a.write ? 'W' : 'R',
+                          (unsigned long long)a.addr, unsigned(a.value));
+            trace += l;
+        }
+        write_text(stage.path("register_trace.txt"), trace);
         stage.commit();
     }
+    traces.commit();
     return report;
 }
 

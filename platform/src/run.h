@@ -17,6 +17,10 @@ struct RunRequest {
     std::string vcd, timeline;         // optional traces
     bool quiet = false;
     bool write_images = true;
+    // Simulate even when the design does not fit the device (BRAM etc.), so a
+    // sweep can show what the architecture would do on a bigger part; the
+    // report still says resources.feasible = false and why.
+    bool ignore_capacity = false;
 };
 
 // Runs and returns the report; throws svp::Error (bad input, AXI errors).

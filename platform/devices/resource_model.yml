@@ -1,0 +1,115 @@
+# LUT / FF / DSP and power model of the PL design (SPEC 9, 11; issue 4).
+#
+# Read by platform/src/resources.cpp (section `resources`) and
+# platform/src/power.cpp (section `power`). BRAM is NOT modelled here: it
+# comes from the memories each block declares (SPEC 11 mapping).
+#
+# resources.<module>: a list of terms. Each term contributes
+#     coefficient x <per>
+# LUT, FF and DSP, where <per> is a quantity computed from the platform:
+#   one                 1
+#   census_comparators  2 (left, right) x (w*w - 1)        8-bit compares
+#   census_bits         w*w - 1                             census code width
+#   window_bits         2 x w*w x 8                         census window registers
+#   cost_vector_bits    D x 8                               one cost_row word
+#   disp_bits           ceil(log2 D)                        d-loop counter / argmin index
+#   addr_bits           ceil(log2 image.width)              column/row/pointer counters
+#   masters             AXI masters into the HP0 SmartConnect (remaps + blocks + VGA)
+#   slaves              AXI-Lite slaves behind M_AXI_GP0 (remaps + blocks + VGA)
+#   irq_sources         ap_done interrupts concatenated into IRQ_F2P
+# basis: estimate    = typical figure for that structure in a 7-series fabric
+#                      (6-input LUT + CARRY4, Vivado/Vitis HLS conventions),
+#                      not taken from a synthesis report of this design;
+#        calibration = the one term per resource fitted so that the DEFAULT
+#                      design (5 SGM blocks, D=92, w=7, 640 wide, 2 remaps,
+#                      VGA, infrastructure) lands on the paper's Table
+#                      (LUT 37,070, FF 39,159, DSP 65). It absorbs what is not
+#                      itemised (HLS FSM states, pipeline enables, port muxes).
+# Default totals with these numbers: LUT 37,070  FF 39,160  DSP 65.
+resources:
+  sgm:   # one SGM_GreyCost block; the d-loop (II=1) reuses one datapath
+    - {term: control, per: one, lut: 350, ff: 450, dsp: 0, basis: estimate,
+       source: "HLS ap_ctrl_hs + s_axi_lite with 3 pointer args (inL, inR, outD): typical Vitis HLS s_axi_control"}
+    - {term: m_axi_adapter, per: one, lut: 1100, ff: 1400, dsp: 0, basis: estimate,
+       source: "one bundled HLS m_axi master (read + write channels, 32-bit data, burst/outstanding logic): typical Vitis HLS figure"}
+    - {term: census_compare, per: census_comparators, lut: 4, ff: 1, dsp: 0, basis: estimate,
+       source: "8-bit unsigned compare = 2 CARRY4 + ~4 LUT; one FF per census code bit"}
+    - {term: census_window, per: window_bits, lut: 0, ff: 1, dsp: 0, basis: estimate,
+       source: "w x w x 8-bit shift window per image in registers"}
+    - {term: hamming_popcount, per: census_bits, lut: 2, ff: 2, dsp: 0, basis: estimate,
+       source: "XOR + pipelined popcount tree: ~1 LUT6 per bit for XOR/first adder level, ~1 for the tree; 2 pipeline FF per bit"}
+    - {term: cost_vector, per: cost_vector_bits, lut: 2, ff: 1.5, dsp: 0, basis: estimate,
+       source: "D x 8-bit cost_row word: byte-select muxes for L(d-1), L(d), L(d+1) and the write-back merge (~2 LUT/bit); read/write word registers"}
+    - {term: aggregation_datapath, per: one, lut: 600, ff: 500, dsp: 0, basis: estimate,
+       source: "4 paths x (3 adds + 3-level min of 8-bit) + sum, clamp, running argmin: fixed per block since the d-loop reuses it"}
+    - {term: address_counters, per: addr_bits, lut: 12, ff: 12, dsp: 0, basis: estimate,
+       source: "x, y and pointer-offset counters (~12 counters/adders bit-sliced over log2(width))"}
+    - {term: disparity_counter, per: disp_bits, lut: 6, ff: 8, dsp: 0, basis: estimate,
+       source: "d counter, argmin index, ring pointer over log2(D)"}
+    - {term: address_products, per: one, lut: 0, ff: 0, dsp: 9, basis: estimate,
+       source: "row x width products of the 3 pointers: 3 DSP48E1 per 32-bit product (HLS mapping)"}
+    - {term: unitemised, per: one, lut: 932, ff: 214, dsp: 2, basis: calibration,
+       source: "fitted to the paper's Table (LUT 37,070, FF 39,159, DSP 65) for the default design"}
+  remap:   # one remap_hls (bilinear, OpenCV fixed-point maps)
+    - {term: control, per: one, lut: 300, ff: 400, dsp: 0, basis: estimate,
+       source: "HLS ap_ctrl_hs + s_axi_lite with 3 pointer args (map_data, pin, pout)"}
+    - {term: m_axi_adapter, per: one, lut: 1100, ff: 1400, dsp: 0, basis: estimate,
+       source: "one bundled HLS m_axi master, as for SGM"}
+    - {term: bilinear_datapath, per: one, lut: 400, ff: 500, dsp: 4, basis: estimate,
+       source: "4-tap interpolation with 5-bit weights (INTER_BITS): 4 weight x pixel products in DSP48E1, sum/round in LUTs"}
+    - {term: source_address, per: one, lut: 0, ff: 0, dsp: 1, basis: estimate,
+       source: "y x width product for the source pixel (operands < 18 bits: 1 DSP48E1)"}
+    - {term: address_counters, per: addr_bits, lut: 10, ff: 10, dsp: 0, basis: estimate,
+       source: "x, y, row pointers over log2(width)"}
+  vga:   # vga_scanout (project-defined, SPEC 8)
+    - {term: control, per: one, lut: 200, ff: 250, dsp: 0, basis: estimate,
+       source: "AXI-Lite registers (base, enable, status)"}
+    - {term: m_axi_read, per: one, lut: 600, ff: 800, dsp: 0, basis: estimate,
+       source: "read-only AXI master with burst FIFO control, clock-domain crossing to the pixel clock"}
+    - {term: timing_counters, per: addr_bits, lut: 8, ff: 8, dsp: 0, basis: estimate,
+       source: "h/v counters (800 x 525 total) and sync generation"}
+    - {term: pixel_pipeline, per: one, lut: 150, ff: 150, dsp: 0, basis: estimate,
+       source: "gain shift, grey/jet colour map, RGB444 output registers"}
+  smartconnect:   # AXI SmartConnect, N masters -> S_AXI_HP0
+    - {term: core, per: one, lut: 300, ff: 400, dsp: 0, basis: estimate,
+       source: "SmartConnect switchboard/arbiter base (PG247-style figure)"}
+    - {term: slave_interface, per: masters, lut: 550, ff: 750, dsp: 0, basis: estimate,
+       source: "per SI: register slices, ID/width conversion, FIFOs in registers (PG247-style figure)"}
+    - {term: master_interface, per: one, lut: 800, ff: 1000, dsp: 0, basis: estimate,
+       source: "one MI to the 64-bit HP0 port incl. AXI4 -> AXI3 conversion"}
+  gp0_interconnect:   # M_AXI_GP0 -> AXI-Lite slaves (ps7_0_axi_periph)
+    - {term: protocol_converter, per: one, lut: 700, ff: 900, dsp: 0, basis: estimate,
+       source: "AXI3 -> AXI4-Lite protocol converter + crossbar core"}
+    - {term: per_slave, per: slaves, lut: 60, ff: 80, dsp: 0, basis: estimate,
+       source: "crossbar decode and response mux per AXI-Lite slave"}
+  ps7_glue:
+    - {term: glue, per: one, lut: 60, ff: 0, dsp: 0, basis: estimate,
+       source: "processing_system7 wrapper: a few LUTs of tie-offs (the PS itself is hard logic)"}
+  reset_irq:
+    - {term: proc_sys_reset, per: one, lut: 20, ff: 40, dsp: 0, basis: estimate,
+       source: "proc_sys_reset (PG164: ~20 LUT, ~40 FF); xlconcat is wiring only"}
+
+# Power (platform/src/power.cpp). PL static comes from the device file
+# (platform/devices/<device>.yml: static_w). Dynamic power of a module:
+#   P = f_MHz x (LUT c_lut + FF c_ff + BRAM36 c_bram + DSP c_dsp)
+#         x (idle + (1 - idle) x activity)
+# with activity = the busy fraction the block had in the simulation, f its
+# clock (FCLK0, or the VGA pixel clock for vga_scanout).
+power:
+  # uW per resource per MHz at full activity (block busy 100 %, ~12.5 %
+  # internal toggle rate, incl. local routing and clock load). Starting points
+  # were XPE-style typical 7-series figures (LUT 0.075, FF 0.035, RAMB36 14,
+  # DSP48E1 3.0); CALIBRATION: all four were scaled by ONE factor, 1.43, so
+  # the default run (`stereo-vp run`, 3 frames) gives the paper's PL 0.72 W.
+  lut_uw_per_mhz: 0.107     # calibrated (XPE-typical 0.075 x 1.43)
+  ff_uw_per_mhz: 0.050      # calibrated (XPE-typical 0.035 x 1.43, incl. clock load)
+  bram36_uw_per_mhz: 20.0   # calibrated (XPE-typical ~1.4 mW per RAMB36 at 100 MHz x 1.43)
+  dsp_uw_per_mhz: 4.3       # calibrated (XPE-typical ~0.3 mW per DSP48E1 at 100 MHz x 1.43)
+  idle: 0.25                # estimate: clock tree and enables keep toggling while a block waits
+  # PS side (hard logic, the same in every Zynq-7000)
+  ps_static_w: 0.42         # CALIBRATION of the PS level: PS7 static, PLLs, Vccpaux/Vccpint leakage,
+                            # set so the default run gives the paper's ARM + camera 1.68 W (XPE-style PS7 static ~0.3-0.45 W)
+  cpu_mw_per_mhz: 0.90      # estimate: dual Cortex-A9 + L2/SCU/OCM clocked (XPE ~0.6 W at 667 MHz fully active)
+  cpu_idle: 0.40            # estimate: WFI power / active (only the cores' clocks gate; L2, SCU, interconnect run)
+  ddr_w_per_dq_bit: 0.012   # estimate: DDR3 IO termination + DRAM background per DQ bit (32-bit: 0.38 W)
+  ddr_nj_per_byte: 0.6      # estimate: DDR3 read/write energy incl. IO and DRAM core (~75 pJ/bit)
