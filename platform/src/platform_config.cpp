@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <yaml-cpp/yaml.h>
+#include "svp/golden/config.h"
 #include "svp/golden/error.h"
 
 namespace svp {
@@ -173,6 +174,18 @@ const std::string& PlatformConfig::text(const std::string& key) const {
 }
 double PlatformConfig::real(const std::string& key) const { return parse_number(text(key), key); }
 int64_t PlatformConfig::integer(const std::string& key) const { return int64_t(parse_number(text(key), key)); }
+SgmConfig sgm_config_of(const PlatformConfig& c) {
+    SgmConfig s;
+    s.width = int(c.integer("image.width"));
+    s.height = int(c.integer("image.height"));
+    s.disparities = int(c.integer("sgm.disparities"));
+    s.window = int(c.integer("sgm.window"));
+    s.p1 = int(c.integer("sgm.p1"));
+    s.p2 = int(c.integer("sgm.p2"));
+    s.blocks = int(c.integer("sgm.blocks"));
+    return s;
+}
+
 bool PlatformConfig::flag(const std::string& key) const { return text(key) == "true"; }
 
 std::vector<std::string> PlatformConfig::defaulted() const {

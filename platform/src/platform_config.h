@@ -44,6 +44,10 @@ class PlatformConfig {
     std::string source_ = "built-in defaults";
 };
 
+// The golden-model parameters of a platform (image size, sgm.*).
+struct SgmConfig;
+SgmConfig sgm_config_of(const PlatformConfig& cfg);
+
 // Parses "0x43C00000", "1024", "1.5e3"; throws svp::Error naming `what`.
 double parse_number(const std::string& text, const std::string& what);
 

@@ -116,6 +116,7 @@ json make_report(const Soc& soc, const Resources& res, const RunStats& stats) {
     for (const auto& [k, v] : soc.config().values()) cfg[k] = v;
     r["config"] = cfg;
     r["config_source"] = soc.config().source();
+    r["defaults_used"] = soc.config().defaulted();  // the keys the platform file did not set
     return r;
 }
 

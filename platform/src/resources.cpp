@@ -91,12 +91,7 @@ const std::map<std::string, std::vector<Term>>& model() {
 Resources estimate_resources(const PlatformConfig& cfg) {
     Resources r;
     r.device = load_device(cfg.text("platform.device"));
-    SgmConfig sc;
-    sc.width = int(cfg.integer("image.width"));
-    sc.height = int(cfg.integer("image.height"));
-    sc.disparities = int(cfg.integer("sgm.disparities"));
-    sc.window = int(cfg.integer("sgm.window"));
-    sc.blocks = int(cfg.integer("sgm.blocks"));
+    const SgmConfig sc = sgm_config_of(cfg);
     auto add = [&](const std::string& name, const std::string& kind, int index, std::vector<OnChipMemory> mems) {
         ModuleResources m{name, std::move(mems)};
         m.kind = kind;

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <unistd.h>
 #include <opencv2/imgcodecs.hpp>
+#include "hwh.h"
 #include "report.h"
 #include "resources.h"
 #include "soc.h"
@@ -25,6 +26,7 @@ std::string default_platform_file() {
 }
 
 PlatformConfig load_platform(const std::string& path, const std::vector<std::string>& sets) {
+    if (is_hwh_path(path)) return load_hwh(path, sets);  // a Vivado hardware handoff
     return PlatformConfig::load(path.empty() ? default_platform_file() : path, sets);
 }
 
@@ -242,6 +244,7 @@ nlohmann::json run_platform(const RunRequest& req) {
     stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     traces.finish();
     nlohmann::json report = make_report(soc, res, stats);
+    if (is_hwh_path(req.platform)) report["config_source"] = req.platform;  // (PlatformConfig's source is YAML-only)
 
     if (stage.active()) {
         if (req.write_images) {

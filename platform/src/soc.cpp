@@ -16,17 +16,6 @@ constexpr uint64_t kGp0Base = 0x40000000, kGp0Size = 0x40000000;
 constexpr uint64_t kGicBase = 0xF8F01000;
 constexpr uint64_t kSlot = 0x10000;
 
-SgmConfig sgm_from(const PlatformConfig& c) {
-    SgmConfig s;
-    s.width = int(c.integer("image.width"));
-    s.height = int(c.integer("image.height"));
-    s.disparities = int(c.integer("sgm.disparities"));
-    s.window = int(c.integer("sgm.window"));
-    s.p1 = int(c.integer("sgm.p1"));
-    s.p2 = int(c.integer("sgm.p2"));
-    s.blocks = int(c.integer("sgm.blocks"));
-    return s;
-}
 
 uint64_t vga_base_of(const PlatformConfig& c) {
     const uint64_t b = uint64_t(c.integer("vga.base"));
@@ -42,7 +31,7 @@ std::string hex(uint64_t v) {
 }  // namespace
 
 void check_platform(const PlatformConfig& cfg) {
-    sgm_from(cfg).validate();
+    sgm_config_of(cfg).validate();
     // M_AXI_GP0 address map: every instance's 64 KiB slot inside GP0, none overlapping.
     struct R {
         std::string name;
@@ -75,7 +64,7 @@ void check_platform(const PlatformConfig& cfg) {
 
 Soc::Soc(sc_core::sc_module_name name, const PlatformConfig& cfg, RunInputs in)
     : sc_module(name), pl_clock(cfg.real("pl.clock_mhz")), ps_clock(cfg.real("ps.cpu_mhz")), cfg_(cfg),
-      sgm_cfg_(sgm_from(cfg)) {
+      sgm_cfg_(sgm_config_of(cfg)) {
     const int w = sgm_cfg_.width, h = sgm_cfg_.height;
     tlm::tlm_global_quantum::instance().set(sc_time(cfg.real("sim.quantum_ns"), SC_NS));
 
@@ -224,6 +213,8 @@ void Soc::simulate(const sc_time& limit) {
             sc_core::sc_stop();
         },
         "stopper");
+    // the kernel's own "stopped by user" info would land in --json output
+    sc_core::sc_report_handler::set_actions("/OSCI/SystemC", sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
     sc_core::sc_start(limit);
 }
 
