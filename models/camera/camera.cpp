@@ -66,9 +66,12 @@ void Camera::thread() {
     const sc_time period(1.0 / fps_, sc_core::SC_SEC);
     const cv::Size size = source_->size();
     const uint32_t bytes = uint32_t(size.area());
+    const sc_time t0 = sc_core::sc_time_stamp();
     for (int i = 0;; ++i) {
-        // the sensor delivers frame i at the end of its period
-        wait(period);
+        // the sensor finishes frame i at the end of its period, then it streams
+        // over USB; a transfer longer than the period delays the next frame
+        const sc_time due = t0 + period * double(i + 1);
+        if (sc_core::sc_time_stamp() < due) wait(due - sc_core::sc_time_stamp());
         if (!ctrl_ || nslots_ == 0) continue;
         auto [l, r] = source_->frame(i);
         const uint32_t slot = uint32_t(i) % nslots_;

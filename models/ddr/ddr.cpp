@@ -1,5 +1,6 @@
 #include "ddr.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include "svp/vp/timeline.h"
@@ -50,8 +51,11 @@ void Ddr::b_transport(int port, tlm::tlm_generic_payload& gp, sc_time& delay) {
     else std::memcpy(mem_ + off, gp.get_data_ptr(), len);
 
     // Price the transaction on the shared DDR data bus.
-    const AxiExt* ext = gp.get_extension<AxiExt>();
+    AxiExt* ext = gp.get_extension<AxiExt>();
     const AxiPattern pattern = ext ? ext->pattern : AxiPattern::burst;
+    // data time of the interconnect in front: pipelined with ours, so the max counts
+    const sc_time upstream = ext ? ext->data_time : sc_core::SC_ZERO_TIME;
+    if (ext) ext->data_time = sc_core::SC_ZERO_TIME;
     const double peak = timing_.peak_bytes_per_s();
     const sc_time latency(gp.is_read() ? timing_.read_latency_ns + timing_.load_latency_ns
                                        : timing_.write_latency_ns, SC_NS);
@@ -61,8 +65,8 @@ void Ddr::b_transport(int port, tlm::tlm_generic_payload& gp, sc_time& delay) {
         occupy = sc_time(len / (peak * timing_.burst_efficiency), sc_core::SC_SEC);
         // a burst stream fed at a lower rate (camera over USB) is spread over its span
         const sc_time spread = ext ? ext->spread : sc_core::SC_ZERO_TIME;
-        const sc_time wait = bus_.book_spread(now, occupy, spread, pieces(len / 8));
-        extra = wait + latency + std::max(occupy, spread);
+        const sc_time wait = bus_.book_spread(now, occupy, spread, pieces(len / 8), true);
+        extra = wait + latency + std::max({occupy, spread, upstream});
     } else {
         const uint32_t beats = ext && ext->beats ? ext->beats : std::max<uint32_t>(1, len / 8);
         // every single access costs at least one DDR burst on the bus
@@ -74,9 +78,9 @@ void Ddr::b_transport(int port, tlm::tlm_generic_payload& gp, sc_time& delay) {
             extra = wait + (latency + one) * double(beats);
         } else {
             const sc_time spread = ext ? ext->spread : sc_core::SC_ZERO_TIME;
-            const sc_time wait = bus_.book_spread(now, occupy, spread, pieces(beats));
+            const sc_time wait = bus_.book_spread(now, occupy, spread, pieces(beats), true);
             if (pattern == AxiPattern::posted) extra = wait;  // the master does not wait for posted writes
-            else extra = wait + latency + occupy;           // random: pipelined, latency paid once
+            else extra = wait + latency + std::max(occupy, upstream);  // random: pipelined, latency paid once
         }
     }
     delay += extra;

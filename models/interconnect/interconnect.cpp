@@ -64,20 +64,33 @@ void Interconnect::b_transport(int id, tlm::tlm_generic_payload& gp, sc_time& de
     const sc_time occupy = clock_.cycles(beats);
     const sc_time now = sc_core::sc_time_stamp() + delay;
     const sc_time lat = clock_.cycles(timing_.latency_cycles);
+    // the data time: added once, as the slowest pipelined stage (see AxiExt)
+    sc_time data = sc_core::SC_ZERO_TIME;
     if (pattern == AxiPattern::burst) {
-        delay += link_.book_spread(now, occupy, sc_core::SC_ZERO_TIME, pieces(beats)) + lat + occupy;
+        delay += link_.book_spread(now, occupy, sc_core::SC_ZERO_TIME, pieces(beats), true) + lat;
+        data = occupy;
     } else if (pattern == AxiPattern::dependent) {
         // one beat per round trip; the interconnect latency is paid per beat
         delay += link_.book_spread(now, occupy, lat * double(beats), pieces(beats)) + lat * double(beats);
     } else {
-        const sc_time wait = link_.book_spread(now, occupy, ext ? ext->spread : sc_core::SC_ZERO_TIME, pieces(beats));
-        delay += pattern == AxiPattern::posted ? wait : wait + lat + occupy;
+        const sc_time wait = link_.book_spread(now, occupy, ext ? ext->spread : sc_core::SC_ZERO_TIME, pieces(beats), true);
+        if (pattern == AxiPattern::posted) delay += wait;  // only back-pressure
+        else {
+            delay += wait + lat;
+            data = occupy;
+        }
     }
+    if (ext) ext->data_time = std::max(ext->data_time, data);
+    else delay += data;
     stats_[id].count(gp, occupy);
     const uint64_t addr = gp.get_address();
     if (r->translate) gp.set_address(addr - r->base);
     m_axi[r->port]->b_transport(gp, delay);
     gp.set_address(addr);
+    if (ext && ext->data_time != sc_core::SC_ZERO_TIME) {  // the slave did not account for it
+        delay += ext->data_time;
+        ext->data_time = sc_core::SC_ZERO_TIME;
+    }
     if (auto* t = Timeline::get(); t && t->want())  // the master's view: issue to response, downstream included
         t->span(basename(), master_names_[id].empty() ? "master " + std::to_string(id) : master_names_[id],
                 gp.is_read() ? "read" : "write", now, sc_core::sc_time_stamp() + delay - now, addr, len);

@@ -60,7 +60,6 @@ void RemapHls::run() {
         sc_time t = qk_.get_local_time();
         axi_transport(m_axi, name(), tlm::TLM_READ_COMMAND, map_addr + uint64_t(y) * w * 4, words.data(),
                       uint32_t(w * 4), t);
-        // four scattered source reads per pixel (data already in the snapshot)
         // two scattered source reads per pixel (x and x+1 share a beat, on rows
         // y and y+1), pipelined behind the pixel loop (data from the snapshot)
         const sc_time loop = clock_.cycles(w * timing_.cycles_per_pixel + timing_.row_overhead);

@@ -1,16 +1,16 @@
 # Timing reference, written by `stereo-vp regress --update` (edit tolerances by hand; --update keeps them).
 # tolerance: exact | N% (relative to value) | a number (absolute)
-fps:                                           {value: 12.74571477, tolerance: "1%"}
-latency_ms.min:                                {value: 123.4987836, tolerance: "1%"}
-latency_ms.mean:                               {value: 144.0940439, tolerance: "1%"}
-latency_ms.max:                                {value: 164.6893042, tolerance: "1%"}
-blocks.soc.SGM_GreyCost_0.cycles:              {value: 15351241.01, tolerance: "0.5%"}
-blocks.soc.SGM_GreyCost_1.cycles:              {value: 15680673.38, tolerance: "0.5%"}
-blocks.soc.SGM_GreyCost_2.cycles:              {value: 15704132.16, tolerance: "0.5%"}
-blocks.soc.SGM_GreyCost_3.cycles:              {value: 15722256.42, tolerance: "0.5%"}
-blocks.soc.SGM_GreyCost_4.cycles:              {value: 15422477.12, tolerance: "0.5%"}
-blocks.soc.remap_hls_0.cycles:                 {value: 5247422.788, tolerance: "0.5%"}
-blocks.soc.remap_hls_1.cycles:                 {value: 5252426.583, tolerance: "0.5%"}
+fps:                                           {value: 12.74461997, tolerance: "1%"}
+latency_ms.min:                                {value: 124.0168695, tolerance: "1%"}
+latency_ms.mean:                               {value: 140.7166828, tolerance: "1%"}
+latency_ms.max:                                {value: 157.4164961, tolerance: "1%"}
+blocks.soc.SGM_GreyCost_0.cycles:              {value: 15357962.74, tolerance: "0.5%"}
+blocks.soc.SGM_GreyCost_1.cycles:              {value: 15685346.76, tolerance: "0.5%"}
+blocks.soc.SGM_GreyCost_2.cycles:              {value: 15705838.58, tolerance: "0.5%"}
+blocks.soc.SGM_GreyCost_3.cycles:              {value: 15728230.57, tolerance: "0.5%"}
+blocks.soc.SGM_GreyCost_4.cycles:              {value: 15431806.26, tolerance: "0.5%"}
+blocks.soc.remap_hls_0.cycles:                 {value: 5081261.963, tolerance: "0.5%"}
+blocks.soc.remap_hls_1.cycles:                 {value: 5085156.737, tolerance: "0.5%"}
 ports.smartconnect/remap_hls_0.read_bytes:     {value: 3686400, tolerance: "exact"}
 ports.smartconnect/remap_hls_0.write_bytes:    {value: 614400, tolerance: "exact"}
 ports.smartconnect/remap_hls_1.read_bytes:     {value: 3686400, tolerance: "exact"}
@@ -25,9 +25,9 @@ ports.smartconnect/SGM_GreyCost_3.read_bytes:  {value: 256000, tolerance: "exact
 ports.smartconnect/SGM_GreyCost_3.write_bytes: {value: 122880, tolerance: "exact"}
 ports.smartconnect/SGM_GreyCost_4.read_bytes:  {value: 250880, tolerance: "exact"}
 ports.smartconnect/SGM_GreyCost_4.write_bytes: {value: 122880, tolerance: "exact"}
-ports.smartconnect/vga_scanout.read_bytes:     {value: 2030080, tolerance: "exact"}
+ports.smartconnect/vga_scanout.read_bytes:     {value: 1843200, tolerance: "exact"}
 ports.smartconnect/vga_scanout.write_bytes:    {value: 0, tolerance: "exact"}
-ports.ddr/S_AXI_HP0.read_bytes:                {value: 10672640, tolerance: "exact"}
+ports.ddr/S_AXI_HP0.read_bytes:                {value: 10485760, tolerance: "exact"}
 ports.ddr/S_AXI_HP0.write_bytes:               {value: 1843200, tolerance: "exact"}
 ports.ddr/PS.read_bytes:                       {value: 0, tolerance: "exact"}
-ports.ddr/PS.write_bytes:                      {value: 6144000, tolerance: "exact"}
+ports.ddr/PS.write_bytes:                      {value: 6758400, tolerance: "exact"}

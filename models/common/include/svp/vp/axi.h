@@ -22,6 +22,10 @@ struct AxiExt : tlm::tlm_extension<AxiExt> {
     uint32_t beat_bytes = 0;  // bytes per beat used (0 = bus width)
     int master = -1;          // set by the interconnect: index of the requesting master
     sc_core::sc_time spread = sc_core::SC_ZERO_TIME;  // random/posted: time the beats are spread over
+    // Data time of the slowest stage passed so far (interconnect data path).
+    // Stages pipeline the beats, so the target adds max(its own, this) once
+    // and clears it; an interconnect adds what its target did not consume.
+    sc_core::sc_time data_time = sc_core::SC_ZERO_TIME;
     tlm::tlm_extension_base* clone() const override { return new AxiExt(*this); }
     void copy_from(const tlm::tlm_extension_base& e) override { *this = static_cast<const AxiExt&>(e); }
 };

@@ -41,18 +41,25 @@ class SharedLink {
     // Pieces of kSpreadBeats beats keep the collisions between masters close
     // to what beat-level arbitration gives without booking every beat.
     static constexpr int kSpreadBeats = 16;
+    // `catch_up`: the master keeps several requests outstanding (pipelined
+    // reads, DMA), so a piece that was held up does not delay the pieces
+    // after it beyond the end of the one before; without it (dependent
+    // single beats) every hold-up adds to all that follow.
     sc_core::sc_time book_spread(const sc_core::sc_time& arrival, const sc_core::sc_time& occupy,
-                                 const sc_core::sc_time& span, int chunks) {
+                                 const sc_core::sc_time& span, int chunks, bool catch_up = false) {
         if (chunks <= 1) return book(arrival, occupy) - arrival;
         // span <= occupy: back to back pieces, which other masters' pieces may
         // still interleave with (no master holds the resource for a whole
         // long transfer, as with round-robin arbitration of bursts)
         const sc_core::sc_time piece = occupy / double(chunks),
                                step = std::max(span, occupy) / double(chunks);
-        sc_core::sc_time late = sc_core::SC_ZERO_TIME;
+        sc_core::sc_time late = sc_core::SC_ZERO_TIME, end = arrival;
         for (int i = 0; i < chunks; ++i) {
-            const sc_core::sc_time want = arrival + step * double(i) + late;
-            late += book(want, piece) - want;
+            const sc_core::sc_time ideal = arrival + step * double(i);
+            const sc_core::sc_time want = catch_up ? std::max(ideal, end) : ideal + late;
+            const sc_core::sc_time start = book(want, piece);
+            end = start + piece;
+            late = catch_up ? std::max(sc_core::SC_ZERO_TIME, end - (ideal + piece)) : late + (start - want);
         }
         return late;
     }
