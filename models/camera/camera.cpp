@@ -44,6 +44,11 @@ bool Camera::access(tlm::tlm_generic_payload& gp, bool side_effects) {
     } else if (off == 0x14) {
         if (!wr) v = nslots_;
         else if (side_effects) nslots_ = std::min<uint32_t>(v, 4);
+    } else if (off == 0x18) {
+        if (!wr) v = hold_;
+        else if (side_effects) hold_ = v & 0xF;
+    } else if (off == 0x1C) {
+        v = dropped_;
     } else if (off >= 0x20 && off < 0x40) {
         uint32_t* reg = ((off - 0x20) % 8 == 0 ? left_ : right_) + (off - 0x20) / 8;
         if (!wr) v = *reg;
@@ -74,7 +79,20 @@ void Camera::thread() {
         if (sc_core::sc_time_stamp() < due) wait(due - sc_core::sc_time_stamp());
         if (!ctrl_ || nslots_ == 0) continue;
         auto [l, r] = source_->frame(i);
-        const uint32_t slot = uint32_t(i) % nslots_;
+        // the next slot the CPU does not hold (v4l2: a queued buffer); none: drop the frame
+        uint32_t slot = nslots_;
+        for (uint32_t k = 1; k <= nslots_; ++k) {
+            const uint32_t c = (next_ + k - 1) % nslots_;
+            if (!(hold_ & (1u << c))) {
+                slot = c;
+                break;
+            }
+        }
+        if (slot == nslots_) {
+            ++dropped_;
+            continue;
+        }
+        next_ = slot + 1;
         // the frame arrives over USB at usb_mb_s and is written as it comes
         const sc_time transfer(bytes / (usb_mb_s_ * 1e6), sc_core::SC_SEC);
         sc_time dl = sc_core::SC_ZERO_TIME, dr = dl;

@@ -5,7 +5,9 @@
 // frame. Registers (PS peripheral, at USB0's address):
 //   0x00 CTRL bit0 streaming; 0x04 SEQ frames completed (RO); 0x08 SLOT slot
 //   of the last one (RO); 0x0C IRQ_STATUS bit0 frame (W1C); 0x10 IRQ_ENABLE;
-//   0x14 NSLOTS; 0x20 + 8i SLOT_LEFT[i], 0x24 + 8i SLOT_RIGHT[i] (i < 4).
+//   0x14 NSLOTS; 0x18 HOLD slots the CPU holds (never written, as a dequeued
+//   v4l2 buffer); 0x1C DROPPED frames (all slots held);
+//   0x20 + 8i SLOT_LEFT[i], 0x24 + 8i SLOT_RIGHT[i] (i < 4).
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -28,6 +30,7 @@ class Camera : public sc_core::sc_module {
     Camera(sc_core::sc_module_name name, std::unique_ptr<FrameSource> source, double fps, Provenance* provenance,
            double usb_mb_s = 35);
     uint64_t frames() const { return seq_; }
+    uint64_t dropped() const { return dropped_; }
     const std::vector<sc_core::sc_time>& capture_times() const { return captured_; }
     double fps() const { return fps_; }
 
@@ -42,7 +45,7 @@ class Camera : public sc_core::sc_module {
     double usb_mb_s_;
     Provenance* provenance_;
     uint32_t ctrl_ = 0, irq_status_ = 0, irq_enable_ = 0, nslots_ = 0, slot_ = 0;
-    uint32_t seq_ = 0;
+    uint32_t seq_ = 0, hold_ = 0, dropped_ = 0, next_ = 0;
     uint32_t left_[4] = {0, 0, 0, 0}, right_[4] = {0, 0, 0, 0};
     sc_core::sc_event started_;
     std::vector<sc_core::sc_time> captured_;

@@ -37,7 +37,7 @@ void SgmBlock::thread() {
 void SgmBlock::run() {
     const int w = cfg_.width, h = cfg_.height, r = cfg_.radius();
     const RowRange out = section_rows(h, cfg_.blocks, index_);
-    const RowRange in = section_input_rows(h, cfg_.blocks, index_, r);
+    const RowRange in = block_input_rows(cfg_, index_);  // incl. any hardware warm-up rows
     const uint64_t above = uint64_t(out.begin - in.begin) * w;
     const uint64_t src_l = uint64_t(ctrl.arg("inL")) - above, src_r = uint64_t(ctrl.arg("inR")) - above;
     const uint64_t dst = ctrl.arg("outD");

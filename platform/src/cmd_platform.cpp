@@ -5,18 +5,38 @@
 #include "report.h"
 #include "run.h"
 #include "sweep.h"
+#include "platform_config.h"
 #include "svp/golden/error.h"
 
 namespace svp::cli {
 
 void add_platform_commands(CLI::App& app) {
+    {
+        auto* keys = app.add_subcommand("keys", "list every platform key with its default, range and meaning");
+        keys->callback([] {
+            for (const KeySpec& k : key_registry()) {
+                std::string range;
+                if (k.kind == KeySpec::Int || k.kind == KeySpec::Real) {
+                    char b[64];
+                    std::snprintf(b, sizeof b, "[%g, %g]", k.min, k.max);
+                    range = b;
+                } else if (k.kind == KeySpec::Flag) {
+                    range = "true|false";
+                } else {
+                    for (const auto& c : k.choices) range += (range.empty() ? "" : "|") + c;
+                }
+                std::printf("%-28s %-12s %-24s %s\n", k.key.c_str(), k.fallback.c_str(), range.c_str(), k.help.c_str());
+            }
+        });
+    }
     auto* cmd = app.add_subcommand("run", "simulate the SoC running the firmware");
     auto req = std::make_shared<RunRequest>();
     auto json_out = std::make_shared<bool>(false);
-    cmd->add_option("--platform", req->platform, "platform description (YAML; default platform/zedboard.yml)");
+    cmd->add_option("--platform", req->platform, "platform description: YAML or a Vivado .hwh (default platform/zedboard.yml)");
     cmd->add_option("--set", req->sets, "KEY=VALUE override of any platform key");
-    cmd->add_option("--left", req->left, "left input image (rectified unless --calib)");
-    cmd->add_option("--right", req->right, "right input image");
+    cmd->add_option("--left", req->left, "left input image, or a printf pattern of a sequence (rectified unless --calib)");
+    cmd->add_option("--right", req->right, "right input image (or pattern)");
+    cmd->add_option("--video", req->video, "side-by-side stereo video (left half | right half)");
     cmd->add_option("--calib", req->calib, "OpenCV stereo calibration: the inputs are raw, the remaps rectify");
     cmd->add_option("--frames", req->frames, "disparity frames to produce (firmware.frames)");
     cmd->add_option("--out", req->out, "output folder (report.json, disparity_NNNN.png, vga.png)");

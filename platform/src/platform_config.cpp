@@ -40,6 +40,9 @@ const std::vector<KeySpec>& key_registry() {
         {"sgm.window", K::Int, "7", 3, 9, {}, "census window w (odd)"},
         {"sgm.p1", K::Int, "8", 0, 255, {}, "P1"},
         {"sgm.p2", K::Int, "96", 0, 255, {}, "P2"},
+        {"sgm.census_compare", K::Text, "lt", 0, 0, {"lt", "le"}, "census bit I(q) < I(p) (SPEC) or <= (the board)"},
+        {"sgm.out_col_shift", K::Int, "0", -64, 64, {}, "output columns late by this (the board: r)"},
+        {"sgm.section_overlap", K::Int, "0", 0, 4096, {}, "warm-up rows each block aggregates above its section"},
         {"sgm.pipeline_depth", K::Real, "20", 0, 1000, {}, "depth of the II=1 disparity loop"},
         {"sgm.pixel_overhead", K::Real, "5", 0, 1000, {}, "per-pixel loop overhead cycles (calibrated, see README)"},
         {"vga.base", K::Int, "0", 0, 0x7FFF0000, {}, "VGA scanout base (0 = next free 64 KiB slot after the SGM blocks)"},
@@ -183,6 +186,8 @@ SgmConfig sgm_config_of(const PlatformConfig& c) {
     s.p1 = int(c.integer("sgm.p1"));
     s.p2 = int(c.integer("sgm.p2"));
     s.blocks = int(c.integer("sgm.blocks"));
+    // the golden model's hardware-matching options (SPEC defaults in the registry)
+    for (const char* k : {"sgm.census_compare", "sgm.out_col_shift", "sgm.section_overlap"}) s.set(k, c.text(k));
     return s;
 }
 

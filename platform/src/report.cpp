@@ -29,6 +29,11 @@ json make_report(const Soc& soc, const Resources& res, const RunStats& stats) {
     r["fps"] = fps;
     r["frame_period_ms"] = period_ms;
     r["frames"] = frames.size();
+    // which camera frame (1-based capture sequence) each disparity frame shows
+    json detail = json::array();
+    for (size_t i = 0; i < frames.size(); ++i)
+        detail.push_back({{"index", i}, {"camera_seq", frames[i].tag.seq}, {"done_ms", frames[i].done.to_seconds() * 1e3}});
+    r["frame_detail"] = detail;
 
     // latency: capture complete in DDR -> first scanout of the frame
     std::vector<double> lat;
@@ -94,6 +99,7 @@ json make_report(const Soc& soc, const Resources& res, const RunStats& stats) {
                 {"peak_mb_s", dt.peak_bytes_per_s() / 1e6},
                 {"utilisation_pct", sim_s > 0 ? 100.0 * soc.ddr->bus_busy().to_seconds() / sim_s : 0}};
     r["vga"] = {{"frames_shown", soc.vga->frames_shown()}, {"underflows", soc.vga->underflows()}};
+    r["camera"] = {{"frames", soc.camera->frames()}, {"dropped", soc.camera->dropped()}, {"fps", soc.camera->fps()}};
 
     json mods = json::array();
     for (const auto& m : res.modules) {

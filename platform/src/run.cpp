@@ -162,8 +162,11 @@ nlohmann::json run_platform(const RunRequest& req) {
     std::vector<std::string> sets = req.sets;
     if (!req.vcd.empty()) sets.insert(sets.begin(), "vga.trace_lines=true");  // hsync in the VCD; an explicit --set wins
     if (req.frames > 0) sets.push_back("firmware.frames=" + std::to_string(req.frames));
-    const bool have_inputs = !req.left.empty() || !req.right.empty();
-    if (have_inputs && (req.left.empty() || req.right.empty())) throw Error("--left and --right go together");
+    if (!req.video.empty() && (!req.left.empty() || !req.right.empty()))
+        throw Error("--video and --left/--right are alternatives");
+    const bool have_inputs = !req.left.empty() || !req.right.empty() || !req.video.empty();
+    if (req.video.empty() && have_inputs && (req.left.empty() || req.right.empty()))
+        throw Error("--left and --right go together");
     if (have_inputs && req.calib.empty()) {
         // a rectified pair: the camera delivers rectified frames, no remap
         sets.insert(sets.begin(), "camera.mode=rectified");
@@ -174,7 +177,11 @@ nlohmann::json run_platform(const RunRequest& req) {
 
     RunInputs in;
     const int w = int(cfg.integer("image.width")), h = int(cfg.integer("image.height"));
-    if (have_inputs) {
+    if (!req.video.empty()) {
+        in.source = make_video_source(req.video);
+    } else if (have_inputs && req.left.find('%') != std::string::npos) {
+        in.source = make_sequence_source(req.left, req.right);
+    } else if (have_inputs) {
         in.source = make_pair_source({{req.left, req.right}});
     } else {
         SceneOptions so;

@@ -11,7 +11,9 @@ namespace svp {
 struct RunRequest {
     std::string platform;              // YAML (or .hwh) file, empty = built-in Zedboard defaults
     std::vector<std::string> sets;     // KEY=VALUE overrides
-    std::string left, right, calib;    // inputs; empty = built-in scene
+    std::string left, right, calib;    // inputs; empty = built-in scene. With a printf
+                                       // pattern (left_%04d.png) an image sequence
+    std::string video;                 // side-by-side stereo video (instead of left/right)
     int frames = 0;                    // 0 = firmware.frames from the platform
     std::string out;                   // output folder (empty: no files)
     std::string vcd, timeline;         // optional traces

@@ -185,8 +185,10 @@ int stereo_app(const XParameters& hw, const AppConfig& cfg) {
                 l = buf.raw_left[slot];
                 r = buf.raw_right[slot];
             }
+            if (cfg.rectify) camera::release(hw.camera_base, slot);  // rectified copy made
             start_sgm(l, r, buf.disparity[f % 2]);
             wait_sgms();
+            if (!cfg.rectify) camera::release(hw.camera_base, slot);
             vga::show(hw.vga_base, buf.disparity[f % 2]);
         }
         return 0;
@@ -208,6 +210,7 @@ int stereo_app(const XParameters& hw, const AppConfig& cfg) {
         if (remap_now) add_remaps(w);
         if (sgm_now) add_sgms(w);
         wait_all(w, cfg.use_irq, cfg.poll_us);
+        if (remap_now) camera::release(hw.camera_base, slot);
         if (sgm_now) vga::show(hw.vga_base, buf.disparity[(i - 1) % 2]);
     }
     return 0;

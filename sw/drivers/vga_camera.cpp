@@ -25,10 +25,12 @@ uint32_t wait_frame(uintptr_t b, uint32_t after, int* slot) {
         const uint32_t seq = Xil_In32(b + SEQ);
         if (seq > after) {
             *slot = int(Xil_In32(b + SLOT));
+            Xil_Out32(b + HOLD, Xil_In32(b + HOLD) | (1u << *slot));  // dequeue: ours until release()
             Xil_Out32(b + IRQ_STATUS, 1);  // write 1 to clear
             return seq;
         }
         bsp_usleep(200);  // like a blocking VIDIOC_DQBUF
     }
 }
+void release(uintptr_t b, int slot) { Xil_Out32(b + HOLD, Xil_In32(b + HOLD) & ~(1u << slot)); }
 }  // namespace camera

@@ -2,6 +2,7 @@
 // formula, the golden model (bit-exactness) and bad input.
 #include <gtest/gtest.h>
 #include <filesystem>
+#include <set>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include "child.h"
@@ -117,6 +118,10 @@ TEST(BitExact, BuiltinSceneOtherKeys) {
     expect_bit_exact_builtin({"sgm.blocks=3", "sgm.disparities=64", "sgm.window=5", "sgm.p1=4", "sgm.p2=60"});
 }
 
+TEST(BitExact, BuiltinSceneBoardArithmeticOptions) {
+    expect_bit_exact_builtin({"sgm.census_compare=le", "sgm.out_col_shift=3", "sgm.section_overlap=16"});
+}
+
 TEST(BitExact, MiddleburyTeddyRectified) {
     const std::string dir = std::string(SVP_SHARED_DIR) + "/reference/middlebury/Teddy";
     if (!fs::exists(dir + "/im2.png")) GTEST_SKIP() << "no " << dir << " (shared reference data absent)";
@@ -136,6 +141,49 @@ TEST(BitExact, MiddleburyTeddyRectified) {
     const cv::Mat got = svp::read_unchanged(req.out + "/disparity_0001.png");
     EXPECT_EQ(cv::countNonZero(got != want), 0);
     fs::remove_all(req.out);
+}
+
+// An image sequence: every disparity frame equals the golden model on the
+// camera frame it came from (the report says which).
+TEST(BitExact, ImageSequenceFrameByFrame) {
+    const std::string mb = std::string(SVP_SHARED_DIR) + "/reference/middlebury/";
+    if (!fs::exists(mb + "Teddy/im2.png")) GTEST_SKIP() << "no " << mb << " (shared reference data absent)";
+    const std::string dir = tmpdir("seq");
+    fs::create_directories(dir);
+    const char* scenes[] = {"Teddy", "Cones", "Teddy"};
+    std::vector<std::pair<cv::Mat, cv::Mat>> pairs;
+    for (int i = 0; i < 3; ++i) {
+        pairs.push_back({svp::read_grey(mb + scenes[i] + "/im2.png"), svp::read_grey(mb + scenes[i] + "/im6.png")});
+        char n[64];
+        std::snprintf(n, sizeof n, "/l_%04d.png", i);
+        svp::write_image(dir + n, pairs.back().first);
+        std::snprintf(n, sizeof n, "/r_%04d.png", i);
+        svp::write_image(dir + n, pairs.back().second);
+    }
+    RunRequest req;
+    req.left = dir + "/l_%04d.png";
+    req.right = dir + "/r_%04d.png";
+    req.sets = {"image.width=450", "image.height=375", "sgm.disparities=64", "camera.fps=10"};
+    req.frames = 3;
+    req.out = dir + "/out";
+    const json rep = run_ok(req);
+    svp::SgmConfig cfg;
+    cfg.width = 450;
+    cfg.height = 375;
+    cfg.disparities = 64;
+    std::set<int64_t> seen;
+    for (const json& f : rep["frame_detail"]) {
+        const int64_t seq = f["camera_seq"].get<int64_t>();
+        ASSERT_GE(seq, 1);
+        seen.insert(seq);
+        const auto& p = pairs[std::min<size_t>(size_t(seq - 1), pairs.size() - 1)];
+        char n[64];
+        std::snprintf(n, sizeof n, "/disparity_%04d.png", f["index"].get<int>());
+        const cv::Mat got = svp::read_unchanged(req.out + n);
+        EXPECT_EQ(cv::countNonZero(got != svp::sgm_disparity(p.first, p.second, cfg)), 0) << "frame " << f["index"];
+    }
+    EXPECT_GE(seen.size(), 2u) << "the sequence should reach the matcher as different frames";
+    fs::remove_all(dir);
 }
 
 TEST(Latency, ConsistentWithPeriodAndBuffering) {

@@ -1,16 +1,16 @@
 # Timing reference, written by `stereo-vp regress --update` (edit tolerances by hand; --update keeps them).
 # tolerance: exact | N% (relative to value) | a number (absolute)
-fps:                                           {value: 10.16481757, tolerance: "1%"}
+fps:                                           {value: 10.16461957, tolerance: "1%"}
 latency_ms.min:                                {value: 140.7001095, tolerance: "1%"}
 latency_ms.mean:                               {value: 196.355105, tolerance: "1%"}
 latency_ms.max:                                {value: 240.8989895, tolerance: "1%"}
-blocks.soc.SGM_GreyCost_0.cycles:              {value: 28588924.46, tolerance: "0.5%"}
-blocks.soc.SGM_GreyCost_1.cycles:              {value: 29475198.73, tolerance: "0.5%"}
-blocks.soc.SGM_GreyCost_2.cycles:              {value: 29505384.66, tolerance: "0.5%"}
-blocks.soc.SGM_GreyCost_3.cycles:              {value: 29528882.38, tolerance: "0.5%"}
-blocks.soc.SGM_GreyCost_4.cycles:              {value: 28687552.93, tolerance: "0.5%"}
-blocks.soc.remap_hls_0.cycles:                 {value: 7620832.526, tolerance: "0.5%"}
-blocks.soc.remap_hls_1.cycles:                 {value: 7626855.04, tolerance: "0.5%"}
+blocks.soc.SGM_GreyCost_0.cycles:              {value: 28585968.79, tolerance: "0.5%"}
+blocks.soc.SGM_GreyCost_1.cycles:              {value: 29472217.09, tolerance: "0.5%"}
+blocks.soc.SGM_GreyCost_2.cycles:              {value: 29504733.27, tolerance: "0.5%"}
+blocks.soc.SGM_GreyCost_3.cycles:              {value: 29528470.76, tolerance: "0.5%"}
+blocks.soc.SGM_GreyCost_4.cycles:              {value: 28691074.66, tolerance: "0.5%"}
+blocks.soc.remap_hls_0.cycles:                 {value: 7620814.054, tolerance: "0.5%"}
+blocks.soc.remap_hls_1.cycles:                 {value: 7627091.5, tolerance: "0.5%"}
 ports.smartconnect/remap_hls_0.read_bytes:     {value: 5529600, tolerance: "exact"}
 ports.smartconnect/remap_hls_0.write_bytes:    {value: 921600, tolerance: "exact"}
 ports.smartconnect/remap_hls_1.read_bytes:     {value: 5529600, tolerance: "exact"}
@@ -25,9 +25,9 @@ ports.smartconnect/SGM_GreyCost_3.read_bytes:  {value: 391680, tolerance: "exact
 ports.smartconnect/SGM_GreyCost_3.write_bytes: {value: 184320, tolerance: "exact"}
 ports.smartconnect/SGM_GreyCost_4.read_bytes:  {value: 380160, tolerance: "exact"}
 ports.smartconnect/SGM_GreyCost_4.write_bytes: {value: 184320, tolerance: "exact"}
-ports.smartconnect/vga_scanout.read_bytes:     {value: 4083840, tolerance: "exact"}
+ports.smartconnect/vga_scanout.read_bytes:     {value: 4083200, tolerance: "exact"}
 ports.smartconnect/vga_scanout.write_bytes:    {value: 0, tolerance: "exact"}
-ports.ddr/S_AXI_HP0.read_bytes:                {value: 17078400, tolerance: "exact"}
+ports.ddr/S_AXI_HP0.read_bytes:                {value: 17077760, tolerance: "exact"}
 ports.ddr/S_AXI_HP0.write_bytes:               {value: 2764800, tolerance: "exact"}
 ports.ddr/PS.read_bytes:                       {value: 0, tolerance: "exact"}
 ports.ddr/PS.write_bytes:                      {value: 9830400, tolerance: "exact"}

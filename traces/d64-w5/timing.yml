@@ -1,16 +1,16 @@
 # Timing reference, written by `stereo-vp regress --update` (edit tolerances by hand; --update keeps them).
 # tolerance: exact | N% (relative to value) | a number (absolute)
-fps:                                           {value: 12.74461997, tolerance: "1%"}
+fps:                                           {value: 12.74420236, tolerance: "1%"}
 latency_ms.min:                                {value: 124.0168695, tolerance: "1%"}
 latency_ms.mean:                               {value: 140.7166828, tolerance: "1%"}
 latency_ms.max:                                {value: 157.4164961, tolerance: "1%"}
-blocks.soc.SGM_GreyCost_0.cycles:              {value: 15357962.74, tolerance: "0.5%"}
-blocks.soc.SGM_GreyCost_1.cycles:              {value: 15685346.76, tolerance: "0.5%"}
-blocks.soc.SGM_GreyCost_2.cycles:              {value: 15705838.58, tolerance: "0.5%"}
-blocks.soc.SGM_GreyCost_3.cycles:              {value: 15728230.57, tolerance: "0.5%"}
-blocks.soc.SGM_GreyCost_4.cycles:              {value: 15431806.26, tolerance: "0.5%"}
-blocks.soc.remap_hls_0.cycles:                 {value: 5081261.963, tolerance: "0.5%"}
-blocks.soc.remap_hls_1.cycles:                 {value: 5085156.737, tolerance: "0.5%"}
+blocks.soc.SGM_GreyCost_0.cycles:              {value: 15357538.47, tolerance: "0.5%"}
+blocks.soc.SGM_GreyCost_1.cycles:              {value: 15687386.63, tolerance: "0.5%"}
+blocks.soc.SGM_GreyCost_2.cycles:              {value: 15706754.54, tolerance: "0.5%"}
+blocks.soc.SGM_GreyCost_3.cycles:              {value: 15726346.47, tolerance: "0.5%"}
+blocks.soc.SGM_GreyCost_4.cycles:              {value: 15429330.03, tolerance: "0.5%"}
+blocks.soc.remap_hls_0.cycles:                 {value: 5081189.559, tolerance: "0.5%"}
+blocks.soc.remap_hls_1.cycles:                 {value: 5085022.164, tolerance: "0.5%"}
 ports.smartconnect/remap_hls_0.read_bytes:     {value: 3686400, tolerance: "exact"}
 ports.smartconnect/remap_hls_0.write_bytes:    {value: 614400, tolerance: "exact"}
 ports.smartconnect/remap_hls_1.read_bytes:     {value: 3686400, tolerance: "exact"}

@@ -14,6 +14,11 @@ RowRange section_rows(int height, int blocks, int k) {
     return {int((int64_t(k) * height) / blocks), int((int64_t(k + 1) * height) / blocks)};
 }
 
+RowRange block_input_rows(const SgmConfig& cfg, int k) {
+    const RowRange out = section_rows(cfg.height, cfg.blocks, k);
+    return {std::max(0, out.begin - cfg.section_overlap - cfg.radius()), std::min(cfg.height, out.end + cfg.radius())};
+}
+
 RowRange section_input_rows(int height, int blocks, int k, int radius) {
     RowRange out = section_rows(height, blocks, k);
     return {std::max(0, out.begin - radius), std::min(height, out.end + radius)};

@@ -18,6 +18,10 @@ RowRange section_rows(int height, int blocks, int k);
 // Input rows block k reads: its output rows plus r above and below, clamped.
 RowRange section_input_rows(int height, int blocks, int k, int radius);
 
+// Input rows block k of cfg reads: section_input_rows, plus the
+// cfg.section_overlap warm-up rows above its section.
+RowRange block_input_rows(const SgmConfig& cfg, int k);
+
 // Disparities of output rows `rows`, aggregation restarted at rows.begin.
 // `out` points at the first output row (row stride = width bytes).
 void sgm_section(const CensusImage& left, const CensusImage& right, const SgmConfig& cfg,
