@@ -6,7 +6,8 @@
 
 namespace svp {
 
-static int pieces(uint32_t beats) { return int((beats + SharedLink::kSpreadBeats - 1) / SharedLink::kSpreadBeats); }
+// 16-beat pieces, at most 64 per transaction (a long transfer in coarser pieces)
+static int pieces(uint32_t beats) { return int(std::min<uint32_t>(64, (beats + SharedLink::kSpreadBeats - 1) / SharedLink::kSpreadBeats)); }
 
 using sc_core::sc_time;
 

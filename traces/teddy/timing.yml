@@ -1,14 +1,14 @@
 # Timing reference, written by `stereo-vp regress --update` (edit tolerances by hand; --update keeps them).
 # tolerance: exact | N% (relative to value) | a number (absolute)
-fps:                                           {value: 22.36942069, tolerance: "1%"}
-latency_ms.min:                                {value: 45.22666822, tolerance: "1%"}
-latency_ms.mean:                               {value: 53.58486156, tolerance: "1%"}
-latency_ms.max:                                {value: 61.94305489, tolerance: "1%"}
-blocks.soc.SGM_GreyCost_0.cycles:              {value: 8581861.178, tolerance: "0.5%"}
-blocks.soc.SGM_GreyCost_1.cycles:              {value: 8918911.041, tolerance: "0.5%"}
-blocks.soc.SGM_GreyCost_2.cycles:              {value: 8931066.998, tolerance: "0.5%"}
-blocks.soc.SGM_GreyCost_3.cycles:              {value: 8939173.31, tolerance: "0.5%"}
-blocks.soc.SGM_GreyCost_4.cycles:              {value: 8615853.078, tolerance: "0.5%"}
+fps:                                           {value: 22.36688151, tolerance: "1%"}
+latency_ms.min:                                {value: 45.22666871, tolerance: "1%"}
+latency_ms.mean:                               {value: 53.58486204, tolerance: "1%"}
+latency_ms.max:                                {value: 61.94305537, tolerance: "1%"}
+blocks.soc.SGM_GreyCost_0.cycles:              {value: 8581924.517, tolerance: "0.5%"}
+blocks.soc.SGM_GreyCost_1.cycles:              {value: 8918322.488, tolerance: "0.5%"}
+blocks.soc.SGM_GreyCost_2.cycles:              {value: 8930587.578, tolerance: "0.5%"}
+blocks.soc.SGM_GreyCost_3.cycles:              {value: 8939702.268, tolerance: "0.5%"}
+blocks.soc.SGM_GreyCost_4.cycles:              {value: 8616210.937, tolerance: "0.5%"}
 ports.smartconnect/SGM_GreyCost_0.read_bytes:  {value: 140400, tolerance: "exact"}
 ports.smartconnect/SGM_GreyCost_0.write_bytes: {value: 67500, tolerance: "exact"}
 ports.smartconnect/SGM_GreyCost_1.read_bytes:  {value: 145800, tolerance: "exact"}

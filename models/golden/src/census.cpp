@@ -18,9 +18,12 @@ CensusImage census_transform(const cv::Mat& grey, int window, int row_begin, int
     c.width = grey.cols;
     c.height = grey.rows;
     c.window = window;
-    c.code.assign(size_t(c.width) * c.height, CensusCode{});
     const int r = window / 2;
     if (row_end < 0) row_end = c.height;
+    row_begin = std::clamp(row_begin, 0, c.height);
+    row_end = std::clamp(row_end, row_begin, c.height);
+    c.row0 = row_begin;
+    c.code.assign(size_t(c.width) * (row_end - row_begin), CensusCode{});
     const int y0 = std::max(row_begin, r), y1 = std::min(row_end, c.height - r);
     // One pass per window position over the whole row (vectorises): bit k
     // of every code in the row, raster order, centre skipped (SPEC 2).
@@ -42,7 +45,7 @@ CensusImage census_transform(const cv::Mat& grey, int window, int row_begin, int
                 ++k;
             }
         }
-        CensusCode* out = &c.code[size_t(y) * c.width + r];
+        CensusCode* out = &c.code[size_t(y - c.row0) * c.width + r];
         for (int i = 0; i < n; ++i) out[i] = {lo[i], hi[i]};
     }
     return c;

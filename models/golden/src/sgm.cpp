@@ -62,7 +62,7 @@ SVP_INLINE void cost_vector(const CensusImage& left, const CensusImage& right, i
         return;
     }
     const CensusCode cl = left.at(x, y);
-    const CensusCode* rrow = &right.code[size_t(y) * right.width];
+    const CensusCode* rrow = right.row(y);
     const int d_ok = std::min(d_count, x - r + 1);  // x - d >= r
     for (int d = 0; d < d_ok; ++d) {
         const CensusCode& cr = rrow[x - d];
