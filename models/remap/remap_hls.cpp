@@ -11,25 +11,8 @@ using sc_core::sc_time;
 
 RemapHls::RemapHls(sc_core::sc_module_name name, int width, int height, const RemapTiming& timing,
                    const Clock& clock, Provenance* provenance)
-    : sc_module(name), ctrl("ctrl", {{"map_data", 0x10}, {"pin", 0x18}, {"pout", 0x20}}), m_axi("m_axi"),
-      busy("busy"), width_(width), height_(height), timing_(timing), clock_(clock), provenance_(provenance) {
-    SC_HAS_PROCESS(RemapHls);
-    SC_THREAD(thread);
-}
-
-void RemapHls::thread() {
-    for (;;) {
-        ctrl.wait_start();
-        const sc_time t0 = sc_core::sc_time_stamp();
-        busy.write(true);
-        run();
-        busy.write(false);
-        if (auto* t = Timeline::get()) t->span("PL", basename(), "remap", t0, sc_core::sc_time_stamp() - t0);
-        busy_cycles_ += clock_.to_cycles(sc_core::sc_time_stamp() - t0);
-        ++runs_;
-        ctrl.finish();
-    }
-}
+    : HlsIp(name, {{"map_data", 0x10}, {"pin", 0x18}, {"pout", 0x20}}, clock, "remap"), width_(width),
+      height_(height), timing_(timing), provenance_(provenance) {}
 
 void RemapHls::run() {
     const int w = width_, h = height_;

@@ -11,7 +11,7 @@
 #include <tlm>
 #include <tlm_utils/simple_initiator_socket.h>
 #include <tlm_utils/tlm_quantumkeeper.h>
-#include "hls_ctrl/hls_ctrl.h"
+#include "hls_ctrl/hls_ip.h"
 #include "svp/vp/bram.h"
 #include "svp/vp/clock.h"
 #include "svp/vp/provenance.h"
@@ -36,31 +36,23 @@ inline std::vector<OnChipMemory> remap_memories(int width) {
     };
 }
 
-class RemapHls : public sc_core::sc_module {
+class RemapHls : public HlsIp {
   public:
-    HlsCtrl ctrl;
-    tlm_utils::simple_initiator_socket<RemapHls> m_axi;
-    sc_core::sc_signal<bool> busy;
 
     RemapHls(sc_core::sc_module_name name, int width, int height, const RemapTiming& timing, const Clock& clock,
              Provenance* provenance);
 
     std::vector<OnChipMemory> memories() const { return remap_memories(width_); }
-    uint64_t runs() const { return runs_; }
-    double busy_cycles() const { return busy_cycles_; }
     uint64_t rows_processed() const { return rows_; }
 
   private:
-    void thread();
-    void run();
+    void run() override;
 
     int width_, height_;
     RemapTiming timing_;
-    const Clock& clock_;
     Provenance* provenance_;
     tlm_utils::tlm_quantumkeeper qk_;
-    uint64_t runs_ = 0, rows_ = 0;
-    double busy_cycles_ = 0;
+    uint64_t rows_ = 0;
 };
 
 }  // namespace svp

@@ -12,26 +12,12 @@ using sc_core::sc_time;
 
 SgmBlock::SgmBlock(sc_core::sc_module_name name, int index, const SgmConfig& cfg, const SgmTiming& timing,
                    const Clock& clock, Provenance* provenance)
-    : sc_module(name), ctrl("ctrl", {{"inL", 0x10}, {"inR", 0x18}, {"outD", 0x20}}), m_axi("m_axi"),
-      busy("busy"), index_(index), cfg_(cfg), timing_(timing), clock_(clock), provenance_(provenance) {
-    SC_HAS_PROCESS(SgmBlock);
-    SC_THREAD(thread);
-}
+    : HlsIp(name, {{"inL", 0x10}, {"inR", 0x18}, {"outD", 0x20}}, clock, "compute"), index_(index), cfg_(cfg),
+      timing_(timing), provenance_(provenance) {}
 
-void SgmBlock::thread() {
-    for (;;) {
-        ctrl.wait_start();
-        const sc_time t0 = sc_core::sc_time_stamp();
-        busy.write(true);
-        run();
-        busy.write(false);
-        if (auto* t = Timeline::get()) t->span("PL", basename(), "compute", t0, sc_core::sc_time_stamp() - t0);
-        busy_cycles_ += clock_.to_cycles(sc_core::sc_time_stamp() - t0);
-        ++runs_;
-        done_times_.push_back(sc_core::sc_time_stamp());
-        if (on_done) on_done(index_, ctrl.arg("outD"), runs_ - 1);
-        ctrl.finish();
-    }
+void SgmBlock::finished() {
+    done_times_.push_back(sc_core::sc_time_stamp());
+    if (on_done) on_done(index_, ctrl.arg("outD"), runs() - 1);  // the run that just ended
 }
 
 void SgmBlock::run() {

@@ -16,7 +16,7 @@
 #include <tlm>
 #include <tlm_utils/simple_initiator_socket.h>
 #include <tlm_utils/tlm_quantumkeeper.h>
-#include "hls_ctrl/hls_ctrl.h"
+#include "hls_ctrl/hls_ip.h"
 #include "sgm/sgm_timing.h"
 #include "svp/golden/config.h"
 #include "svp/vp/bram.h"
@@ -25,11 +25,8 @@
 
 namespace svp {
 
-class SgmBlock : public sc_core::sc_module {
+class SgmBlock : public HlsIp {
   public:
-    HlsCtrl ctrl;
-    tlm_utils::simple_initiator_socket<SgmBlock> m_axi;
-    sc_core::sc_signal<bool> busy;
 
     SgmBlock(sc_core::sc_module_name name, int index, const SgmConfig& cfg, const SgmTiming& timing,
              const Clock& clock, Provenance* provenance);
@@ -37,8 +34,6 @@ class SgmBlock : public sc_core::sc_module {
     std::vector<OnChipMemory> memories() const { return sgm_memories(cfg_); }
 
     // statistics for the report
-    uint64_t runs() const { return runs_; }
-    double busy_cycles() const { return busy_cycles_; }
     uint64_t rows_processed() const { return rows_; }
     const std::vector<sc_core::sc_time>& done_times() const { return done_times_; }
     uint64_t input_races() const { return races_; }
@@ -46,17 +41,15 @@ class SgmBlock : public sc_core::sc_module {
     std::function<void(int, uint64_t, uint64_t)> on_done;
 
   private:
-    void thread();
-    void run();
+    void run() override;
+    void finished() override;
 
     int index_;
     SgmConfig cfg_;
     SgmTiming timing_;
-    const Clock& clock_;
     Provenance* provenance_;
     tlm_utils::tlm_quantumkeeper qk_;
-    uint64_t runs_ = 0, rows_ = 0, races_ = 0;
-    double busy_cycles_ = 0;
+    uint64_t rows_ = 0, races_ = 0;
     std::vector<sc_core::sc_time> done_times_;
 };
 

@@ -1,0 +1,60 @@
+#pragma once
+// What every HLS IP model shares: the ap_ctrl_hs register block, one AXI
+// master, and the ap_start -> run -> ap_done loop with its busy statistics.
+// A model derives, implements run() (function and timing of one
+// invocation) and may add finished() (just before ap_done).
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+#include <systemc>
+#include <tlm_utils/simple_initiator_socket.h>
+#include "hls_ctrl/hls_ctrl.h"
+#include "svp/vp/clock.h"
+#include "svp/vp/timeline.h"
+
+namespace svp {
+
+class HlsIp : public sc_core::sc_module {
+  public:
+    HlsCtrl ctrl;
+    tlm_utils::simple_initiator_socket<HlsIp> m_axi;
+    sc_core::sc_signal<bool> busy;
+
+    uint64_t runs() const { return runs_; }
+    double busy_cycles() const { return busy_cycles_; }
+
+  protected:
+    HlsIp(sc_core::sc_module_name name, const std::vector<std::pair<std::string, uint32_t>>& args, const Clock& clock,
+          const char* activity)
+        : sc_module(name), ctrl("ctrl", args), m_axi("m_axi"), busy("busy"), clock_(clock), activity_(activity) {
+        SC_HAS_PROCESS(HlsIp);
+        SC_THREAD(thread);
+    }
+    virtual void run() = 0;
+    virtual void finished() {}
+
+    const Clock& clock_;
+
+  private:
+    void thread() {
+        for (;;) {
+            ctrl.wait_start();
+            const sc_core::sc_time t0 = sc_core::sc_time_stamp();
+            busy.write(true);
+            run();
+            busy.write(false);
+            if (auto* t = Timeline::get()) t->span("PL", basename(), activity_, t0, sc_core::sc_time_stamp() - t0);
+            busy_cycles_ += clock_.to_cycles(sc_core::sc_time_stamp() - t0);
+            ++runs_;
+            finished();
+            ctrl.finish();
+        }
+    }
+
+    const char* activity_;
+    uint64_t runs_ = 0;
+    double busy_cycles_ = 0;
+};
+
+}  // namespace svp
