@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 #include "svp/vp/axi.h"
+#include "svp/vp/regs.h"
 
 namespace svp {
 
@@ -10,7 +11,13 @@ using sc_core::sc_time;
 
 Camera::Camera(sc_core::sc_module_name name, std::unique_ptr<FrameSource> source, double fps, Provenance* provenance,
                double usb_mb_s)
-    : sc_module(name), s_axi("s_axi"), m_axi("m_axi"), irq("irq"), source_(std::move(source)), fps_(fps), usb_mb_s_(usb_mb_s),
+    : sc_module(name),
+      s_axi("s_axi"),
+      m_axi("m_axi"),
+      irq("irq"),
+      source_(std::move(source)),
+      fps_(fps),
+      usb_mb_s_(usb_mb_s),
       provenance_(provenance) {
     s_axi.register_b_transport(this, &Camera::b_transport);
     s_axi.register_transport_dbg(this, &Camera::transport_dbg);
@@ -19,48 +26,52 @@ Camera::Camera(sc_core::sc_module_name name, std::unique_ptr<FrameSource> source
 }
 
 bool Camera::access(tlm::tlm_generic_payload& gp, bool side_effects) {
-    const uint64_t off = gp.get_address();
-    if (gp.get_data_length() != 4 || (off & 3)) {
-        gp.set_response_status(tlm::TLM_BURST_ERROR_RESPONSE);
-        return false;
-    }
-    uint32_t v = 0;
-    const bool wr = gp.is_write();
-    if (wr) std::memcpy(&v, gp.get_data_ptr(), 4);
-    if (off == 0x00) {
-        if (!wr) v = ctrl_;
-        else if (side_effects) {
-            ctrl_ = v & 1;
-            if (ctrl_) started_.notify(sc_core::SC_ZERO_TIME);
+    return reg_access(gp, [&](uint64_t off, bool wr, uint32_t& v) {
+        if (off == 0x00) {
+            if (!wr)
+                v = ctrl_;
+            else if (side_effects) {
+                ctrl_ = v & 1;
+                if (ctrl_) started_.notify(sc_core::SC_ZERO_TIME);
+            }
+        } else if (off == 0x04)
+            v = seq_;
+        else if (off == 0x08)
+            v = slot_;
+        else if (off == 0x0C) {
+            if (!wr)
+                v = irq_status_;
+            else if (side_effects)
+                irq_status_ &= ~v;
+        } else if (off == 0x10) {
+            if (!wr)
+                v = irq_enable_;
+            else if (side_effects)
+                irq_enable_ = v & 1;
+        } else if (off == 0x14) {
+            if (!wr)
+                v = nslots_;
+            else if (side_effects)
+                nslots_ = std::min<uint32_t>(v, 4);
+        } else if (off == 0x18) {
+            if (!wr)
+                v = hold_;
+            else if (side_effects)
+                hold_ = v & 0xF;
+        } else if (off == 0x1C) {
+            v = dropped_;
+        } else if (off >= 0x20 && off < 0x40) {
+            uint32_t* reg = ((off - 0x20) % 8 == 0 ? left_ : right_) + (off - 0x20) / 8;
+            if (!wr)
+                v = *reg;
+            else if (side_effects)
+                *reg = v;
+        } else if (off >= 0x1000) {
+            return false;
         }
-    } else if (off == 0x04) v = seq_;
-    else if (off == 0x08) v = slot_;
-    else if (off == 0x0C) {
-        if (!wr) v = irq_status_;
-        else if (side_effects) irq_status_ &= ~v;
-    } else if (off == 0x10) {
-        if (!wr) v = irq_enable_;
-        else if (side_effects) irq_enable_ = v & 1;
-    } else if (off == 0x14) {
-        if (!wr) v = nslots_;
-        else if (side_effects) nslots_ = std::min<uint32_t>(v, 4);
-    } else if (off == 0x18) {
-        if (!wr) v = hold_;
-        else if (side_effects) hold_ = v & 0xF;
-    } else if (off == 0x1C) {
-        v = dropped_;
-    } else if (off >= 0x20 && off < 0x40) {
-        uint32_t* reg = ((off - 0x20) % 8 == 0 ? left_ : right_) + (off - 0x20) / 8;
-        if (!wr) v = *reg;
-        else if (side_effects) *reg = v;
-    } else if (off >= 0x1000) {
-        gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
-        return false;
-    }
-    if (side_effects) irq.write(irq_status_ & irq_enable_);
-    if (!wr) std::memcpy(gp.get_data_ptr(), &v, 4);
-    gp.set_response_status(tlm::TLM_OK_RESPONSE);
-    return true;
+        if (side_effects) irq.write(irq_status_ & irq_enable_);
+        return true;
+    });
 }
 
 void Camera::b_transport(tlm::tlm_generic_payload& gp, sc_time&) { access(gp, true); }
@@ -96,8 +107,10 @@ void Camera::thread() {
         // the frame arrives over USB at usb_mb_s and is written as it comes
         const sc_time transfer(bytes / (usb_mb_s_ * 1e6), sc_core::SC_SEC);
         sc_time dl = sc_core::SC_ZERO_TIME, dr = dl;
-        axi_transport(m_axi, name(), tlm::TLM_WRITE_COMMAND, left_[slot], l.data, bytes, dl, AxiPattern::burst, 0, 0, transfer);
-        axi_transport(m_axi, name(), tlm::TLM_WRITE_COMMAND, right_[slot], r.data, bytes, dr, AxiPattern::burst, 0, 0, transfer);
+        axi_transport(m_axi, name(), tlm::TLM_WRITE_COMMAND, left_[slot], l.data, bytes, dl, AxiPattern::burst, 0, 0,
+                      transfer);
+        axi_transport(m_axi, name(), tlm::TLM_WRITE_COMMAND, right_[slot], r.data, bytes, dr, AxiPattern::burst, 0, 0,
+                      transfer);
         const sc_time d = std::max(dl, dr);
         wait(d);
         ++seq_;

@@ -1,12 +1,18 @@
 #include "hls_ctrl.h"
 
 #include <cstring>
+#include "svp/vp/regs.h"
 
 namespace svp {
 
 HlsCtrl::HlsCtrl(sc_core::sc_module_name name, const std::vector<std::pair<std::string, uint32_t>>& args)
-    : sc_module(name), s_axi_control("s_axi_control"), interrupt("interrupt"), ap_start("ap_start"),
-      ap_done("ap_done"), ap_idle("ap_idle"), ap_ready("ap_ready") {
+    : sc_module(name),
+      s_axi_control("s_axi_control"),
+      interrupt("interrupt"),
+      ap_start("ap_start"),
+      ap_done("ap_done"),
+      ap_idle("ap_idle"),
+      ap_ready("ap_ready") {
     s_axi_control.register_b_transport(this, &HlsCtrl::b_transport);
     s_axi_control.register_transport_dbg(this, &HlsCtrl::transport_dbg);
     for (const auto& [n, off] : args) args_.push_back({n, off, 0, 0});
@@ -56,35 +62,31 @@ void HlsCtrl::write_isr(uint32_t v) {
 void HlsCtrl::update_irq() { interrupt.write((gier_.value & 1) && (isr_.value & 3)); }
 
 bool HlsCtrl::access(tlm::tlm_generic_payload& gp, bool side_effects) {
-    const uint64_t off = gp.get_address();
-    if (gp.get_data_length() != 4 || (off & 3)) {
-        gp.set_response_status(tlm::TLM_BURST_ERROR_RESPONSE);  // AXI-Lite: single aligned words only
-        return false;
-    }
-    uint32_t v = 0;
-    if (gp.is_write()) std::memcpy(&v, gp.get_data_ptr(), 4);
-    if (off == CTRL) {
-        if (gp.is_read()) v = read_ctrl(side_effects);
-        else if (side_effects) write_ctrl(v);
-    } else if (Reg32* r = find(uint32_t(off))) {
-        const bool upper = r->offset + 4 == off && r->offset >= 0x10;
-        if (gp.is_read()) v = upper ? 0 : r->value;
-        else if (!upper && side_effects) {
-            if (r == &isr_) write_isr(v);
-            else {
-                r->value = (r == &gier_) ? (v & 1) : (r == &ier_) ? (v & 3) : v;
-                update_irq();
+    return reg_access(gp, [&](uint64_t off, bool write, uint32_t& v) {
+        if (off == CTRL) {
+            if (!write)
+                v = read_ctrl(side_effects);
+            else if (side_effects)
+                write_ctrl(v);
+        } else if (Reg32* r = find(uint32_t(off))) {
+            const bool upper = r->offset + 4 == off && r->offset >= 0x10;
+            if (!write)
+                v = upper ? 0 : r->value;
+            else if (!upper && side_effects) {
+                if (r == &isr_)
+                    write_isr(v);
+                else {
+                    r->value = (r == &gier_) ? (v & 1) : (r == &ier_) ? (v & 3) : v;
+                    update_irq();
+                }
             }
+        } else if (off < kSpan) {
+            if (!write) v = 0;  // unused offsets read as 0, as in the generated slave
+        } else {
+            return false;
         }
-    } else if (off < kSpan) {
-        if (gp.is_read()) v = 0;  // unused offsets read as 0, as in the generated slave
-    } else {
-        gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
-        return false;
-    }
-    if (gp.is_read()) std::memcpy(gp.get_data_ptr(), &v, 4);
-    gp.set_response_status(tlm::TLM_OK_RESPONSE);
-    return true;
+        return true;
+    });
 }
 
 void HlsCtrl::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time&) { access(gp, true); }

@@ -1,6 +1,7 @@
 #include "intc/gic.h"
 
 #include <cstring>
+#include "svp/vp/regs.h"
 
 namespace svp {
 
@@ -36,30 +37,26 @@ bool Gic::pending_enabled() const {
 }
 
 bool Gic::access(tlm::tlm_generic_payload& gp, bool side_effects) {
-    const uint64_t off = gp.get_address();
-    if (gp.get_data_length() != 4 || (off & 3)) {
-        gp.set_response_status(tlm::TLM_BURST_ERROR_RESPONSE);
-        return false;
-    }
-    uint32_t v = 0;
-    if (gp.is_write()) std::memcpy(&v, gp.get_data_ptr(), 4);
-    const int word = int((off & 0x7F) / 4);
-    if (off >= 0x100 && off < 0x10C) {
-        if (gp.is_read()) v = enable_[word];
-        else if (side_effects) enable_[word] |= v;
-    } else if (off >= 0x180 && off < 0x18C) {
-        if (gp.is_read()) v = enable_[word];
-        else if (side_effects) enable_[word] &= ~v;
-    } else if (off >= 0x200 && off < 0x20C) {
-        if (gp.is_read()) v = pending_[word];
-    } else if (off >= 0x1000) {
-        gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
-        return false;
-    }
-    if (gp.is_read()) std::memcpy(gp.get_data_ptr(), &v, 4);
-    if (side_effects && gp.is_write()) changed_.notify(sc_core::SC_ZERO_TIME);
-    gp.set_response_status(tlm::TLM_OK_RESPONSE);
-    return true;
+    return reg_access(gp, [&](uint64_t off, bool write, uint32_t& v) {
+        const int word = int((off & 0x7F) / 4);
+        if (off >= 0x100 && off < 0x10C) {  // ICDISER
+            if (!write)
+                v = enable_[word];
+            else if (side_effects)
+                enable_[word] |= v;
+        } else if (off >= 0x180 && off < 0x18C) {  // ICDICER
+            if (!write)
+                v = enable_[word];
+            else if (side_effects)
+                enable_[word] &= ~v;
+        } else if (off >= 0x200 && off < 0x20C) {  // ICDISPR
+            if (!write) v = pending_[word];
+        } else if (off >= 0x1000) {
+            return false;
+        }
+        if (side_effects && write) changed_.notify(sc_core::SC_ZERO_TIME);
+        return true;
+    });
 }
 
 void Gic::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time&) { access(gp, true); }

@@ -4,15 +4,22 @@
 #include <cstring>
 #include <opencv2/imgproc.hpp>
 #include "svp/vp/axi.h"
+#include "svp/vp/regs.h"
 
 namespace svp {
 
 using sc_core::sc_time;
 
-VgaScanout::VgaScanout(sc_core::sc_module_name name, const VgaTiming& timing, Provenance* provenance,
-                       bool trace_lines)
-    : sc_module(name), s_axi_control("s_axi_control"), m_axi("m_axi"), hsync("hsync"), vsync("vsync"),
-      fetching("fetching"), timing_(timing), provenance_(provenance), trace_lines_(trace_lines),
+VgaScanout::VgaScanout(sc_core::sc_module_name name, const VgaTiming& timing, Provenance* provenance, bool trace_lines)
+    : sc_module(name),
+      s_axi_control("s_axi_control"),
+      m_axi("m_axi"),
+      hsync("hsync"),
+      vsync("vsync"),
+      fetching("fetching"),
+      timing_(timing),
+      provenance_(provenance),
+      trace_lines_(trace_lines),
       screen_(timing.v_active, timing.h_active, CV_8UC3, cv::Scalar::all(0)) {
     s_axi_control.register_b_transport(this, &VgaScanout::b_transport);
     s_axi_control.register_transport_dbg(this, &VgaScanout::transport_dbg);
@@ -21,37 +28,37 @@ VgaScanout::VgaScanout(sc_core::sc_module_name name, const VgaTiming& timing, Pr
 }
 
 bool VgaScanout::access(tlm::tlm_generic_payload& gp, bool side_effects) {
-    const uint64_t off = gp.get_address();
-    if (gp.get_data_length() != 4 || (off & 3)) {
-        gp.set_response_status(tlm::TLM_BURST_ERROR_RESPONSE);
-        return false;
-    }
-    uint32_t v = 0;
-    if (gp.is_write()) std::memcpy(&v, gp.get_data_ptr(), 4);
-    switch (off) {
-        case 0x00:
-            if (gp.is_read()) v = ctrl_;
-            else if (side_effects) ctrl_ = v & 3;
-            break;
-        case 0x04:
-            if (gp.is_read()) v = fb_base_;
-            else if (side_effects) fb_base_ = v;
-            break;
-        case 0x08: v = uint32_t(vblank_) | uint32_t(frames_ & 0xFFFF) << 16; break;
-        case 0x0C: v = uint32_t(std::min<uint64_t>(underflow_, 0xFFFFFFFF)); break;
-        case 0x10:
-            if (gp.is_read()) v = gain_;
-            else if (side_effects) gain_ = v & 0xFFFF;
-            break;
-        default:
-            if (off >= 0x10000) {
-                gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
-                return false;
-            }
-    }
-    if (gp.is_read()) std::memcpy(gp.get_data_ptr(), &v, 4);
-    gp.set_response_status(tlm::TLM_OK_RESPONSE);
-    return true;
+    return reg_access(gp, [&](uint64_t off, bool write, uint32_t& v) {
+        switch (off) {
+            case 0x00:
+                if (!write)
+                    v = ctrl_;
+                else if (side_effects)
+                    ctrl_ = v & 3;
+                break;
+            case 0x04:
+                if (!write)
+                    v = fb_base_;
+                else if (side_effects)
+                    fb_base_ = v;
+                break;
+            case 0x08:
+                v = uint32_t(vblank_) | uint32_t(frames_ & 0xFFFF) << 16;
+                break;
+            case 0x0C:
+                v = uint32_t(std::min<uint64_t>(underflow_, 0xFFFFFFFF));
+                break;
+            case 0x10:
+                if (!write)
+                    v = gain_;
+                else if (side_effects)
+                    gain_ = v & 0xFFFF;
+                break;
+            default:
+                if (off >= 0x10000) return false;
+        }
+        return true;
+    });
 }
 
 void VgaScanout::b_transport(tlm::tlm_generic_payload& gp, sc_time&) { access(gp, true); }
