@@ -75,7 +75,10 @@ void Ddr::b_transport(int port, tlm::tlm_generic_payload& gp, sc_time& delay) {
         occupy = one * double(beats);
         if (pattern == AxiPattern::dependent) {
             // one beat per round trip: the bus is used in short pieces over the whole span
-            const sc_time wait = bus_.book_spread(now, occupy, (latency + one) * double(beats), pieces(beats));
+            // spread over the chain of round trips plus the compute the master does between
+            // beats (ext->spread: an HLS loop reading one pixel per iteration)
+            const sc_time span = (latency + one) * double(beats) + (ext ? ext->spread : sc_core::SC_ZERO_TIME);
+            const sc_time wait = bus_.book_spread(now, occupy, span, pieces(beats));
             extra = wait + (latency + one) * double(beats);
         } else {
             const sc_time spread = ext ? ext->spread : sc_core::SC_ZERO_TIME;

@@ -72,7 +72,8 @@ void Interconnect::b_transport(int id, tlm::tlm_generic_payload& gp, sc_time& de
         data = occupy;
     } else if (pattern == AxiPattern::dependent) {
         // one beat per round trip; the interconnect latency is paid per beat
-        delay += link_.book_spread(now, occupy, lat * double(beats), pieces(beats)) + lat * double(beats);
+        const sc_time span = lat * double(beats) + (ext ? ext->spread : sc_core::SC_ZERO_TIME);
+        delay += link_.book_spread(now, occupy, span, pieces(beats)) + lat * double(beats);
     } else {
         const sc_time wait = link_.book_spread(now, occupy, ext ? ext->spread : sc_core::SC_ZERO_TIME, pieces(beats), true);
         if (pattern == AxiPattern::posted) delay += wait;  // only back-pressure

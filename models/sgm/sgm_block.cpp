@@ -69,10 +69,12 @@ void SgmBlock::run() {
     for (int y = in.begin; y < in.end; ++y) {
         const uint64_t off = uint64_t(y - in.begin) * w;
         sc_time dl = qk_.get_local_time(), dr = dl;
+        // one pixel per loop iteration: the beats are spread over the row's compute
+        const sc_time compute = clock_.cycles(w * pixel_cycles);
         axi_transport(m_axi, name(), tlm::TLM_READ_COMMAND, src_l + off, row_l.data(), w, dl,
-                      AxiPattern::dependent, w, 1);
+                      AxiPattern::dependent, w, 1, compute);
         axi_transport(m_axi, name(), tlm::TLM_READ_COMMAND, src_r + off, row_r.data(), w, dr,
-                      AxiPattern::dependent, w, 1);
+                      AxiPattern::dependent, w, 1, compute);
         if (std::memcmp(row_l.data(), left.ptr<uint8_t>(y), w) || std::memcmp(row_r.data(), right.ptr<uint8_t>(y), w)) {
             if (races_++ == 0)
                 SC_REPORT_WARNING("svp/sgm", (std::string(name()) + ": input rows changed while the block ran "

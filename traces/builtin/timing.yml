@@ -1,16 +1,16 @@
 # Timing reference, written by `stereo-vp regress --update` (edit tolerances by hand; --update keeps them).
 # tolerance: exact | N% (relative to value) | a number (absolute)
-fps:                                           {value: 10.15303902, tolerance: "1%"}
+fps:                                           {value: 10.19345386, tolerance: "1%"}
 latency_ms.min:                                {value: 140.7001095, tolerance: "1%"}
 latency_ms.mean:                               {value: 196.355105, tolerance: "1%"}
 latency_ms.max:                                {value: 240.8989895, tolerance: "1%"}
-blocks.soc.SGM_GreyCost_0.cycles:              {value: 28615218.89, tolerance: "0.5%"}
-blocks.soc.SGM_GreyCost_1.cycles:              {value: 29509841.01, tolerance: "0.5%"}
-blocks.soc.SGM_GreyCost_2.cycles:              {value: 29543323.35, tolerance: "0.5%"}
-blocks.soc.SGM_GreyCost_3.cycles:              {value: 29570089.58, tolerance: "0.5%"}
-blocks.soc.SGM_GreyCost_4.cycles:              {value: 28727168.92, tolerance: "0.5%"}
-blocks.soc.remap_hls_0.cycles:                 {value: 7652255.229, tolerance: "0.5%"}
-blocks.soc.remap_hls_1.cycles:                 {value: 7658362.41, tolerance: "0.5%"}
+blocks.soc.SGM_GreyCost_0.cycles:              {value: 28560484.29, tolerance: "0.5%"}
+blocks.soc.SGM_GreyCost_1.cycles:              {value: 29428712.98, tolerance: "0.5%"}
+blocks.soc.SGM_GreyCost_2.cycles:              {value: 29430226.89, tolerance: "0.5%"}
+blocks.soc.SGM_GreyCost_3.cycles:              {value: 29431934.1, tolerance: "0.5%"}
+blocks.soc.SGM_GreyCost_4.cycles:              {value: 28566688.73, tolerance: "0.5%"}
+blocks.soc.remap_hls_0.cycles:                 {value: 7599739.057, tolerance: "0.5%"}
+blocks.soc.remap_hls_1.cycles:                 {value: 7603314.837, tolerance: "0.5%"}
 ports.smartconnect/remap_hls_0.read_bytes:     {value: 5529600, tolerance: "exact"}
 ports.smartconnect/remap_hls_0.write_bytes:    {value: 921600, tolerance: "exact"}
 ports.smartconnect/remap_hls_1.read_bytes:     {value: 5529600, tolerance: "exact"}
@@ -25,9 +25,9 @@ ports.smartconnect/SGM_GreyCost_3.read_bytes:  {value: 391680, tolerance: "exact
 ports.smartconnect/SGM_GreyCost_3.write_bytes: {value: 184320, tolerance: "exact"}
 ports.smartconnect/SGM_GreyCost_4.read_bytes:  {value: 380160, tolerance: "exact"}
 ports.smartconnect/SGM_GreyCost_4.write_bytes: {value: 184320, tolerance: "exact"}
-ports.smartconnect/vga_scanout.read_bytes:     {value: 4093440, tolerance: "exact"}
+ports.smartconnect/vga_scanout.read_bytes:     {value: 4064640, tolerance: "exact"}
 ports.smartconnect/vga_scanout.write_bytes:    {value: 0, tolerance: "exact"}
-ports.ddr/S_AXI_HP0.read_bytes:                {value: 17088000, tolerance: "exact"}
+ports.ddr/S_AXI_HP0.read_bytes:                {value: 17059200, tolerance: "exact"}
 ports.ddr/S_AXI_HP0.write_bytes:               {value: 2764800, tolerance: "exact"}
 ports.ddr/PS.read_bytes:                       {value: 0, tolerance: "exact"}
 ports.ddr/PS.write_bytes:                      {value: 9830400, tolerance: "exact"}

@@ -1,16 +1,16 @@
 # Timing reference, written by `stereo-vp regress --update` (edit tolerances by hand; --update keeps them).
 # tolerance: exact | N% (relative to value) | a number (absolute)
-fps:                                           {value: 12.74619789, tolerance: "1%"}
+fps:                                           {value: 12.77889948, tolerance: "1%"}
 latency_ms.min:                                {value: 124.0168695, tolerance: "1%"}
-latency_ms.mean:                               {value: 149.0583028, tolerance: "1%"}
-latency_ms.max:                                {value: 174.0997361, tolerance: "1%"}
-blocks.soc.SGM_GreyCost_0.cycles:              {value: 15374201.32, tolerance: "0.5%"}
-blocks.soc.SGM_GreyCost_1.cycles:              {value: 15701330.24, tolerance: "0.5%"}
-blocks.soc.SGM_GreyCost_2.cycles:              {value: 15722585.75, tolerance: "0.5%"}
-blocks.soc.SGM_GreyCost_3.cycles:              {value: 15740578.15, tolerance: "0.5%"}
-blocks.soc.SGM_GreyCost_4.cycles:              {value: 15443037.21, tolerance: "0.5%"}
-blocks.soc.remap_hls_0.cycles:                 {value: 5098527.493, tolerance: "0.5%"}
-blocks.soc.remap_hls_1.cycles:                 {value: 5102556.463, tolerance: "0.5%"}
+latency_ms.mean:                               {value: 140.7166828, tolerance: "1%"}
+latency_ms.max:                                {value: 157.4164961, tolerance: "1%"}
+blocks.soc.SGM_GreyCost_0.cycles:              {value: 15341149.36, tolerance: "0.5%"}
+blocks.soc.SGM_GreyCost_1.cycles:              {value: 15654678.51, tolerance: "0.5%"}
+blocks.soc.SGM_GreyCost_2.cycles:              {value: 15655294.21, tolerance: "0.5%"}
+blocks.soc.SGM_GreyCost_3.cycles:              {value: 15657414.37, tolerance: "0.5%"}
+blocks.soc.SGM_GreyCost_4.cycles:              {value: 15344941.45, tolerance: "0.5%"}
+blocks.soc.remap_hls_0.cycles:                 {value: 5065575.558, tolerance: "0.5%"}
+blocks.soc.remap_hls_1.cycles:                 {value: 5068047.83, tolerance: "0.5%"}
 ports.smartconnect/remap_hls_0.read_bytes:     {value: 3686400, tolerance: "exact"}
 ports.smartconnect/remap_hls_0.write_bytes:    {value: 614400, tolerance: "exact"}
 ports.smartconnect/remap_hls_1.read_bytes:     {value: 3686400, tolerance: "exact"}
@@ -25,9 +25,9 @@ ports.smartconnect/SGM_GreyCost_3.read_bytes:  {value: 256000, tolerance: "exact
 ports.smartconnect/SGM_GreyCost_3.write_bytes: {value: 122880, tolerance: "exact"}
 ports.smartconnect/SGM_GreyCost_4.read_bytes:  {value: 250880, tolerance: "exact"}
 ports.smartconnect/SGM_GreyCost_4.write_bytes: {value: 122880, tolerance: "exact"}
-ports.smartconnect/vga_scanout.read_bytes:     {value: 1845760, tolerance: "exact"}
+ports.smartconnect/vga_scanout.read_bytes:     {value: 1843200, tolerance: "exact"}
 ports.smartconnect/vga_scanout.write_bytes:    {value: 0, tolerance: "exact"}
-ports.ddr/S_AXI_HP0.read_bytes:                {value: 10488320, tolerance: "exact"}
+ports.ddr/S_AXI_HP0.read_bytes:                {value: 10485760, tolerance: "exact"}
 ports.ddr/S_AXI_HP0.write_bytes:               {value: 1843200, tolerance: "exact"}
 ports.ddr/PS.read_bytes:                       {value: 0, tolerance: "exact"}
 ports.ddr/PS.write_bytes:                      {value: 6758400, tolerance: "exact"}

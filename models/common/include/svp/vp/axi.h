@@ -21,7 +21,9 @@ struct AxiExt : tlm::tlm_extension<AxiExt> {
     uint32_t beats = 0;       // single-beat patterns: number of beats (0 = length / beat_bytes)
     uint32_t beat_bytes = 0;  // bytes per beat used (0 = bus width)
     int master = -1;          // set by the interconnect: index of the requesting master
-    sc_core::sc_time spread = sc_core::SC_ZERO_TIME;  // random/posted: time the beats are spread over
+    // random/posted: time the beats are spread over; dependent: compute time the
+    // master spends between its beats (on top of the round trips)
+    sc_core::sc_time spread = sc_core::SC_ZERO_TIME;
     // Data time of the slowest stage passed so far (interconnect data path).
     // Stages pipeline the beats, so the target adds max(its own, this) once
     // and clears it; an interconnect adds what its target did not consume.
