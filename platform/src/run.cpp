@@ -189,6 +189,11 @@ nlohmann::json run_platform(const RunRequest& req) {
         so.height = h;
         so.max_disparity = std::min<int>(int(cfg.integer("sgm.disparities")) - 1, std::max(8, w / 8));
         const Scene scene = make_scene(so);
+        if (stage.active()) {  // its exact ground truth, for `stereo-vp eval --gt-scale 256`
+            cv::Mat gt16;
+            scene.gt.convertTo(gt16, CV_16U, 256.0);
+            write_image(stage.path("builtin_gt_x256.png"), gt16);
+        }
         if (cfg.text("camera.mode") == "raw") {
             const std::string calib = stage.active() ? stage.path("builtin_calibration.yml")
                                                      : (fs::temp_directory_path() / ("svp_calib_" + std::to_string(getpid()) + ".yml")).string();

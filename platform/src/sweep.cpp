@@ -866,7 +866,7 @@ namespace cli {
 void add_sweep_command(CLI::App& app) {
     auto* cmd = app.add_subcommand("sweep", "design-space sweep: run the platform over a grid of keys (one process per point)");
     auto req = std::make_shared<SweepRequest>();
-    cmd->add_option("--platform", req->platform, "platform description (YAML; default platform/zedboard.yml)");
+    cmd->add_option("--platform", req->platform, "platform description: YAML or a Vivado .hwh (default platform/zedboard.yml)");
     cmd->add_option("--set", req->sets, "KEY=VALUE override fixed for every point");
     cmd->add_option("--grid", req->grid, "KEY=V1,V2,... swept key (repeatable: cartesian product, first slowest)");
     cmd->add_option("--frames", req->frames, "disparity frames per point (firmware.frames)");
