@@ -15,7 +15,8 @@ target_sources(svp_sc_main INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/common/src/sc_m
 target_link_libraries(svp_models PUBLIC svp_sc_main)
 
 # Unit tests of the models, each next to its block (one testbench per forked child).
-add_executable(model_tests hls_ctrl/test_hls_ctrl.cpp common/test_link.cpp interconnect/test_interconnect.cpp)
+add_executable(model_tests hls_ctrl/test_hls_ctrl.cpp common/test_link.cpp interconnect/test_interconnect.cpp
+  ddr/test_ddr.cpp)
 target_include_directories(model_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(model_tests PRIVATE svp_models GTest::gtest_main)
 gtest_discover_tests(model_tests DISCOVERY_TIMEOUT 60)

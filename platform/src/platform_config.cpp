@@ -22,7 +22,7 @@ const std::vector<KeySpec>& key_registry() {
         {"pl.clock_mhz", K::Real, "100", 1, 500, {}, "FCLK0, the PL clock of every accelerator"},
         {"ddr.bus_bits", K::Int, "32", 8, 64, {}, "DDR DQ width (Zedboard 32, PYNQ-Z1 16)"},
         {"ddr.mt_s", K::Real, "1066", 100, 4000, {}, "DDR transfers per second / 1e6 (DDR3-1066)"},
-        {"ddr.read_latency_ns", K::Real, "200", 0, 5000, {}, "idle read latency from an HP port"},
+        {"ddr.read_latency_ns", K::Real, "200", 0, 100000, {}, "idle read latency from an HP port"},
         {"ddr.write_latency_ns", K::Real, "80", 0, 5000, {}, "write response latency"},
         {"ddr.load_latency_ns", K::Real, "0", 0, 5000, {}, "extra read latency from CPU load (up to ~650 => ~85 PL cycles)"},
         {"ddr.burst_efficiency", K::Real, "0.9", 0.05, 1, {}, "bus efficiency of long sequential bursts"},

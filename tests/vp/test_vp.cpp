@@ -200,6 +200,20 @@ TEST(Latency, ConsistentWithPeriodAndBuffering) {
     EXPECT_LT(s["latency_ms"]["max"].get<double>(), s["frame_period_ms"].get<double>() + 33.4 + 16.7 + 5);
 }
 
+// The VGA fetches each line one line (31.8 us) ahead of the beam: a DDR that
+// answers slower than that must show up as underflows, a normal one not.
+TEST(Vga, UnderflowsOnlyWhenFetchesMissTheBeam) {
+    RunRequest req;
+    req.frames = 2;
+    req.sets = {"image.width=640", "sgm.blocks=5"};
+    const json ok = run_ok(req);
+    EXPECT_EQ(ok["vga"]["underflows"].get<int>(), 0);
+    EXPECT_GT(ok["vga"]["frames_shown"].get<int>(), 5);
+    req.sets = {"ddr.read_latency_ns=40000"};
+    const json slow = run_ok(req);
+    EXPECT_GT(slow["vga"]["underflows"].get<int>(), 100);
+}
+
 TEST(Faults, UnmappedRegisterAddressStopsTheRun) {
     const json r = svp::test::in_child([] {
         svp::PlatformConfig cfg = svp::load_platform("", {"camera.mode=rectified", "remap.count=0"});
