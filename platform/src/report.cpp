@@ -52,25 +52,21 @@ json make_report(const Soc& soc, const Resources& res, const RunStats& stats) {
 
     const double cycles_total = sim_s * soc.pl_clock.mhz() * 1e6;
     json blocks = json::array();
+    auto block = [&](const HlsIp& b, uint64_t rows) {
+        const double px = double(rows) * soc.sgm_config().width;
+        return json{{"name", b.name()},
+                    {"busy_pct", cycles_total > 0 ? 100.0 * b.busy_cycles() / cycles_total : 0},
+                    {"cycles", b.busy_cycles()},
+                    {"rows", rows},
+                    {"runs", b.runs()},
+                    {"cycles_per_pixel", px > 0 ? b.busy_cycles() / px : 0}};
+    };
     for (const auto& b : soc.sgms) {
-        const double px = double(b->rows_processed()) * soc.sgm_config().width;
-        blocks.push_back({{"name", b->name()},
-                          {"busy_pct", cycles_total > 0 ? 100.0 * b->busy_cycles() / cycles_total : 0},
-                          {"cycles", b->busy_cycles()},
-                          {"rows", b->rows_processed()},
-                          {"runs", b->runs()},
-                          {"cycles_per_pixel", px > 0 ? b->busy_cycles() / px : 0},
-                          {"input_races", b->input_races()}});
+        json j = block(*b, b->rows_processed());
+        j["input_races"] = b->input_races();
+        blocks.push_back(j);
     }
-    for (const auto& b : soc.remaps) {
-        const double px = double(b->rows_processed()) * soc.sgm_config().width;
-        blocks.push_back({{"name", b->name()},
-                          {"busy_pct", cycles_total > 0 ? 100.0 * b->busy_cycles() / cycles_total : 0},
-                          {"cycles", b->busy_cycles()},
-                          {"rows", b->rows_processed()},
-                          {"runs", b->runs()},
-                          {"cycles_per_pixel", px > 0 ? b->busy_cycles() / px : 0}});
-    }
+    for (const auto& b : soc.remaps) blocks.push_back(block(*b, b->rows_processed()));
     r["blocks"] = blocks;
 
     json ports = json::array();

@@ -2,6 +2,7 @@
 // formula, the golden model (bit-exactness) and bad input.
 #include <gtest/gtest.h>
 #include <filesystem>
+#include <functional>
 #include <set>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -214,13 +215,19 @@ TEST(Vga, UnderflowsOnlyWhenFetchesMissTheBeam) {
     EXPECT_GT(slow["vga"]["underflows"].get<int>(), 100);
 }
 
-TEST(Faults, UnmappedRegisterAddressStopsTheRun) {
-    const json r = svp::test::in_child([] {
-        svp::PlatformConfig cfg = svp::load_platform("", {"camera.mode=rectified", "remap.count=0"});
+namespace {
+// A rectified-camera SoC (zero frames) running `firmware` in a child;
+// returns the error the run stopped with ("" if it did not stop).
+std::string fault_run(const std::vector<std::string>& sets,
+                      const std::function<std::function<int()>(const svp::Soc&)>& firmware) {
+    const json r = svp::test::in_child([&] {
+        std::vector<std::string> all{"camera.mode=rectified", "remap.count=0"};
+        all.insert(all.end(), sets.begin(), sets.end());
         svp::RunInputs in;
-        in.source = svp::make_memory_source({{cv::Mat(480, 640, CV_8UC1, cv::Scalar(0)), cv::Mat(480, 640, CV_8UC1, cv::Scalar(0))}}, "zeros");
-        svp::Soc soc("soc", cfg, std::move(in));
-        soc.cpu->set_firmware([] { return int(Xil_In32(0x44A00000)); });
+        const cv::Mat zero(480, 640, CV_8UC1, cv::Scalar(0));
+        in.source = svp::make_memory_source({{zero, zero.clone()}}, "zeros");
+        svp::Soc soc("soc", svp::load_platform("", all), std::move(in));
+        soc.cpu->set_firmware(firmware(soc));
         try {
             soc.simulate(sc_core::sc_time(1, sc_core::SC_SEC));
         } catch (const sc_core::sc_report& e) {
@@ -228,21 +235,22 @@ TEST(Faults, UnmappedRegisterAddressStopsTheRun) {
         }
         return json::object();
     });
-    ASSERT_FALSE(r["ok"].get<bool>());
-    const std::string e = r["error"];
+    return r["ok"].get<bool>() ? "" : r["error"].get<std::string>();
+}
+}  // namespace
+
+TEST(Faults, UnmappedRegisterAddressStopsTheRun) {
+    const std::string e = fault_run({}, [](const svp::Soc&) { return [] { return int(Xil_In32(0x44A00000)); }; });
+    ASSERT_FALSE(e.empty());
     EXPECT_NE(e.find("cpu"), std::string::npos) << e;
     EXPECT_NE(e.find("0x44a00000"), std::string::npos) << e;
     EXPECT_NE(e.find("DECERR"), std::string::npos) << e;
 }
 
 TEST(Faults, AcceleratorPointedOutsideDdrStopsTheRun) {
-    const json r = svp::test::in_child([] {
-        svp::PlatformConfig cfg = svp::load_platform("", {"camera.mode=rectified", "remap.count=0", "sgm.blocks=1"});
-        svp::RunInputs in;
-        in.source = svp::make_memory_source({{cv::Mat(480, 640, CV_8UC1, cv::Scalar(0)), cv::Mat(480, 640, CV_8UC1, cv::Scalar(0))}}, "zeros");
-        svp::Soc soc("soc", cfg, std::move(in));
+    const std::string e = fault_run({"sgm.blocks=1"}, [](const svp::Soc& soc) {
         const uintptr_t base = soc.xparameters().sgm_base[0];
-        soc.cpu->set_firmware([base] {
+        return std::function<int()>([base] {
             Xil_Out32(base + 0x10, 0x3F000000);  // inL beyond the 512 MiB of DDR
             Xil_Out32(base + 0x18, 0x10000000);
             Xil_Out32(base + 0x20, 0x10100000);
@@ -250,15 +258,8 @@ TEST(Faults, AcceleratorPointedOutsideDdrStopsTheRun) {
             while (!(Xil_In32(base) & 2)) bsp_usleep(100);
             return 0;
         });
-        try {
-            soc.simulate(sc_core::sc_time(1, sc_core::SC_SEC));
-        } catch (const sc_core::sc_report& e) {
-            throw svp::Error(e.get_msg());
-        }
-        return json::object();
     });
-    ASSERT_FALSE(r["ok"].get<bool>());
-    const std::string e = r["error"];
+    ASSERT_FALSE(e.empty());
     EXPECT_NE(e.find("SGM_GreyCost_0"), std::string::npos) << e;
     EXPECT_NE(e.find("0x3f000000"), std::string::npos) << e;
 }
