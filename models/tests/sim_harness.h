@@ -1,16 +1,12 @@
 #pragma once
-// Unit tests of single SystemC models. SystemC elaborates once per process,
-// so each test builds its little testbench in a forked child, runs `body` in
-// an SC_THREAD and reports the failed checks back as text.
-#include <sys/wait.h>
-#include <unistd.h>
-#include <cstdio>
-#include <fstream>
+// Unit tests of single SystemC models: each test builds its little testbench
+// in a forked child (tests/fork_child.h), runs `body` in an SC_THREAD and
+// reports the failed checks back as text.
 #include <functional>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <systemc>
+#include "tests/fork_child.h"
 
 namespace svp::test {
 
@@ -24,12 +20,7 @@ struct Checks {
 // build(): instantiate modules (elaboration); body(checks): runs in a thread.
 inline std::string in_sim(const std::function<std::shared_ptr<void>()>& build,
                           const std::function<void(Checks&)>& body) {
-    char tmpl[] = "/tmp/svp_unit_XXXXXX";
-    close(mkstemp(tmpl));
-    const std::string path = tmpl;
-    std::fflush(nullptr);
-    const pid_t pid = fork();
-    if (pid == 0) {
+    const auto out = in_fork([&] {
         Checks c;
         try {
             auto keep = build();
@@ -39,18 +30,10 @@ inline std::string in_sim(const std::function<std::shared_ptr<void>()>& build,
         } catch (const std::exception& e) {
             c.failures += std::string("exception: ") + e.what() + "\n";
         }
-        std::ofstream(path) << (c.failures.empty() ? "OK" : c.failures);
-        std::fflush(nullptr);
-        _exit(0);
-    }
-    int status = 0;
-    waitpid(pid, &status, 0);
-    std::ifstream f(path);
-    std::stringstream ss;
-    ss << f.rdbuf();
-    std::remove(path.c_str());
-    if (!WIFEXITED(status)) return "child crashed";
-    return ss.str() == "OK" ? "" : ss.str();
+        return c.failures.empty() ? std::string("OK") : c.failures;
+    });
+    if (!out) return "child crashed";
+    return *out == "OK" ? "" : *out;
 }
 
 }  // namespace svp::test
