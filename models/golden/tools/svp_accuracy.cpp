@@ -29,6 +29,7 @@
 #include "svp/golden/eval.h"
 #include "svp/golden/image_io.h"
 #include "svp/golden/sgm.h"
+#include "middlebury.h"
 
 #ifndef SVP_SHARED_DIR
 #define SVP_SHARED_DIR "../shared"
@@ -38,23 +39,17 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct SceneDef {
-    const char* name;
-    const char* left;
-    const char* right;
-    const char* gt;
-    int gt_div;           // stored value / gt_div = disparity at the original size
-    double paper_rmse;    // < 0: not in the paper
-    double paper_bad5;
+// The paper's table (< 0: scene not in the paper).
+struct PaperFigures {
+    double rmse, bad5;
 };
-
-const SceneDef kScenes[] = {
-    {"Teddy", "im2.png", "im6.png", "disp2.png", 4, 5.43, 11},
-    {"Cones", "im2.png", "im6.png", "disp2.png", 4, -1, -1},
-    {"Art", "view1.png", "view5.png", "disp1.png", 3, 9.24, 30},
-    {"Books", "view1.png", "view5.png", "disp1.png", 3, 6.82, 20},
-    {"Dolls", "view1.png", "view5.png", "disp1.png", 3, 6.79, 17},
-};
+PaperFigures paper_figures(const std::string& scene) {
+    if (scene == "Teddy") return {5.43, 11};
+    if (scene == "Art") return {9.24, 30};
+    if (scene == "Books") return {6.82, 20};
+    if (scene == "Dolls") return {6.79, 17};
+    return {-1, -1};
+}
 
 struct Metrics {
     svp::EvalResult all, valid;
@@ -138,21 +133,12 @@ int main(int argc, char** argv) {
               "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
         t2 << "| Scene | golden RMSE | golden >5 px % | golden >1 px % | SGBM RMSE | SGBM >5 px % | SGBM >1 px % |\n"
               "|---|---:|---:|---:|---:|---:|---:|\n";
-        for (const SceneDef& s : kScenes) {
-            const fs::path dir = mb / s.name;
-            for (const char* f : {s.left, s.right, s.gt})
-                if (!fs::is_regular_file(dir / f))
-                    throw svp::Error("no Middlebury data: " + (dir / f).string() + " is missing");
-            const cv::Mat l0 = svp::read_grey((dir / s.left).string());
-            const cv::Mat r0 = svp::read_grey((dir / s.right).string());
-            const cv::Mat g0 = svp::read_unchanged((dir / s.gt).string());
-            const cv::Size size(cfg.width, cfg.height);
-            cv::Mat l, r, g;
-            cv::resize(l0, l, size, 0, 0, cv::INTER_LINEAR);
-            cv::resize(r0, r, size, 0, 0, cv::INTER_LINEAR);
-            cv::resize(g0, g, size, 0, 0, cv::INTER_NEAREST);
-            // disparity at 640 wide = value / div * 640 / w0 = value / (div * w0 / 640)
-            const double gt_scale = double(s.gt_div) * g0.cols / cfg.width;
+        for (const svp::tools::MiddleburyScene& s : svp::tools::kMiddlebury) {
+            const svp::tools::ProtocolInput in =
+                svp::tools::paper_protocol(mb / s.name, s, cv::Size(cfg.width, cfg.height));
+            const cv::Mat &l = in.left, &r = in.right, &g = in.gt;
+            const double gt_scale = in.gt_scale;
+            const PaperFigures paper = paper_figures(s.name);
 
             const cv::Mat dg = svp::sgm_disparity(l, r, cfg, 2);
             const cv::Mat ds = run_sgbm(l, r, bs);
@@ -162,9 +148,9 @@ int main(int argc, char** argv) {
             }
             const Metrics mg = measure(dg, g, gt_scale), ms = measure(ds, g, gt_scale);
             auto inv = [](const svp::EvalResult& e) { return 100.0 * e.invalid / std::max(1L, e.pixels); };
-            t1 << "| " << s.name << " | " << l0.cols << "x" << l0.rows << " | "
-               << (s.paper_rmse < 0 ? "-" : fmt(s.paper_rmse)) << " | "
-               << (s.paper_bad5 < 0 ? "-" : fmt(s.paper_bad5, 0)) << " | " << fmt(mg.all.rmse) << " | "
+            t1 << "| " << s.name << " | " << in.original.width << "x" << in.original.height << " | "
+               << (paper.rmse < 0 ? "-" : fmt(paper.rmse)) << " | "
+               << (paper.bad5 < 0 ? "-" : fmt(paper.bad5, 0)) << " | " << fmt(mg.all.rmse) << " | "
                << fmt(mg.all.bad_pct[0], 1) << " | " << fmt(mg.all.bad_pct[1], 1) << " | " << fmt(inv(mg.all), 1)
                << " | " << fmt(ms.all.rmse) << " | " << fmt(ms.all.bad_pct[0], 1) << " | "
                << fmt(ms.all.bad_pct[1], 1) << " | " << fmt(inv(ms.all), 1) << " |\n";

@@ -21,6 +21,7 @@
 #include "svp/golden/eval.h"
 #include "svp/golden/image_io.h"
 #include "svp/golden/sgm.h"
+#include "middlebury.h"
 
 #ifndef SVP_SHARED_DIR
 #define SVP_SHARED_DIR "../shared"
@@ -30,22 +31,17 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Scene {
-    const char* name;
+// The authors' own 640x480 inputs (fpga/inputs) for a scene, if any.
+struct FpgaInputs {
     const char* left;
     const char* right;
-    const char* gt;
-    int gt_div;
-    const char* fpga_left;   // fpga/inputs file or nullptr
-    const char* fpga_right;
 };
-const Scene kScenes[] = {
-    {"Teddy", "im2.png", "im6.png", "disp2.png", 4, "teddy_left.ppm", "teddy_right.ppm"},
-    {"Cones", "im2.png", "im6.png", "disp2.png", 4, "cones_left.bmp", "cones_right.bmp"},
-    {"Art", "view1.png", "view5.png", "disp1.png", 3, "art_left.bmp", "art_right.bmp"},
-    {"Books", "view1.png", "view5.png", "disp1.png", 3, nullptr, nullptr},
-    {"Dolls", "view1.png", "view5.png", "disp1.png", 3, nullptr, nullptr},
-};
+FpgaInputs fpga_inputs(const std::string& scene) {
+    if (scene == "Teddy") return {"teddy_left.ppm", "teddy_right.ppm"};
+    if (scene == "Cones") return {"cones_left.bmp", "cones_right.bmp"};
+    if (scene == "Art") return {"art_left.bmp", "art_right.bmp"};
+    return {nullptr, nullptr};
+}
 
 // Build parameters per dump, from the file names and the dumps' own statistics
 // (maximum value, zero rows at the bottom = 2r): see README.
@@ -108,13 +104,6 @@ std::string fmt(double v, int prec = 2) {
     return b;
 }
 
-cv::Mat to640(const cv::Mat& m, int interp) {
-    if (m.cols == 640 && m.rows == 480) return m;
-    cv::Mat o;
-    cv::resize(m, o, cv::Size(640, 480), 0, 0, interp);
-    return o;
-}
-
 void usage() {
     std::cout << "usage: svp-fpga-agreement [--shared DIR] [--out FILE.md] [--only SUBSTRING]\n"
                  "  Golden model vs the FPGA dumps in SHARED/reference/fpga/outputs: Markdown tables\n"
@@ -165,19 +154,19 @@ int main(int argc, char** argv) {
             base.p2 = dump.p2;
 
             // Inputs to try: (scene, label, left, right).
-            struct Input { const Scene* s; std::string label; cv::Mat l, r; };
+            // Inputs to try, each with its scene's ground truth under the paper's protocol.
+            struct Input { std::string label; cv::Mat l, r, gt; double gt_scale; };
             std::vector<Input> inputs;
-            for (const Scene& s : kScenes) {
+            for (const svp::tools::MiddleburyScene& s : svp::tools::kMiddlebury) {
                 if (dump.scene && std::string(dump.scene) != s.name) continue;
-                const fs::path mb = ref / "middlebury" / s.name;
-                inputs.push_back({&s, std::string(s.name) + " Middlebury resized",
-                                  to640(svp::read_grey((mb / s.left).string()), cv::INTER_LINEAR),
-                                  to640(svp::read_grey((mb / s.right).string()), cv::INTER_LINEAR)});
-                if (s.fpga_left && dump.scene) {
+                const svp::tools::ProtocolInput p =
+                    svp::tools::paper_protocol(ref / "middlebury" / s.name, s, cv::Size(640, 480));
+                inputs.push_back({std::string(s.name) + " Middlebury resized", p.left, p.right, p.gt, p.gt_scale});
+                const FpgaInputs fpi = fpga_inputs(s.name);
+                if (fpi.left && dump.scene) {
                     const fs::path fi = ref / "fpga" / "inputs";
-                    inputs.push_back({&s, std::string("fpga/inputs/") + s.fpga_left,
-                                      svp::read_grey((fi / s.fpga_left).string()),
-                                      svp::read_grey((fi / s.fpga_right).string())});
+                    inputs.push_back({std::string("fpga/inputs/") + fpi.left, svp::read_grey((fi / fpi.left).string()),
+                                      svp::read_grey((fi / fpi.right).string()), p.gt, p.gt_scale});
                 }
             }
 
@@ -186,12 +175,9 @@ int main(int argc, char** argv) {
             doc << "| input | model | eq % | +-1 % | model RMSE | model >5 px % | FPGA RMSE | FPGA >5 px % |\n"
                    "|---|---|---:|---:|---:|---:|---:|---:|\n";
             for (const Input& in : inputs) {
-                const Scene& s = *in.s;
-                const fs::path mb = ref / "middlebury" / s.name;
-                const cv::Mat g0 = svp::read_unchanged((mb / s.gt).string());
-                const cv::Mat gt = to640(g0, cv::INTER_NEAREST);
+                const cv::Mat& gt = in.gt;
                 svp::EvalOptions eo;
-                eo.gt_scale = double(s.gt_div) * g0.cols / 640.0;
+                eo.gt_scale = in.gt_scale;
                 eo.thresholds = {5.0};
                 const svp::EvalResult ef = svp::evaluate(fpga, gt, eo);
                 // An unrecorded scene: the SPEC row only, to identify it.
