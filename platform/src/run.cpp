@@ -41,7 +41,10 @@ class Staging {
         fs::path p = fs::absolute(out);
         if (fs::exists(p) && !fs::is_directory(p)) throw Error(out + ": exists and is not a folder");
         const fs::path parent = p.parent_path();
-        if (!fs::is_directory(parent)) throw Error(out + ": parent folder " + parent.string() + " does not exist");
+        // SPEC 12a: a run creates missing parent folders (`make run` writes out/run on a fresh clone)
+        std::error_code ec;
+        fs::create_directories(parent, ec);
+        if (!fs::is_directory(parent)) throw Error(out + ": cannot create the parent folder " + parent.string());
         dir_ = parent / ("." + p.filename().string() + ".partial-" + std::to_string(getpid()));
         fs::remove_all(dir_);
         fs::create_directory(dir_);
