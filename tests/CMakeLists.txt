@@ -12,3 +12,6 @@ add_subdirectory(sweep)
 add_subdirectory(hwh)
 # output folders: missing parents created, stale files never kept
 add_test(NAME cli_out_folders COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/out_folders.sh $<TARGET_FILE:stereo-vp>)
+# issue 11 reproducers: every input refused in one line, exit 2, nothing left, bounded time/memory
+add_test(NAME hardening_refusals COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hardening/refusals.sh $<TARGET_FILE:stereo-vp>)
+set_tests_properties(hardening_refusals PROPERTIES ENVIRONMENT "SVP_SHARED_DIR=${SVP_SHARED_DIR}" TIMEOUT 600)

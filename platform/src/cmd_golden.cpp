@@ -38,7 +38,7 @@ void add_golden_commands(CLI::App& app) {
         cmd->add_option("--right", *right, "right image")->required();
         cmd->add_option("--set", *sets, "KEY=VALUE (sgm.disparities, sgm.window, sgm.p1, sgm.p2, sgm.blocks)");
         cmd->add_option("--out", *out, "disparity PNG/PGM")->required();
-        cmd->add_option("--threads", *threads, "worker threads for the sections (0 = all cores)");
+        cmd->add_option("--threads", *threads, "worker threads for the sections (0 = all cores)")->check(CLI::Range(0, 256));
         cmd->callback([=] {
             const cv::Mat l = read_grey(*left), r = read_grey(*right);
             if (l.size() != r.size())
@@ -80,11 +80,16 @@ void add_golden_commands(CLI::App& app) {
         cmd->callback([=] {
             EvalOptions o = *opt;
             const cv::Mat d = read_unchanged(*disp), g = read_unchanged(*gt);
+            if (d.depth() != CV_8U)
+                throw Error(*disp + ": a disparity map is 8-bit (SPEC 1); this one has " + std::to_string(8 * d.elemSize1()) +
+                            "-bit values");
             if (!mask->empty()) {
                 o.mask = read_unchanged(*mask);
                 if (o.mask.depth() != CV_8U) throw Error(*mask + ": mask must be 8-bit");
             }
             const EvalResult r = evaluate(d, g, o);
+            if (r.pixels == 0)
+                throw Error(*gt + ": no pixel has known ground truth (value > 0) inside the mask at x >= --x-min");
             if (*json) {
                 std::printf("{\"pixels\": %ld, \"rmse\": %.4f, \"invalid\": %ld", r.pixels, r.rmse, r.invalid);
                 for (size_t i = 0; i < o.thresholds.size(); ++i)

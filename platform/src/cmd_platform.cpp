@@ -16,7 +16,15 @@ void add_platform_commands(CLI::App& app) {
         keys->callback([] {
             for (const KeySpec& k : key_registry()) {
                 std::string range;
-                if (k.kind == KeySpec::Int || k.kind == KeySpec::Real) {
+                const bool address = k.kind == KeySpec::Int && k.max >= 0x10000000;  // bases and strides: hex
+                if (k.kind == KeySpec::Int && !k.choices.empty()) {
+                    for (const auto& c : k.choices) range += (range.empty() ? "" : "|") + c;
+                } else if (k.kind == KeySpec::Int) {
+                    char b[64];
+                    if (address) std::snprintf(b, sizeof b, "[0x%llX, 0x%llX]", (unsigned long long)k.min, (unsigned long long)k.max);
+                    else std::snprintf(b, sizeof b, "[%lld, %lld]", (long long)k.min, (long long)k.max);
+                    range = b;
+                } else if (k.kind == KeySpec::Real) {
                     char b[64];
                     std::snprintf(b, sizeof b, "[%g, %g]", k.min, k.max);
                     range = b;
@@ -38,7 +46,8 @@ void add_platform_commands(CLI::App& app) {
     cmd->add_option("--right", req->right, "right input image (or pattern)");
     cmd->add_option("--video", req->video, "side-by-side stereo video (left half | right half)");
     cmd->add_option("--calib", req->calib, "OpenCV stereo calibration: the inputs are raw, the remaps rectify");
-    cmd->add_option("--frames", req->frames, "disparity frames to produce (firmware.frames)");
+    cmd->add_option("--frames", req->frames, "disparity frames to produce (firmware.frames, 1..100000)")
+        ->check(CLI::Range(1, 100000));
     cmd->add_option("--out", req->out, "output folder (report.json, disparity_NNNN.png, vga.png)");
     cmd->add_option("--vcd", req->vcd, "write a VCD waveform");
     cmd->add_option("--timeline", req->timeline, "write a Chrome/Perfetto trace-event JSON");

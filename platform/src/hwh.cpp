@@ -11,6 +11,7 @@
 #include <libxml/parser.h>
 #include <libxml/tree.h>
 #include "svp/golden/error.h"
+#include "svp/golden/input_limits.h"
 
 namespace fs = std::filesystem;
 
@@ -88,13 +89,19 @@ double number(const std::string& path, const std::string& what, const std::strin
 }
 
 Doc parse(const std::string& path) {
-    std::error_code ec;
-    if (!fs::is_regular_file(path, ec)) throw Error(path + ": no such platform file");
-    if (!std::ifstream(path).good()) throw Error(path + ": cannot read the platform file");
+    const std::string text = read_text_file(path, limits::kHwhFileBytes, "platform file");
+    // A Vivado handoff has no DTD. One with entities could expand a few kB
+    // into gigabytes (issue 11: one 100 kB entity referenced 20,000 times ran
+    // > 150 s at 1 GB), so any DOCTYPE is refused before libxml2 sees it.
+    if (text.find("<!DOCTYPE") != std::string::npos || text.find("<!ENTITY") != std::string::npos)
+        throw Error(path + ": has a DOCTYPE/ENTITY declaration; a Vivado hardware handoff has none");
     static const bool init = (xmlInitParser(), true);
     (void)init;
     xmlResetLastError();
-    xmlDocPtr d = xmlReadFile(path.c_str(), nullptr, XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING);
+    // no network, no entity substitution, no DTD loading; libxml2's default
+    // depth limit (256) holds because XML_PARSE_HUGE is not given
+    xmlDocPtr d = xmlReadMemory(text.data(), int(text.size()), path.c_str(), nullptr,
+                                XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING);
     if (!d) {
         const xmlError* e = xmlGetLastError();
         std::string why = e && e->message ? one_line(e->message) : "parse error";
@@ -103,6 +110,14 @@ Doc parse(const std::string& path) {
                     ": " + why + ")");
     }
     return Doc(d, xmlFreeDoc);
+}
+
+// A clock frequency from the file: present means it must be a positive number
+// (issue 11: CLKFREQUENCY 0 or -1 was ignored and the default clock used).
+double frequency(const std::string& path, const std::string& what, const std::string& text, double scale) {
+    const double v = number(path, what, text);
+    if (!(v > 0)) throw Error(path + ": " + what + " = '" + text + "' is not a positive frequency");
+    return v / scale;
 }
 
 // The VLNV's name field ("xilinx.com:hls:remap_hls:1.0" -> "remap_hls").
@@ -132,7 +147,7 @@ bool irq_connected(const xmlNode* module) {
 double ap_clk_mhz(const std::string& path, const xmlNode* module) {
     for (const xmlNode* p : grand(module, "PORTS", "PORT"))
         if (attr(p, "NAME") == "ap_clk" && !attr(p, "CLKFREQUENCY").empty())
-            return number(path, attr(module, "INSTANCE") + " ap_clk CLKFREQUENCY", attr(p, "CLKFREQUENCY")) / 1e6;
+            return frequency(path, attr(module, "INSTANCE") + " ap_clk CLKFREQUENCY", attr(p, "CLKFREQUENCY"), 1e6);
     return 0;
 }
 
@@ -243,7 +258,7 @@ HwhDesign read_hwh(const std::string& path) {
     // CPU: the frequency Vivado achieved, else the one requested
     std::string which;
     std::string v = first_param({"PCW_ACT_APU_PERIPHERAL_FREQMHZ", "PCW_APU_PERIPHERAL_FREQMHZ"}, which);
-    if (!v.empty()) keys.push_back({"ps.cpu_mhz", num(number(path, which, v))});
+    if (!v.empty()) keys.push_back({"ps.cpu_mhz", num(frequency(path, which, v, 1))});
 
     // DDR: "16 Bit" -> 16; DDR is double data rate, MT/s = 2 x the clock
     v = param("PCW_UIPARAM_DDR_BUS_WIDTH");
@@ -252,7 +267,7 @@ HwhDesign read_hwh(const std::string& path) {
         keys.push_back({"ddr.bus_bits", num(number(path, "PCW_UIPARAM_DDR_BUS_WIDTH", bits))});
     }
     v = param("PCW_UIPARAM_DDR_FREQ_MHZ");
-    if (!v.empty()) keys.push_back({"ddr.mt_s", num(2 * number(path, "PCW_UIPARAM_DDR_FREQ_MHZ", v))});
+    if (!v.empty()) keys.push_back({"ddr.mt_s", num(2 * frequency(path, "PCW_UIPARAM_DDR_FREQ_MHZ", v, 1))});
     if (param("PCW_USE_S_AXI_HP0") == "1" && !param("C_S_AXI_HP0_DATA_WIDTH").empty())
         keys.push_back({"hp0.data_bits", num(number(path, "C_S_AXI_HP0_DATA_WIDTH", param("C_S_AXI_HP0_DATA_WIDTH")))});
 
@@ -278,10 +293,10 @@ HwhDesign read_hwh(const std::string& path) {
     if (pl <= 0)
         for (const xmlNode* port : grand(ps7, "PORTS", "PORT"))
             if (attr(port, "NAME") == "FCLK_CLK0" && !attr(port, "CLKFREQUENCY").empty())
-                pl = number(path, "FCLK_CLK0 CLKFREQUENCY", attr(port, "CLKFREQUENCY")) / 1e6;
+                pl = frequency(path, "FCLK_CLK0 CLKFREQUENCY", attr(port, "CLKFREQUENCY"), 1e6);
     if (pl <= 0) {
         v = first_param({"PCW_ACT_FPGA0_PERIPHERAL_FREQMHZ", "PCW_FPGA0_PERIPHERAL_FREQMHZ"}, which);
-        if (!v.empty()) pl = number(path, which, v);
+        if (!v.empty()) pl = frequency(path, which, v, 1);
     }
     if (pl > 0) keys.push_back({"pl.clock_mhz", num(pl)});
 

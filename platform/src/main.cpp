@@ -4,6 +4,8 @@
 #include <exception>
 #include <systemc>
 #include "commands.h"
+#include <opencv2/core/utils/logger.hpp>
+#include "signals.h"
 #include "svp/golden/error.h"
 
 // Simulation warnings as one line each on stderr (errors become exceptions
@@ -18,19 +20,42 @@ static void report_handler(const sc_core::sc_report& r, const sc_core::sc_action
 int main(int argc, char** argv) {
     setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 0);
     sc_core::sc_report_handler::set_handler(report_handler);
+    // OpenCV's own log lines would make a second line on stderr; its errors
+    // reach the user through the exceptions the loaders turn into messages.
+    cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+    svp::install_stop_handlers();
     CLI::App app{"stereo-vp: virtual platform of the single-storage SGM stereo SoC"};
     app.require_subcommand(1);
     svp::cli::add_golden_commands(app);
     svp::cli::add_platform_commands(app);
     try {
         app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
+    } catch (const CLI::Success& e) {  // --help
         return app.exit(e);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::RuntimeError& e) {  // a command's own exit code (regress: 1 = differences)
+        return e.get_exit_code();
+    } catch (const CLI::ParseError& e) {
+        // bad usage: one line, exit 2 (SPEC 12a), like every other bad input
+        std::string msg = e.what();
+        for (char& c : msg)
+            if (c == '\n') c = ' ';
+        std::fprintf(stderr, "stereo-vp: error: %s (see stereo-vp --help)\n", msg.c_str());
+        return 2;
+    } catch (const svp::Interrupted& e) {
+        std::fprintf(stderr, "stereo-vp: %s\n", e.what());
+        return e.code();
     } catch (const svp::Error& e) {
         std::fprintf(stderr, "stereo-vp: error: %s\n", e.what());
         return 2;
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "stereo-vp: error: %s\n", e.what());
+        std::string msg = e.what();
+        for (char& c : msg)
+            if (c == '\n') c = ' ';
+        std::fprintf(stderr, "stereo-vp: error: %s\n", msg.c_str());
         return 1;
     }
     return 0;

@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 #include "svp/golden/config.h"
 #include "svp/golden/error.h"
+#include "svp/golden/input_limits.h"
 
 namespace svp {
 
@@ -20,14 +21,14 @@ const std::vector<KeySpec>& key_registry() {
         {"ps.gp_read_ns", K::Real, "200", 0, 10000, {}, "CPU register read over M_AXI_GP0 (published ~200 ns)"},
         {"ps.gp_write_ns", K::Real, "60", 0, 10000, {}, "CPU posted register write (published ~60 ns)"},
         {"pl.clock_mhz", K::Real, "100", 1, 500, {}, "FCLK0, the PL clock of every accelerator"},
-        {"ddr.bus_bits", K::Int, "32", 8, 64, {}, "DDR DQ width (Zedboard 32, PYNQ-Z1 16)"},
+        {"ddr.bus_bits", K::Int, "32", 16, 32, {"16", "32"}, "DDR DQ width: the Zynq-7000 PS DDR controller is 16 or 32 bit (UG585 ch. 10; Zedboard 32, PYNQ-Z1 16)"},
         {"ddr.mt_s", K::Real, "1066", 100, 4000, {}, "DDR transfers per second / 1e6 (DDR3-1066)"},
         {"ddr.read_latency_ns", K::Real, "200", 0, 100000, {}, "idle read latency from an HP port"},
         {"ddr.write_latency_ns", K::Real, "80", 0, 5000, {}, "write response latency"},
         {"ddr.load_latency_ns", K::Real, "0", 0, 5000, {}, "extra read latency from CPU load (up to ~650 => ~85 PL cycles)"},
         {"ddr.burst_efficiency", K::Real, "0.9", 0.05, 1, {}, "bus efficiency of long sequential bursts"},
         {"ddr.single_efficiency", K::Real, "0.75", 0.05, 1, {}, "bus efficiency of scattered single accesses"},
-        {"hp0.data_bits", K::Int, "64", 32, 128, {}, "S_AXI_HP0 data width"},
+        {"hp0.data_bits", K::Int, "64", 32, 64, {"32", "64"}, "S_AXI_HP0 data width: 32 or 64 bit (UG585 ch. 5)"},
         {"smartconnect.latency_cycles", K::Real, "12", 0, 1000, {}, "SmartConnect request+response pipeline, PL cycles"},
         {"remap.count", K::Int, "2", 0, 2, {}, "remap_hls instances (2, or 0 for a rectified camera)"},
         {"remap.base", K::Int, "0x43C00000", 0x40000000, 0x7FFF0000, {}, "remap_hls_0 base on M_AXI_GP0"},
@@ -102,6 +103,15 @@ void PlatformConfig::set(const std::string& key, const std::string& value, const
             if (n < k->min || n > k->max)
                 throw Error(what + " = " + value + " is out of range [" + std::to_string(int64_t(k->min)) + ", " +
                             std::to_string(int64_t(k->max)) + "]");
+            if (!k->choices.empty()) {
+                bool ok = false;
+                std::string all;
+                for (const auto& c : k->choices) {
+                    ok |= std::stod(c) == n;
+                    all += (all.empty() ? "" : ", ") + c;
+                }
+                if (!ok) throw Error(what + " = " + value + " is not one of " + all);
+            }
             break;
         }
         case KeySpec::Real: {
@@ -134,12 +144,41 @@ void PlatformConfig::set(const std::string& key, const std::string& value, const
     origin_[key] = origin;
 }
 
-static void flatten(const YAML::Node& n, const std::string& prefix, std::vector<std::pair<std::string, std::string>>& out,
-                    const std::string& file) {
+namespace {
+
+// Walks the parsed tree once: bounded depth (an alias that refers to its own
+// node makes yaml-cpp's graph cyclic) and bounded node count (aliases share
+// nodes, so a few hundred bytes can stand for billions: "billion laughs"),
+// and no key twice in one map (yaml-cpp keeps both; the last would win).
+void check_tree(const YAML::Node& n, const std::string& path, const std::string& where, int depth, size_t& nodes) {
+    if (depth > limits::kNestingDepth)
+        throw Error(path + ": " + (where.empty() ? "the document" : "'" + where + "'") + " is nested deeper than " +
+                    std::to_string(limits::kNestingDepth) + " levels (an alias that refers to itself?)");
+    if (++nodes > 16 * limits::kYamlKeys)
+        throw Error(path + ": more than " + std::to_string(16 * limits::kYamlKeys) +
+                    " values (aliases expanding without bound?)");
     if (n.IsMap()) {
-        for (const auto& kv : n) flatten(kv.second, prefix.empty() ? kv.first.as<std::string>() : prefix + "." + kv.first.as<std::string>(), out, file);
+        std::vector<std::string> seen;
+        for (const auto& kv : n) {
+            const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : "?";
+            if (!kv.first.IsScalar()) throw Error(path + ": a key under '" + where + "' is not a plain name");
+            const std::string full = where.empty() ? k : where + "." + k;
+            for (const std::string& o : seen)
+                if (o == k) throw Error(path + ": duplicate key '" + full + "'");
+            seen.push_back(k);
+            check_tree(kv.second, path, full, depth + 1, nodes);
+        }
+    } else if (n.IsSequence()) {
+        for (const auto& v : n) check_tree(v, path, where, depth + 1, nodes);
+    }
+}
+
+void flatten(const YAML::Node& n, const std::string& prefix, std::vector<std::pair<std::string, std::string>>& out,
+             const std::string& file) {
+    if (n.IsMap()) {
+        for (const auto& kv : n) flatten(kv.second, prefix.empty() ? kv.first.Scalar() : prefix + "." + kv.first.Scalar(), out, file);
     } else if (n.IsScalar()) {
-        out.push_back({prefix, n.as<std::string>()});
+        out.push_back({prefix, n.Scalar()});
     } else if (n.IsNull()) {
         return;
     } else {
@@ -147,18 +186,33 @@ static void flatten(const YAML::Node& n, const std::string& prefix, std::vector<
     }
 }
 
+}  // namespace
+
+YAML::Node load_yaml_file(const std::string& path, const std::string& what) {
+    const std::string text = read_text_file(path, limits::kPlatformFileBytes, what);
+    check_nesting(text, path);
+    std::vector<YAML::Node> docs;
+    try {
+        docs = YAML::LoadAll(text);
+    } catch (const YAML::Exception& e) {
+        throw Error(path + ": not valid YAML (line " + std::to_string(e.mark.line + 1) + ": " + e.msg + ")");
+    }
+    if (docs.size() > 1)
+        throw Error(path + ": holds " + std::to_string(docs.size()) + " YAML documents; a " + what + " is one document");
+    YAML::Node root = docs.empty() ? YAML::Node() : docs[0];
+    size_t nodes = 0;
+    check_tree(root, path, "", 0, nodes);
+    return root;
+}
+
 PlatformConfig PlatformConfig::load(const std::string& path, const std::vector<std::string>& sets) {
     PlatformConfig c = defaults();
     if (!path.empty()) {
-        if (!std::filesystem::is_regular_file(path)) throw Error(path + ": no such platform file");
-        YAML::Node root;
-        try {
-            root = YAML::LoadFile(path);
-        } catch (const YAML::Exception& e) {
-            throw Error(path + ": not valid YAML (line " + std::to_string(e.mark.line + 1) + ")");
-        }
+        const YAML::Node root = load_yaml_file(path, "platform file");
+        if (!root.IsMap() && !root.IsNull()) throw Error(path + ": a platform file is a map of keys (see stereo-vp keys)");
         std::vector<std::pair<std::string, std::string>> kv;
         flatten(root, "", kv, path);
+        if (kv.size() > limits::kYamlKeys) throw Error(path + ": more than " + std::to_string(limits::kYamlKeys) + " keys");
         for (const auto& [k, v] : kv) c.set(k, v, path);
         c.source_ = path;
     }

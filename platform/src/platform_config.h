@@ -7,6 +7,7 @@
 #include <map>
 #include <string>
 #include <vector>
+#include <yaml-cpp/yaml.h>
 
 namespace svp {
 
@@ -47,6 +48,11 @@ class PlatformConfig {
 // The golden-model parameters of a platform (image size, sgm.*).
 struct SgmConfig;
 SgmConfig sgm_config_of(const PlatformConfig& cfg);
+
+// A YAML file the tool reads (platform, scenario, timing reference): size and
+// nesting checked before parsing, one document, no key twice in a map, aliases
+// bounded. Throws svp::Error "<path>: ..." in one line.
+YAML::Node load_yaml_file(const std::string& path, const std::string& what);
 
 // Parses "0x43C00000", "1024", "1.5e3"; throws svp::Error naming `what`.
 double parse_number(const std::string& text, const std::string& what);

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cerrno>
+#include <csignal>
 #include <cstring>
 #include <fcntl.h>
 #include <filesystem>
@@ -20,7 +22,10 @@
 #include <opencv2/imgproc.hpp>
 #include <openssl/evp.h>
 #include <yaml-cpp/yaml.h>
+#include "svp/golden/config.h"
 #include "svp/golden/error.h"
+#include "platform_config.h"
+#include "signals.h"
 
 #ifndef SVP_SHARED_DIR
 #define SVP_SHARED_DIR "../shared"
@@ -78,25 +83,25 @@ Scenario load_scenario(const fs::path& dir, const fs::path& shared) {
     s.dir = dir;
     s.name = dir.filename().string();
     const fs::path file = dir / "scenario.yml";
-    YAML::Node y;
-    try {
-        y = YAML::LoadFile(file.string());
-    } catch (const YAML::Exception& e) {
-        throw Error(file.string() + ": " + e.what());
-    }
+    const YAML::Node y = load_yaml_file(file.string(), "scenario file");
     if (!y.IsMap()) throw Error(file.string() + ": not a map of run arguments");
     for (const auto& kv : y) {
         const std::string k = kv.first.as<std::string>();
         if (k != "platform" && k != "sets" && k != "left" && k != "right" && k != "calib" && k != "frames" &&
             k != "description")
             throw Error(file.string() + ": unknown key '" + k + "' (platform, sets, left, right, calib, frames, description)");
+        if (k != "sets" && !kv.second.IsScalar()) throw Error(file.string() + ": " + k + " must be a single value");
     }
     auto path_arg = [&](const char* key, const char* opt) {
         if (!y[key]) return;
         bool from_shared = false;
         const fs::path p = resolve(y[key].as<std::string>(), dir, shared, &from_shared);
-        if (!fs::exists(p) && s.skip.empty())
-            s.skip = (from_shared ? "shared input missing: " : "input missing: ") + p.string();
+        // only inputs from shared/ may be absent (a machine without the reference
+        // data skips those scenarios); the scenario's own files must be there
+        if (!fs::exists(p)) {
+            if (!from_shared) throw Error(file.string() + ": " + key + " " + p.string() + " does not exist");
+            if (s.skip.empty()) s.skip = "shared input missing: " + p.string();
+        }
         s.args.push_back(opt);
         s.args.push_back(p.string());
     };
@@ -104,16 +109,29 @@ Scenario load_scenario(const fs::path& dir, const fs::path& shared) {
     if (y["sets"]) {
         if (!y["sets"].IsSequence()) throw Error(file.string() + ": sets: expected a list of KEY=VALUE");
         for (const auto& v : y["sets"]) {
+            if (!v.IsScalar()) throw Error(file.string() + ": sets: expected a list of KEY=VALUE");
+            const std::string kv = v.Scalar();
+            const auto eq = kv.find('=');
+            if (eq == std::string::npos || eq == 0) throw Error(file.string() + ": sets: '" + kv + "' is not KEY=VALUE");
+            if (!find_key(kv.substr(0, eq))) throw Error(file.string() + ": sets: unknown key '" + kv.substr(0, eq) + "'");
             s.args.push_back("--set");
-            s.args.push_back(v.as<std::string>());
+            s.args.push_back(kv);
         }
     }
     path_arg("left", "--left");
     path_arg("right", "--right");
     path_arg("calib", "--calib");
     if (y["frames"]) {
+        const std::string f = y["frames"].Scalar();
+        int n = 0;
+        try {
+            n = parse_int(f, file.string() + ": frames");
+        } catch (const Error&) {
+            throw Error(file.string() + ": frames = '" + f + "' is not a whole number");
+        }
+        if (n < 1 || n > 100000) throw Error(file.string() + ": frames = " + f + " is out of range [1, 100000]");
         s.args.push_back("--frames");
-        s.args.push_back(std::to_string(y["frames"].as<int>()));
+        s.args.push_back(std::to_string(n));
     }
     return s;
 }
@@ -298,7 +316,7 @@ std::map<std::string, Metric> load_timing(const fs::path& p) {
     std::map<std::string, Metric> m;
     if (!fs::is_regular_file(p)) return m;
     try {
-        const YAML::Node y = YAML::LoadFile(p.string());
+        const YAML::Node y = load_yaml_file(p.string(), "timing reference");
         for (const auto& kv : y) {
             Metric x;
             x.key = kv.first.as<std::string>();
@@ -332,7 +350,7 @@ std::vector<Frame> load_expected(const fs::path& p) {
     std::vector<Frame> v;
     if (!fs::is_regular_file(p)) return v;
     try {
-        const YAML::Node y = YAML::LoadFile(p.string());
+        const YAML::Node y = load_yaml_file(p.string(), "frame reference");
         for (const auto& f : y["frames"]) {
             Frame x;
             x.file = f["file"].as<std::string>();
@@ -538,9 +556,25 @@ int run_regress(const RegressOptions& opt) {
     std::map<pid_t, std::pair<size_t, Child>> running;
     size_t next = 0;
     const size_t jobs = size_t(std::max(1, opt.jobs));
+    // SIGINT/SIGTERM: stop the children (each removes its own staging), wait
+    // for them, remove their work folders, and leave the references untouched.
+    auto stop_all = [&] {
+        for (auto& [pid, rc] : running) kill(pid, SIGTERM);
+        for (auto& [pid, rc] : running) {
+            int st = 0;
+            while (waitpid(pid, &st, 0) < 0 && errno == EINTR) {
+            }
+            std::error_code ec;
+            fs::remove_all(rc.second.work, ec);
+        }
+        running.clear();
+        throw_if_stopped();
+    };
     auto wait_one = [&] {
         int status = 0;
         const pid_t pid = waitpid(-1, &status, 0);
+        if (stop_signal()) stop_all();
+        if (pid < 0) return;
         const auto it = running.find(pid);
         if (it == running.end()) return;
         const size_t i = it->second.first;
@@ -557,6 +591,7 @@ int run_regress(const RegressOptions& opt) {
             continue;
         }
         while (running.size() >= jobs) wait_one();
+        if (stop_signal()) stop_all();
         Child c = start_run(scenarios[next], exe);
         running[c.pid] = {next, c};
     }

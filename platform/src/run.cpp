@@ -4,15 +4,20 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
 #include <unistd.h>
 #include <opencv2/imgcodecs.hpp>
 #include "hwh.h"
 #include "report.h"
 #include "resources.h"
+#include "signals.h"
 #include "soc.h"
 #include "svp/golden/error.h"
 #include "svp/golden/image_io.h"
 #include "svp/golden/scene.h"
+#include "camera/frame_source.h"
 #include "svp/vp/timeline.h"
 
 namespace fs = std::filesystem;
@@ -33,57 +38,114 @@ PlatformConfig load_platform(const std::string& path, const std::vector<std::str
 namespace {
 
 // Output folder written all-or-nothing: files go to a hidden staging folder
-// that is moved into place only when the run succeeded.
+// that replaces --out only when the run succeeded, so --out holds this run's
+// files and nothing else (no frame of an earlier, longer run), and a failed or
+// interrupted run leaves it as it was. A folder that holds anything but an
+// earlier run (no report.json) is refused rather than replaced.
 class Staging {
   public:
     explicit Staging(const std::string& out) : out_(out) {
         if (out.empty()) return;
-        fs::path p = fs::absolute(out);
-        if (fs::exists(p) && !fs::is_directory(p)) throw Error(out + ": exists and is not a folder");
-        const fs::path parent = p.parent_path();
-        // SPEC 12a: a run creates missing parent folders (`make run` writes out/run on a fresh clone)
+        const fs::path p = fs::absolute(out).lexically_normal();
+        target_ = p.filename().empty() ? p.parent_path() : p;
         std::error_code ec;
+        if (fs::exists(target_, ec)) {
+            if (!fs::is_directory(target_, ec)) throw Error(out + ": exists and is not a folder");
+            if (!fs::is_empty(target_, ec) && !fs::is_regular_file(target_ / "report.json", ec))
+                throw Error(out + ": is a folder with other files (no report.json of an earlier run); give a new or empty folder");
+        }
+        const fs::path parent = target_.parent_path();
+        // SPEC 12a: a run creates missing parent folders (`make run` writes out/run on a fresh clone)
         fs::create_directories(parent, ec);
         if (!fs::is_directory(parent)) throw Error(out + ": cannot create the parent folder " + parent.string());
-        dir_ = parent / ("." + p.filename().string() + ".partial-" + std::to_string(getpid()));
-        fs::remove_all(dir_);
-        fs::create_directory(dir_);
+        dir_ = parent / ("." + target_.filename().string() + ".partial-" + std::to_string(getpid()));
+        fs::remove_all(dir_, ec);
+        if (!fs::create_directory(dir_, ec)) throw Error(out + ": cannot write in " + parent.string() + " (" + ec.message() + ")");
     }
     ~Staging() {
-        if (!dir_.empty()) fs::remove_all(dir_);
+        std::error_code ec;
+        if (!dir_.empty()) fs::remove_all(dir_, ec);
     }
     std::string path(const std::string& name) const { return (dir_ / name).string(); }
     bool active() const { return !dir_.empty(); }
     void commit() {
         if (dir_.empty()) return;
-        fs::create_directories(out_);
-        for (const auto& e : fs::directory_iterator(dir_)) fs::rename(e.path(), fs::path(out_) / e.path().filename());
-        fs::remove_all(dir_);
+        std::error_code ec;
+        const fs::path old = target_.parent_path() / ("." + target_.filename().string() + ".old-" + std::to_string(getpid()));
+        const bool had = fs::exists(target_, ec);
+        if (had) {
+            fs::rename(target_, old, ec);
+            if (ec) throw Error(out_ + ": cannot replace the earlier run (" + ec.message() + ")");
+        }
+        fs::rename(dir_, target_, ec);
+        if (ec) {
+            if (had) fs::rename(old, target_, ec);
+            throw Error(out_ + ": cannot move the run into place (" + ec.message() + ")");
+        }
         dir_.clear();
+        if (had) fs::remove_all(old, ec);
     }
 
   private:
     std::string out_;
-    fs::path dir_;
+    fs::path target_, dir_;
 };
+
+// A temporary file removed however the scope ends (error, stop signal).
+class TempFile {
+  public:
+    explicit TempFile(const std::string& stem) {
+        std::string t = (fs::temp_directory_path() / (stem + "XXXXXX")).string();
+        const int fd = mkstemp(t.data());
+        if (fd < 0) throw Error("cannot create a temporary file in " + fs::temp_directory_path().string());
+        close(fd);
+        path_ = t;
+    }
+    ~TempFile() {
+        std::error_code ec;
+        fs::remove(path_, ec);
+    }
+    const std::string& path() const { return path_; }
+
+  private:
+    std::string path_;
+};
+
+// Can a file be created at `p` (checked by creating and removing it)? The
+// message names the user's path, not the hidden name.
+void check_writable(const std::string& p, const std::string& shown, const std::string& what) {
+    const int fd = ::open(p.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+    if (fd < 0) throw Error(shown + ": cannot write the " + what + " (" + std::strerror(errno) + ")");
+    close(fd);
+    ::unlink(p.c_str());
+}
 
 // --vcd / --timeline: each written under a hidden name next to its target
 // and renamed into place by commit(), so a failed run leaves neither behind.
 // Made after the Soc (the VCD refers to its signals) and destroyed before it.
 class TraceOutputs {
   public:
+    // Before anything is read or simulated: both targets can be written.
+    static void check_targets(const RunRequest& req) {
+        if (!req.vcd.empty()) {
+            const std::string v = vcd_name(req.vcd);
+            check_writable(hidden(v) + ".vcd", v, "VCD");
+        }
+        if (!req.timeline.empty()) check_writable(hidden(req.timeline), req.timeline, "timeline");
+    }
     TraceOutputs(const RunRequest& req, Soc& soc) : soc_(soc) {
         // both targets checked before anything is created
         std::string base;
         if (!req.vcd.empty()) {
-            const std::string v = req.vcd;
-            vcd_ = v.size() >= 4 && v.compare(v.size() - 4, 4, ".vcd") == 0 ? v : v + ".vcd";
+            vcd_ = vcd_name(req.vcd);
             base = hidden(vcd_);  // SystemC appends ".vcd"
         }
         if (!req.timeline.empty()) {
             timeline_ = req.timeline;
             timeline_tmp_ = hidden(timeline_);
         }
+        if (!req.vcd.empty()) check_writable(base + ".vcd", vcd_, "VCD");
+        if (!req.timeline.empty()) check_writable(timeline_tmp_, timeline_, "timeline");
         if (!req.vcd.empty()) {
             vcd_tmp_ = base + ".vcd";
             tf_ = sc_core::sc_create_vcd_trace_file(base.c_str());
@@ -121,7 +183,9 @@ class TraceOutputs {
     }
     // After the simulation: closes the VCD, adds the frame marks and writes the timeline (still hidden).
     void finish() {
+        const bool had_vcd = tf_ != nullptr;
         close();
+        if (had_vcd) check_vcd_complete();
         if (!tl_) return;
         const std::string fr = "frames";
         int i = 0;
@@ -131,7 +195,11 @@ class TraceOutputs {
         for (const DisparityFrame& f : soc_.frames()) tl_->instant(fr, "disparity", "disparity " + std::to_string(i++) + " done", f.done);
         for (const ScanoutEvent& e : soc_.vga->scanouts())
             tl_->instant(fr, "vga", "scanout of camera frame " + std::to_string(e.tag.seq), e.time);
-        tl_->write(timeline_tmp_);
+        try {
+            tl_->write(timeline_tmp_);
+        } catch (const Error& e) {
+            throw Error(timeline_ + ": cannot write the timeline (disk full?)");
+        }
     }
     void commit() {
         if (!vcd_tmp_.empty()) fs::rename(vcd_tmp_, vcd_);
@@ -141,11 +209,30 @@ class TraceOutputs {
     }
 
   private:
+    static std::string vcd_name(const std::string& v) {
+        return v.size() >= 4 && v.compare(v.size() - 4, 4, ".vcd") == 0 ? v : v + ".vcd";
+    }
     static std::string hidden(const std::string& target) {
         const fs::path p = fs::absolute(target);
         if (fs::is_directory(p)) throw Error(target + ": is a folder");
         if (!fs::is_directory(p.parent_path())) throw Error(target + ": parent folder " + p.parent_path().string() + " does not exist");
         return (p.parent_path() / ("." + p.filename().string() + ".partial-" + std::to_string(getpid()))).string();
+    }
+    // SystemC writes the VCD through stdio without checking a write: a full
+    // disk would leave a truncated file and exit 0. Its last line is the
+    // closing timestamp (the simulated time now, in the file's ps), so a file
+    // that does not end with it was cut short.
+    void check_vcd_complete() const {
+        const std::string want = "#" + std::to_string(uint64_t(sc_core::sc_time_stamp().to_seconds() * 1e12 + 0.5)) + "\n";
+        std::ifstream f(vcd_tmp_, std::ios::binary | std::ios::ate);
+        const std::streamoff size = f ? std::streamoff(f.tellg()) : 0;
+        std::string tail(size_t(std::min<std::streamoff>(size, std::streamoff(want.size()) + 1)), '\0');
+        if (f && size >= std::streamoff(tail.size())) {
+            f.seekg(size - std::streamoff(tail.size()));
+            f.read(tail.data(), std::streamsize(tail.size()));
+        }
+        if (!f || tail.size() <= want.size() || tail.compare(1, want.size(), want) != 0 || tail[0] != '\n')
+            throw Error(vcd_ + ": the VCD could not be written completely (disk full?)");
     }
     void close() {
         if (tf_) sc_core::sc_close_vcd_trace_file(tf_);
@@ -162,6 +249,8 @@ class TraceOutputs {
 }  // namespace
 
 nlohmann::json run_platform(const RunRequest& req) {
+    if (req.frames < 0 || req.frames > 100000)
+        throw Error("--frames " + std::to_string(req.frames) + " is out of range [1, 100000]");
     std::vector<std::string> sets = req.sets;
     if (!req.vcd.empty()) sets.insert(sets.begin(), "vga.trace_lines=true");  // hsync in the VCD; an explicit --set wins
     if (req.frames > 0) sets.push_back("firmware.frames=" + std::to_string(req.frames));
@@ -170,19 +259,42 @@ nlohmann::json run_platform(const RunRequest& req) {
     const bool have_inputs = !req.left.empty() || !req.right.empty() || !req.video.empty();
     if (req.video.empty() && have_inputs && (req.left.empty() || req.right.empty()))
         throw Error("--left and --right go together");
+    const bool sequence = have_inputs && req.video.empty() && (is_sequence_pattern(req.left) || is_sequence_pattern(req.right));
     if (have_inputs && req.calib.empty()) {
         // a rectified pair: the camera delivers rectified frames, no remap
         sets.insert(sets.begin(), "camera.mode=rectified");
         sets.insert(sets.begin(), "remap.count=0");
     }
     PlatformConfig cfg = load_platform(req.platform, sets);
+    // Everything that needs no input is checked before any input is read or
+    // made (issue 11: a 4096x4096 design that does not fit was refused only
+    // after 19 s and 735 MB of scene generation).
+    try {
+        check_platform(cfg);
+    } catch (const Error& e) {
+        // the capacity check is the last one check_platform makes: every
+        // other check has passed when it is the one that threw
+        if (!req.ignore_capacity || std::string(e.what()).rfind("the design does not fit the device: ", 0) != 0) throw;
+    }
+    const int w = int(cfg.integer("image.width")), h = int(cfg.integer("image.height"));
+    if (!have_inputs) {
+        // the built-in scene's own limits, named by the platform keys that set them
+        const int d = int(cfg.integer("sgm.disparities"));
+        if (d < 10)
+            throw Error("sgm.disparities = " + std::to_string(d) +
+                        ": the built-in scene needs at least 10 (its disparities start at 8); give --left/--right for fewer");
+        if (w < 64 || h < 64)
+            throw Error("image.width x image.height = " + std::to_string(w) + "x" + std::to_string(h) +
+                        ": the built-in scene needs at least 64x64; give --left/--right for smaller frames");
+    }
     Staging stage(req.out);
+    TraceOutputs::check_targets(req);
+    throw_if_stopped();
 
     RunInputs in;
-    const int w = int(cfg.integer("image.width")), h = int(cfg.integer("image.height"));
     if (!req.video.empty()) {
         in.source = make_video_source(req.video);
-    } else if (have_inputs && req.left.find('%') != std::string::npos) {
+    } else if (sequence) {
         in.source = make_sequence_source(req.left, req.right);
     } else if (have_inputs) {
         in.source = make_pair_source({{req.left, req.right}});
@@ -198,19 +310,20 @@ nlohmann::json run_platform(const RunRequest& req) {
             write_image(stage.path("builtin_gt_x256.png"), gt16);
         }
         if (cfg.text("camera.mode") == "raw") {
-            const std::string calib = stage.active() ? stage.path("builtin_calibration.yml")
-                                                     : (fs::temp_directory_path() / ("svp_calib_" + std::to_string(getpid()) + ".yml")).string();
+            std::unique_ptr<TempFile> tmp;
+            if (!stage.active()) tmp = std::make_unique<TempFile>("svp_calib_");
+            const std::string calib = stage.active() ? stage.path("builtin_calibration.yml") : tmp->path();
             RawScene raw = make_raw_scene(scene, calib);
             in.source = make_memory_source({{raw.left_raw, raw.right_raw}}, "built-in scene (raw, distorted)");
             const StereoMaps maps = maps_from_calibration(calib);
             in.left_map = maps.left;
             in.right_map = maps.right;
             in.have_maps = true;
-            if (!stage.active()) fs::remove(calib);
         } else {
             in.source = make_memory_source({{scene.left, scene.right}}, "built-in scene (rectified)");
         }
     }
+    throw_if_stopped();
     if (!req.calib.empty()) {
         const StereoMaps maps = maps_from_calibration(req.calib);
         in.left_map = maps.left;
@@ -224,13 +337,6 @@ nlohmann::json run_platform(const RunRequest& req) {
     if (in.have_maps && (in.left_map.width() != w || in.left_map.height() != h))
         throw Error("rectification maps are " + std::to_string(in.left_map.width()) + "x" +
                     std::to_string(in.left_map.height()) + " but the platform is " + std::to_string(w) + "x" + std::to_string(h));
-    try {
-        check_platform(cfg);
-    } catch (const Error& e) {
-        // the capacity check is the last one check_platform makes: every
-        // other check has passed when it is the one that threw
-        if (!req.ignore_capacity || std::string(e.what()).rfind("the design does not fit the device: ", 0) != 0) throw;
-    }
     const Resources res = estimate_resources(cfg);
 
     // What the remap hardware sees: the maps decoded back from their DDR words.
@@ -244,6 +350,14 @@ nlohmann::json run_platform(const RunRequest& req) {
 
     const auto t0 = std::chrono::steady_clock::now();
     Soc soc("soc", cfg, std::move(in));
+    if (stage.active() && req.write_images) {
+        // each frame written as it completes: nothing per frame is kept in memory
+        soc.on_frame = [&stage](size_t i, const cv::Mat& image) {
+            char n[64];
+            std::snprintf(n, sizeof n, "disparity_%04zu.png", i);
+            write_image(stage.path(n), image);
+        };
+    }
     TraceOutputs traces(req, soc);
     try {
         soc.simulate(sc_core::sc_time(3600, sc_core::SC_SEC));
@@ -263,12 +377,6 @@ nlohmann::json run_platform(const RunRequest& req) {
 
     if (stage.active()) {
         if (req.write_images) {
-            int i = 0;
-            for (const DisparityFrame& f : soc.frames()) {
-                char n[64];
-                std::snprintf(n, sizeof n, "disparity_%04d.png", i++);
-                write_image(stage.path(n), f.image);
-            }
             write_image(stage.path("vga.png"), soc.vga->screen());
             write_image(stage.path("camera_left_0000.png"), first.first);
             write_image(stage.path("camera_right_0000.png"), first.second);
@@ -286,8 +394,10 @@ nlohmann::json run_platform(const RunRequest& req) {
             trace += l;
         }
         write_text(stage.path("register_trace.txt"), trace);
+        throw_if_stopped();
         stage.commit();
     }
+    throw_if_stopped();
     traces.commit();
     return report;
 }

@@ -2,6 +2,7 @@
 
 #include <cstring>
 #include "resources.h"
+#include "signals.h"
 #include "svp/golden/error.h"
 #include "svp/golden/sgm.h"
 
@@ -148,13 +149,15 @@ Soc::Soc(sc_core::sc_module_name name, const PlatformConfig& cfg, RunInputs in)
                                        &sgms.back()->ctrl.interrupt));
         sgms.back()->on_done = [this](int blk, uint64_t out, uint64_t run) {
             const RowRange rows = section_rows(sgm_cfg_.height, sgm_cfg_.blocks, blk);
-            while (frames_.size() <= run)
-                frames_.push_back({sc_core::SC_ZERO_TIME, cv::Mat(sgm_cfg_.height, sgm_cfg_.width, CV_8UC1, cv::Scalar(0)), {}});
+            while (frames_.size() <= run) frames_.push_back({sc_core::SC_ZERO_TIME, {}});
+            Pending& p = pending_[run];
+            if (p.image.empty()) p.image = cv::Mat(sgm_cfg_.height, sgm_cfg_.width, CV_8UC1, cv::Scalar(0));
             DisparityFrame& f = frames_[run];
             const size_t n = size_t(rows.size()) * sgm_cfg_.width;
-            if (out + n <= Ddr::kSize) std::memcpy(f.image.ptr<uint8_t>(rows.begin), ddr->data() + out, n);
+            if (out + n <= Ddr::kSize) std::memcpy(p.image.ptr<uint8_t>(rows.begin), ddr->data() + out, n);
             f.done = std::max(f.done, sc_core::sc_time_stamp());
             if (blk == 0) f.tag = provenance.lookup(out, n);
+            if (++p.blocks_done == sgm_cfg_.blocks) complete(run);
         };
     }
     VgaTiming vt;
@@ -203,6 +206,20 @@ Soc::Soc(sc_core::sc_module_name name, const PlatformConfig& cfg, RunInputs in)
 
 Soc::~Soc() = default;
 
+void Soc::complete(uint64_t run) {
+    // frames complete in order (each block runs its frames in order), so every
+    // earlier open frame is flushed first
+    while (!pending_.empty() && pending_.begin()->first <= run) {
+        auto it = pending_.begin();
+        if (on_frame) on_frame(size_t(it->first), it->second.image);
+        pending_.erase(it);
+    }
+}
+
+void Soc::flush_frames() {
+    if (!pending_.empty()) complete(pending_.rbegin()->first);
+}
+
 void Soc::simulate(const sc_time& limit) {
     sc_core::sc_spawn(
         [this] {
@@ -215,7 +232,16 @@ void Soc::simulate(const sc_time& limit) {
         "stopper");
     // the kernel's own "stopped by user" info would land in --json output
     sc_core::sc_report_handler::set_actions("/OSCI/SystemC", sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
-    sc_core::sc_start(limit);
+    // In steps of simulated time, so a stop signal (SIGINT/SIGTERM) is seen
+    // within ~a millisecond of wall time; stepping changes no event order.
+    const sc_time step(1, sc_core::SC_MS);
+    while (sc_core::sc_get_status() != sc_core::SC_STOPPED && sc_core::sc_time_stamp() < limit &&
+           (sc_core::sc_time_stamp() == sc_core::SC_ZERO_TIME || sc_core::sc_pending_activity())) {
+        const sc_time left = limit - sc_core::sc_time_stamp();
+        sc_core::sc_start(left < step ? left : step);
+        throw_if_stopped();
+    }
+    flush_frames();
 }
 
 }  // namespace svp

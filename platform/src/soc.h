@@ -3,6 +3,8 @@
 // M_AXI_GP0 register decoder, the PL accelerators and the SmartConnect into
 // S_AXI_HP0. Nothing here is board-specific: counts, addresses, clocks and
 // timing all come from the description.
+#include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -30,10 +32,11 @@ struct RunInputs {
     FixedMap left_map, right_map;  // used when camera.mode = raw
 };
 
-// A completed disparity frame as the SGM blocks left it in DDR.
+// A completed disparity frame: when the last block wrote its section, and
+// which camera frame it shows. The pixels go to Soc::on_frame (streamed, not
+// kept: memory stays flat over long runs, issue 11).
 struct DisparityFrame {
     sc_core::sc_time done;
-    cv::Mat image;
     FrameTag tag;
 };
 
@@ -60,6 +63,10 @@ class Soc : public sc_core::sc_module {
     std::unique_ptr<VgaScanout> vga;
 
     const std::vector<DisparityFrame>& frames() const { return frames_; }
+    // Called with each disparity frame as it left DDR, in order, once every
+    // block has written its section (and, for frames still open when the
+    // simulation ends, by flush_frames()).
+    std::function<void(size_t index, const cv::Mat& image)> on_frame;
     uint64_t vga_base() const { return vga_base_; }
     XParameters xparameters() const { return xpar_; }
     AppConfig app_config() const { return app_; }
@@ -71,6 +78,13 @@ class Soc : public sc_core::sc_module {
     AppConfig app_;
     uint64_t vga_base_ = 0;
     std::vector<DisparityFrame> frames_;
+    struct Pending {
+        cv::Mat image;
+        int blocks_done = 0;
+    };
+    std::map<uint64_t, Pending> pending_;  // frames some blocks have not finished yet
+    void complete(uint64_t run);
+    void flush_frames();
 };
 
 // Checks that need no simulation (address map, device capacity); throws svp::Error.

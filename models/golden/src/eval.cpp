@@ -10,7 +10,16 @@ EvalResult evaluate(const cv::Mat& disparity, const cv::Mat& gt, const EvalOptio
         throw Error("disparity is " + std::to_string(disparity.cols) + "x" + std::to_string(disparity.rows) +
                     " but ground truth is " + std::to_string(gt.cols) + "x" + std::to_string(gt.rows));
     if (!opt.mask.empty() && opt.mask.size() != gt.size()) throw Error("mask size differs from ground truth");
-    if (opt.gt_scale <= 0) throw Error("--gt-scale must be positive");
+    if (!(opt.gt_scale > 0) || !std::isfinite(opt.gt_scale))
+        throw Error("--gt-scale " + cv::format("%g", opt.gt_scale) + " must be a positive number");
+    for (double t : opt.thresholds)
+        if (!(t >= 0) || !std::isfinite(t)) throw Error("--threshold " + cv::format("%g", t) + " must be a number >= 0");
+    if (opt.x_min < 0 || opt.x_min >= gt.cols)
+        throw Error("--x-min " + std::to_string(opt.x_min) + " is out of range [0, " + std::to_string(gt.cols - 1) + "]");
+    if (disparity.type() != CV_8UC1) throw Error("disparity must be 8-bit single-channel (SPEC 1)");
+    if (gt.channels() != 1 || (gt.depth() != CV_8U && gt.depth() != CV_16U && gt.depth() != CV_32F))
+        throw Error("ground truth must be one channel of 8 or 16 bits (or float)");
+    if (!opt.mask.empty() && opt.mask.type() != CV_8UC1) throw Error("mask must be 8-bit single-channel");
     cv::Mat d, g;
     disparity.convertTo(d, CV_64F);
     gt.convertTo(g, CV_64F, 1.0 / opt.gt_scale);

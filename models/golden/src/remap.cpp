@@ -1,11 +1,14 @@
 #include "svp/golden/remap.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 #include "svp/golden/error.h"
+#include "svp/golden/image_io.h"
+#include "svp/golden/input_limits.h"
 
 namespace svp {
 
@@ -42,15 +45,33 @@ FixedMap fixed_from_float(const cv::Mat& mapx, const cv::Mat& mapy) {
     return m;
 }
 
-// Checked before cv::FileStorage::open, which logs its own line to stderr for
-// a missing file (the command line promises one line naming the problem).
-static void check_readable(const std::string& path) {
-    if (!std::filesystem::is_regular_file(path)) throw Error(path + ": no such file");
-    if (!std::ifstream(path)) throw Error(path + ": cannot read file");
+// A FileStorage file (YAML, XML or JSON) opened from its text, after the
+// size and nesting checks (OpenCV's parsers recurse: 10^5 '[' overflowed the
+// stack, issue 11). Also avoids FileStorage::open's own stderr line for a
+// missing file: the command line promises one line naming the problem.
+static cv::FileStorage open_storage(const std::string& path, const std::string& what) {
+    const std::string text = read_text_file(path, limits::kFileStorageBytes, what);
+    check_nesting(text, path);
+    cv::FileStorage fs;
+    try {
+        if (!fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY))
+            throw Error(path + ": not a readable OpenCV FileStorage " + what);
+    } catch (const cv::Exception&) {
+        throw Error(path + ": not a readable OpenCV FileStorage " + what);
+    }
+    return fs;
+}
+
+static void check_map_size(const cv::Mat& m, const std::string& path) {
+    if (m.dims != 2 || m.cols > limits::kImageSide || m.rows > limits::kImageSide)
+        throw Error(path + ": map of " + std::to_string(m.cols) + "x" + std::to_string(m.rows) + " is larger than " +
+                    std::to_string(limits::kImageSide) + " a side");
 }
 
 static FixedMap from_pair(const cv::Mat& a, const cv::Mat& b, const std::string& path) {
     if (a.empty()) throw Error(path + ": no map1/rmap0 matrix");
+    check_map_size(a, path);
+    if (!b.empty()) check_map_size(b, path);
     FixedMap m;
     if (a.type() == CV_16SC2) {
         m.map1 = a;
@@ -58,7 +79,10 @@ static FixedMap from_pair(const cv::Mat& a, const cv::Mat& b, const std::string&
         else if (b.type() == CV_16UC1 && b.size() == a.size()) m.map2 = b;
         else throw Error(path + ": map2/rmap1 must be CV_16UC1 of the same size as map1");
     } else if (a.channels() == 1 && !b.empty() && b.size() == a.size() && b.type() == a.type()) {
-        if (a.depth() == CV_32F) return fixed_from_float(a, b);
+        if (a.depth() == CV_32F) {
+            if (!cv::checkRange(a) || !cv::checkRange(b)) throw Error(path + ": map holds NaN or infinite positions");
+            return fixed_from_float(a, b);
+        }
         if (a.depth() != CV_16U && a.depth() != CV_16S)
             throw Error(path + ": unsupported map element type");
         // Two integer maps (x, y) with no fractions, as in the ELP files.
@@ -68,6 +92,7 @@ static FixedMap from_pair(const cv::Mat& a, const cv::Mat& b, const std::string&
         cv::merge(std::vector<cv::Mat>{xs, ys}, m.map1);
         m.map2 = cv::Mat::zeros(a.size(), CV_16UC1);
     } else if (a.type() == CV_32FC2) {
+        if (!cv::checkRange(a)) throw Error(path + ": map holds NaN or infinite positions");
         return fixed_from_float(a);
     } else {
         throw Error(path + ": maps must be CV_16SC2 + CV_16UC1, two CV_32FC1 or two integer maps");
@@ -75,65 +100,146 @@ static FixedMap from_pair(const cv::Mat& a, const cv::Mat& b, const std::string&
     return m;
 }
 
-FixedMap load_map(const std::string& path) {
-    check_readable(path);
-    cv::FileStorage fs;
+// A matrix node, read only when it is one (FileNode >> Mat on a string or a
+// malformed node throws OpenCV's own text, naming no file).
+static cv::Mat read_matrix(const cv::FileStorage& fs, const char* key, const std::string& path) {
+    const cv::FileNode n = fs[key];
+    if (n.empty() || n.isNone()) return {};
+    if (!n.isMap()) throw Error(path + ": " + key + " is not a matrix");
+    cv::Mat m;
     try {
-        if (!fs.open(path, cv::FileStorage::READ)) throw Error(path + ": cannot open map file");
+        n >> m;
     } catch (const cv::Exception&) {
-        throw Error(path + ": not a readable OpenCV FileStorage file");
+        throw Error(path + ": " + key + " is not a well-formed matrix");
     }
+    return m;
+}
+
+FixedMap load_map(const std::string& path) {
+    cv::FileStorage fs = open_storage(path, "map file");
     cv::Mat a, b;
-    try {
-        if (!fs["map1"].empty()) {
-            fs["map1"] >> a;
-            fs["map2"] >> b;
-        } else {
-            fs["rmap0"] >> a;
-            fs["rmap1"] >> b;
-        }
-    } catch (const cv::Exception&) {
-        throw Error(path + ": malformed map matrices");
+    if (!fs["map1"].empty()) {
+        a = read_matrix(fs, "map1", path);
+        b = read_matrix(fs, "map2", path);
+    } else {
+        a = read_matrix(fs, "rmap0", path);
+        b = read_matrix(fs, "rmap1", path);
     }
     return from_pair(a, b, path);
 }
 
 void save_map(const std::string& path, const FixedMap& map) {
-    cv::FileStorage fs(path, cv::FileStorage::WRITE);
-    if (!fs.isOpened()) throw Error(path + ": cannot write map file");
-    fs << "map1" << map.map1 << "map2" << map.map2;
+    std::string text;
+    try {
+        cv::FileStorage fs(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
+        fs << "map1" << map.map1 << "map2" << map.map2;
+        text = fs.releaseAndGetString();
+    } catch (const cv::Exception&) {
+        throw Error(path + ": cannot write map file");
+    }
+    write_text(path, text);  // checked write, renamed into place
 }
 
 static cv::Mat read_mat(const cv::FileStorage& fs, const char* a, const char* b, const std::string& path) {
-    cv::Mat m;
-    if (!fs[a].empty()) fs[a] >> m;
-    else if (b && !fs[b].empty()) fs[b] >> m;
+    cv::Mat m = read_matrix(fs, a, path);
+    if (m.empty() && b) m = read_matrix(fs, b, path);
     if (m.empty()) throw Error(path + ": calibration has no " + a);
+    if (m.channels() != 1) throw Error(path + ": " + a + " must have one channel");
     m.convertTo(m, CV_64F);
+    // every entry a finite number of sane size: NaN, inf or 1e300 rectified
+    // every pixel from nowhere and gave an all-zero disparity (issue 11)
+    for (int i = 0; i < int(m.total()); ++i) {
+        const double v = m.at<double>(i);
+        if (!std::isfinite(v) || std::fabs(v) > 1e7)
+        {
+            char b[48];
+            std::snprintf(b, sizeof b, "%g", v);
+            throw Error(path + ": " + a + " holds " + b + " (not a finite value of sane size)");
+        }
+    }
     return m;
 }
 
+static int read_dimension(const cv::FileStorage& fs, const char* key, const std::string& path) {
+    const cv::FileNode n = fs[key];
+    if (n.empty() || n.isNone()) throw Error(path + ": calibration has no " + key);
+    if (!n.isInt()) throw Error(path + ": " + key + " is not a whole number");
+    const int v = int(n);
+    if (v < 16 || v > limits::kImageSide)
+        throw Error(path + ": " + key + " = " + std::to_string(v) + " is out of range [16, " +
+                    std::to_string(limits::kImageSide) + "]");
+    return v;
+}
+
+static void check_shape(const cv::Mat& m, const char* key, int rows, int cols, const std::string& path) {
+    if (m.rows != rows || m.cols != cols)
+        throw Error(path + ": " + key + " is " + std::to_string(m.rows) + "x" + std::to_string(m.cols) + ", expected " +
+                    std::to_string(rows) + "x" + std::to_string(cols));
+}
+
+static void check_camera(const cv::Mat& k, const char* key, const std::string& path, int w, int h) {
+    check_shape(k, key, 3, 3, path);
+    const double fx = k.at<double>(0, 0), fy = k.at<double>(1, 1), cx = k.at<double>(0, 2), cy = k.at<double>(1, 2);
+    if (fx <= 0 || fy <= 0)
+        throw Error(path + ": " + key + " has focal lengths fx = " + cv::format("%g", fx) + ", fy = " + cv::format("%g", fy) +
+                    " (must be positive)");
+    if (std::fabs(cx) > 4.0 * w || std::fabs(cy) > 4.0 * h)
+        throw Error(path + ": " + key + " principal point (" + cv::format("%g", cx) + ", " + cv::format("%g", cy) +
+                    ") is far outside the image");
+    if (k.at<double>(1, 0) != 0 || k.at<double>(2, 0) != 0 || k.at<double>(2, 1) != 0 || k.at<double>(2, 2) != 1)
+        throw Error(path + ": " + key + " is not a camera matrix (last row must be 0 0 1, [1][0] = 0)");
+}
+
+static void check_distortion(const cv::Mat& d, const char* key, const std::string& path) {
+    const int n = int(d.total());
+    if ((d.rows != 1 && d.cols != 1) || (n != 4 && n != 5 && n != 8 && n != 12 && n != 14))
+        throw Error(path + ": " + key + " must be a vector of 4, 5, 8, 12 or 14 coefficients");
+}
+
 StereoMaps maps_from_calibration(const std::string& path) {
-    check_readable(path);
-    cv::FileStorage fs;
-    try {
-        if (!fs.open(path, cv::FileStorage::READ)) throw Error(path + ": cannot open calibration file");
-    } catch (const cv::Exception&) {
-        throw Error(path + ": not a readable OpenCV FileStorage file");
-    }
-    int w = 0, h = 0;
-    fs["image_width"] >> w;
-    fs["image_height"] >> h;
-    if (w <= 0 || h <= 0) throw Error(path + ": calibration has no image_width/image_height");
+    cv::FileStorage fs = open_storage(path, "calibration file");
+    const int w = read_dimension(fs, "image_width", path), h = read_dimension(fs, "image_height", path);
     cv::Mat k1 = read_mat(fs, "M1", "K1", path), d1 = read_mat(fs, "D1", nullptr, path);
     cv::Mat k2 = read_mat(fs, "M2", "K2", path), d2 = read_mat(fs, "D2", nullptr, path);
     cv::Mat r = read_mat(fs, "R", nullptr, path), t = read_mat(fs, "T", nullptr, path);
+    check_camera(k1, "M1", path, w, h);
+    check_camera(k2, "M2", path, w, h);
+    check_distortion(d1, "D1", path);
+    check_distortion(d2, "D2", path);
+    if (r.total() == 3) {
+        cv::Mat rm;
+        cv::Rodrigues(r.reshape(1, 3), rm);
+        r = rm;
+    }
+    check_shape(r, "R", 3, 3, path);
+    if (cv::norm(r.t() * r, cv::Mat::eye(3, 3, CV_64F), cv::NORM_INF) > 1e-3 || cv::determinant(r) < 0)
+        throw Error(path + ": R is not a rotation (R^T R != I)");
+    if (t.total() != 3) throw Error(path + ": T must hold 3 values");
+    if (cv::norm(t) == 0) throw Error(path + ": T is zero (the cameras are at one place)");
     cv::Mat r1, r2, p1, p2, q;
     const cv::Size size(w, h);
-    cv::stereoRectify(k1, d1, k2, d2, size, r, t, r1, r2, p1, p2, q, cv::CALIB_ZERO_DISPARITY, 0, size);
     StereoMaps maps;
-    cv::initUndistortRectifyMap(k1, d1, r1, p1, size, CV_16SC2, maps.left.map1, maps.left.map2);
-    cv::initUndistortRectifyMap(k2, d2, r2, p2, size, CV_16SC2, maps.right.map1, maps.right.map2);
+    try {
+        cv::stereoRectify(k1, d1, k2, d2, size, r, t, r1, r2, p1, p2, q, cv::CALIB_ZERO_DISPARITY, 0, size);
+        if (!cv::checkRange(p1) || !cv::checkRange(p2) || !cv::checkRange(r1) || !cv::checkRange(r2))
+            throw Error(path + ": the calibration gives no finite rectification");
+        cv::initUndistortRectifyMap(k1, d1, r1, p1, size, CV_16SC2, maps.left.map1, maps.left.map2);
+        cv::initUndistortRectifyMap(k2, d2, r2, p2, size, CV_16SC2, maps.right.map1, maps.right.map2);
+    } catch (const cv::Exception& e) {
+        throw Error(path + ": OpenCV cannot rectify with this calibration (" + e.err + ")");
+    }
+    // A calibration that rectifies (almost) every pixel from outside the raw
+    // frame would give a black image and an all-zero disparity, exit 0.
+    for (const FixedMap* m : {&maps.left, &maps.right}) {
+        size_t inside = 0;
+        for (int y = 0; y < h; ++y) {
+            const cv::Vec2s* p = m->map1.ptr<cv::Vec2s>(y);
+            for (int x = 0; x < w; ++x) inside += p[x][0] >= 0 && p[x][0] < w && p[x][1] >= 0 && p[x][1] < h;
+        }
+        if (inside * 2 < size_t(w) * h)
+            throw Error(path + ": the " + std::string(m == &maps.left ? "left" : "right") + " rectification takes only " +
+                        std::to_string(100 * inside / (size_t(w) * h)) + " % of its pixels from inside the raw frame");
+    }
     return maps;
 }
 

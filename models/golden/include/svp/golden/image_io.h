@@ -3,6 +3,11 @@
 #include <opencv2/core.hpp>
 
 namespace svp {
+// Every read checks the file (size, format, width and height from its own
+// header, at most limits::kImageSide a side) before decoding, and decodes
+// with the decoders' own stderr chatter caught: one message, naming the file.
+// Width x height of an image file from its header alone (PNG, PNM, BMP, JPEG, TIFF).
+cv::Size image_size(const std::string& path);
 // Reads an image as 8-bit grey (IMREAD_GRAYSCALE); throws svp::Error naming the file.
 cv::Mat read_grey(const std::string& path);
 // Reads an 8- or 16-bit single-channel image unchanged (ground truth, masks).
@@ -12,4 +17,7 @@ cv::Mat read_unchanged(const std::string& path);
 void write_image(const std::string& path, const cv::Mat& img);
 // Same temp-and-rename write for text.
 void write_text(const std::string& path, const std::string& text);
+// Bytes to a temporary file renamed into place; every write and the close are
+// checked (a full disk or a file-size limit fails here, naming the path).
+void write_bytes(const std::string& path, const void* data, size_t size);
 }  // namespace svp

@@ -1,0 +1,194 @@
+#!/usr/bin/env bash
+# Issue 11 reproducers: every input the tool reads. The rule for each case: exit 2,
+# exactly one line on stderr naming the file or key and what is wrong, nothing
+# written, nothing left behind (work folder and TMPDIR unchanged), no signal, bounded
+# time (timeout) and memory (ulimit -v, unless SVP_TEST_NO_MEMLIMIT is set, as under
+# ASan which reserves terabytes of address space).
+#
+# usage: bash refusals.sh /path/to/stereo-vp [CASE-FILTER]
+set -u
+SVP=$(readlink -f "${1:?usage: refusals.sh STEREO_VP [FILTER]}")
+FILTER="${2:-}"
+T=$(mktemp -d)
+LOG=$(mktemp -d)
+trap 'rm -rf "$T" "$LOG"' EXIT
+cd "$T" || exit 2
+fail=0
+MEM_KB=${SVP_TEST_MEM_KB:-3000000}
+
+# the tool's temporary files go to $T/tmp (TMPDIR), so the snapshot sees them
+mkdir -p "$T/tmp"
+export TMPDIR="$T/tmp"
+snapshot() { (cd "$T" && find . -mindepth 1 | LC_ALL=C sort); }
+
+# refuse NAME WORD SECONDS -- CMD...: the case must be refused as above; stderr must contain WORD.
+refuse() {
+    local name="$1" word="$2" secs="$3"; shift 4
+    if [ -n "$FILTER" ] && [[ "$name" != *"$FILTER"* ]]; then return; fi
+    local before after rc lines
+    before=$(snapshot)
+    (
+        [ -z "${SVP_TEST_NO_MEMLIMIT:-}" ] && ulimit -v "$MEM_KB"
+        exec timeout -s KILL "$secs" "$@"
+    ) >"$LOG/stdout" 2>"$LOG/stderr"
+    rc=$?
+    lines=$(wc -l <"$LOG/stderr")
+    after=$(snapshot)
+    local why=""
+    [ $rc -eq 137 ] && why="killed after ${secs}s (hang or runaway)"
+    [ -z "$why" ] && [ $rc -ge 128 ] && why="signal $((rc - 128))"
+    [ -z "$why" ] && [ $rc -ne 2 ] && why="exit $rc, expected 2"
+    [ -z "$why" ] && [ "$lines" -ne 1 ] && why="$lines lines on stderr"
+    [ -z "$why" ] && ! grep -qiF -- "$word" "$LOG/stderr" && why="stderr does not name '$word'"
+    [ -z "$why" ] && [ "$before" != "$after" ] && why="left files behind: $(diff <(echo "$before") <(echo "$after") | grep '^>' | head -3 | tr '\n' ' ')"
+    if [ -n "$why" ]; then
+        echo "FAIL $name: $why: $(head -c 300 "$LOG/stderr" | tr '\n' '|')"
+        fail=1
+    else
+        echo "ok   $name: $(cat "$LOG/stderr")"
+    fi
+}
+
+# ------------------------------------------------------------------ inputs made here
+# a valid rectified pair from the built-in scene, and a calibration from `run`
+"$SVP" run --frames 1 --out "$T/base" >/dev/null 2>&1 || { echo "FAIL: cannot make the base run"; exit 1; }
+L="$T/base/camera_left_0000.png"
+G="$T/base/builtin_gt_x256.png"
+D="$T/base/disparity_0000.png"
+C="$T/base/builtin_calibration.yml"
+M="$T/base/remap_left_map.yml"
+mkdir -p in
+py() { python3 -c "$1"; }
+
+# ------------------------------------------------------------------ command line
+refuse cli-unknown-flag "--bogus" 10 -- "$SVP" run --bogus
+refuse cli-missing-value "--frames" 10 -- "$SVP" run --frames
+refuse cli-no-subcommand "subcommand" 10 -- "$SVP"
+refuse run-frames-0 "--frames" 10 -- "$SVP" run --frames 0 --out "$T/o"
+refuse run-frames-neg "--frames" 10 -- "$SVP" run --frames -1 --out "$T/o"
+refuse run-frames-huge "--frames" 10 -- "$SVP" run --frames 100001 --out "$T/o"
+
+# ------------------------------------------------------------------ printf patterns (format string)
+refuse pattern-%n "%n" 10 -- "$SVP" run --left '%n' --right '%n' --frames 1 --out "$T/o"
+refuse pattern-%s "%s" 10 -- "$SVP" run --left '%s%s%s%s' --right '%s%s%s%s' --frames 1 --out "$T/o"
+refuse pattern-two-ints "one integer" 10 -- "$SVP" run --left 'l_%d_%d.png' --right 'r_%d.png' --frames 1 --out "$T/o"
+refuse pattern-wide "width" 10 -- "$SVP" run --left 'l_%999999999d.png' --right 'r_%d.png' --frames 1 --out "$T/o"
+
+# ------------------------------------------------------------------ platform YAML
+printf 'sgm: &s {blocks: 5, a: *s}\n' >in/selfref.yml
+refuse yaml-self-alias "in/selfref.yml" 10 -- "$SVP" run --platform in/selfref.yml --out "$T/o"
+py "
+s='a: &a [1,1,1,1,1,1,1,1,1,1]\n'
+prev='a'
+for i in range(1,9):
+    n=chr(ord('a')+i); s+=n+': &'+n+' ['+','.join(['*'+prev]*10)+']\n'; prev=n
+s+='sgm:\n  blocks: *'+prev+'\n'
+open('in/laughs.yml','w').write(s)
+s='a0: &a0 {x: 1, y: 2}\n'
+for i in range(1,9):
+    s+='a%d: &a%d {'%(i,i)+', '.join('k%d: *a%d'%(j,i-1) for j in range(10))+'}\n'
+s+='sgm:\n  z: *a8\n'
+open('in/laughs-map.yml','w').write(s)
+open('in/deep.yml','w').write('sgm: '+'['*100000+'\n')
+open('in/deep-block.yml','w').write('sgm: '+'- '*200000+'1\n')
+"
+refuse yaml-billion-laughs "in/laughs.yml" 10 -- "$SVP" run --platform in/laughs.yml --out "$T/o"
+refuse yaml-billion-laughs-map "in/laughs-map.yml" 10 -- "$SVP" run --platform in/laughs-map.yml --out "$T/o"
+refuse yaml-deep-flow "in/deep.yml" 10 -- "$SVP" run --platform in/deep.yml --out "$T/o"
+refuse yaml-deep-block "in/deep-block.yml" 10 -- "$SVP" run --platform in/deep-block.yml --out "$T/o"
+printf 'sgm:\n  blocks: 5\n  blocks: 3\n' >in/dup.yml
+refuse yaml-duplicate-key "sgm.blocks" 10 -- "$SVP" run --platform in/dup.yml --out "$T/o"
+printf 'sgm:\n  blocks: 5\n---\nsgm:\n  blocks: 3\n' >in/twodocs.yml
+refuse yaml-second-document "document" 10 -- "$SVP" run --platform in/twodocs.yml --out "$T/o"
+head -c 3000000 /dev/zero | tr '\0' '#' >in/huge.yml
+refuse yaml-huge-file "in/huge.yml" 10 -- "$SVP" run --platform in/huge.yml --out "$T/o"
+refuse set-bus-bits-13 "ddr.bus_bits" 10 -- "$SVP" run --set ddr.bus_bits=13 --out "$T/o"
+refuse set-hp0-bits-48 "hp0.data_bits" 10 -- "$SVP" run --set hp0.data_bits=48 --out "$T/o"
+refuse set-disparities-1 "sgm.disparities" 10 -- "$SVP" run --set sgm.disparities=1 --out "$T/o"
+refuse set-huge-image "does not fit" 5 -- "$SVP" run --set image.width=4096 --set image.height=4096 --out "$T/o"
+refuse set-nan "sgm.p1" 10 -- "$SVP" run --set sgm.p1=nan --out "$T/o"
+
+# ------------------------------------------------------------------ .hwh
+py "
+ent='x'*100000
+refs='&e;'*20000
+open('in/entities.hwh','w').write('<?xml version=\"1.0\"?>\n<!DOCTYPE EDKSYSTEM [<!ENTITY e \"'+ent+'\">]>\n<EDKSYSTEM><SYSTEMINFO ARCH=\"zynq\" BOARD=\"'+refs+'\"/></EDKSYSTEM>\n')
+"
+refuse hwh-entity-bomb "in/entities.hwh" 20 -- "$SVP" run --platform in/entities.hwh --out "$T/o"
+if [ -f "${SVP_SHARED_DIR:-$(dirname "$SVP")/../../shared}/reference/board/pynq-z1-5sections.hwh" ]; then
+    H="${SVP_SHARED_DIR:-$(dirname "$SVP")/../../shared}/reference/board/pynq-z1-5sections.hwh"
+    for f in 0 -1 nan; do
+        sed "s/CLKFREQUENCY=\"100000000\"/CLKFREQUENCY=\"$f\"/g" "$H" >"in/clk$f.hwh"
+        refuse "hwh-clkfrequency-$f" "CLKFREQUENCY" 20 -- "$SVP" run --platform "in/clk$f.hwh" --out "$T/o"
+    done
+else
+    echo "skip hwh-clkfrequency: reference/board/pynq-z1-5sections.hwh absent"
+fi
+
+# ------------------------------------------------------------------ calibration / maps
+for v in nan inf 0 1e300; do
+    py "
+import re
+s=open('$C').read()
+# first matrix data of M1: replace its first number (fx) with the value
+i=s.index('M1'); j=s.index('data: [', i)+7
+k=j
+while s[k] in ' \n': k+=1
+e=k
+while s[e] not in ',]': e+=1
+s=s[:k]+'$v'+s[e:]
+open('in/calib_$v.yml','w').write(s)
+"
+    refuse "calib-M1-$v" "in/calib_$v.yml" 20 -- "$SVP" run --left "$L" --right "$L" --calib "in/calib_$v.yml" --frames 1 --out "$T/o"
+done
+py "
+s=open('$C').read()
+import re
+s=re.sub(r'image_width: *\d+','image_width: abc',s)
+open('in/calib_abc.yml','w').write(s)
+s=open('$C').read()
+s=re.sub(r'image_width: *\d+','image_width: 2000000000',s)
+open('in/calib_bigw.yml','w').write(s)
+open('in/calib_deep.yml','w').write('%YAML:1.0\n---\nimage_width: 640\nM1: '+'['*100000+'\n')
+open('in/map_deep.yml','w').write('%YAML:1.0\n---\nmap1: '+'['*100000+'\n')
+"
+refuse calib-width-abc "image_width" 20 -- "$SVP" run --left "$L" --right "$L" --calib in/calib_abc.yml --frames 1 --out "$T/o"
+refuse calib-width-huge "image_width" 20 -- "$SVP" run --left "$L" --right "$L" --calib in/calib_bigw.yml --frames 1 --out "$T/o"
+refuse calib-deep "in/calib_deep.yml" 20 -- "$SVP" run --left "$L" --right "$L" --calib in/calib_deep.yml --frames 1 --out "$T/o"
+refuse map-deep "in/map_deep.yml" 20 -- "$SVP" remap --in "$L" --map in/map_deep.yml --out "$T/o.png"
+
+# ------------------------------------------------------------------ images
+head -c 3000 "$D" >in/trunc.png
+refuse image-truncated-png "in/trunc.png" 10 -- "$SVP" match --left in/trunc.png --right in/trunc.png --out "$T/o.png"
+py "
+import struct,zlib
+def chunk(t,d): return struct.pack('>I',len(d))+t+d+struct.pack('>I',zlib.crc32(t+d)&0xffffffff)
+ihdr=struct.pack('>IIBBBBB',100000,100000,8,0,0,0,0)
+open('in/bomb.png','wb').write(b'\x89PNG\r\n\x1a\n'+chunk(b'IHDR',ihdr)+chunk(b'IDAT',zlib.compress(b'\0'*100001*50))+chunk(b'IEND',b''))
+open('in/big.pgm','wb').write(b'P5\n60000 60000\n255\n')
+"
+refuse image-png-bomb "in/bomb.png" 10 -- "$SVP" match --left in/bomb.png --right in/bomb.png --out "$T/o.png"
+refuse image-pgm-huge "in/big.pgm" 10 -- "$SVP" match --left in/big.pgm --right in/big.pgm --out "$T/o.png"
+
+# ------------------------------------------------------------------ eval
+refuse eval-gt-scale-nan "--gt-scale" 10 -- "$SVP" eval --disparity "$D" --gt "$G" --gt-scale nan
+refuse eval-gt-scale-0 "--gt-scale" 10 -- "$SVP" eval --disparity "$D" --gt "$G" --gt-scale 0
+refuse eval-threshold-neg "--threshold" 10 -- "$SVP" eval --disparity "$D" --gt "$G" --gt-scale 256 --threshold -1
+refuse eval-16bit-disparity "8-bit" 10 -- "$SVP" eval --disparity "$G" --gt "$G" --gt-scale 256
+refuse eval-x-min-neg "--x-min" 10 -- "$SVP" eval --disparity "$D" --gt "$G" --gt-scale 256 --x-min -5
+
+# ------------------------------------------------------------------ VCD / outputs
+refuse vcd-unwritable "w.vcd" 20 -- "$SVP" run --frames 1 --vcd /proc/self/w.vcd --out "$T/o"
+refuse timeline-unwritable "t.json" 20 -- "$SVP" run --frames 1 --timeline /proc/self/t.json --out "$T/o"
+mkdir -p notrun && echo keep >notrun/mine.txt
+refuse out-not-a-run "notrun" 20 -- "$SVP" run --frames 1 --out "$T/notrun"
+
+# ------------------------------------------------------------------ regress
+mkdir -p tr/s1 && printf 'platform: missing.yml\nframes: 1\n' >tr/s1/scenario.yml
+refuse regress-own-platform-missing "missing.yml" 20 -- "$SVP" regress "$T/tr"
+mkdir -p tr2/s1 && printf 'frames: 1\nframes: 2\n' >tr2/s1/scenario.yml
+refuse regress-duplicate-key "frames" 20 -- "$SVP" regress "$T/tr2"
+mkdir -p tr3/s1 && printf 'frames: 0\n' >tr3/s1/scenario.yml
+refuse regress-frames-0 "frames" 20 -- "$SVP" regress "$T/tr3"
+
+exit $fail
