@@ -15,3 +15,5 @@ add_test(NAME cli_out_folders COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/out_f
 # issue 11 reproducers: every input refused in one line, exit 2, nothing left, bounded time/memory
 add_test(NAME hardening_refusals COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hardening/refusals.sh $<TARGET_FILE:stereo-vp>)
 set_tests_properties(hardening_refusals PROPERTIES ENVIRONMENT "SVP_SHARED_DIR=${SVP_SHARED_DIR}" TIMEOUT 600)
+add_test(NAME hardening_outputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hardening/outputs.sh $<TARGET_FILE:stereo-vp> ${CMAKE_SOURCE_DIR}/traces)
+set_tests_properties(hardening_outputs PROPERTIES TIMEOUT 600)

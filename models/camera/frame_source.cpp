@@ -64,12 +64,20 @@ class VideoSource : public FrameSource {
   private:
     void open() {
         cap_.release();
-        if (!cap_.open(path_)) throw Error(path_ + ": not a readable video");
+        CaughtStderr caught;  // FFmpeg's own lines
+        const bool ok = cap_.open(path_);
+        const std::string why = caught.first_line();
+        if (!ok) throw Error(path_ + ": not a readable video" + (why.empty() ? "" : " (" + why + ")"));
         ended_ = false;
     }
     bool next() {
         cv::Mat f;
-        if (!cap_.read(f) || f.cols < 2) {
+        bool ok;
+        {
+            CaughtStderr caught;
+            ok = cap_.read(f);
+        }
+        if (!ok || f.cols < 2) {
             ended_ = true;
             return false;
         }

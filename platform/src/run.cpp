@@ -68,6 +68,27 @@ class Staging {
     }
     std::string path(const std::string& name) const { return (dir_ / name).string(); }
     bool active() const { return !dir_.empty(); }
+    // Writes into the staging folder; a failure names the file as the user
+    // will see it (--out/name), not the hidden staging path.
+    template <typename Write>
+    void write(const std::string& name, Write&& w) const {
+        try {
+            w(path(name));
+        } catch (const Interrupted&) {
+            throw;
+        } catch (const Error& e) {
+            std::string msg = e.what();
+            const std::string hidden = path(name);
+            if (msg.rfind(hidden, 0) == 0) msg = (fs::path(out_) / name).string() + msg.substr(hidden.size());
+            throw Error(msg);
+        }
+    }
+    void image(const std::string& name, const cv::Mat& m) const {
+        write(name, [&](const std::string& p) { write_image(p, m); });
+    }
+    void text(const std::string& name, const std::string& t) const {
+        write(name, [&](const std::string& p) { write_text(p, t); });
+    }
     void commit() {
         if (dir_.empty()) return;
         std::error_code ec;
@@ -307,7 +328,7 @@ nlohmann::json run_platform(const RunRequest& req) {
         if (stage.active()) {  // its exact ground truth, for `stereo-vp eval --gt-scale 256`
             cv::Mat gt16;
             scene.gt.convertTo(gt16, CV_16U, 256.0);
-            write_image(stage.path("builtin_gt_x256.png"), gt16);
+            stage.image("builtin_gt_x256.png", gt16);
         }
         if (cfg.text("camera.mode") == "raw") {
             std::unique_ptr<TempFile> tmp;
@@ -355,7 +376,7 @@ nlohmann::json run_platform(const RunRequest& req) {
         soc.on_frame = [&stage](size_t i, const cv::Mat& image) {
             char n[64];
             std::snprintf(n, sizeof n, "disparity_%04zu.png", i);
-            write_image(stage.path(n), image);
+            stage.image(n, image);
         };
     }
     TraceOutputs traces(req, soc);
@@ -377,15 +398,15 @@ nlohmann::json run_platform(const RunRequest& req) {
 
     if (stage.active()) {
         if (req.write_images) {
-            write_image(stage.path("vga.png"), soc.vga->screen());
-            write_image(stage.path("camera_left_0000.png"), first.first);
-            write_image(stage.path("camera_right_0000.png"), first.second);
+            stage.image("vga.png", soc.vga->screen());
+            stage.image("camera_left_0000.png", first.first);
+            stage.image("camera_right_0000.png", first.second);
             if (!seen_left.map1.empty()) {
-                save_map(stage.path("remap_left_map.yml"), seen_left);
-                save_map(stage.path("remap_right_map.yml"), seen_right);
+                stage.write("remap_left_map.yml", [&](const std::string& p) { save_map(p, seen_left); });
+                stage.write("remap_right_map.yml", [&](const std::string& p) { save_map(p, seen_right); });
             }
         }
-        write_text(stage.path("report.json"), report.dump(2) + "\n");
+        stage.text("report.json", report.dump(2) + "\n");
         std::string trace;  // firmware register accesses, one a line: time ns, R/W, address, value
         for (const RegAccess& a : soc.cpu->register_trace()) {
             char l[96];
@@ -393,7 +414,7 @@ nlohmann::json run_platform(const RunRequest& req) {
                           (unsigned long long)a.addr, unsigned(a.value));
             trace += l;
         }
-        write_text(stage.path("register_trace.txt"), trace);
+        stage.text("register_trace.txt", trace);
         throw_if_stopped();
         stage.commit();
     }

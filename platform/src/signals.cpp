@@ -33,6 +33,9 @@ void install_stop_handlers() {
     sa.sa_flags = 0;  // no SA_RESTART: a blocking wait returns EINTR and sees the flag
     sigaction(SIGINT, &sa, nullptr);
     sigaction(SIGTERM, &sa, nullptr);
+    // A file-size limit (ulimit -f) is a full disk to us: the write fails with
+    // EFBIG and is reported, instead of the default SIGXFSZ core dump.
+    std::signal(SIGXFSZ, SIG_IGN);
 }
 
 int stop_signal() { return g_signal; }

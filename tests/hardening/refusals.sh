@@ -170,6 +170,9 @@ open('in/big.pgm','wb').write(b'P5\n60000 60000\n255\n')
 refuse image-png-bomb "in/bomb.png" 10 -- "$SVP" match --left in/bomb.png --right in/bomb.png --out "$T/o.png"
 refuse image-pgm-huge "in/big.pgm" 10 -- "$SVP" match --left in/big.pgm --right in/big.pgm --out "$T/o.png"
 
+head -c 5000 /dev/urandom >in/junk.mp4
+refuse video-junk "in/junk.mp4" 20 -- "$SVP" run --video in/junk.mp4 --frames 1 --out "$T/o"
+
 # ------------------------------------------------------------------ eval
 refuse eval-gt-scale-nan "--gt-scale" 10 -- "$SVP" eval --disparity "$D" --gt "$G" --gt-scale nan
 refuse eval-gt-scale-0 "--gt-scale" 10 -- "$SVP" eval --disparity "$D" --gt "$G" --gt-scale 0

@@ -132,31 +132,15 @@ void check_size(const std::string& path, const std::vector<uint8_t>& head, int64
                     " is larger than the " + std::to_string(limits::kImageSide) + " pixels a side the tool reads");
 }
 
-// OpenCV's decoders (libpng, libjpeg) print their own complaints on stderr;
-// the command line promises one line, so stderr is caught while decoding and
-// the decoder's first line goes into our message.
-cv::Mat decode(const std::string& path, const std::vector<uint8_t>& bytes, int flags, std::string& why) {
-    std::fflush(stderr);
-    FILE* catcher = std::tmpfile();
-    const int saved = catcher ? dup(2) : -1;
-    if (saved >= 0) dup2(fileno(catcher), 2);
+cv::Mat decode(const std::vector<uint8_t>& bytes, int flags, std::string& why) {
+    CaughtStderr caught;
     cv::Mat m;
     try {
         m = cv::imdecode(bytes, flags);
     } catch (const cv::Exception& e) {
         why = e.err;
     }
-    if (saved >= 0) {
-        std::fflush(stderr);
-        dup2(saved, 2);
-        close(saved);
-        std::rewind(catcher);
-        char line[256] = {0};
-        if (why.empty() && std::fgets(line, sizeof line, catcher)) why = line;
-    }
-    if (catcher) std::fclose(catcher);
-    while (!why.empty() && (why.back() == '\n' || why.back() == '\r')) why.pop_back();
-    (void)path;
+    if (why.empty()) why = caught.first_line();
     return m;
 }
 
@@ -165,7 +149,7 @@ cv::Mat read(const std::string& path, int flags) {
     int64_t w, h;
     check_size(path, bytes, w, h);
     std::string why;
-    cv::Mat m = decode(path, bytes, flags, why);
+    cv::Mat m = decode(bytes, flags, why);
     if (m.empty()) throw Error(path + ": not a readable image" + (why.empty() ? "" : " (" + why + ")"));
     if (m.cols != w || m.rows != h)
         throw Error(path + ": decoded " + std::to_string(m.cols) + "x" + std::to_string(m.rows) + " but the header says " +
@@ -188,6 +172,39 @@ std::string lossless_extension(const std::string& path) {
 }
 
 }  // namespace
+
+// OpenCV's decoders (libpng, libjpeg, FFmpeg) print their own complaints on
+// stderr; the command line promises one line, so stderr goes to a temporary
+// file while they run and their first line can go into our message.
+CaughtStderr::CaughtStderr() {
+    std::fflush(stderr);
+    file_ = std::tmpfile();
+    saved_ = file_ ? dup(2) : -1;
+    if (saved_ >= 0) dup2(fileno(file_), 2);
+}
+
+std::string CaughtStderr::first_line() {
+    restore();
+    if (!file_) return "";
+    std::rewind(file_);
+    char line[256] = {0};
+    std::string s = std::fgets(line, sizeof line, file_) ? line : "";
+    while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.pop_back();
+    return s;
+}
+
+void CaughtStderr::restore() {
+    if (saved_ < 0) return;
+    std::fflush(stderr);
+    dup2(saved_, 2);
+    close(saved_);
+    saved_ = -1;
+}
+
+CaughtStderr::~CaughtStderr() {
+    restore();
+    if (file_) std::fclose(file_);
+}
 
 cv::Size image_size(const std::string& path) {
     const std::vector<uint8_t> head = read_bytes(path, 1u << 18, limits::kImageFileBytes);

@@ -9,6 +9,7 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 #include "svp/golden/error.h"
+#include "svp/golden/image_io.h"
 
 namespace svp {
 namespace {
@@ -357,16 +358,12 @@ RawScene make_raw_scene(const Scene& scene, const std::string& calib_path) {
     cv::Rodrigues(cv::Vec3d(0.0035, -0.0085, 0.0050), R);  // ~0.60 deg
     const cv::Mat T = (cv::Mat_<double>(3, 1) << -0.06, 0.002, 0.0);
     {
-        // Probe first so an unwritable path gives our one-line error, not OpenCV's log.
-        if (!std::ofstream(calib_path)) throw Error(calib_path + ": cannot write calibration file");
-        cv::FileStorage fs;
-        try {
-            fs.open(calib_path, cv::FileStorage::WRITE);
-        } catch (const cv::Exception&) {
-        }
-        if (!fs.isOpened()) throw Error(calib_path + ": cannot write calibration file");
+        // Written to memory, then by the checked writer (a full disk fails
+        // here, naming the file, rather than leaving a truncated calibration).
+        cv::FileStorage fs(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
         fs << "image_width" << W << "image_height" << H << "M1" << M1 << "D1" << D1 << "M2" << M2
            << "D2" << D2 << "R" << R << "T" << T;
+        write_text(calib_path, fs.releaseAndGetString());
     }
     // Exactly the call of maps_from_calibration (remap.cpp).
     cv::Mat R1, R2, P1, P2, Q;

@@ -2,7 +2,25 @@
 #include <string>
 #include <opencv2/core.hpp>
 
+#include <cstdio>
+
 namespace svp {
+// While alive, the process's stderr goes to a temporary file (third-party
+// decoders' chatter); first_line() restores stderr and returns what was said.
+class CaughtStderr {
+  public:
+    CaughtStderr();
+    ~CaughtStderr();
+    CaughtStderr(const CaughtStderr&) = delete;
+    CaughtStderr& operator=(const CaughtStderr&) = delete;
+    std::string first_line();
+
+  private:
+    void restore();
+    std::FILE* file_ = nullptr;
+    int saved_ = -1;
+};
+
 // Every read checks the file (size, format, width and height from its own
 // header, at most limits::kImageSide a side) before decoding, and decodes
 // with the decoders' own stderr chatter caught: one message, naming the file.
