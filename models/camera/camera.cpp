@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cstring>
 #include "svp/vp/axi.h"
-#include "svp/vp/regs.h"
 
 namespace svp {
 
@@ -18,64 +17,41 @@ Camera::Camera(sc_core::sc_module_name name, std::unique_ptr<FrameSource> source
       source_(std::move(source)),
       fps_(fps),
       usb_mb_s_(usb_mb_s),
-      provenance_(provenance) {
+      provenance_(provenance),
+      bank_(std::string(this->name()), camera_hw::SPAN),
+      ctrl_(bank_, "CTRL", camera_hw::CTRL, 0, Access::RW, 1),
+      seq_reg_(bank_, "SEQ", camera_hw::SEQ, 0, Access::RO),
+      slot_reg_(bank_, "SLOT", camera_hw::SLOT, 0, Access::RO),
+      irq_status_(bank_, "IRQ_STATUS", camera_hw::IRQ_STATUS, 0, Access::W1C, 1),
+      irq_enable_(bank_, "IRQ_ENABLE", camera_hw::IRQ_ENABLE, 0, Access::RW, 1),
+      nslots_(bank_, "NSLOTS", camera_hw::NSLOTS, 0, Access::RW),
+      hold_(bank_, "HOLD", camera_hw::HOLD, 0, Access::RW, (1u << camera_hw::MAX_SLOTS) - 1),
+      dropped_reg_(bank_, "DROPPED", camera_hw::DROPPED, 0, Access::RO) {
+    seq_reg_.on_read([this] { return seq_; });
+    slot_reg_.on_read([this] { return slot_; });
+    dropped_reg_.on_read([this] { return dropped_; });
+    ctrl_.on_write([this](uint32_t, uint32_t now, uint32_t) {
+        if (now & 1) started_.notify(sc_core::SC_ZERO_TIME);
+    });
+    nslots_.on_write([this](uint32_t, uint32_t now, uint32_t) {
+        if (now > uint32_t(camera_hw::MAX_SLOTS)) nslots_.set(camera_hw::MAX_SLOTS);
+    });
+    for (Register* r : {&irq_status_, &irq_enable_})
+        r->on_write([this](uint32_t, uint32_t, uint32_t) { irq.write(irq_status_ & irq_enable_); });
+    for (int i = 0; i < camera_hw::MAX_SLOTS; ++i) {
+        left_.push_back(std::make_unique<Register>(bank_, "SLOT_LEFT" + std::to_string(i),
+                                                   camera_hw::SLOT_LEFT + 8 * i, 0, Access::RW));
+        right_.push_back(std::make_unique<Register>(bank_, "SLOT_RIGHT" + std::to_string(i),
+                                                    camera_hw::SLOT_RIGHT + 8 * i, 0, Access::RW));
+    }
     s_axi.register_b_transport(this, &Camera::b_transport);
     s_axi.register_transport_dbg(this, &Camera::transport_dbg);
     SC_HAS_PROCESS(Camera);
     SC_THREAD(thread);
 }
 
-bool Camera::access(tlm::tlm_generic_payload& gp, bool side_effects) {
-    return reg_access(gp, [&](uint64_t off, bool wr, uint32_t& v) {
-        if (off == 0x00) {
-            if (!wr)
-                v = ctrl_;
-            else if (side_effects) {
-                ctrl_ = v & 1;
-                if (ctrl_) started_.notify(sc_core::SC_ZERO_TIME);
-            }
-        } else if (off == 0x04)
-            v = seq_;
-        else if (off == 0x08)
-            v = slot_;
-        else if (off == 0x0C) {
-            if (!wr)
-                v = irq_status_;
-            else if (side_effects)
-                irq_status_ &= ~v;
-        } else if (off == 0x10) {
-            if (!wr)
-                v = irq_enable_;
-            else if (side_effects)
-                irq_enable_ = v & 1;
-        } else if (off == 0x14) {
-            if (!wr)
-                v = nslots_;
-            else if (side_effects)
-                nslots_ = std::min<uint32_t>(v, 4);
-        } else if (off == 0x18) {
-            if (!wr)
-                v = hold_;
-            else if (side_effects)
-                hold_ = v & 0xF;
-        } else if (off == 0x1C) {
-            v = dropped_;
-        } else if (off >= 0x20 && off < 0x40) {
-            uint32_t* reg = ((off - 0x20) % 8 == 0 ? left_ : right_) + (off - 0x20) / 8;
-            if (!wr)
-                v = *reg;
-            else if (side_effects)
-                *reg = v;
-        } else if (off >= 0x1000) {
-            return false;
-        }
-        if (side_effects) irq.write(irq_status_ & irq_enable_);
-        return true;
-    });
-}
-
-void Camera::b_transport(tlm::tlm_generic_payload& gp, sc_time&) { access(gp, true); }
-unsigned Camera::transport_dbg(tlm::tlm_generic_payload& gp) { return access(gp, false) ? 4 : 0; }
+void Camera::b_transport(tlm::tlm_generic_payload& gp, sc_time&) { bank_.access(gp, true); }
+unsigned Camera::transport_dbg(tlm::tlm_generic_payload& gp) { return bank_.access(gp, false) ? 4 : 0; }
 
 void Camera::thread() {
     while (!ctrl_) wait(started_);
@@ -107,9 +83,10 @@ void Camera::thread() {
         // the frame arrives over USB at usb_mb_s and is written as it comes
         const sc_time transfer(bytes / (usb_mb_s_ * 1e6), sc_core::SC_SEC);
         sc_time dl = sc_core::SC_ZERO_TIME, dr = dl;
-        axi_transport(m_axi, name(), tlm::TLM_WRITE_COMMAND, left_[slot], l.data, bytes, dl, AxiPattern::burst, 0, 0,
+        const uint32_t left_at = *left_[slot], right_at = *right_[slot];
+        axi_transport(m_axi, name(), tlm::TLM_WRITE_COMMAND, left_at, l.data, bytes, dl, AxiPattern::burst, 0, 0,
                       transfer);
-        axi_transport(m_axi, name(), tlm::TLM_WRITE_COMMAND, right_[slot], r.data, bytes, dr, AxiPattern::burst, 0, 0,
+        axi_transport(m_axi, name(), tlm::TLM_WRITE_COMMAND, right_at, r.data, bytes, dr, AxiPattern::burst, 0, 0,
                       transfer);
         const sc_time d = std::max(dl, dr);
         wait(d);
@@ -118,10 +95,10 @@ void Camera::thread() {
         captured_.push_back(sc_core::sc_time_stamp());
         if (provenance_) {
             const FrameTag tag{int64_t(seq_), sc_core::sc_time_stamp()};
-            provenance_->tag(left_[slot], bytes, tag);
-            provenance_->tag(right_[slot], bytes, tag);
+            provenance_->tag(left_at, bytes, tag);
+            provenance_->tag(right_at, bytes, tag);
         }
-        irq_status_ |= 1;
+        irq_status_.set_bits(1);
         irq.write(irq_status_ & irq_enable_);
     }
 }

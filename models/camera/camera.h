@@ -2,12 +2,13 @@
 // Camera capture path (USB camera -> v4l2 -> DDR on the board), as one
 // device: every 1/fps it writes a left and a right frame into the next of
 // the slots the firmware gave it, through the PS DDR port, then publishes the
-// frame. Registers (PS peripheral, at USB0's address):
+// frame. Registers (PS peripheral, at USB0's address; offsets in
+// sw/drivers/camera_hw.h, shared with the driver):
 //   0x00 CTRL bit0 streaming; 0x04 SEQ frames completed (RO); 0x08 SLOT slot
 //   of the last one (RO); 0x0C IRQ_STATUS bit0 frame (W1C); 0x10 IRQ_ENABLE;
 //   0x14 NSLOTS; 0x18 HOLD slots the CPU holds (never written, as a dequeued
 //   v4l2 buffer); 0x1C DROPPED frames (all slots held);
-//   0x20 + 8i SLOT_LEFT[i], 0x24 + 8i SLOT_RIGHT[i] (i < 4).
+//   0x20 + 8i SLOT_LEFT[i], 0x24 + 8i SLOT_RIGHT[i] (i < 16).
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -16,6 +17,8 @@
 #include <tlm_utils/simple_initiator_socket.h>
 #include <tlm_utils/simple_target_socket.h>
 #include "camera/frame_source.h"
+#include "drivers/camera_hw.h"
+#include "svp/vp/regbank.h"
 #include "svp/vp/provenance.h"
 
 namespace svp {
@@ -38,15 +41,15 @@ class Camera : public sc_core::sc_module {
     void thread();
     void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
     unsigned transport_dbg(tlm::tlm_generic_payload& gp);
-    bool access(tlm::tlm_generic_payload& gp, bool side_effects);
 
     std::unique_ptr<FrameSource> source_;
     double fps_;
     double usb_mb_s_;
     Provenance* provenance_;
-    uint32_t ctrl_ = 0, irq_status_ = 0, irq_enable_ = 0, nslots_ = 0, slot_ = 0;
-    uint32_t seq_ = 0, hold_ = 0, dropped_ = 0, next_ = 0;
-    uint32_t left_[4] = {0, 0, 0, 0}, right_[4] = {0, 0, 0, 0};
+    uint32_t seq_ = 0, slot_ = 0, dropped_ = 0, next_ = 0;
+    RegisterBank bank_;
+    Register ctrl_, seq_reg_, slot_reg_, irq_status_, irq_enable_, nslots_, hold_, dropped_reg_;
+    std::vector<std::unique_ptr<Register>> left_, right_;  // SLOT_LEFT[i], SLOT_RIGHT[i]
     sc_core::sc_event started_;
     std::vector<sc_core::sc_time> captured_;
 };

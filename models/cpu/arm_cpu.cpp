@@ -15,8 +15,8 @@ ArmCpu* g_cpu = nullptr;  // the CPU whose thread runs the firmware
 
 ArmCpu* ArmCpu::current() { return g_cpu; }
 
-ArmCpu::ArmCpu(sc_core::sc_module_name name, const Clock& clock, const CpuTiming& timing, Gic& gic)
-    : sc_module(name), m_axi("m_axi"), clock_(clock), timing_(timing), gic_(gic) {
+ArmCpu::ArmCpu(sc_core::sc_module_name name, const Clock& clock, const CpuTiming& timing)
+    : sc_module(name), m_axi("m_axi"), irq("irq"), clock_(clock), timing_(timing) {
     SC_HAS_PROCESS(ArmCpu);
     SC_THREAD(run);
 }
@@ -79,10 +79,12 @@ void ArmCpu::sleep_us(double us) { wait(sc_time(us, sc_core::SC_US)); }
 
 uint64_t ArmCpu::time_us() const { return uint64_t(sc_core::sc_time_stamp().to_seconds() * 1e6); }
 
-void ArmCpu::irq_enable(int id) { write32(0xF8F01100 + 4 * (id / 32), 1u << (id % 32)); }
+void ArmCpu::irq_enable(int id) {
+    write32(xscugic_hw::DIST_BASEADDR + xscugic_hw::ENABLE_SET_OFFSET + 4 * (id / 32), 1u << (id % 32));
+}
 
 void ArmCpu::wait_for_interrupt() {
-    if (!gic_.pending_enabled()) wait(gic_.wake());
+    if (!irq.read()) wait(irq.posedge_event());
     wait(sc_time(timing_.wfi_wake_ns, SC_NS));
 }
 

@@ -3,7 +3,8 @@
 // It implements sw/bsp/bsp.h: register accesses over M_AXI_GP0 cost the
 // published figures (read ~200 ns round trip, posted write ~60 ns), memory
 // copies go to DDR through the PS port and are priced by the DDR model, WFI
-// waits for the GIC. The firmware cannot tell it is simulated.
+// waits for its interrupt line (nIRQ from the GIC). The firmware cannot tell
+// it is simulated.
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -12,7 +13,7 @@
 #include <systemc>
 #include <tlm>
 #include <tlm_utils/simple_initiator_socket.h>
-#include "intc/gic.h"
+#include "drivers/xscugic_hw.h"
 #include "svp/vp/clock.h"
 
 namespace svp {
@@ -36,8 +37,9 @@ struct RegAccess {
 class ArmCpu : public sc_core::sc_module {
   public:
     tlm_utils::simple_initiator_socket<ArmCpu> m_axi;
+    sc_core::sc_in<bool> irq;  // nIRQ (level, from the GIC)
 
-    ArmCpu(sc_core::sc_module_name name, const Clock& clock, const CpuTiming& timing, Gic& gic);
+    ArmCpu(sc_core::sc_module_name name, const Clock& clock, const CpuTiming& timing);
 
     void set_firmware(std::function<int()> entry) { firmware_ = std::move(entry); }
     void add_file(const std::string& name, std::vector<uint8_t> data) { files_[name] = std::move(data); }
@@ -67,7 +69,6 @@ class ArmCpu : public sc_core::sc_module {
 
     const Clock& clock_;
     CpuTiming timing_;
-    Gic& gic_;
     std::function<int()> firmware_;
     std::map<std::string, std::vector<uint8_t>> files_;
     std::vector<RegAccess> trace_;

@@ -1,13 +1,31 @@
 #include "intc/gic.h"
 
 #include <cstring>
-#include "svp/vp/regs.h"
+#include <string>
 
 namespace svp {
 
-Gic::Gic(sc_core::sc_module_name name) : sc_module(name), s_axi("s_axi") {
+using namespace xscugic_hw;
+
+Gic::Gic(sc_core::sc_module_name name) : sc_module(name), s_axi("s_axi"), nirq("nirq"), bank_(std::string(this->name()), SPAN) {
     s_axi.register_b_transport(this, &Gic::b_transport);
     s_axi.register_transport_dbg(this, &Gic::transport_dbg);
+    // A write to any distributor register re-evaluates nIRQ (a delta later).
+    auto changed = [this] { changed_.notify(sc_core::SC_ZERO_TIME); };
+    for (int w = 0; w < kIds / 32; ++w) {
+        const std::string n = std::to_string(w);
+        set_enable_.push_back(std::make_unique<Register>(bank_, "ICDISER" + n, ENABLE_SET_OFFSET + 4 * w, 0, Access::W1S));
+        Register& set = *set_enable_.back();
+        set.on_write([changed](uint32_t, uint32_t, uint32_t) { changed(); });
+        // one set of enable bits, seen through both registers
+        clear_enable_.push_back(std::make_unique<Register>(bank_, "ICDICER" + n, DISABLE_OFFSET + 4 * w, 0, Access::W1C));
+        clear_enable_.back()->on_read([&set] { return set.get(); }).on_write([&set, changed](uint32_t, uint32_t, uint32_t data) {
+            set.clear_bits(data);
+            changed();
+        });
+        pending_reg_.push_back(std::make_unique<Register>(bank_, "ICDISPR" + n, PENDING_SET_OFFSET + 4 * w, 0, Access::RO));
+        pending_reg_.back()->on_read([this, w] { return pending_[w]; }).on_write([changed](uint32_t, uint32_t, uint32_t) { changed(); });
+    }
     SC_HAS_PROCESS(Gic);
     SC_METHOD(update);
     sensitive << changed_;
@@ -27,39 +45,16 @@ void Gic::update() {
     std::memset(pending_, 0, sizeof pending_);
     for (auto& [id, line] : lines_)
         if (line->read()) pending_[id / 32] |= 1u << (id % 32);
-    if (pending_enabled()) irq_event.notify(sc_core::SC_ZERO_TIME);
+    nirq.write(pending_enabled());
 }
 
 bool Gic::pending_enabled() const {
-    for (int i = 0; i < 3; ++i)
-        if (pending_[i] & enable_[i]) return true;
+    for (int i = 0; i < kIds / 32; ++i)
+        if (pending_[i] & set_enable_[size_t(i)]->get()) return true;
     return false;
 }
 
-bool Gic::access(tlm::tlm_generic_payload& gp, bool side_effects) {
-    return reg_access(gp, [&](uint64_t off, bool write, uint32_t& v) {
-        const int word = int((off & 0x7F) / 4);
-        if (off >= 0x100 && off < 0x10C) {  // ICDISER
-            if (!write)
-                v = enable_[word];
-            else if (side_effects)
-                enable_[word] |= v;
-        } else if (off >= 0x180 && off < 0x18C) {  // ICDICER
-            if (!write)
-                v = enable_[word];
-            else if (side_effects)
-                enable_[word] &= ~v;
-        } else if (off >= 0x200 && off < 0x20C) {  // ICDISPR
-            if (!write) v = pending_[word];
-        } else if (off >= 0x1000) {
-            return false;
-        }
-        if (side_effects && write) changed_.notify(sc_core::SC_ZERO_TIME);
-        return true;
-    });
-}
-
-void Gic::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time&) { access(gp, true); }
-unsigned Gic::transport_dbg(tlm::tlm_generic_payload& gp) { return access(gp, false) ? 4 : 0; }
+void Gic::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time&) { bank_.access(gp, true); }
+unsigned Gic::transport_dbg(tlm::tlm_generic_payload& gp) { return bank_.access(gp, false) ? 4 : 0; }
 
 }  // namespace svp

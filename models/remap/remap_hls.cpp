@@ -1,4 +1,5 @@
 #include "remap/remap_hls.h"
+#include "drivers/xremap_hls_hw.h"
 
 #include <opencv2/core.hpp>
 #include "svp/golden/remap.h"
@@ -11,7 +12,7 @@ using sc_core::sc_time;
 
 RemapHls::RemapHls(sc_core::sc_module_name name, int width, int height, const RemapTiming& timing,
                    const Clock& clock, Provenance* provenance)
-    : HlsIp(name, {{"map_data", 0x10}, {"pin", 0x18}, {"pout", 0x20}}, clock, "remap"), width_(width),
+    : HlsIp(name, {{"map_data", XREMAP_HLS_CONTROL_ADDR_MAP_DATA_DATA}, {"pin", XREMAP_HLS_CONTROL_ADDR_PIN_DATA}, {"pout", XREMAP_HLS_CONTROL_ADDR_POUT_DATA}}, clock, "remap"), width_(width),
       height_(height), timing_(timing), provenance_(provenance) {}
 
 void RemapHls::run() {

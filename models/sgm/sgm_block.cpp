@@ -1,4 +1,5 @@
 #include "sgm/sgm_block.h"
+#include "drivers/xsgm_greycost_hw.h"
 
 #include <cstring>
 #include <opencv2/core.hpp>
@@ -12,7 +13,7 @@ using sc_core::sc_time;
 
 SgmBlock::SgmBlock(sc_core::sc_module_name name, int index, const SgmConfig& cfg, const SgmTiming& timing,
                    const Clock& clock, Provenance* provenance)
-    : HlsIp(name, {{"inL", 0x10}, {"inR", 0x18}, {"outD", 0x20}}, clock, "compute"), index_(index), cfg_(cfg),
+    : HlsIp(name, {{"inL", XSGM_GREYCOST_CONTROL_ADDR_INL_DATA}, {"inR", XSGM_GREYCOST_CONTROL_ADDR_INR_DATA}, {"outD", XSGM_GREYCOST_CONTROL_ADDR_OUTD_DATA}}, clock, "compute"), index_(index), cfg_(cfg),
       timing_(timing), provenance_(provenance) {}
 
 void SgmBlock::finished() {

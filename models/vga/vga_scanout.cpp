@@ -4,7 +4,6 @@
 #include <cstring>
 #include <opencv2/imgproc.hpp>
 #include "svp/vp/axi.h"
-#include "svp/vp/regs.h"
 
 namespace svp {
 
@@ -20,49 +19,23 @@ VgaScanout::VgaScanout(sc_core::sc_module_name name, const VgaTiming& timing, Pr
       timing_(timing),
       provenance_(provenance),
       trace_lines_(trace_lines),
+      bank_(std::string(this->name()), vga_hw::SPAN),
+      ctrl_(bank_, "CTRL", vga_hw::CTRL, 0, Access::RW, vga_hw::CTRL_ENABLE | vga_hw::CTRL_JET),
+      fb_base_(bank_, "FB_BASE", vga_hw::FB_BASE, 0, Access::RW),
+      status_(bank_, "STATUS", vga_hw::STATUS, 0, Access::RO),
+      underflow_reg_(bank_, "UNDERFLOW", vga_hw::UNDERFLOW, 0, Access::RO),
+      gain_(bank_, "GAIN", vga_hw::GAIN, 32, Access::RW, 0xFFFF),
       screen_(timing.v_active, timing.h_active, CV_8UC3, cv::Scalar::all(0)) {
+    status_.on_read([this] { return uint32_t(vblank_) | uint32_t(frames_ & 0xFFFF) << 16; });
+    underflow_reg_.on_read([this] { return uint32_t(std::min<uint64_t>(underflow_, 0xFFFFFFFF)); });
     s_axi_control.register_b_transport(this, &VgaScanout::b_transport);
     s_axi_control.register_transport_dbg(this, &VgaScanout::transport_dbg);
     SC_HAS_PROCESS(VgaScanout);
     SC_THREAD(thread);
 }
 
-bool VgaScanout::access(tlm::tlm_generic_payload& gp, bool side_effects) {
-    return reg_access(gp, [&](uint64_t off, bool write, uint32_t& v) {
-        switch (off) {
-            case 0x00:
-                if (!write)
-                    v = ctrl_;
-                else if (side_effects)
-                    ctrl_ = v & 3;
-                break;
-            case 0x04:
-                if (!write)
-                    v = fb_base_;
-                else if (side_effects)
-                    fb_base_ = v;
-                break;
-            case 0x08:
-                v = uint32_t(vblank_) | uint32_t(frames_ & 0xFFFF) << 16;
-                break;
-            case 0x0C:
-                v = uint32_t(std::min<uint64_t>(underflow_, 0xFFFFFFFF));
-                break;
-            case 0x10:
-                if (!write)
-                    v = gain_;
-                else if (side_effects)
-                    gain_ = v & 0xFFFF;
-                break;
-            default:
-                if (off >= 0x10000) return false;
-        }
-        return true;
-    });
-}
-
-void VgaScanout::b_transport(tlm::tlm_generic_payload& gp, sc_time&) { access(gp, true); }
-unsigned VgaScanout::transport_dbg(tlm::tlm_generic_payload& gp) { return access(gp, false) ? 4 : 0; }
+void VgaScanout::b_transport(tlm::tlm_generic_payload& gp, sc_time&) { bank_.access(gp, true); }
+unsigned VgaScanout::transport_dbg(tlm::tlm_generic_payload& gp) { return bank_.access(gp, false) ? 4 : 0; }
 
 void VgaScanout::colour_line(int y, const uint8_t* src) {
     cv::Vec3b* dst = screen_.ptr<cv::Vec3b>(y);

@@ -2,7 +2,8 @@
 // VGA scanout (project-defined IP, the paper's Zedboard build): reads the
 // 8-bit disparity framebuffer over AXI one line ahead of the beam and drives
 // 640x480@60 (25.175 MHz, 800x525 total; 16/96/48 h, 10/2/33 v, SPEC 11) as
-// 12-bit RGB444. Registers (AXI-Lite, 64 KiB slot):
+// 12-bit RGB444. Registers (AXI-Lite, 64 KiB slot; offsets in
+// sw/drivers/vga_scanout_hw.h, shared with the driver):
 //   0x00 CTRL      bit0 enable, bit1 colour map (0 grey, 1 jet)
 //   0x04 FB_BASE   framebuffer address; latched at the start of each frame
 //   0x08 STATUS    bit0 in vertical blank; [31:16] frames shown (mod 65536)
@@ -16,7 +17,9 @@
 #include <tlm_utils/simple_initiator_socket.h>
 #include <tlm_utils/simple_target_socket.h>
 #include <tlm_utils/tlm_quantumkeeper.h>
+#include "drivers/vga_scanout_hw.h"
 #include "svp/vp/bram.h"
+#include "svp/vp/regbank.h"
 #include "svp/vp/provenance.h"
 
 namespace svp {
@@ -60,15 +63,15 @@ class VgaScanout : public sc_core::sc_module {
     void thread();
     void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
     unsigned transport_dbg(tlm::tlm_generic_payload& gp);
-    bool access(tlm::tlm_generic_payload& gp, bool side_effects);
     void colour_line(int y, const uint8_t* src);
 
     VgaTiming timing_;
     Provenance* provenance_;
     bool trace_lines_;
-    uint32_t ctrl_ = 0, fb_base_ = 0, gain_ = 32;
     bool vblank_ = true;
     uint64_t underflow_ = 0, frames_ = 0;
+    RegisterBank bank_;
+    Register ctrl_, fb_base_, status_, underflow_reg_, gain_;
     std::vector<ScanoutEvent> scanouts_;
     cv::Mat screen_;
     tlm_utils::tlm_quantumkeeper qk_;

@@ -169,7 +169,8 @@ Soc::Soc(sc_core::sc_module_name name, const PlatformConfig& cfg, RunInputs in)
     CpuTiming ct;
     ct.gp_read_ns = cfg.real("ps.gp_read_ns");
     ct.gp_write_ns = cfg.real("ps.gp_write_ns");
-    cpu = std::make_unique<ArmCpu>("cpu", ps_clock, ct, *gic);
+    cpu = std::make_unique<ArmCpu>("cpu", ps_clock, ct);
+    cpu->irq.bind(gic->nirq);
     cpu->m_axi.bind(ps_bus->s_axi);
     ps_bus->name_master(1, "cpu");
 

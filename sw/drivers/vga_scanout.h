@@ -1,18 +1,18 @@
 #pragma once
 // Driver for the VGA scanout IP (register map in models/vga/vga_scanout.h).
 #include <cstdint>
+#include "camera_hw.h"
+#include "vga_scanout_hw.h"
 
 namespace vga {
-constexpr uint32_t CTRL = 0x00, FB_BASE = 0x04, STATUS = 0x08, UNDERFLOW = 0x0C, GAIN = 0x10;
+using namespace vga_hw;
 void enable(uintptr_t base, bool colour, uint32_t gain);
 void show(uintptr_t base, uint32_t framebuffer);  // takes effect at the next frame start
 }  // namespace vga
 
 // Driver for the camera capture path (register map in models/camera/camera.h).
 namespace camera {
-constexpr uint32_t CTRL = 0x00, SEQ = 0x04, SLOT = 0x08, IRQ_STATUS = 0x0C, IRQ_ENABLE = 0x10, NSLOTS = 0x14,
-                   HOLD = 0x18;
-constexpr uint32_t SLOT_LEFT = 0x20, SLOT_RIGHT = 0x24;  // + 8 * slot
+using namespace camera_hw;
 void start(uintptr_t base, const uint32_t* left, const uint32_t* right, int slots);
 // Polls until a frame newer than `after` is complete; returns its sequence
 // number and slot, which it holds (the camera does not overwrite it) until

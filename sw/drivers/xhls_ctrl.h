@@ -2,9 +2,10 @@
 // The ap_ctrl_hs part every Vivado HLS driver repeats (xremap_hls.c,
 // xsgm_greycost.c): one implementation over the control base address.
 #include <cstdint>
+#include "xhls_ctrl_hw.h"
 
 namespace xhls {
-constexpr uint32_t CTRL = 0x00, GIE = 0x04, IER = 0x08, ISR = 0x0C;
+constexpr uint32_t CTRL = xhls_hw::ADDR_AP_CTRL, GIE = xhls_hw::ADDR_GIE, IER = xhls_hw::ADDR_IER, ISR = xhls_hw::ADDR_ISR;
 void start(uintptr_t base);
 bool is_done(uintptr_t base);   // reads CTRL: clears ap_done
 bool is_idle(uintptr_t base);

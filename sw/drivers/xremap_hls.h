@@ -1,10 +1,7 @@
 #pragma once
 // Driver for remap_hls in the shape of Vivado HLS's generated xremap_hls.h.
 #include <cstdint>
-
-constexpr uint32_t XREMAP_HLS_CONTROL_ADDR_MAP_DATA_DATA = 0x10;
-constexpr uint32_t XREMAP_HLS_CONTROL_ADDR_PIN_DATA = 0x18;
-constexpr uint32_t XREMAP_HLS_CONTROL_ADDR_POUT_DATA = 0x20;
+#include "xremap_hls_hw.h"
 
 struct XRemap_hls {
     uintptr_t Control_BaseAddress = 0;

@@ -1,10 +1,7 @@
 #pragma once
 // Driver for SGM_GreyCost in the shape of Vivado HLS's generated xsgm_greycost.h.
 #include <cstdint>
-
-constexpr uint32_t XSGM_GREYCOST_CONTROL_ADDR_INL_DATA = 0x10;
-constexpr uint32_t XSGM_GREYCOST_CONTROL_ADDR_INR_DATA = 0x18;
-constexpr uint32_t XSGM_GREYCOST_CONTROL_ADDR_OUTD_DATA = 0x20;
+#include "xsgm_greycost_hw.h"
 
 struct XSgm_greycost {
     uintptr_t Control_BaseAddress = 0;

@@ -1,0 +1,12 @@
+#pragma once
+// remap_hls AXI-Lite map, in the shape of Vivado HLS's generated xremap_hls_hw.h.
+// Included by the driver (xremap_hls.h) and the model (models/remap).
+#include "xhls_ctrl_hw.h"
+
+constexpr uint32_t XREMAP_HLS_CONTROL_ADDR_AP_CTRL = xhls_hw::ADDR_AP_CTRL;
+constexpr uint32_t XREMAP_HLS_CONTROL_ADDR_GIE = xhls_hw::ADDR_GIE;
+constexpr uint32_t XREMAP_HLS_CONTROL_ADDR_IER = xhls_hw::ADDR_IER;
+constexpr uint32_t XREMAP_HLS_CONTROL_ADDR_ISR = xhls_hw::ADDR_ISR;
+constexpr uint32_t XREMAP_HLS_CONTROL_ADDR_MAP_DATA_DATA = 0x10;
+constexpr uint32_t XREMAP_HLS_CONTROL_ADDR_PIN_DATA = 0x18;
+constexpr uint32_t XREMAP_HLS_CONTROL_ADDR_POUT_DATA = 0x20;
