@@ -29,19 +29,31 @@ ddr:
   load_latency_ns: 0
   burst_efficiency: 0.9
   single_efficiency: 0.75
-hp0:
-  data_bits: 64
-smartconnect:
-  latency_cycles: 12
+# --- structure (issue 8): the block design as data ---
+ps7:
+  m_axi_gp0: {enable: true}   # IP registers at 0x40000000-0x7FFFFFFF
+  m_axi_gp1: {enable: false}
+  s_axi_hp0: {data_bits: 64}  # the one HP port the design uses
+interconnects:
+  smartconnect:               # AXI SmartConnect: every PL master -> S_AXI_HP0
+    drives: S_AXI_HP0
+    data_bits: 64
+    latency_cycles: 12        # request + response pipeline (estimate)
+pipelines:
+  count: 1                    # one pipeline: the remaps and the SGM blocks share each frame
 remap:
   count: 2
   base: 0x43C00000
   stride: 0x10000
+  master: smartconnect
+  irq: auto              # IRQ_F2P[0], [1] (firmware.wait=irq)
   cycles_per_pixel: 8
 sgm:
   blocks: 5
   base: 0x43C20000
   stride: 0x10000
+  master: smartconnect
+  irq: auto              # next free lines after the remaps (firmware.wait=poll above 14 blocks)
   disparities: 92
   window: 7
   p1: 8
@@ -50,6 +62,7 @@ sgm:
   pixel_overhead: 5
 vga:
   base: 0
+  master: smartconnect
   colour: false
   gain: 32
 camera:

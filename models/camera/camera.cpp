@@ -8,6 +8,21 @@ namespace svp {
 
 using sc_core::sc_time;
 
+const ParamTable<CameraParams>& CameraParams::params() {
+    using T = CameraParams;
+    static const ParamTable<T> t{{
+        param::real("camera.fps", &T::fps, 0.1, 1000, "camera frame rate"),
+        param::choice<T, bool>("camera.mode", &T::raw, {"raw", "rectified"}, [](const std::string& v) { return v == "raw"; },
+                               [](bool r) { return std::string(r ? "raw" : "rectified"); },
+                               "raw: remap rectifies; rectified: camera does (RealSense)"),
+        param::real("camera.usb_mb_s", &T::usb_mb_s, 0.1, 10000, "rate frames arrive at (USB 2.0 bulk ~35 MB/s)"),
+        param::real("camera.power_w", &T::power_w, 0, 100,
+                    "camera draw, constant (USB 2.0 UVC stereo camera ~0.5-0.75 W at 5 V; power model)"),
+        param::address("camera.base", &T::base, 0xE0000000, 0xE0300000, "capture device registers (USB0)"),
+    }};
+    return t;
+}
+
 Camera::Camera(sc_core::sc_module_name name, std::unique_ptr<FrameSource> source, double fps, Provenance* provenance,
                double usb_mb_s)
     : sc_module(name),

@@ -19,9 +19,20 @@
 #include "camera/frame_source.h"
 #include "drivers/camera_hw.h"
 #include "svp/vp/regbank.h"
+#include "svp/golden/params.h"
 #include "svp/vp/provenance.h"
 
 namespace svp {
+
+// The capture path's parameters (the camera and its USB link).
+struct CameraParams {
+    double fps = 30;          // sensor frame rate
+    bool raw = true;          // camera.mode: raw frames (the remaps rectify) or rectified (RealSense)
+    double usb_mb_s = 35;     // rate frames arrive at (USB 2.0 bulk ~35 MB/s in practice)
+    double power_w = 0.6;     // constant draw, for the power model
+    uint64_t base = 0xE0002000;  // registers, at USB0's address in the PS
+    static const ParamTable<CameraParams>& params();  // keys camera.* (camera.cpp)
+};
 
 class Camera : public sc_core::sc_module {
   public:

@@ -9,6 +9,16 @@ namespace svp {
 using sc_core::sc_time;
 using sc_core::SC_NS;
 
+const ParamTable<CpuTiming>& CpuTiming::params() {
+    using T = CpuTiming;
+    static const ParamTable<T> t{{
+        param::real("ps.cpu_mhz", &T::cpu_mhz, 50, 2000, "ARM clock (Zedboard 667, PYNQ-Z1 650)"),
+        param::real("ps.gp_read_ns", &T::gp_read_ns, 0, 10000, "CPU register read over M_AXI_GP0 (published ~200 ns)"),
+        param::real("ps.gp_write_ns", &T::gp_write_ns, 0, 10000, "CPU posted register write (published ~60 ns)"),
+    }};
+    return t;
+}
+
 namespace {
 ArmCpu* g_cpu = nullptr;  // the CPU whose thread runs the firmware
 }

@@ -14,16 +14,19 @@
 #include <tlm>
 #include <tlm_utils/simple_initiator_socket.h>
 #include "drivers/xscugic_hw.h"
+#include "svp/golden/params.h"
 #include "svp/vp/clock.h"
 
 namespace svp {
 
 struct CpuTiming {
+    double cpu_mhz = 667;      // Cortex-A9 clock (Zedboard 667, PYNQ-Z1 650, ZC706 800)
     double gp_read_ns = 200;   // CPU register read over GP0 (published)
     double gp_write_ns = 60;   // posted write (published)
     double ps_reg_ns = 100;    // PS peripheral register access (estimate)
     double wfi_wake_ns = 500;  // interrupt entry to the code after WFI (estimate)
-    uint64_t gp_base = 0x40000000, gp_size = 0x40000000;
+    uint64_t gp_base = 0x40000000, gp_size = 0x80000000;  // M_AXI_GP0 and GP1
+    static const ParamTable<CpuTiming>& params();  // keys ps.* (arm_cpu.cpp)
 };
 
 // One register access the firmware made, for the regression traces.

@@ -13,9 +13,34 @@ static int pieces(uint32_t beats) { return int(std::min<uint32_t>(64, (beats + S
 using sc_core::sc_time;
 using sc_core::SC_NS;
 
+const ParamTable<DdrTiming>& DdrTiming::params() {
+    using T = DdrTiming;
+    static const ParamTable<T> t{{
+        param::integer("ddr.bus_bits", &T::bus_bits, 16, 32,
+                       "DDR DQ width: the Zynq-7000 PS DDR controller is 16 or 32 bit (UG585 ch. 10; Zedboard 32, PYNQ-Z1 16)",
+                       {"16", "32"}),
+        param::real("ddr.mt_s", &T::mt_per_s, 100, 4000, "DDR transfers per second / 1e6 (DDR3-1066)"),
+        param::real("ddr.read_latency_ns", &T::read_latency_ns, 0, 100000, "idle read latency from an HP port"),
+        param::real("ddr.write_latency_ns", &T::write_latency_ns, 0, 5000, "write response latency"),
+        param::real("ddr.load_latency_ns", &T::load_latency_ns, 0, 5000,
+                    "extra read latency from CPU load (up to ~650 => ~85 PL cycles)"),
+        param::real("ddr.burst_efficiency", &T::burst_efficiency, 0.05, 1, "bus efficiency of long sequential bursts"),
+        param::real("ddr.single_efficiency", &T::single_efficiency, 0.05, 1, "bus efficiency of scattered single accesses"),
+        param::real("ddr.port_mhz", &T::port_mhz, 10, 1000,
+                    "DDRC AXI port clock (64-bit ports; DDR_2X, 355.6 MHz on the Zedboard: an estimate from UG585's clock plan)"),
+    }};
+    return t;
+}
+
 Ddr::Ddr(sc_core::sc_module_name name, const DdrTiming& timing, const std::vector<std::string>& port_names,
-         uint64_t base)
-    : sc_module(name), timing_(timing), base_(base), stats_(port_names.size()), names_(port_names) {
+         uint64_t base, std::vector<int> ddrc_ports)
+    : sc_module(name), timing_(timing), base_(base), ddrc_(std::move(ddrc_ports)), stats_(port_names.size()),
+      names_(port_names) {
+    if (ddrc_.empty())  // every interface on a port of its own
+        for (size_t i = 0; i < port_names.size(); ++i) ddrc_.push_back(int(i % 4));
+    int users[4] = {0, 0, 0, 0};
+    for (int p : ddrc_) ++users[p & 3];
+    for (int p = 0; p < 4; ++p) shared_[p] = users[p] > 1;
     // calloc: the kernel hands out zero pages lazily, so 512 MiB costs only what is touched.
     mem_ = static_cast<uint8_t*>(std::calloc(kSize, 1));
     if (!mem_) SC_REPORT_FATAL("svp/ddr", "cannot allocate 512 MiB of DDR storage");
@@ -55,12 +80,24 @@ void Ddr::b_transport(int port, tlm::tlm_generic_payload& gp, sc_time& delay) {
     AxiExt* ext = gp.get_extension<AxiExt>();
     const AxiPattern pattern = ext ? ext->pattern : AxiPattern::burst;
     // data time of the interconnect in front: pipelined with ours, so the max counts
-    const sc_time upstream = ext ? ext->data_time : sc_core::SC_ZERO_TIME;
+    sc_time upstream = ext ? ext->data_time : sc_core::SC_ZERO_TIME;
     if (ext) ext->data_time = sc_core::SC_ZERO_TIME;
     const double peak = timing_.peak_bytes_per_s();
     const sc_time latency(gp.is_read() ? timing_.read_latency_ns + timing_.load_latency_ns
                                        : timing_.write_latency_ns, SC_NS);
-    const sc_time now = sc_core::sc_time_stamp() + delay;
+    sc_time now = sc_core::sc_time_stamp() + delay;
+    // A DDRC port shared by two interfaces (HP0 + HP1 through the memory
+    // switch): its 64-bit path is booked first, and the DDR bus from there.
+    sc_time port_wait = sc_core::SC_ZERO_TIME;
+    const int dp = ddrc_[size_t(port)] & 3;
+    if (shared_[dp]) {
+        const uint32_t port_beats = std::max<uint32_t>(1, (len + 7) / 8);
+        const sc_time port_occupy(double(port_beats) / (timing_.port_mhz * 1e6), sc_core::SC_SEC);
+        const sc_time spread = ext ? ext->spread : sc_core::SC_ZERO_TIME;
+        port_wait = port_link_[dp].book_spread(now, port_occupy, spread, pieces(port_beats), true);
+        now += port_wait;
+        upstream = std::max(upstream, port_occupy);  // one more pipelined stage
+    }
     sc_time occupy, extra;
     if (pattern == AxiPattern::burst) {
         occupy = sc_time(len / (peak * timing_.burst_efficiency), sc_core::SC_SEC);
@@ -87,7 +124,7 @@ void Ddr::b_transport(int port, tlm::tlm_generic_payload& gp, sc_time& delay) {
             else extra = wait + latency + std::max(occupy, upstream);  // random: pipelined, latency paid once
         }
     }
-    delay += extra;
+    delay += port_wait + extra;
     if (auto* t = Timeline::get(); t && t->want())
         t->span(basename(), names_[port], gp.is_read() ? "read" : "write", now, extra, gp.get_address(), len);
     stats_[port].count(gp, occupy);

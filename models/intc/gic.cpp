@@ -41,10 +41,21 @@ void Gic::connect(int id, sc_core::sc_signal_in_if<bool>& line) {
     sc_core::sc_spawn([this] { changed_.notify(); }, sc_core::sc_gen_unique_name("irq_edge"), &opt);
 }
 
+void Gic::connect(int id, sc_core::sc_in<bool>& port) {
+    ports_.push_back({id, &port});
+    sc_core::sc_spawn_options opt;
+    opt.spawn_method();
+    opt.set_sensitivity(&port.value_changed());
+    opt.dont_initialize();
+    sc_core::sc_spawn([this] { changed_.notify(); }, sc_core::sc_gen_unique_name("irq_edge"), &opt);
+}
+
 void Gic::update() {
     std::memset(pending_, 0, sizeof pending_);
     for (auto& [id, line] : lines_)
         if (line->read()) pending_[id / 32] |= 1u << (id % 32);
+    for (auto& [id, port] : ports_)
+        if (port->read()) pending_[id / 32] |= 1u << (id % 32);
     nirq.write(pending_enabled());
 }
 

@@ -27,8 +27,10 @@ class Gic : public sc_core::sc_module {
     sc_core::sc_signal<bool> nirq;  // to the CPU
 
     explicit Gic(sc_core::sc_module_name name);
-    // Connects a level interrupt line to an ID (before simulation).
+    // Connects a level interrupt line to an ID (before simulation): a signal,
+    // or a port (the PS7's IRQ_F2P inputs, bound by the PL).
     void connect(int id, sc_core::sc_signal_in_if<bool>& line);
+    void connect(int id, sc_core::sc_in<bool>& port);
     bool pending_enabled() const;
 
   private:
@@ -37,6 +39,7 @@ class Gic : public sc_core::sc_module {
     unsigned transport_dbg(tlm::tlm_generic_payload& gp);
 
     std::vector<std::pair<int, sc_core::sc_signal_in_if<bool>*>> lines_;
+    std::vector<std::pair<int, sc_core::sc_in<bool>*>> ports_;
     uint32_t pending_[kIds / 32] = {0, 0, 0};
     RegisterBank bank_;
     std::vector<std::unique_ptr<Register>> set_enable_, clear_enable_, pending_reg_;

@@ -39,7 +39,24 @@ class Interconnect : public sc_core::sc_module {
 
     Interconnect(sc_core::sc_module_name name, const Clock& clock, const InterconnectTiming& timing);
 
-    // Throws svp::Error when the range overlaps one already mapped.
+    // VCML's bus.bind(socket, range): a slave is reached by its address
+    // range, never by the order of binding. Throws svp::Error when the range
+    // overlaps one already mapped.
+    template <typename Target>
+    void bind(Target& target, AddressRange range) {
+        range.port = targets_;
+        map(range);
+        m_axi.bind(target);
+        ++targets_;
+    }
+    // A master on the slave side; returns its index in the statistics.
+    template <typename Initiator>
+    int attach(Initiator& master, const std::string& name) {
+        master.bind(s_axi);
+        name_master(masters_, name);
+        return masters_++;
+    }
+    // (low level: a range for an already bound initiator-socket index)
     void map(const AddressRange& range);
     const std::vector<AddressRange>& address_map() const { return map_; }
     void name_master(int index, const std::string& name);
@@ -47,6 +64,7 @@ class Interconnect : public sc_core::sc_module {
     const std::string& master_name(int i) const { return master_names_.at(i); }
     size_t masters() const { return stats_.size(); }
     const sc_core::sc_time& link_busy() const { return link_.busy(); }
+    double data_bytes() const { return timing_.data_bytes; }
 
   private:
     void b_transport(int id, tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
@@ -60,6 +78,7 @@ class Interconnect : public sc_core::sc_module {
     SharedLink link_;
     std::vector<PortStats> stats_;
     std::vector<std::string> master_names_;
+    int targets_ = 0, masters_ = 0;
 };
 
 }  // namespace svp

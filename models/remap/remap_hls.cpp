@@ -8,6 +8,14 @@
 
 namespace svp {
 
+const ParamTable<RemapTiming>& RemapTiming::params() {
+    using T = RemapTiming;
+    static const ParamTable<T> t{{
+        param::real("remap.cycles_per_pixel", &T::cycles_per_pixel, 1, 1000, "II of the remap pixel loop"),
+    }};
+    return t;
+}
+
 using sc_core::sc_time;
 
 RemapHls::RemapHls(sc_core::sc_module_name name, int width, int height, const RemapTiming& timing,

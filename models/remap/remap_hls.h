@@ -12,6 +12,7 @@
 #include <tlm_utils/simple_initiator_socket.h>
 #include <tlm_utils/tlm_quantumkeeper.h>
 #include "hls_ctrl/hls_ip.h"
+#include "svp/golden/params.h"
 #include "svp/vp/bram.h"
 #include "svp/vp/clock.h"
 #include "svp/vp/provenance.h"
@@ -25,6 +26,7 @@ struct RemapTiming {
     // blocks when the firmware double-buffers.
     double cycles_per_pixel = 8;
     double row_overhead = 8;
+    static const ParamTable<RemapTiming>& params();  // key remap.cycles_per_pixel (remap_hls.cpp)
 };
 
 inline std::vector<OnChipMemory> remap_memories(int width) {

@@ -1,7 +1,11 @@
 #include "sgm/sgm_block.h"
 #include "drivers/xsgm_greycost_hw.h"
 
+#include <algorithm>
+#include <condition_variable>
 #include <cstring>
+#include <mutex>
+#include <thread>
 #include <opencv2/core.hpp>
 #include "svp/golden/sgm.h"
 #include "svp/vp/axi.h"
@@ -9,7 +13,46 @@
 
 namespace svp {
 
+const ParamTable<SgmTiming>& SgmTiming::params() {
+    using T = SgmTiming;
+    static const ParamTable<T> t{{
+        param::real("sgm.pipeline_depth", &T::pipeline_depth, 0, 1000, "depth of the II=1 disparity loop"),
+        param::real("sgm.pixel_overhead", &T::pixel_overhead, 0, 1000,
+                    "per-pixel loop overhead cycles (calibrated, see README)"),
+    }};
+    return t;
+}
+
 using sc_core::sc_time;
+
+namespace {
+// sim.threads: how many blocks' golden computations run at once (each on
+// its own worker thread, outside the SystemC kernel); 0 = all cores.
+std::mutex g_workers_mutex;
+std::condition_variable g_workers_free;
+int g_workers_limit = 0, g_workers_busy = 0;
+
+struct WorkerSlot {
+    WorkerSlot() {
+        std::unique_lock<std::mutex> lock(g_workers_mutex);
+        const int limit = g_workers_limit > 0 ? g_workers_limit : std::max(1, int(std::thread::hardware_concurrency()));
+        g_workers_free.wait(lock, [&] { return g_workers_busy < limit; });
+        ++g_workers_busy;
+    }
+    ~WorkerSlot() {
+        {
+            std::lock_guard<std::mutex> lock(g_workers_mutex);
+            --g_workers_busy;
+        }
+        g_workers_free.notify_one();
+    }
+};
+}  // namespace
+
+void SgmBlock::set_worker_limit(int threads) {
+    std::lock_guard<std::mutex> lock(g_workers_mutex);
+    g_workers_limit = threads;
+}
 
 SgmBlock::SgmBlock(sc_core::sc_module_name name, int index, const SgmConfig& cfg, const SgmTiming& timing,
                    const Clock& clock, Provenance* provenance)
@@ -57,6 +100,7 @@ void SgmBlock::run() {
     const int k = index_;
     std::future<std::vector<uint8_t>> result = std::async(std::launch::async, [=] {
         std::vector<uint8_t> o(size_t(out.size()) * w);
+        const WorkerSlot slot;  // at most sim.threads of these at once
         sgm_block(left, right, cfg, k, o.data());
         return o;
     });

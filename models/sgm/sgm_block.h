@@ -37,6 +37,8 @@ class SgmBlock : public HlsIp {
     uint64_t rows_processed() const { return rows_; }
     const std::vector<sc_core::sc_time>& done_times() const { return done_times_; }
     uint64_t input_races() const { return races_; }
+    // Golden computations of all blocks that may run at once (sim.threads; 0 = all cores).
+    static void set_worker_limit(int threads);
     // Called in the block's thread when a run ends: (block, outD, run index).
     std::function<void(int, uint64_t, uint64_t)> on_done;
 

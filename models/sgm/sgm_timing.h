@@ -12,6 +12,7 @@
 // DDR latency and contention.
 #include <vector>
 #include "svp/golden/config.h"
+#include "svp/golden/params.h"
 #include "svp/vp/bram.h"
 
 namespace svp {
@@ -32,6 +33,7 @@ struct SgmTiming {
     double pixel_overhead = 5;
     // Per row: loop-carried reset of cost_left, pointer arithmetic.
     double row_overhead = 4;
+    static const ParamTable<SgmTiming>& params();  // keys sgm.pipeline_depth, sgm.pixel_overhead (sgm_block.cpp)
 };
 
 // Memories of the HLS design for a configuration (SPEC 11 mapping rules).

@@ -9,6 +9,12 @@ namespace svp {
 
 using sc_core::sc_time;
 
+const ParamTable<VgaTiming>& VgaTiming::params() {
+    using T = VgaTiming;
+    static const ParamTable<T> t{{param::flag("vga.trace_lines", &T::trace_lines, "drive hsync per line (for VCD; slower)")}};
+    return t;
+}
+
 VgaScanout::VgaScanout(sc_core::sc_module_name name, const VgaTiming& timing, Provenance* provenance, bool trace_lines)
     : sc_module(name),
       s_axi_control("s_axi_control"),

@@ -18,6 +18,7 @@
 #include <tlm_utils/simple_target_socket.h>
 #include <tlm_utils/tlm_quantumkeeper.h>
 #include "drivers/vga_scanout_hw.h"
+#include "svp/golden/params.h"
 #include "svp/vp/bram.h"
 #include "svp/vp/regbank.h"
 #include "svp/vp/provenance.h"
@@ -28,8 +29,10 @@ struct VgaTiming {
     double pixel_mhz = 25.175;
     int h_active = 640, h_front = 16, h_sync = 96, h_back = 48;
     int v_active = 480, v_front = 10, v_sync = 2, v_back = 33;
+    bool trace_lines = false;  // drive hsync per line (for a VCD; slower)
     int h_total() const { return h_active + h_front + h_sync + h_back; }
     int v_total() const { return v_active + v_front + v_sync + v_back; }
+    static const ParamTable<VgaTiming>& params();  // key vga.trace_lines (vga_scanout.cpp)
 };
 
 struct ScanoutEvent {

@@ -14,8 +14,8 @@
 #   cost_vector_bits    D x 8                               one cost_row word
 #   disp_bits           ceil(log2 D)                        d-loop counter / argmin index
 #   addr_bits           ceil(log2 image.width)              column/row/pointer counters
-#   masters             AXI masters into the HP0 SmartConnect (remaps + blocks + VGA)
-#   slaves              AXI-Lite slaves behind M_AXI_GP0 (remaps + blocks + VGA)
+#   masters             AXI masters into this SmartConnect (default design: remaps + blocks + VGA)
+#   slaves              AXI-Lite slaves behind this M_AXI_GP decoder (remaps + blocks + VGA)
 #   irq_sources         ap_done interrupts concatenated into IRQ_F2P
 # basis: estimate    = typical figure for that structure in a 7-series fabric
 #                      (6-input LUT + CARRY4, Vivado/Vitis HLS conventions),
@@ -70,7 +70,7 @@ resources:
        source: "h/v counters (800 x 525 total) and sync generation"}
     - {term: pixel_pipeline, per: one, lut: 150, ff: 150, dsp: 0, basis: estimate,
        source: "gain shift, grey/jet colour map, RGB444 output registers"}
-  smartconnect:   # AXI SmartConnect, N masters -> S_AXI_HP0
+  smartconnect:   # one AXI SmartConnect per PL interconnect: N masters -> one PS7 slave port
     - {term: core, per: one, lut: 300, ff: 400, dsp: 0, basis: estimate,
        source: "SmartConnect switchboard/arbiter base (PG247-style figure)"}
     - {term: slave_interface, per: masters, lut: 550, ff: 750, dsp: 0, basis: estimate,

@@ -33,7 +33,7 @@ void add_platform_commands(CLI::App& app) {
                 } else {
                     for (const auto& c : k.choices) range += (range.empty() ? "" : "|") + c;
                 }
-                std::printf("%-28s %-12s %-24s %s\n", k.key.c_str(), k.fallback.c_str(), range.c_str(), k.help.c_str());
+                std::printf("%-36s %-12s %-26s %s\n", k.key.c_str(), k.fallback.c_str(), range.c_str(), k.help.c_str());
             }
         });
     }

@@ -269,7 +269,7 @@ HwhDesign read_hwh(const std::string& path) {
     v = param("PCW_UIPARAM_DDR_FREQ_MHZ");
     if (!v.empty()) keys.push_back({"ddr.mt_s", num(2 * frequency(path, "PCW_UIPARAM_DDR_FREQ_MHZ", v, 1))});
     if (param("PCW_USE_S_AXI_HP0") == "1" && !param("C_S_AXI_HP0_DATA_WIDTH").empty())
-        keys.push_back({"hp0.data_bits", num(number(path, "C_S_AXI_HP0_DATA_WIDTH", param("C_S_AXI_HP0_DATA_WIDTH")))});
+        keys.push_back({"ps7.s_axi_hp0.data_bits", num(number(path, "C_S_AXI_HP0_DATA_WIDTH", param("C_S_AXI_HP0_DATA_WIDTH")))});
 
     d.remaps = find_ips(path, modules, ps7, "remap_hls");
     d.sgms = find_ips(path, modules, ps7, "SGM_GreyCost");

@@ -7,68 +7,78 @@
 #include "svp/golden/config.h"
 #include "svp/golden/error.h"
 #include "svp/golden/input_limits.h"
+#include "platform_params.h"
+#include <algorithm>
+#include <cctype>
+#include <cstring>
 
 namespace svp {
 
-const std::vector<KeySpec>& key_registry() {
-    using K = KeySpec;
-    static const std::vector<KeySpec> keys = {
-        {"platform.name", K::Text, "zedboard", 0, 0, {}, "board name"},
-        {"platform.device", K::Text, "xc7z020", 0, 0, {"xc7z020", "xc7z045"}, "Zynq device (capacities in platform/devices/)"},
-        {"image.width", K::Int, "640", 16, 4096, {}, "frame width"},
-        {"image.height", K::Int, "480", 8, 4096, {}, "frame height"},
-        {"ps.cpu_mhz", K::Real, "667", 50, 2000, {}, "ARM clock (Zedboard 667, PYNQ-Z1 650)"},
-        {"ps.gp_read_ns", K::Real, "200", 0, 10000, {}, "CPU register read over M_AXI_GP0 (published ~200 ns)"},
-        {"ps.gp_write_ns", K::Real, "60", 0, 10000, {}, "CPU posted register write (published ~60 ns)"},
-        {"pl.clock_mhz", K::Real, "100", 1, 500, {}, "FCLK0, the PL clock of every accelerator"},
-        {"ddr.bus_bits", K::Int, "32", 16, 32, {"16", "32"}, "DDR DQ width: the Zynq-7000 PS DDR controller is 16 or 32 bit (UG585 ch. 10; Zedboard 32, PYNQ-Z1 16)"},
-        {"ddr.mt_s", K::Real, "1066", 100, 4000, {}, "DDR transfers per second / 1e6 (DDR3-1066)"},
-        {"ddr.read_latency_ns", K::Real, "200", 0, 100000, {}, "idle read latency from an HP port"},
-        {"ddr.write_latency_ns", K::Real, "80", 0, 5000, {}, "write response latency"},
-        {"ddr.load_latency_ns", K::Real, "0", 0, 5000, {}, "extra read latency from CPU load (up to ~650 => ~85 PL cycles)"},
-        {"ddr.burst_efficiency", K::Real, "0.9", 0.05, 1, {}, "bus efficiency of long sequential bursts"},
-        {"ddr.single_efficiency", K::Real, "0.75", 0.05, 1, {}, "bus efficiency of scattered single accesses"},
-        {"hp0.data_bits", K::Int, "64", 32, 64, {"32", "64"}, "S_AXI_HP0 data width: 32 or 64 bit (UG585 ch. 5)"},
-        {"smartconnect.latency_cycles", K::Real, "12", 0, 1000, {}, "SmartConnect request+response pipeline, PL cycles"},
-        {"remap.count", K::Int, "2", 0, 2, {}, "remap_hls instances (2, or 0 for a rectified camera)"},
-        {"remap.base", K::Int, "0x43C00000", 0x40000000, 0x7FFF0000, {}, "remap_hls_0 base on M_AXI_GP0"},
-        {"remap.stride", K::Int, "0x10000", 0x10000, 0x1000000, {}, "address step between instances"},
-        {"remap.cycles_per_pixel", K::Real, "8", 1, 1000, {}, "II of the remap pixel loop"},
-        {"sgm.blocks", K::Int, "5", 1, 64, {}, "SGM blocks = image sections"},
-        {"sgm.base", K::Int, "0x43C20000", 0x40000000, 0x7FFF0000, {}, "SGM_GreyCost_0 base"},
-        {"sgm.stride", K::Int, "0x10000", 0x10000, 0x1000000, {}, "address step between blocks"},
-        {"sgm.disparities", K::Int, "92", 1, 256, {}, "D"},
-        {"sgm.window", K::Int, "7", 3, 9, {}, "census window w (odd)"},
-        {"sgm.p1", K::Int, "8", 0, 255, {}, "P1"},
-        {"sgm.p2", K::Int, "96", 0, 255, {}, "P2"},
-        {"sgm.census_compare", K::Text, "lt", 0, 0, {"lt", "le"}, "census bit I(q) < I(p) (SPEC) or <= (the board)"},
-        {"sgm.out_col_shift", K::Int, "0", -64, 64, {}, "output columns late by this (the board: r)"},
-        {"sgm.section_overlap", K::Int, "0", 0, 4096, {}, "warm-up rows each block aggregates above its section"},
-        {"sgm.pipeline_depth", K::Real, "20", 0, 1000, {}, "depth of the II=1 disparity loop"},
-        {"sgm.pixel_overhead", K::Real, "5", 0, 1000, {}, "per-pixel loop overhead cycles (calibrated, see README)"},
-        {"vga.base", K::Int, "0", 0, 0x7FFF0000, {}, "VGA scanout base (0 = next free 64 KiB slot after the SGM blocks)"},
-        {"vga.colour", K::Flag, "false", 0, 0, {}, "jet colour map instead of grey"},
-        {"vga.gain", K::Int, "32", 1, 65535, {}, "grey = disparity * gain / 16"},
-        {"vga.trace_lines", K::Flag, "false", 0, 0, {}, "drive hsync per line (for VCD; slower)"},
-        {"camera.fps", K::Real, "30", 0.1, 1000, {}, "camera frame rate"},
-        {"camera.mode", K::Text, "raw", 0, 0, {"raw", "rectified"}, "raw: remap rectifies; rectified: camera does (RealSense)"},
-        {"camera.usb_mb_s", K::Real, "35", 0.1, 10000, {}, "rate frames arrive at (USB 2.0 bulk ~35 MB/s)"},
-        {"camera.power_w", K::Real, "0.6", 0, 100, {}, "camera draw, constant (USB 2.0 UVC stereo camera ~0.5-0.75 W at 5 V; power model)"},
-        {"camera.base", K::Int, "0xE0002000", 0xE0000000, 0xE0300000, {}, "capture device registers (USB0)"},
-        {"firmware.frames", K::Int, "3", 1, 100000, {}, "disparity frames to produce"},
-        {"firmware.buffering", K::Text, "double", 0, 0, {"single", "double"}, "rectified-image buffering"},
-        {"firmware.wait", K::Text, "irq", 0, 0, {"irq", "poll"}, "wait for ap_done by interrupt or polling"},
-        {"firmware.poll_us", K::Int, "50", 1, 100000, {}, "polling period"},
-        {"firmware.buffer_base", K::Int, "0x10000000", 0, 0x1FF00000, {}, "the contiguous buffer in DDR"},
-        {"sim.quantum_ns", K::Real, "10000", 1, 1e9, {}, "TLM global quantum (temporal decoupling)"},
-        {"sim.threads", K::Int, "0", 0, 256, {}, "worker threads for the golden compute (0 = all cores)"},
+namespace {
+
+// Keys renamed when the SoC's structure became data (issue 8).
+const std::map<std::string, std::string>& renamed() {
+    static const std::map<std::string, std::string> m = {
+        {"hp0.data_bits", "ps7.s_axi_hp0.data_bits (and interconnects.smartconnect.data_bits)"},
+        {"smartconnect.latency_cycles", "interconnects.smartconnect.latency_cycles"},
     };
+    return m;
+}
+
+constexpr const char* kFamily = "interconnects.";
+
+// interconnects.<name>.<field>: the name, or "" when `key` is not of that form
+std::string family_name(const std::string& key, std::string* field = nullptr) {
+    if (key.rfind(kFamily, 0) != 0) return "";
+    const std::string rest = key.substr(std::strlen(kFamily));
+    const auto dot = rest.find('.');
+    if (dot == std::string::npos || dot == 0) return "";
+    const std::string name = rest.substr(0, dot);
+    if (!std::isalpha(static_cast<unsigned char>(name[0]))) return "";
+    for (char c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return "";
+    if (field) *field = rest.substr(dot + 1);
+    return name;
+}
+
+const KeySpec* family_spec(const std::string& field) {
+    static const std::vector<KeySpec> specs = InterconnectSpec::params().specs();
+    for (const KeySpec& k : specs)
+        if (k.key == std::string(kFamily) + "<name>." + field) return &k;
+    return nullptr;
+}
+
+// The interconnect of today's design, declared in the built-in defaults.
+constexpr const char* kDefaultInterconnect = "smartconnect";
+
+}  // namespace
+
+const std::vector<KeySpec>& key_registry() {
+    static const std::vector<KeySpec> keys = [] {
+        std::vector<KeySpec> all;
+        auto add = [&](const std::vector<KeySpec>& v) { all.insert(all.end(), v.begin(), v.end()); };
+        add(BoardParams::params().specs());
+        add(sgm_params().specs());
+        add(CpuTiming::params().specs());
+        add(DdrTiming::params().specs());
+        add(Topology::params().specs());
+        add(InterconnectSpec::params().specs());  // the family, as interconnects.<name>.*
+        add(RemapTiming::params().specs());
+        add(SgmTiming::params().specs());
+        add(VgaTiming::params().specs());
+        add(CameraParams::params().specs());
+        add(firmware_params().specs());
+        add(SimParams::params().specs());
+        return all;
+    }();
     return keys;
 }
 
 const KeySpec* find_key(const std::string& key) {
+    std::string field;
+    if (!family_name(key, &field).empty()) return family_spec(field);
     for (const KeySpec& k : key_registry())
-        if (k.key == key) return &k;
+        if (k.key == key && k.key.find('<') == std::string::npos) return &k;
     return nullptr;
 }
 
@@ -85,63 +95,80 @@ double parse_number(const std::string& t, const std::string& what) {
 PlatformConfig PlatformConfig::defaults() {
     PlatformConfig c;
     for (const KeySpec& k : key_registry()) {
+        if (k.key.find('<') != std::string::npos) continue;  // a family: instances are declared
         c.values_[k.key] = k.fallback;
         c.origin_[k.key] = "default";
+    }
+    // today's design: one SmartConnect into S_AXI_HP0 for every PL master
+    for (const KeySpec& k : InterconnectSpec::params().specs()) {
+        std::string key = k.key;
+        key.replace(key.find("<name>"), 6, kDefaultInterconnect);
+        c.values_[key] = key.size() > 7 && key.compare(key.size() - 7, 7, ".drives") == 0 ? "S_AXI_HP0" : k.fallback;
+        c.origin_[key] = "default";
     }
     return c;
 }
 
 void PlatformConfig::set(const std::string& key, const std::string& value, const std::string& origin) {
     const KeySpec* k = find_key(key);
-    if (!k) throw Error(origin + ": unknown key '" + key + "'");
-    const std::string what = origin + ": " + key;
-    std::string v = value;
-    switch (k->kind) {
-        case KeySpec::Int: {
-            const double n = parse_number(value, what);
-            if (n != std::floor(n)) throw Error(what + " = " + value + " must be a whole number");
-            if (n < k->min || n > k->max)
-                throw Error(what + " = " + value + " is out of range [" + std::to_string(int64_t(k->min)) + ", " +
-                            std::to_string(int64_t(k->max)) + "]");
-            if (!k->choices.empty()) {
-                bool ok = false;
-                std::string all;
-                for (const auto& c : k->choices) {
-                    ok |= std::stod(c) == n;
-                    all += (all.empty() ? "" : ", ") + c;
-                }
-                if (!ok) throw Error(what + " = " + value + " is not one of " + all);
+    if (!k) {
+        const auto r = renamed().find(key);
+        if (r != renamed().end()) throw Error(origin + ": key '" + key + "' is now " + r->second);
+        throw Error(origin + ": unknown key '" + key + "'");
+    }
+    KeySpec spec = *k;
+    spec.key = key;
+    const std::string v = check_value(spec, value, origin);
+    std::string field;
+    const std::string name = family_name(key, &field);
+    if (!name.empty()) {  // a new interconnect starts from the family's defaults
+        for (const KeySpec& f : InterconnectSpec::params().specs()) {
+            std::string fk = f.key;
+            fk.replace(fk.find("<name>"), 6, name);
+            if (!values_.count(fk)) {
+                values_[fk] = f.fallback;
+                origin_[fk] = "default";
             }
-            break;
         }
-        case KeySpec::Real: {
-            const double n = parse_number(value, what);
-            if (n < k->min || n > k->max) {
-                char b[64];
-                std::snprintf(b, sizeof b, " is out of range [%g, %g]", k->min, k->max);
-                throw Error(what + " = " + value + b);
-            }
-            break;
-        }
-        case KeySpec::Flag:
-            if (value == "true" || value == "1" || value == "yes" || value == "on") v = "true";
-            else if (value == "false" || value == "0" || value == "no" || value == "off") v = "false";
-            else throw Error(what + " = " + value + " must be true or false");
-            break;
-        case KeySpec::Text:
-            if (!k->choices.empty()) {
-                bool ok = false;
-                std::string all;
-                for (const auto& c : k->choices) {
-                    ok |= c == value;
-                    all += (all.empty() ? "" : ", ") + c;
-                }
-                if (!ok) throw Error(what + " = '" + value + "' is not one of " + all);
-            }
-            break;
     }
     values_[key] = v;
     origin_[key] = origin;
+}
+
+Platform PlatformConfig::platform() const {
+    Platform p;
+    auto value_of = [this](const std::string& k) -> const std::string& { return text(k); };
+    BoardParams::params().apply(p.board, value_of);
+    sgm_params().apply(p.sgm, value_of);
+    CpuTiming::params().apply(p.cpu, value_of);
+    DdrTiming::params().apply(p.ddr, value_of);
+    Topology::params().apply(p.topo, value_of);
+    RemapTiming::params().apply(p.remap_timing, value_of);
+    SgmTiming::params().apply(p.sgm_timing, value_of);
+    VgaTiming::params().apply(p.vga, value_of);
+    CameraParams::params().apply(p.camera, value_of);
+    firmware_params().apply(p.firmware, value_of);
+    SimParams::params().apply(p.sim, value_of);
+    p.topo.sgm.count = p.sgm.blocks;
+    p.topo.vga.count = 1;
+    p.firmware.rectify = p.camera.raw;
+    // the declared interconnects, by name
+    std::vector<std::string> names;
+    for (const auto& [k, v] : values_) {
+        const std::string n = family_name(k);
+        if (!n.empty() && std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
+    }
+    for (const std::string& n : names) {
+        InterconnectSpec ic;
+        ic.name = n;
+        InterconnectSpec::params().apply(ic, [&](const std::string& k) -> const std::string& {
+            std::string fk = k;
+            fk.replace(fk.find("<name>"), 6, n);
+            return text(fk);
+        });
+        p.topo.interconnects.push_back(ic);
+    }
+    return p;
 }
 
 namespace {
@@ -231,19 +258,7 @@ const std::string& PlatformConfig::text(const std::string& key) const {
 }
 double PlatformConfig::real(const std::string& key) const { return parse_number(text(key), key); }
 int64_t PlatformConfig::integer(const std::string& key) const { return int64_t(parse_number(text(key), key)); }
-SgmConfig sgm_config_of(const PlatformConfig& c) {
-    SgmConfig s;
-    s.width = int(c.integer("image.width"));
-    s.height = int(c.integer("image.height"));
-    s.disparities = int(c.integer("sgm.disparities"));
-    s.window = int(c.integer("sgm.window"));
-    s.p1 = int(c.integer("sgm.p1"));
-    s.p2 = int(c.integer("sgm.p2"));
-    s.blocks = int(c.integer("sgm.blocks"));
-    // the golden model's hardware-matching options (SPEC defaults in the registry)
-    for (const char* k : {"sgm.census_compare", "sgm.out_col_shift", "sgm.section_overlap"}) s.set(k, c.text(k));
-    return s;
-}
+SgmConfig sgm_config_of(const PlatformConfig& c) { return c.platform().sgm; }
 
 bool PlatformConfig::flag(const std::string& key) const { return text(key) == "true"; }
 

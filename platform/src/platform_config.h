@@ -8,18 +8,14 @@
 #include <string>
 #include <vector>
 #include <yaml-cpp/yaml.h>
+#include "svp/golden/params.h"
 
 namespace svp {
 
-struct KeySpec {
-    std::string key;
-    enum Kind { Int, Real, Text, Flag } kind;
-    std::string fallback;  // default when the file does not set it
-    double min = 0, max = 0;               // Int / Real
-    std::vector<std::string> choices;      // Text: allowed values (empty = any)
-    std::string help;
-};
+struct Platform;
 
+// Every key: the union of the blocks' parameter tables (platform_params.h);
+// interconnects.<name>.* is a family (one entry each, `<name>` in the key).
 const std::vector<KeySpec>& key_registry();
 const KeySpec* find_key(const std::string& key);
 
@@ -28,6 +24,8 @@ class PlatformConfig {
     // Defaults of every key, then the file (if any), then the overrides.
     static PlatformConfig load(const std::string& path, const std::vector<std::string>& sets);
     static PlatformConfig defaults();
+    // The typed parameters of every block (what the SoC is built from).
+    Platform platform() const;
 
     void set(const std::string& key, const std::string& value, const std::string& origin);
     const std::string& text(const std::string& key) const;

@@ -43,7 +43,6 @@ nlohmann::json power_report(const Soc& soc, const Resources& res, double fps) {
     const double f_pl = soc.pl_clock.mhz();
     const double pl_cycles = sim_s * f_pl * 1e6;
     auto busy = [&](double cycles) { return pl_cycles > 0 ? std::min(1.0, cycles / pl_cycles) : 0.0; };
-    const double hp_busy = sim_s > 0 ? std::min(1.0, soc.smartconnect->link_busy().to_seconds() / sim_s) : 0.0;
 
     nlohmann::json mods = nlohmann::json::array();
     double pl_dyn = 0;
@@ -61,8 +60,9 @@ nlohmann::json power_report(const Soc& soc, const Resources& res, double fps) {
             a = 1;
             from = "continuous scanout (pixel clock)";
         } else if (m.kind == "smartconnect") {
-            a = hp_busy;
-            from = "HP0 link busy";
+            const Interconnect* ic = soc.interconnect(m.name);
+            a = ic && sim_s > 0 ? std::min(1.0, ic->link_busy().to_seconds() / sim_s) : 0.0;
+            from = "data path busy";
         } else {
             from = "idle (register accesses only)";
         }
@@ -74,17 +74,17 @@ nlohmann::json power_report(const Soc& soc, const Resources& res, double fps) {
     const double pl = pl_static + pl_dyn;
 
     // PS: static, ARM scaled by the fraction of time it was not in WFI, DDR, camera
-    const auto& cfg = soc.config();
-    const double cpu_mhz = cfg.real("ps.cpu_mhz");
+    const Platform& cfg = soc.platform();
+    const double cpu_mhz = cfg.cpu.cpu_mhz;
     const double cpu_active = sim_s > 0 ? std::min(1.0, soc.cpu->active_time().to_seconds() / sim_s) : 0.0;
     const double ps_cpu = cpu_mhz * pm.cpu_mw_per_mhz * 1e-3 * (pm.cpu_idle + (1 - pm.cpu_idle) * cpu_active);
     uint64_t ddr_bytes = 0;
     for (size_t i = 0; i < soc.ddr->ports.size(); ++i)
         ddr_bytes += soc.ddr->port_stats(i).read_bytes + soc.ddr->port_stats(i).write_bytes;
     const double ddr_bytes_s = sim_s > 0 ? ddr_bytes / sim_s : 0;
-    const double ddr_static = double(cfg.integer("ddr.bus_bits")) * pm.ddr_w_per_dq_bit;
+    const double ddr_static = cfg.ddr.bus_bits * pm.ddr_w_per_dq_bit;
     const double ddr_dyn = ddr_bytes_s * pm.ddr_nj_per_byte * 1e-9;
-    const double camera = cfg.real("camera.power_w");
+    const double camera = cfg.camera.power_w;
     const double ps = pm.ps_static_w + ps_cpu + ddr_static + ddr_dyn + camera;
     const double total = pl + ps;
 

@@ -80,13 +80,46 @@ json make_report(const Soc& soc, const Resources& res, const RunStats& stats) {
                          {"utilisation_pct", sim_s > 0 ? 100.0 * s.busy.to_seconds() / sim_s : 0},
                          {"capacity_mb_s", capacity_bytes_s / 1e6}});
     };
-    const double hp_cap = soc.config().integer("hp0.data_bits") / 8.0 * soc.pl_clock.mhz() * 1e6;
-    for (size_t i = 0; i < soc.smartconnect->masters(); ++i)
-        port("smartconnect/" + soc.smartconnect->master_name(int(i)), soc.smartconnect->master_stats(int(i)), hp_cap);
+    for (const auto& ic : soc.interconnects) {
+        const double cap = ic->data_bytes() * soc.pl_clock.mhz() * 1e6;
+        for (size_t i = 0; i < ic->masters(); ++i)
+            port(std::string(ic->basename()) + "/" + ic->master_name(int(i)), ic->master_stats(int(i)), cap);
+    }
     const DdrTiming& dt = soc.ddr->timing();
-    for (size_t i = 0; i < soc.ddr->ports.size(); ++i)
-        port("ddr/" + soc.ddr->port_name(i), soc.ddr->port_stats(i), dt.peak_bytes_per_s());
+    // per PS7 slave port, and "PS" for the masters inside the PS (CPU, camera)
+    PortStats ps_masters;
+    for (size_t i = 0; i < soc.ddr->ports.size(); ++i) {
+        const PortStats& st = soc.ddr->port_stats(i);
+        if (soc.ddr->port_name(i).rfind("S_AXI_", 0) == 0) {
+            port("ddr/" + soc.ddr->port_name(i), st, dt.peak_bytes_per_s());
+        } else {
+            ps_masters.read_bytes += st.read_bytes;
+            ps_masters.write_bytes += st.write_bytes;
+            ps_masters.transactions += st.transactions;
+            ps_masters.busy += st.busy;
+        }
+    }
+    port("ddr/PS", ps_masters, dt.peak_bytes_per_s());
     r["ports"] = ports;
+    // the DDR controller's four AXI ports (UG585 ch. 10)
+    json ddrc = json::array();
+    static const char* kDdrcNames[4] = {"port0 (L2: CPUs, ACP)", "port1 (S_AXI_HP0/HP1)", "port2 (S_AXI_HP2/HP3)",
+                                        "port3 (central interconnect)"};
+    for (int p = 0; p < 4; ++p) {
+        uint64_t rd = 0, wr = 0;
+        std::vector<std::string> via;
+        for (size_t i = 0; i < soc.ddr->ports.size(); ++i)
+            if (soc.ddr->ddrc_port(i) == p) {
+                rd += soc.ddr->port_stats(i).read_bytes;
+                wr += soc.ddr->port_stats(i).write_bytes;
+                via.push_back(soc.ddr->port_name(i));
+            }
+        const double cap = 8.0 * dt.port_mhz * 1e6;
+        ddrc.push_back({{"name", kDdrcNames[p]}, {"interfaces", via}, {"read_bytes", rd}, {"write_bytes", wr},
+                        {"mb_s", mb_s(rd + wr, sim_s)}, {"capacity_mb_s", cap / 1e6}, {"shared", soc.ddr->ddrc_port_shared(p)},
+                        {"utilisation_pct", sim_s > 0 ? 100.0 * soc.ddr->ddrc_port_busy(p).to_seconds() / sim_s : 0}});
+    }
+    r["ddrc_ports"] = ddrc;
     uint64_t ddr_bytes = 0;
     for (size_t i = 0; i < soc.ddr->ports.size(); ++i)
         ddr_bytes += soc.ddr->port_stats(i).read_bytes + soc.ddr->port_stats(i).write_bytes;

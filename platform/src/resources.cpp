@@ -7,6 +7,7 @@
 #include "remap/remap_hls.h"
 #include "sgm/sgm_timing.h"
 #include "svp/golden/error.h"
+#include "soc.h"
 #include "vga/vga_scanout.h"
 
 namespace svp {
@@ -23,7 +24,7 @@ std::string resource_model_file() { return devices_dir() + "/resource_model.yml"
 Device load_device(const std::string& name) {
     const std::string path = devices_dir() + "/" + name + ".yml";
     if (!std::filesystem::is_regular_file(path)) throw Error("unknown device '" + name + "' (no " + path + ")");
-    YAML::Node n = YAML::LoadFile(path);
+    YAML::Node n = load_yaml_file(path, "device file");
     Device d;
     d.name = name;
     d.lut = n["lut"].as<double>();
@@ -32,15 +33,17 @@ Device load_device(const std::string& name) {
     d.dsp = n["dsp"].as<double>();
     d.lutram = n["lutram"] ? n["lutram"].as<double>() : 0;
     d.static_w = n["static_w"] ? n["static_w"].as<double>() : 0;
+    if (n["ps7_ports"])
+        for (const auto& v : n["ps7_ports"]) d.ps7_ports.push_back(v.as<std::string>());
+    d.irq_f2p = n["irq_f2p"] ? n["irq_f2p"].as<int>() : 16;
     return d;
 }
 
 static double clog2(double v) { return v > 1 ? std::ceil(std::log2(v)) : 1; }
 
-std::map<std::string, double> resource_scales(const PlatformConfig& cfg, const std::string& kind) {
-    const double w = double(cfg.integer("sgm.window")), d = double(cfg.integer("sgm.disparities"));
-    const double width = double(cfg.integer("image.width"));
-    const double pl_masters = double(cfg.integer("remap.count") + cfg.integer("sgm.blocks") + 1);  // + VGA
+std::map<std::string, double> resource_scales(const Platform& p, const std::string& kind, double masters, double slaves,
+                                              double irq_sources) {
+    const double w = p.sgm.window, d = p.sgm.disparities, width = p.sgm.width;
     std::map<std::string, double> s{{"one", 1}, {"addr_bits", clog2(width)}};
     if (kind == "sgm") {
         s["census_comparators"] = 2 * (w * w - 1);
@@ -49,9 +52,9 @@ std::map<std::string, double> resource_scales(const PlatformConfig& cfg, const s
         s["cost_vector_bits"] = d * 8;
         s["disp_bits"] = clog2(d);
     }
-    s["masters"] = pl_masters;
-    s["slaves"] = pl_masters;
-    s["irq_sources"] = double(cfg.integer("remap.count") + cfg.integer("sgm.blocks"));
+    s["masters"] = masters;
+    s["slaves"] = slaves;
+    s["irq_sources"] = irq_sources;
     return s;
 }
 
@@ -67,7 +70,7 @@ const std::map<std::string, std::vector<Term>>& model() {
         const std::string path = resource_model_file();
         if (!std::filesystem::is_regular_file(path)) throw Error("no resource model " + path);
         std::map<std::string, std::vector<Term>> out;
-        const YAML::Node root = YAML::LoadFile(path)["resources"];
+        const YAML::Node root = load_yaml_file(path, "resource model")["resources"];
         if (!root || !root.IsMap()) throw Error(path + ": no 'resources' section");
         for (const auto& kv : root) {
             std::vector<Term>& terms = out[kv.first.as<std::string>()];
@@ -90,17 +93,26 @@ const std::map<std::string, std::vector<Term>>& model() {
 
 Resources estimate_resources(const PlatformConfig& cfg) {
     Resources r;
-    r.device = load_device(cfg.text("platform.device"));
-    const SgmConfig sc = sgm_config_of(cfg);
-    auto add = [&](const std::string& name, const std::string& kind, int index, std::vector<OnChipMemory> mems) {
-        ModuleResources m{name, std::move(mems)};
+    const Platform p = cfg.platform();
+    r.device = load_device(p.board.device);
+    const SgmConfig& sc = p.sgm;
+    // the instances as placed, without the interrupt check (a design may be
+    // estimated before it is known whether its firmware polls)
+    Platform unchecked = p;
+    unchecked.firmware.use_irq = false;
+    const std::vector<IpInstance> ips = instances_of(unchecked);  // a design that cannot be placed has no estimate
+    auto add = [&](const std::string& name, const std::string& kind, int index, std::vector<OnChipMemory> mems,
+                   double masters, double slaves, double irqs) {
+        ModuleResources m;
+        m.name = name;
+        m.memories = std::move(mems);
         m.kind = kind;
         m.index = index;
         m.bram18 = bram18_total(m.memories);
         r.bram18 += m.bram18;
         auto it = model().find(kind);
         if (it == model().end()) throw Error(resource_model_file() + ": no terms for module kind '" + kind + "'");
-        const auto scales = resource_scales(cfg, kind);
+        const auto scales = resource_scales(p, kind, masters, slaves, irqs);
         for (const Term& t : it->second) {
             auto s = scales.find(t.per);
             if (s == scales.end())
@@ -114,15 +126,27 @@ Resources estimate_resources(const PlatformConfig& cfg) {
         r.dsp += m.dsp;
         r.modules.push_back(std::move(m));
     };
-    for (int i = 0; i < cfg.integer("remap.count"); ++i)
-        add("remap_hls_" + std::to_string(i), "remap", i, remap_memories(sc.width));
-    for (int k = 0; k < sc.blocks; ++k) add("SGM_GreyCost_" + std::to_string(k), "sgm", k, sgm_memories(sc));
-    add("vga_scanout", "vga", 0, vga_memories(sc.width));
-    // fixed infrastructure (no BRAM: SmartConnect FIFOs are in registers at these depths)
-    add("smartconnect_hp0", "smartconnect", 0, {});
-    add("ps7_0_axi_periph", "gp0_interconnect", 0, {});
-    add("processing_system7_0", "ps7_glue", 0, {});
-    add("rst_irq_concat", "reset_irq", 0, {});
+    double irq_sources = 0;
+    std::vector<std::string> ics;
+    std::map<std::string, double> masters_of;
+    double slaves[2] = {0, 0};
+    for (const IpInstance& ip : ips) {
+        if (ip.kind != "vga_scanout") ++irq_sources;
+        if (!masters_of.count(ip.master)) ics.push_back(ip.master);
+        masters_of[ip.master] += 1;
+        slaves[ip.base >= 0x80000000 ? 1 : 0] += 1;
+    }
+    for (const IpInstance& ip : ips) {
+        if (ip.kind == "remap_hls") add(ip.name, "remap", ip.index, remap_memories(sc.width), 0, 0, 0);
+        else if (ip.kind == "SGM_GreyCost") add(ip.name, "sgm", ip.index, sgm_memories(sc), 0, 0, 0);
+        else add(ip.name, "vga", 0, vga_memories(sc.width), 0, 0, 0);
+    }
+    // infrastructure (no BRAM: SmartConnect FIFOs are in registers at these depths)
+    for (size_t i = 0; i < ics.size(); ++i) add(ics[i], "smartconnect", int(i), {}, masters_of[ics[i]], 0, 0);
+    for (int g = 0; g < 2; ++g)
+        if (slaves[g] > 0) add(g ? "ps7_1_axi_periph" : "ps7_0_axi_periph", "gp0_interconnect", g, {}, 0, slaves[g], 0);
+    add("processing_system7_0", "ps7_glue", 0, {}, 0, 0, 0);
+    add("rst_irq_concat", "reset_irq", 0, {}, 0, 0, irq_sources);
     r.bram36 = r.bram18 / 2.0;
     r.bram_pct = 100.0 * r.bram36 / r.device.bram36;
     char b[200];

@@ -15,6 +15,8 @@ struct Device {
     std::string name;
     double lut = 0, ff = 0, bram36 = 0, dsp = 0, lutram = 0;
     double static_w = 0;  // PL static power (typical, 25 C)
+    std::vector<std::string> ps7_ports;  // PS7 slave ports PL masters may use
+    int irq_f2p = 16;                    // PL-to-PS interrupt lines
 };
 
 // platform/devices/NAME.yml; throws svp::Error when unknown.
@@ -45,6 +47,9 @@ struct Resources {
 Resources estimate_resources(const PlatformConfig& cfg);
 
 // The quantities the model's terms scale with, for one module kind of a configuration.
-std::map<std::string, double> resource_scales(const PlatformConfig& cfg, const std::string& kind);
+struct Platform;
+// The design quantities a module kind's terms scale with (resource_model.yml).
+std::map<std::string, double> resource_scales(const Platform& p, const std::string& kind, double masters, double slaves,
+                                              double irq_sources);
 
 }  // namespace svp

@@ -297,10 +297,11 @@ nlohmann::json run_platform(const RunRequest& req) {
         // other check has passed when it is the one that threw
         if (!req.ignore_capacity || std::string(e.what()).rfind("the design does not fit the device: ", 0) != 0) throw;
     }
-    const int w = int(cfg.integer("image.width")), h = int(cfg.integer("image.height"));
+    const Platform plat = cfg.platform();
+    const int w = plat.sgm.width, h = plat.sgm.height;
     if (!have_inputs) {
         // the built-in scene's own limits, named by the platform keys that set them
-        const int d = int(cfg.integer("sgm.disparities"));
+        const int d = plat.sgm.disparities;
         if (d < 10)
             throw Error("sgm.disparities = " + std::to_string(d) +
                         ": the built-in scene needs at least 10 (its disparities start at 8); give --left/--right for fewer");
@@ -323,14 +324,14 @@ nlohmann::json run_platform(const RunRequest& req) {
         SceneOptions so;
         so.width = w;
         so.height = h;
-        so.max_disparity = std::min<int>(int(cfg.integer("sgm.disparities")) - 1, std::max(8, w / 8));
+        so.max_disparity = std::min<int>(plat.sgm.disparities - 1, std::max(8, w / 8));
         const Scene scene = make_scene(so);
         if (stage.active()) {  // its exact ground truth, for `stereo-vp eval --gt-scale 256`
             cv::Mat gt16;
             scene.gt.convertTo(gt16, CV_16U, 256.0);
             stage.image("builtin_gt_x256.png", gt16);
         }
-        if (cfg.text("camera.mode") == "raw") {
+        if (plat.camera.raw) {
             std::unique_ptr<TempFile> tmp;
             if (!stage.active()) tmp = std::make_unique<TempFile>("svp_calib_");
             const std::string calib = stage.active() ? stage.path("builtin_calibration.yml") : tmp->path();
@@ -362,7 +363,7 @@ nlohmann::json run_platform(const RunRequest& req) {
 
     // What the remap hardware sees: the maps decoded back from their DDR words.
     FixedMap seen_left, seen_right;
-    if (in.have_maps && cfg.text("camera.mode") == "raw") {
+    if (in.have_maps && plat.camera.raw) {
         const auto wl = map_to_ddr(in.left_map), wr = map_to_ddr(in.right_map);
         seen_left = map_from_ddr(wl.data(), w, h);
         seen_right = map_from_ddr(wr.data(), w, h);

@@ -1,5 +1,6 @@
 #include "soc.h"
 
+#include <algorithm>
 #include <cstring>
 #include "resources.h"
 #include "signals.h"
@@ -13,15 +14,7 @@ using sc_core::SC_NS;
 
 namespace {
 
-constexpr uint64_t kGp0Base = 0x40000000, kGp0Size = 0x40000000;
-constexpr uint64_t kGicBase = 0xF8F01000;
 constexpr uint64_t kSlot = 0x10000;
-
-
-uint64_t vga_base_of(const PlatformConfig& c) {
-    const uint64_t b = uint64_t(c.integer("vga.base"));
-    return b ? b : uint64_t(c.integer("sgm.base")) + uint64_t(c.integer("sgm.blocks")) * uint64_t(c.integer("sgm.stride"));
-}
 
 std::string hex(uint64_t v) {
     char b[24];
@@ -29,164 +22,144 @@ std::string hex(uint64_t v) {
     return b;
 }
 
+// The PS7 ports and interrupt lines a device has (platform/devices/*.yml).
+std::vector<std::string> device_ports(const Device& d) {
+    if (!d.ps7_ports.empty()) return d.ps7_ports;
+    return {"S_AXI_HP0", "S_AXI_HP1", "S_AXI_HP2", "S_AXI_HP3", "S_AXI_ACP"};
+}
+
 }  // namespace
 
+std::vector<IpInstance> instances_of(const Platform& p) {
+    const Device dev = load_device(p.board.device);
+    return place_instances(p.topo, p.topo.remap.count, p.sgm.blocks, p.firmware.use_irq, dev.irq_f2p ? dev.irq_f2p : 16,
+                           device_ports(dev), p.board.device);
+}
+
 void check_platform(const PlatformConfig& cfg) {
-    sgm_config_of(cfg).validate();
-    // M_AXI_GP0 address map: every instance's 64 KiB slot inside GP0, none overlapping.
-    struct R {
-        std::string name;
-        uint64_t base;
-    };
-    std::vector<R> map;
-    for (int i = 0; i < cfg.integer("remap.count"); ++i)
-        map.push_back({"remap_hls_" + std::to_string(i), uint64_t(cfg.integer("remap.base") + i * cfg.integer("remap.stride"))});
-    for (int k = 0; k < cfg.integer("sgm.blocks"); ++k)
-        map.push_back({"SGM_GreyCost_" + std::to_string(k), uint64_t(cfg.integer("sgm.base") + k * cfg.integer("sgm.stride"))});
-    map.push_back({"vga_scanout", vga_base_of(cfg)});
-    for (size_t i = 0; i < map.size(); ++i) {
-        if (map[i].base < kGp0Base || map[i].base + kSlot > kGp0Base + kGp0Size)
-            throw Error(map[i].name + " at " + hex(map[i].base) + " is outside M_AXI_GP0 [0x40000000, 0x80000000)");
-        if (map[i].base % kSlot) throw Error(map[i].name + " at " + hex(map[i].base) + " is not 64 KiB aligned");
-        for (size_t j = 0; j < i; ++j)
-            if (map[i].base < map[j].base + kSlot && map[j].base < map[i].base + kSlot)
-                throw Error("address map: " + map[i].name + " at " + hex(map[i].base) + " overlaps " + map[j].name +
-                            " at " + hex(map[j].base));
-    }
-    if (cfg.text("camera.mode") == "raw" && cfg.integer("remap.count") != 2)
-        throw Error("camera.mode = raw needs remap.count = 2 (set camera.mode=rectified to run without remap)");
-    const int irqs = int(cfg.integer("remap.count") + cfg.integer("sgm.blocks"));
-    if (cfg.text("firmware.wait") == "irq" && irqs > 16)
-        throw Error("firmware.wait = irq needs " + std::to_string(irqs) +
-                    " PL-to-PS interrupts but the Zynq has 16 (IRQ_F2P); use firmware.wait=poll");
+    const Platform p = cfg.platform();
+    p.sgm.validate();
+    if (p.camera.raw && p.topo.remap.count == 0)
+        throw Error("camera.mode = raw needs remap.count >= 2 (set camera.mode=rectified to run without remap)");
+    if (p.topo.remap.count > 2 && p.topo.remap.count / 2 > p.sgm.height)
+        throw Error("remap.count = " + std::to_string(p.topo.remap.count) + ": more image bands than rows");
+    (void)instances_of(p);
     const Resources res = estimate_resources(cfg);
     if (!res.feasible) throw Error("the design does not fit the device: " + res.reason);
 }
 
+const Interconnect* Soc::interconnect(const std::string& name) const {
+    for (const auto& ic : interconnects)
+        if (ic->basename() == name) return ic.get();
+    return nullptr;
+}
+
 Soc::Soc(sc_core::sc_module_name name, const PlatformConfig& cfg, RunInputs in)
-    : sc_module(name), pl_clock(cfg.real("pl.clock_mhz")), ps_clock(cfg.real("ps.cpu_mhz")), cfg_(cfg),
-      sgm_cfg_(sgm_config_of(cfg)) {
-    const int w = sgm_cfg_.width, h = sgm_cfg_.height;
-    tlm::tlm_global_quantum::instance().set(sc_time(cfg.real("sim.quantum_ns"), SC_NS));
+    : sc_module(name), pl_clock(cfg.platform().board.pl_clock_mhz), cfg_(cfg), p_(cfg.platform()), irq_tie_low_("irq_tie_low") {
+    const int w = p_.sgm.width, h = p_.sgm.height;
+    instances_ = instances_of(p_);
+    tlm::tlm_global_quantum::instance().set(sc_time(p_.sim.quantum_ns, SC_NS));
+    SgmBlock::set_worker_limit(p_.sim.threads);
 
-    // --- PS: DDR controller with the HP0 and PS ports ---
-    DdrTiming dt;
-    dt.bus_bits = double(cfg.integer("ddr.bus_bits"));
-    dt.mt_per_s = cfg.real("ddr.mt_s");
-    dt.read_latency_ns = cfg.real("ddr.read_latency_ns");
-    dt.write_latency_ns = cfg.real("ddr.write_latency_ns");
-    dt.load_latency_ns = cfg.real("ddr.load_latency_ns");
-    dt.burst_efficiency = cfg.real("ddr.burst_efficiency");
-    dt.single_efficiency = cfg.real("ddr.single_efficiency");
-    ddr = std::make_unique<Ddr>("ddr", dt, std::vector<std::string>{"S_AXI_HP0", "PS"});
+    // --- PS: the PS7 with the slave ports the PL's interconnects drive ---
+    std::vector<std::string> used_ports;
+    for (const IpInstance& ip : instances_)
+        if (const InterconnectSpec* ic = p_.topo.find(ip.master))
+            if (std::find(used_ports.begin(), used_ports.end(), ic->drives) == used_ports.end()) used_ports.push_back(ic->drives);
+    Ps7Config pc;
+    pc.cpu = p_.cpu;
+    pc.ddr = p_.ddr;
+    pc.camera = p_.camera;
+    pc.slave_ports = used_ports;
+    pc.gp_enable[0] = p_.topo.gp_enable[0];
+    pc.gp_enable[1] = p_.topo.gp_enable[1];
+    ps = std::make_unique<ZynqPs>("ps7", pc, std::move(in.source), &provenance);
+    ddr = ps->ddr.get();
+    gic = ps->gic.get();
+    cpu = ps->cpu.get();
+    camera = ps->camera.get();
 
-    // --- SmartConnect: every PL master into S_AXI_HP0 ---
-    InterconnectTiming st;
-    st.latency_cycles = cfg.real("smartconnect.latency_cycles");
-    st.data_bytes = double(cfg.integer("hp0.data_bits")) / 8.0;
-    smartconnect = std::make_unique<Interconnect>("smartconnect", pl_clock, st);
-    smartconnect->map({"DDR", 0, Ddr::kSize, 0});
-    smartconnect->m_axi.bind(*ddr->ports[0]);
-
-    // --- PS interconnect: CPU and capture to DDR, GP0, PS peripherals ---
-    InterconnectTiming pt;
-    pt.latency_cycles = 0;  // the CPU model charges the published end-to-end figures
-    pt.data_bytes = 8;
-    ps_bus = std::make_unique<Interconnect>("ps_bus", ps_clock, pt);
-    gp0 = std::make_unique<Interconnect>("m_axi_gp0", pl_clock, InterconnectTiming{0, 4});
-    gic = std::make_unique<Gic>("gic");
-    ps_bus->map({"DDR", 0, Ddr::kSize, 0});
-    ps_bus->map({"M_AXI_GP0", kGp0Base, kGp0Size, 1, false});
-    ps_bus->map({"camera", uint64_t(cfg.integer("camera.base")), 0x1000, 2});
-    ps_bus->map({"gic", kGicBase, 0x1000, 3});
-    ps_bus->m_axi.bind(*ddr->ports[1]);
-    ps_bus->m_axi.bind(gp0->s_axi);
-
-    // --- camera ---
-    camera = std::make_unique<Camera>("camera", std::move(in.source), cfg.real("camera.fps"), &provenance,
-                                      cfg.real("camera.usb_mb_s"));
-    ps_bus->m_axi.bind(camera->s_axi);
-    ps_bus->m_axi.bind(gic->s_axi);
-    camera->m_axi.bind(ps_bus->s_axi);
-    ps_bus->name_master(0, "camera");
-    gic->connect(kIrqUsb0, camera->irq);
-
-    // --- PL: remaps, SGM blocks, VGA, each a GP0 slot and a SmartConnect master ---
-    int port = 0, master = 0, irq_line = 0;
-    const bool irqs = cfg.text("firmware.wait") == "irq";
-    auto attach = [&](const std::string& n, uint64_t base, tlm::tlm_target_socket<>& target,
-                      tlm::tlm_initiator_socket<>& initiator, sc_core::sc_signal_in_if<bool>* irq) {
-        gp0->map({n, base, kSlot, port++});
-        gp0->m_axi.bind(target);
-        initiator.bind(smartconnect->s_axi);
-        smartconnect->name_master(master++, n);
-        int id = -1;
-        if (irq && irqs) {
-            id = kIrqF2P(irq_line++);
-            gic->connect(id, *irq);
-        }
-        return id;
+    // --- PL: register decoders on M_AXI_GP0/1 (AXI-Lite, one beat per access) ---
+    for (int g = 0; g < 2; ++g) {
+        if (!p_.topo.gp_enable[g]) continue;
+        gp_periph[g] = std::make_unique<Interconnect>(g ? "m_axi_gp1" : "m_axi_gp0", pl_clock, InterconnectTiming{0, 4});
+        ps->m_axi_gp[size_t(g)].bind(gp_periph[g]->s_axi);
+    }
+    // --- PL interconnects into the PS7's slave ports, in the order their first master attaches ---
+    for (const IpInstance& ip : instances_) {
+        if (interconnect(ip.master)) continue;
+        const InterconnectSpec& spec = *p_.topo.find(ip.master);
+        const int port = spec.drives == "S_AXI_ACP" ? 4 : spec.drives.back() - '0';
+        InterconnectTiming it;
+        it.latency_cycles = spec.latency_cycles;
+        // the data path is the narrower of the interconnect and the port it drives
+        it.data_bytes = std::min(spec.data_bits, port < 4 ? p_.topo.hp_data_bits[port] : 64) / 8.0;
+        interconnects.push_back(std::make_unique<Interconnect>(spec.name.c_str(), pl_clock, it));
+        Interconnect& ic = *interconnects.back();
+        if (port < 4) ic.bind(ps->s_axi_hp[size_t(port)], {"DDR", 0, Ddr::kSize});
+        else ic.bind(ps->s_axi_acp, {"DDR", 0, Ddr::kSize});
+    }
+    auto gp_of = [&](uint64_t base) -> Interconnect& {
+        return *gp_periph[base >= ZynqPs::kGpBase[1] ? 1 : 0];
     };
-    RemapTiming rt;
-    rt.cycles_per_pixel = cfg.real("remap.cycles_per_pixel");
-    for (int i = 0; i < cfg.integer("remap.count"); ++i) {
-        const std::string n = "remap_hls_" + std::to_string(i);
-        remaps.push_back(std::make_unique<RemapHls>(n.c_str(), w, h, rt, pl_clock, &provenance));
-        const uint64_t base = uint64_t(cfg.integer("remap.base") + i * cfg.integer("remap.stride"));
-        xpar_.remap_base.push_back(base);
-        xpar_.remap_irq.push_back(attach(n, base, remaps.back()->ctrl.s_axi_control, remaps.back()->m_axi,
-                                         &remaps.back()->ctrl.interrupt));
+    auto irq_id = [](const IpInstance& ip) { return ip.irq_line >= 0 ? kIrqF2P(ip.irq_line) : -1; };
+    std::vector<bool> line_used(ZynqPs::kIrqF2P, false);
+    auto attach = [&](const IpInstance& ip, auto& control, auto& master, sc_core::sc_signal_in_if<bool>* irq) {
+        gp_of(ip.base).bind(control, {ip.name, ip.base, kSlot});
+        const_cast<Interconnect*>(interconnect(ip.master))->attach(master, ip.name);
+        if (irq && ip.irq_line >= 0) {
+            ps->irq_f2p[size_t(ip.irq_line)].bind(*irq);
+            line_used[size_t(ip.irq_line)] = true;
+        }
+    };
+    const bool irqs = p_.firmware.use_irq;
+    for (const IpInstance& ip : instances_) {
+        if (ip.kind == "remap_hls") {
+            // a pair per image band: each instance rectifies its band's rows
+            const int bands = p_.topo.remap.count / 2, band = ip.local / 2;
+            const int rows = int((int64_t(band + 1) * h) / bands) - int((int64_t(band) * h) / bands);
+            remaps.push_back(std::make_unique<RemapHls>(ip.name.c_str(), w, rows, p_.remap_timing, pl_clock, &provenance));
+            attach(ip, remaps.back()->ctrl.s_axi_control, remaps.back()->m_axi, &remaps.back()->ctrl.interrupt);
+            xpar_.remap_base.push_back(ip.base);
+            xpar_.remap_irq.push_back(irqs ? irq_id(ip) : -1);
+        } else if (ip.kind == "SGM_GreyCost") {
+            sgms.push_back(std::make_unique<SgmBlock>(ip.name.c_str(), ip.local, p_.sgm, p_.sgm_timing, pl_clock, &provenance));
+            attach(ip, sgms.back()->ctrl.s_axi_control, sgms.back()->m_axi, &sgms.back()->ctrl.interrupt);
+            xpar_.sgm_base.push_back(ip.base);
+            xpar_.sgm_irq.push_back(irqs ? irq_id(ip) : -1);
+            const int pipeline = ip.pipeline, pipelines = p_.topo.pipelines;
+            sgms.back()->on_done = [this, pipeline, pipelines](int blk, uint64_t out, uint64_t run) {
+                // pipeline p matches frames p, p + N, p + 2N, ...
+                const uint64_t frame = run * uint64_t(pipelines) + uint64_t(pipeline);
+                const RowRange rows = section_rows(p_.sgm.height, p_.sgm.blocks, blk);
+                while (frames_.size() <= frame) frames_.push_back({sc_core::SC_ZERO_TIME, {}});
+                Pending& pf = pending_[frame];
+                if (pf.image.empty()) pf.image = cv::Mat(p_.sgm.height, p_.sgm.width, CV_8UC1, cv::Scalar(0));
+                DisparityFrame& f = frames_[frame];
+                const size_t n = size_t(rows.size()) * p_.sgm.width;
+                if (out + n <= Ddr::kSize) std::memcpy(pf.image.ptr<uint8_t>(rows.begin), ddr->data() + out, n);
+                f.done = std::max(f.done, sc_core::sc_time_stamp());
+                if (blk == 0) f.tag = provenance.lookup(out, n);
+                if (++pf.blocks_done == p_.sgm.blocks) complete(frame);
+            };
+        } else {
+            VgaTiming vt = p_.vga;
+            vga_base_ = ip.base;
+            vga = std::make_unique<VgaScanout>("vga_scanout", vt, &provenance, vt.trace_lines);
+            attach(ip, vga->s_axi_control, vga->m_axi, nullptr);
+        }
     }
-    SgmTiming sgt;
-    sgt.pipeline_depth = cfg.real("sgm.pipeline_depth");
-    sgt.pixel_overhead = cfg.real("sgm.pixel_overhead");
-    for (int k = 0; k < sgm_cfg_.blocks; ++k) {
-        const std::string n = "SGM_GreyCost_" + std::to_string(k);
-        sgms.push_back(std::make_unique<SgmBlock>(n.c_str(), k, sgm_cfg_, sgt, pl_clock, &provenance));
-        const uint64_t base = uint64_t(cfg.integer("sgm.base") + k * cfg.integer("sgm.stride"));
-        xpar_.sgm_base.push_back(base);
-        xpar_.sgm_irq.push_back(attach(n, base, sgms.back()->ctrl.s_axi_control, sgms.back()->m_axi,
-                                       &sgms.back()->ctrl.interrupt));
-        sgms.back()->on_done = [this](int blk, uint64_t out, uint64_t run) {
-            const RowRange rows = section_rows(sgm_cfg_.height, sgm_cfg_.blocks, blk);
-            while (frames_.size() <= run) frames_.push_back({sc_core::SC_ZERO_TIME, {}});
-            Pending& p = pending_[run];
-            if (p.image.empty()) p.image = cv::Mat(sgm_cfg_.height, sgm_cfg_.width, CV_8UC1, cv::Scalar(0));
-            DisparityFrame& f = frames_[run];
-            const size_t n = size_t(rows.size()) * sgm_cfg_.width;
-            if (out + n <= Ddr::kSize) std::memcpy(p.image.ptr<uint8_t>(rows.begin), ddr->data() + out, n);
-            f.done = std::max(f.done, sc_core::sc_time_stamp());
-            if (blk == 0) f.tag = provenance.lookup(out, n);
-            if (++p.blocks_done == sgm_cfg_.blocks) complete(run);
-        };
-    }
-    VgaTiming vt;
-    vga_base_ = vga_base_of(cfg);
-    vga = std::make_unique<VgaScanout>("vga_scanout", vt, &provenance, cfg.flag("vga.trace_lines"));
-    attach("vga_scanout", vga_base_, vga->s_axi_control, vga->m_axi, nullptr);
+    for (int n = 0; n < ZynqPs::kIrqF2P; ++n)
+        if (!line_used[size_t(n)]) ps->irq_f2p[size_t(n)].bind(irq_tie_low_);
 
-    // --- CPU and firmware ---
-    CpuTiming ct;
-    ct.gp_read_ns = cfg.real("ps.gp_read_ns");
-    ct.gp_write_ns = cfg.real("ps.gp_write_ns");
-    cpu = std::make_unique<ArmCpu>("cpu", ps_clock, ct);
-    cpu->irq.bind(gic->nirq);
-    cpu->m_axi.bind(ps_bus->s_axi);
-    ps_bus->name_master(1, "cpu");
-
+    // --- firmware ---
     xpar_.vga_base = vga_base_;
-    xpar_.camera_base = uint64_t(cfg.integer("camera.base"));
+    xpar_.camera_base = p_.camera.base;
     xpar_.camera_irq = kIrqUsb0;
     xpar_.width = w;
     xpar_.height = h;
-    app_.frames = int(cfg.integer("firmware.frames"));
-    app_.double_buffer = cfg.text("firmware.buffering") == "double";
-    app_.use_irq = irqs;
-    app_.poll_us = unsigned(cfg.integer("firmware.poll_us"));
-    app_.rectify = cfg.text("camera.mode") == "raw";
-    app_.buffer_base = uint32_t(cfg.integer("firmware.buffer_base"));
-    app_.vga_colour = cfg.flag("vga.colour");
-    app_.vga_gain = uint32_t(cfg.integer("vga.gain"));
+    xpar_.pipelines = p_.topo.pipelines;
+    app_ = p_.firmware;
     if (buffer_layout(xpar_, app_).end > Ddr::kSize)
         throw Error("firmware.buffer_base = " + hex(app_.buffer_base) + " leaves too little DDR for the buffers");
     if (app_.rectify) {

@@ -15,6 +15,9 @@
 #include "ddr/ddr.h"
 #include "intc/gic.h"
 #include "interconnect/interconnect.h"
+#include "platform_params.h"
+#include "ps7/zynq_ps.h"
+#include "topology.h"
 #include "platform_config.h"
 #include "remap/remap_hls.h"
 #include "sgm/sgm_block.h"
@@ -40,6 +43,10 @@ struct DisparityFrame {
     FrameTag tag;
 };
 
+// The SoC: the Zynq PS (ZynqPs, with the PS7's ports) and the PL built from
+// the platform's topology: the register interconnects on M_AXI_GP0/1, the
+// PL interconnects into the PS7's slave ports, and the IP instances, each
+// bound by address range and attached to its interconnect and IRQ_F2P line.
 class Soc : public sc_core::sc_module {
   public:
     Soc(sc_core::sc_module_name name, const PlatformConfig& cfg, RunInputs inputs);
@@ -49,18 +56,24 @@ class Soc : public sc_core::sc_module {
     void simulate(const sc_core::sc_time& limit);
 
     const PlatformConfig& config() const { return cfg_; }
-    SgmConfig sgm_config() const { return sgm_cfg_; }
-    Clock pl_clock, ps_clock;
+    const Platform& platform() const { return p_; }
+    SgmConfig sgm_config() const { return p_.sgm; }
+    Clock pl_clock;
     Provenance provenance;
 
-    std::unique_ptr<Ddr> ddr;
-    std::unique_ptr<Interconnect> smartconnect, gp0, ps_bus;
-    std::unique_ptr<Gic> gic;
-    std::unique_ptr<ArmCpu> cpu;
-    std::unique_ptr<Camera> camera;
+    std::unique_ptr<ZynqPs> ps;
+    // (the PS's parts, by their usual names)
+    Ddr* ddr = nullptr;
+    Gic* gic = nullptr;
+    ArmCpu* cpu = nullptr;
+    Camera* camera = nullptr;
+    std::unique_ptr<Interconnect> gp_periph[2];             // AXI-Lite decoders on M_AXI_GP0/1
+    std::vector<std::unique_ptr<Interconnect>> interconnects;  // PL masters -> PS7 slave ports
     std::vector<std::unique_ptr<RemapHls>> remaps;
     std::vector<std::unique_ptr<SgmBlock>> sgms;
     std::unique_ptr<VgaScanout> vga;
+    const std::vector<IpInstance>& instances() const { return instances_; }
+    const Interconnect* interconnect(const std::string& name) const;
 
     const std::vector<DisparityFrame>& frames() const { return frames_; }
     // Called with each disparity frame as it left DDR, in order, once every
@@ -73,10 +86,12 @@ class Soc : public sc_core::sc_module {
 
   private:
     PlatformConfig cfg_;
-    SgmConfig sgm_cfg_;
+    Platform p_;
+    std::vector<IpInstance> instances_;
     XParameters xpar_;
     AppConfig app_;
     uint64_t vga_base_ = 0;
+    sc_core::sc_signal<bool> irq_tie_low_;  // IRQ_F2P lines no IP drives
     std::vector<DisparityFrame> frames_;
     struct Pending {
         cv::Mat image;
@@ -86,6 +101,10 @@ class Soc : public sc_core::sc_module {
     void complete(uint64_t run);
     void flush_frames();
 };
+
+// The IP instances of a platform, checked (interconnects, ports, interrupt
+// lines, address map); throws svp::Error in one line naming the element.
+std::vector<IpInstance> instances_of(const Platform& p);
 
 // Checks that need no simulation (address map, device capacity); throws svp::Error.
 void check_platform(const PlatformConfig& cfg);

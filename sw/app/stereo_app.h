@@ -13,6 +13,7 @@ struct XParameters {
     uintptr_t vga_base = 0, camera_base = 0;
     int camera_irq = 0;
     int width = 640, height = 480;
+    int pipelines = 1;  // whole pipelines: remap_base/sgm_base hold pipeline 0's instances, then pipeline 1's, ...
 };
 
 struct AppConfig {

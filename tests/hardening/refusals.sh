@@ -103,7 +103,7 @@ refuse yaml-second-document "document" 10 -- "$SVP" run --platform in/twodocs.ym
 head -c 3000000 /dev/zero | tr '\0' '#' >in/huge.yml
 refuse yaml-huge-file "in/huge.yml" 10 -- "$SVP" run --platform in/huge.yml --out "$T/o"
 refuse set-bus-bits-13 "ddr.bus_bits" 10 -- "$SVP" run --set ddr.bus_bits=13 --out "$T/o"
-refuse set-hp0-bits-48 "hp0.data_bits" 10 -- "$SVP" run --set hp0.data_bits=48 --out "$T/o"
+refuse set-hp0-bits-48 "ps7.s_axi_hp0.data_bits" 10 -- "$SVP" run --set ps7.s_axi_hp0.data_bits=48 --out "$T/o"
 refuse set-disparities-1 "sgm.disparities" 10 -- "$SVP" run --set sgm.disparities=1 --out "$T/o"
 refuse set-huge-image "does not fit" 5 -- "$SVP" run --set image.width=4096 --set image.height=4096 --out "$T/o"
 refuse set-nan "sgm.p1" 10 -- "$SVP" run --set sgm.p1=nan --out "$T/o"

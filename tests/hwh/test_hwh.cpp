@@ -76,7 +76,7 @@ TEST(Hwh, PynqZ1GivesTheBoardsKeys) {
     EXPECT_DOUBLE_EQ(c.real("pl.clock_mhz"), 100);
     EXPECT_EQ(c.integer("ddr.bus_bits"), 16);
     EXPECT_DOUBLE_EQ(c.real("ddr.mt_s"), 1050);
-    EXPECT_EQ(c.integer("hp0.data_bits"), 64);
+    EXPECT_EQ(c.integer("ps7.s_axi_hp0.data_bits"), 64);
     EXPECT_EQ(c.integer("remap.count"), 2);
     EXPECT_EQ(c.integer("remap.base"), 0x43C00000);
     EXPECT_EQ(c.integer("remap.stride"), 0x10000);

@@ -149,7 +149,7 @@ TEST(Power, HalfClockHalvesPlDynamic) {
         act[n] = b["busy_pct"].get<double>() / 100.0;
     }
     for (const auto& m : r["power_w"]["modules"])
-        if (m["name"] == "smartconnect_hp0") act["smartconnect_hp0"] = m["activity"].get<double>();
+        if (m["name"] == "smartconnect") act["smartconnect"] = m["activity"].get<double>();
     double sgm_busy = 0;
     for (const auto& m : res.modules)
         if (m.kind == "sgm") sgm_busy = std::max(sgm_busy, act[m.name]);

@@ -1,0 +1,79 @@
+#pragma once
+// The structure of the SoC as data, the way a Vivado block design is: which
+// PS7 ports are used, the PL interconnects (name, width, latency, the PS7
+// port each drives) and each IP group (count, its M_AXI_GP address slots,
+// the interconnect(s) its AXI master attaches to, its interrupt lines).
+// Keys (all reachable with --set):
+//   ps7.m_axi_gp0.enable / ps7.m_axi_gp1.enable      PS7 master ports for the IP registers
+//   ps7.s_axi_hp<n>.data_bits                         32 | 64, each HP port's width
+//   interconnects.<name>.drives                       S_AXI_HP0..3 | S_AXI_ACP | none
+//   interconnects.<name>.data_bits / .latency_cycles  the interconnect's data path and pipeline
+//   remap.* / sgm.* / vga.*: base, stride, master, spread, irq (see topology.cpp)
+//   pipelines.count                                   whole pipelines (remaps + SGM blocks), frames dealt in turn
+#include <cstdint>
+#include <string>
+#include <vector>
+#include "svp/golden/params.h"
+
+namespace svp {
+
+// The PS7's AXI slave ports a PL master can reach DDR through (UG585 ch. 5).
+constexpr const char* kPs7SlavePorts[] = {"S_AXI_HP0", "S_AXI_HP1", "S_AXI_HP2", "S_AXI_HP3", "S_AXI_ACP"};
+// Their DDR controller ports (UG585 ch. 10: HP0/HP1 share DDRC port 1 through
+// the memory switch, HP2/HP3 port 2; ACP goes with the L2/CPUs on port 0).
+int ps7_ddrc_port(const std::string& slave_port);
+
+struct InterconnectSpec {
+    std::string name;
+    std::string drives = "none";  // PS7 slave port
+    int data_bits = 64;
+    double latency_cycles = 12;   // request + response pipeline, PL cycles
+    static const ParamTable<InterconnectSpec>& params();  // interconnects.<name>.*
+};
+
+// One kind of PL IP, replicated.
+struct IpGroup {
+    int count = 0;                 // per pipeline (SGM blocks: sgm.blocks; remaps: remap.count)
+    uint64_t base = 0, stride = 0x10000;
+    std::string master = "smartconnect";  // interconnect name, or "a+b+c": instances spread over the list
+    std::string spread = "instance";      // instance: instance k -> list[k % n]; pipeline: pipeline p -> list[p % n]
+    std::string irq = "auto";             // first IRQ_F2P line (instance k on line + k), auto (next free) or none
+    std::vector<std::string> master_list() const;
+    // The interconnect of instance `k` (global index) in pipeline `p`.
+    const std::string& master_of(int k, int p) const;
+};
+
+struct Topology {
+    bool gp_enable[2] = {true, false};
+    int hp_data_bits[4] = {64, 64, 64, 64};
+    std::vector<InterconnectSpec> interconnects;  // declared (drives != none), sorted by name
+    // today's design: two remaps at 0x43C00000, the SGM blocks from 0x43C20000,
+    // the VGA in the next free slot, all on the one SmartConnect
+    IpGroup remap{2, 0x43C00000}, sgm{5, 0x43C20000}, vga{1, 0};
+    int pipelines = 1;
+    static const ParamTable<Topology>& params();
+    const InterconnectSpec* find(const std::string& name) const;
+};
+
+// One IP instance placed in the design: name, registers, master, interrupt.
+struct IpInstance {
+    std::string kind;      // remap_hls | SGM_GreyCost | vga_scanout
+    std::string name;      // remap_hls_3, SGM_GreyCost_7, vga_scanout
+    int index = 0;         // within its kind
+    int pipeline = 0;
+    int local = 0;         // within its kind and pipeline
+    uint64_t base = 0;     // M_AXI_GP slot
+    std::string master;    // interconnect
+    int irq_line = -1;     // IRQ_F2P line, -1: none
+};
+
+struct Device;
+// Every instance of the design, validated against the device and itself:
+// unknown interconnects or PS7 ports, interconnects with no path to DDR, two
+// on one port, two IPs on one interrupt line, address overlaps, slots outside
+// an enabled M_AXI_GP. Throws svp::Error in one line naming the element.
+std::vector<IpInstance> place_instances(const Topology& t, int remaps_per_pipeline, int sgms_per_pipeline,
+                                        bool need_irqs, int irq_lines, const std::vector<std::string>& device_ports,
+                                        const std::string& device);
+
+}  // namespace svp
