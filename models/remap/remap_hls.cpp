@@ -1,6 +1,7 @@
 #include "remap/remap_hls.h"
 #include "drivers/xremap_hls_hw.h"
 
+#include <algorithm>
 #include <opencv2/core.hpp>
 #include "svp/golden/remap.h"
 #include "svp/vp/axi.h"
@@ -19,9 +20,9 @@ const ParamTable<RemapTiming>& RemapTiming::params() {
 using sc_core::sc_time;
 
 RemapHls::RemapHls(sc_core::sc_module_name name, int width, int height, const RemapTiming& timing,
-                   const Clock& clock, Provenance* provenance)
+                   const Clock& clock, Provenance* provenance, int rows)
     : HlsIp(name, {{"map_data", XREMAP_HLS_CONTROL_ADDR_MAP_DATA_DATA}, {"pin", XREMAP_HLS_CONTROL_ADDR_PIN_DATA}, {"pout", XREMAP_HLS_CONTROL_ADDR_POUT_DATA}}, clock, "remap"), width_(width),
-      height_(height), timing_(timing), provenance_(provenance) {}
+      height_(height), rows_out_(rows > 0 ? rows : height), timing_(timing), provenance_(provenance) {}
 
 void RemapHls::run() {
     const int w = width_, h = height_;
@@ -43,12 +44,12 @@ void RemapHls::run() {
             SC_REPORT_ERROR("svp/axi", buf);
         }
     }
-    if (provenance_) provenance_->propagate(pin, frame, pout, frame);
+    if (provenance_) provenance_->propagate(pin, frame, pout, uint64_t(w) * rows_out_);
 
     qk_.reset();
     std::vector<uint32_t> words(w);
     std::vector<uint8_t> out(w), scratch;
-    for (int y = 0; y < h; ++y) {
+    for (int y = 0; y < rows_out_; ++y) {
         sc_time t = qk_.get_local_time();
         axi_transport(m_axi, name(), tlm::TLM_READ_COMMAND, map_addr + uint64_t(y) * w * 4, words.data(),
                       uint32_t(w * 4), t);
@@ -57,10 +58,12 @@ void RemapHls::run() {
         const sc_time loop = clock_.cycles(w * timing_.cycles_per_pixel + timing_.row_overhead);
         sc_time reads = t;
         scratch.resize(size_t(2) * w);
-        axi_transport(m_axi, name(), tlm::TLM_READ_COMMAND, pin + uint64_t(std::min(y, h - 2)) * w, scratch.data(),
+        // (the source rows of a band: where its map points, near the middle of the row)
+        const FixedMap m = map_from_ddr(words.data(), w, 1);
+        const int src_row = rows_out_ == h ? y : int(m.map1.at<cv::Vec2s>(0, w / 2)[1]);
+        axi_transport(m_axi, name(), tlm::TLM_READ_COMMAND, pin + uint64_t(std::clamp(src_row, 0, h - 2)) * w, scratch.data(),
                       uint32_t(2 * w), reads, AxiPattern::random, 2 * w, 2, loop);
         const sc_time compute = qk_.get_local_time() + loop;
-        const FixedMap m = map_from_ddr(words.data(), w, 1);
         remap_rows(raw, m, 0, 1, out.data());  // this row of the map = output row y
         sc_time wr = std::max(reads, compute);
         axi_transport(m_axi, name(), tlm::TLM_WRITE_COMMAND, pout + uint64_t(y) * w, out.data(), uint32_t(w), wr);

@@ -41,8 +41,11 @@ inline std::vector<OnChipMemory> remap_memories(int width) {
 class RemapHls : public HlsIp {
   public:
 
+    // width x height: the raw frame it samples; rows: the output rows it is
+    // built for (its band of the image: the whole frame, or 1/B of it when B
+    // remap pairs share a frame; map_data and pout then point at the band).
     RemapHls(sc_core::sc_module_name name, int width, int height, const RemapTiming& timing, const Clock& clock,
-             Provenance* provenance);
+             Provenance* provenance, int rows = 0);
 
     std::vector<OnChipMemory> memories() const { return remap_memories(width_); }
     uint64_t rows_processed() const { return rows_; }
@@ -50,7 +53,7 @@ class RemapHls : public HlsIp {
   private:
     void run() override;
 
-    int width_, height_;
+    int width_, height_, rows_out_;
     RemapTiming timing_;
     Provenance* provenance_;
     tlm_utils::tlm_quantumkeeper qk_;

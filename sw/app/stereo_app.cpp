@@ -1,5 +1,6 @@
 #include "stereo_app.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <functional>
 #include "bsp/bsp.h"
@@ -7,37 +8,38 @@
 #include "drivers/xremap_hls.h"
 #include "drivers/xsgm_greycost.h"
 
+int camera_slots_for(const XParameters& hw, const AppConfig& cfg) {
+    return hw.pipelines > 1 ? std::min(16, hw.pipelines + 2) : cfg.camera_slots;
+}
+
 BufferLayout buffer_layout(const XParameters& hw, const AppConfig& cfg) {
     const uint32_t frame = uint32_t(hw.width * hw.height);
     auto align = [](uint32_t a) { return (a + 4095u) & ~4095u; };
-    BufferLayout b{};
+    BufferLayout b;
     uint32_t p = cfg.buffer_base;
     auto take = [&](uint32_t n) {
         const uint32_t a = p;
         p = align(p + n);
         return a;
     };
-    for (int i = 0; i < cfg.camera_slots; ++i) {
-        b.raw_left[i] = take(frame);
-        b.raw_right[i] = take(frame);
+    for (int i = 0; i < camera_slots_for(hw, cfg); ++i) {
+        b.raw_left.push_back(take(frame));
+        b.raw_right.push_back(take(frame));
     }
     b.map_left = take(4 * frame);
     b.map_right = take(4 * frame);
-    for (int i = 0; i < 2; ++i) {
-        b.rect_left[i] = take(frame);
-        b.rect_right[i] = take(frame);
-        b.disparity[i] = take(frame);
-    }
+    b.pipe.resize(size_t(std::max(1, hw.pipelines)));
+    for (auto& pp : b.pipe)
+        for (int i = 0; i < 2; ++i) {
+            pp.rect_left[i] = take(frame);
+            pp.rect_right[i] = take(frame);
+            pp.disparity[i] = take(frame);
+        }
     b.end = p;
     return b;
 }
 
 namespace {
-
-struct Devices {
-    XRemap_hls remap[2];
-    std::vector<XSgm_greycost> sgm;
-};
 
 // One started IP to wait for: its ISR read/clear and its CTRL ap_done poll.
 struct Pending {
@@ -68,14 +70,30 @@ void wait_all(std::vector<Pending> ips, bool use_irq, unsigned poll_us) {
 
 }  // namespace
 
+namespace {
+
+// One pipeline's accelerators: its remap pairs (one per image band) and its
+// SGM blocks (one per section).
+struct PipelineDevices {
+    std::vector<XRemap_hls> remap;      // left, right, left, right, ... (band 0, band 1, ...)
+    std::vector<XSgm_greycost> sgm;
+};
+
+int multi_pipeline_app(const XParameters& hw, const AppConfig& cfg, const BufferLayout& buf,
+                       std::vector<PipelineDevices>& dev);
+
+}  // namespace
+
 int stereo_app(const XParameters& hw, const AppConfig& cfg) {
     const uint32_t frame = uint32_t(hw.width * hw.height);
     const BufferLayout buf = buffer_layout(hw, cfg);
-    const int nblocks = int(hw.sgm_base.size());
-    if (hw.remap_base.size() < 2 && cfg.rectify) {
-        std::fprintf(stderr, "stereo_app: rectification needs two remap_hls instances\n");
+    const int pipes = std::max(1, hw.pipelines);
+    const int nremap = int(hw.remap_base.size()) / pipes, nblocks = int(hw.sgm_base.size()) / pipes;
+    if (cfg.rectify && (nremap < 2 || nremap % 2)) {
+        std::fprintf(stderr, "stereo_app: rectification needs remap_hls instances in left/right pairs\n");
         return -1;
     }
+    const int bands = cfg.rectify ? nremap / 2 : 0;
 
     // Rectification maps from the boot medium into DDR (4 bytes per pixel).
     if (cfg.rectify) {
@@ -92,51 +110,66 @@ int stereo_app(const XParameters& hw, const AppConfig& cfg) {
         Xil_DCacheFlushRange(buf.map_left, 8 * size_t(frame));
     }
 
-    Devices dev;
-    dev.sgm.resize(nblocks);
-    std::vector<XRemap_hls*> remaps;
-    std::vector<XSgm_greycost*> sgms;
-    for (int i = 0; i < 2 && cfg.rectify; ++i) {
-        XRemap_hls_Initialize(&dev.remap[i], hw.remap_base[i]);
-        remaps.push_back(&dev.remap[i]);
-    }
-    for (int k = 0; k < nblocks; ++k) {
-        XSgm_greycost_Initialize(&dev.sgm[k], hw.sgm_base[k]);
-        sgms.push_back(&dev.sgm[k]);
+    std::vector<PipelineDevices> dev(static_cast<size_t>(pipes));
+    for (int p = 0; p < pipes; ++p) {
+        dev[size_t(p)].remap.resize(cfg.rectify ? size_t(nremap) : 0);
+        dev[size_t(p)].sgm.resize(size_t(nblocks));
+        for (int i = 0; i < int(dev[size_t(p)].remap.size()); ++i)
+            XRemap_hls_Initialize(&dev[size_t(p)].remap[size_t(i)], hw.remap_base[size_t(p * nremap + i)]);
+        for (int k = 0; k < nblocks; ++k) XSgm_greycost_Initialize(&dev[size_t(p)].sgm[size_t(k)], hw.sgm_base[size_t(p * nblocks + k)]);
     }
     if (cfg.use_irq) {
-        for (auto* r : remaps) {
-            XRemap_hls_InterruptEnable(r, 1);
-            XRemap_hls_InterruptGlobalEnable(r);
-        }
-        for (auto* s : sgms) {
-            XSgm_greycost_InterruptEnable(s, 1);
-            XSgm_greycost_InterruptGlobalEnable(s);
-        }
-        for (int id : hw.remap_irq) bsp_irq_enable(id);
+        for (auto& d : dev)
+            for (auto& r : d.remap) {
+                XRemap_hls_InterruptEnable(&r, 1);
+                XRemap_hls_InterruptGlobalEnable(&r);
+            }
+        for (auto& d : dev)
+            for (auto& s : d.sgm) {
+                XSgm_greycost_InterruptEnable(&s, 1);
+                XSgm_greycost_InterruptGlobalEnable(&s);
+            }
+        for (int i = 0; i < int(hw.remap_base.size()); ++i)
+            if (cfg.rectify) bsp_irq_enable(hw.remap_irq[size_t(i)]);
         for (int id : hw.sgm_irq) bsp_irq_enable(id);
     }
 
-    camera::start(hw.camera_base, buf.raw_left, buf.raw_right, cfg.camera_slots);
+    camera::start(hw.camera_base, buf.raw_left.data(), buf.raw_right.data(), int(buf.raw_left.size()));
     vga::enable(hw.vga_base, cfg.vga_colour, cfg.vga_gain);
+    if (pipes > 1) return multi_pipeline_app(hw, cfg, buf, dev);
 
+    // ---- one pipeline: the published driver's flow (SPEC 8) ----
+    PipelineDevices& d0 = dev[0];
+    const BufferLayout::Pipeline& pb = buf.pipe[0];
+    std::vector<XRemap_hls*> remaps;
+    std::vector<XSgm_greycost*> sgms;
+    for (auto& r : d0.remap) remaps.push_back(&r);
+    for (auto& s : d0.sgm) sgms.push_back(&s);
+
+    // Each remap pair rectifies its band of rows (one band: the whole frame);
+    // the source pointer is the whole raw frame, the map and the output start
+    // at the band's first row.
     auto start_remap = [&](int slot, int rb) {
-        XRemap_hls_Set_map_data(&dev.remap[0], buf.map_left);
-        XRemap_hls_Set_pin(&dev.remap[0], buf.raw_left[slot]);
-        XRemap_hls_Set_pout(&dev.remap[0], buf.rect_left[rb]);
-        XRemap_hls_Set_map_data(&dev.remap[1], buf.map_right);
-        XRemap_hls_Set_pin(&dev.remap[1], buf.raw_right[slot]);
-        XRemap_hls_Set_pout(&dev.remap[1], buf.rect_right[rb]);
-        XRemap_hls_Start(&dev.remap[0]);
-        XRemap_hls_Start(&dev.remap[1]);
+        for (int b = 0; b < bands; ++b) {
+            const uint32_t row0 = uint32_t((int64_t(b) * hw.height) / bands) * uint32_t(hw.width);
+            XRemap_hls* l = &d0.remap[size_t(2 * b)];
+            XRemap_hls* r = &d0.remap[size_t(2 * b + 1)];
+            XRemap_hls_Set_map_data(l, buf.map_left + 4 * row0);
+            XRemap_hls_Set_pin(l, buf.raw_left[size_t(slot)]);
+            XRemap_hls_Set_pout(l, pb.rect_left[rb] + row0);
+            XRemap_hls_Set_map_data(r, buf.map_right + 4 * row0);
+            XRemap_hls_Set_pin(r, buf.raw_right[size_t(slot)]);
+            XRemap_hls_Set_pout(r, pb.rect_right[rb] + row0);
+        }
+        for (auto* r : remaps) XRemap_hls_Start(r);
     };
     // Block k's pointers are at its section's first output row.
     auto start_sgm = [&](uint32_t left, uint32_t right, uint32_t out) {
         for (int k = 0; k < nblocks; ++k) {
             const uint32_t row = uint32_t((int64_t(k) * hw.height) / nblocks) * uint32_t(hw.width);
-            XSgm_greycost_Set_inL(sgms[k], left + row);
-            XSgm_greycost_Set_inR(sgms[k], right + row);
-            XSgm_greycost_Set_outD(sgms[k], out + row);
+            XSgm_greycost_Set_inL(sgms[size_t(k)], left + row);
+            XSgm_greycost_Set_inR(sgms[size_t(k)], right + row);
+            XSgm_greycost_Set_outD(sgms[size_t(k)], out + row);
         }
         for (auto* s : sgms) XSgm_greycost_Start(s);
     };
@@ -163,14 +196,15 @@ int stereo_app(const XParameters& hw, const AppConfig& cfg) {
 
     uint32_t seq = 0;
     int slot = 0;
+    const int slots = int(buf.raw_left.size());
     // Rectified inputs of the SGM stage (camera slot in rectified mode).
     auto sgm_inputs = [&](int i, uint32_t& l, uint32_t& r) {
         if (cfg.rectify) {
-            l = buf.rect_left[i % 2];
-            r = buf.rect_right[i % 2];
+            l = pb.rect_left[i % 2];
+            r = pb.rect_right[i % 2];
         } else {
-            l = buf.raw_left[i % cfg.camera_slots];
-            r = buf.raw_right[i % cfg.camera_slots];
+            l = buf.raw_left[size_t(i % slots)];
+            r = buf.raw_right[size_t(i % slots)];
         }
     };
     if (!cfg.double_buffer || !cfg.rectify) {
@@ -182,14 +216,14 @@ int stereo_app(const XParameters& hw, const AppConfig& cfg) {
                 wait_remaps();
                 sgm_inputs(0, l, r);
             } else {
-                l = buf.raw_left[slot];
-                r = buf.raw_right[slot];
+                l = buf.raw_left[size_t(slot)];
+                r = buf.raw_right[size_t(slot)];
             }
             if (cfg.rectify) camera::release(hw.camera_base, slot);  // rectified copy made
-            start_sgm(l, r, buf.disparity[f % 2]);
+            start_sgm(l, r, pb.disparity[f % 2]);
             wait_sgms();
             if (!cfg.rectify) camera::release(hw.camera_base, slot);
-            vga::show(hw.vga_base, buf.disparity[f % 2]);
+            vga::show(hw.vga_base, pb.disparity[f % 2]);
         }
         return 0;
     }
@@ -204,14 +238,150 @@ int stereo_app(const XParameters& hw, const AppConfig& cfg) {
         if (sgm_now) {
             uint32_t l, r;
             sgm_inputs(i - 1, l, r);
-            start_sgm(l, r, buf.disparity[(i - 1) % 2]);
+            start_sgm(l, r, pb.disparity[(i - 1) % 2]);
         }
         std::vector<Pending> w;
         if (remap_now) add_remaps(w);
         if (sgm_now) add_sgms(w);
         wait_all(w, cfg.use_irq, cfg.poll_us);
         if (remap_now) camera::release(hw.camera_base, slot);
-        if (sgm_now) vga::show(hw.vga_base, buf.disparity[(i - 1) % 2]);
+        if (sgm_now) vga::show(hw.vga_base, pb.disparity[(i - 1) % 2]);
     }
     return 0;
 }
+
+namespace {
+
+// ---- several whole pipelines: frames dealt to them in turn ----
+// Pipeline p takes camera frames p, p + N, p + 2N, ... Each pipeline runs
+// the double-buffered flow of one pipeline on its own frames (rectify frame
+// n into buffer n%2 while its SGM blocks match the previous one), and the
+// pipelines overlap: nothing waits for another pipeline. The loop starts
+// whatever can start, then waits (WFI, or polling) for any accelerator or a
+// camera frame; a finished frame is shown unless a later one already was.
+int multi_pipeline_app(const XParameters& hw, const AppConfig& cfg, const BufferLayout& buf,
+                       std::vector<PipelineDevices>& dev) {
+    const int pipes = int(dev.size());
+    const int nblocks = int(dev[0].sgm.size());
+    const int bands = cfg.rectify ? int(dev[0].remap.size()) / 2 : 0;
+    struct State {
+        int remap_frame = -1, remap_slot = -1, remap_buf = 0;  // frame being rectified
+        int ready_frame = -1, ready_buf = 0, ready_slot = -1;  // rectified (or, rectified camera: in its slot), waiting for the SGMs
+        int sgm_frame = -1, sgm_buf = 0, sgm_slot = -1;        // frame being matched
+        int next_buf = 0;
+        std::vector<bool> remap_busy, sgm_busy;
+    };
+    std::vector<State> st(static_cast<size_t>(pipes));
+    for (int p = 0; p < pipes; ++p) {
+        st[size_t(p)].remap_busy.assign(dev[size_t(p)].remap.size(), false);
+        st[size_t(p)].sgm_busy.assign(size_t(nblocks), false);
+    }
+    if (cfg.use_irq) bsp_irq_enable(hw.camera_irq);  // a camera frame also ends a WFI
+    uint32_t seq = 0;
+    int dealt = 0, done = 0, shown = -1;
+    auto any = [](const std::vector<bool>& v) { return std::find(v.begin(), v.end(), true) != v.end(); };
+    while (done < cfg.frames) {
+        bool progress = false;
+        // a new camera frame for the pipeline whose turn it is
+        if (dealt < cfg.frames) {
+            State& s = st[size_t(dealt % pipes)];
+            const bool stage_free = cfg.rectify ? (s.remap_frame < 0 && s.ready_frame < 0) : (s.ready_frame < 0);
+            if (stage_free && Xil_In32(hw.camera_base + camera::SEQ) > seq) {
+                int slot = 0;
+                seq = camera::wait_frame(hw.camera_base, seq, &slot);  // (a frame is there: no wait)
+                const int p = dealt % pipes;
+                if (cfg.rectify) {
+                    const int rb = s.next_buf;
+                    s.next_buf ^= 1;
+                    for (int b = 0; b < bands; ++b) {
+                        const uint32_t row0 = uint32_t((int64_t(b) * hw.height) / bands) * uint32_t(hw.width);
+                        XRemap_hls* l = &dev[size_t(p)].remap[size_t(2 * b)];
+                        XRemap_hls* r = &dev[size_t(p)].remap[size_t(2 * b + 1)];
+                        XRemap_hls_Set_map_data(l, buf.map_left + 4 * row0);
+                        XRemap_hls_Set_pin(l, buf.raw_left[size_t(slot)]);
+                        XRemap_hls_Set_pout(l, buf.pipe[size_t(p)].rect_left[rb] + row0);
+                        XRemap_hls_Set_map_data(r, buf.map_right + 4 * row0);
+                        XRemap_hls_Set_pin(r, buf.raw_right[size_t(slot)]);
+                        XRemap_hls_Set_pout(r, buf.pipe[size_t(p)].rect_right[rb] + row0);
+                    }
+                    for (auto& r : dev[size_t(p)].remap) XRemap_hls_Start(&r);
+                    s.remap_busy.assign(s.remap_busy.size(), true);
+                    s.remap_frame = dealt;
+                    s.remap_slot = slot;
+                    s.remap_buf = rb;
+                } else {
+                    s.ready_frame = dealt;
+                    s.ready_slot = slot;
+                }
+                ++dealt;
+                progress = true;
+            }
+        }
+        for (int p = 0; p < pipes; ++p) {
+            State& s = st[size_t(p)];
+            // rectified and the SGM blocks free: match it (into the disparity buffer of its parity)
+            if (s.ready_frame >= 0 && s.sgm_frame < 0) {
+                const int rb = s.ready_buf;
+                const uint32_t l = cfg.rectify ? buf.pipe[size_t(p)].rect_left[rb] : buf.raw_left[size_t(s.ready_slot)];
+                const uint32_t r = cfg.rectify ? buf.pipe[size_t(p)].rect_right[rb] : buf.raw_right[size_t(s.ready_slot)];
+                const uint32_t out = buf.pipe[size_t(p)].disparity[(s.ready_frame / pipes) % 2];
+                for (int k = 0; k < nblocks; ++k) {
+                    const uint32_t row = uint32_t((int64_t(k) * hw.height) / nblocks) * uint32_t(hw.width);
+                    XSgm_greycost* b = &dev[size_t(p)].sgm[size_t(k)];
+                    XSgm_greycost_Set_inL(b, l + row);
+                    XSgm_greycost_Set_inR(b, r + row);
+                    XSgm_greycost_Set_outD(b, out + row);
+                }
+                for (auto& b : dev[size_t(p)].sgm) XSgm_greycost_Start(&b);
+                s.sgm_busy.assign(s.sgm_busy.size(), true);
+                s.sgm_frame = s.ready_frame;
+                s.sgm_buf = rb;
+                s.sgm_slot = s.ready_slot;
+                s.ready_frame = -1;
+                progress = true;
+            }
+        }
+        if (progress) continue;
+        // wait for something to finish
+        if (cfg.use_irq) bsp_wait_for_interrupt();
+        else bsp_usleep(cfg.poll_us);
+        if (cfg.use_irq) Xil_Out32(hw.camera_base + camera::IRQ_STATUS, 1);  // (the frame is seen by SEQ)
+        for (int p = 0; p < pipes; ++p) {
+            State& s = st[size_t(p)];
+            auto finished = [&](auto* ip, auto status, auto clear, auto is_done) {
+                if (cfg.use_irq) {
+                    if (!(status(ip) & 1)) return false;
+                    clear(ip, 1);
+                    return true;
+                }
+                return is_done(ip) != 0;
+            };
+            for (size_t i = 0; i < s.remap_busy.size(); ++i)
+                if (s.remap_busy[i] && finished(&dev[size_t(p)].remap[i], XRemap_hls_InterruptGetStatus, XRemap_hls_InterruptClear,
+                                                XRemap_hls_IsDone))
+                    s.remap_busy[i] = false;
+            if (s.remap_frame >= 0 && !any(s.remap_busy)) {
+                camera::release(hw.camera_base, s.remap_slot);  // rectified copy made
+                s.ready_frame = s.remap_frame;
+                s.ready_buf = s.remap_buf;
+                s.remap_frame = -1;
+            }
+            for (size_t i = 0; i < s.sgm_busy.size(); ++i)
+                if (s.sgm_busy[i] && finished(&dev[size_t(p)].sgm[i], XSgm_greycost_InterruptGetStatus,
+                                              XSgm_greycost_InterruptClear, XSgm_greycost_IsDone))
+                    s.sgm_busy[i] = false;
+            if (s.sgm_frame >= 0 && !any(s.sgm_busy)) {
+                if (!cfg.rectify) camera::release(hw.camera_base, s.sgm_slot);
+                if (s.sgm_frame > shown) {
+                    vga::show(hw.vga_base, buf.pipe[size_t(p)].disparity[(s.sgm_frame / pipes) % 2]);
+                    shown = s.sgm_frame;
+                }
+                s.sgm_frame = -1;
+                ++done;
+            }
+        }
+    }
+    return 0;
+}
+
+}  // namespace

@@ -32,8 +32,19 @@ struct AppConfig {
 // Runs the application; returns 0, or a negative code after printing why.
 int stereo_app(const XParameters& hw, const AppConfig& cfg);
 
-// Where stereo_app places its buffers (also used by tests and the report).
+// Where stereo_app places its buffers (also used by tests and the report):
+// the camera slots, the two maps, then per pipeline two rectified pairs and
+// two disparity frames (ping-pong).
 struct BufferLayout {
-    uint32_t raw_left[4], raw_right[4], map_left, map_right, rect_left[2], rect_right[2], disparity[2], end;
+    struct Pipeline {
+        uint32_t rect_left[2], rect_right[2], disparity[2];
+    };
+    std::vector<uint32_t> raw_left, raw_right;
+    uint32_t map_left = 0, map_right = 0;
+    std::vector<Pipeline> pipe;
+    uint32_t end = 0;
 };
+// Camera slots the application asks for: its setting, or more with several
+// pipelines (each holds a slot while it rectifies; the camera needs a spare).
+int camera_slots_for(const XParameters& hw, const AppConfig& cfg);
 BufferLayout buffer_layout(const XParameters& hw, const AppConfig& cfg);
