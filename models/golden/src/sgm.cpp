@@ -7,6 +7,7 @@
 #include <vector>
 #include <opencv2/core.hpp>
 #include "svp/golden/error.h"
+#include "svp/golden/sgm_kernel.h"
 
 namespace svp {
 
@@ -26,106 +27,28 @@ RowRange section_input_rows(int height, int blocks, int k, int radius) {
 
 namespace {
 
-// One cost vector per pixel with a 255 pad on both ends, so the d-1 and d+1
-// terms at d = 0 and d = D-1 can never win the min (SPEC 4 leaves them out).
-constexpr uint8_t kPad = 255;
-
-#define SVP_INLINE inline __attribute__((always_inline))
-
-// S(d) += T_q(d) for one causal neighbour q (SPEC 4). q[0] and q[D+1] are pads.
-SVP_INLINE void add_transition(uint16_t* __restrict s, const uint8_t* __restrict q, int d_count, uint16_t mq,
-                    uint16_t p1, uint16_t cap) {
-    for (int d = 0; d < d_count; ++d) {
-        uint16_t here = q[d + 1];
-        uint16_t side = uint16_t(std::min<uint16_t>(q[d], q[d + 2]) + p1);
-        uint16_t t = std::min(std::min(here, side), cap);
-        s[d] = uint16_t(s[d] + t - mq);
-    }
-}
-
-// L(p,d) = min(C + (S >> 2), 255); returns min_d L and writes the first argmin.
-SVP_INLINE uint8_t finish_vector(const uint16_t* __restrict cost, const uint16_t* __restrict s,
-                                 uint8_t* __restrict l, int d_count, int* argmin) {
-    for (int d = 0; d < d_count; ++d) l[d] = uint8_t(std::min<uint16_t>(uint16_t(cost[d] + (s[d] >> 2)), 255));
-    uint8_t m = 255;
-    for (int d = 0; d < d_count; ++d) m = std::min(m, l[d]);  // separate loop: a vector min reduction
-    *argmin = int(static_cast<const uint8_t*>(std::memchr(l, m, size_t(d_count))) - l);
-    return m;
-}
-
-template <bool Wide>
-SVP_INLINE void cost_vector(const CensusImage& left, const CensusImage& right, int x, int y, int d_count,
-                 uint16_t cmax, uint16_t* cost) {
-    const int r = left.window / 2;
-    if (!left.valid(x, y)) {
-        std::fill(cost, cost + d_count, cmax);
-        return;
-    }
-    const CensusCode cl = left.at(x, y);
-    const CensusCode* rrow = right.row(y);
-    const int d_ok = std::min(d_count, x - r + 1);  // x - d >= r
-    for (int d = 0; d < d_ok; ++d) {
-        const CensusCode& cr = rrow[x - d];
-        int h = __builtin_popcountll(cl.lo ^ cr.lo);
-        if (Wide) h += __builtin_popcountll(cl.hi ^ cr.hi);
-        cost[d] = uint16_t(h);
-    }
-    std::fill(cost + std::max(d_ok, 0), cost + d_count, cmax);
-}
-
-// One row of a section: costs, the four transitions, L and the disparity.
-template <bool Wide>
-SVP_INLINE void sgm_row(const CensusImage& left, const CensusImage& right, int y, bool has_above, int dn,
-                        size_t stride, uint16_t p1, uint16_t p2, uint16_t cmax, const uint8_t* prev,
-                        const uint8_t* prev_min, uint8_t* cur, uint8_t* cur_min, uint16_t* cost, uint16_t* s,
-                        uint8_t* drow) {
-    const int w = left.width;
-    for (int x = 0; x < w; ++x) {
-        cost_vector<Wide>(left, right, x, y, dn, cmax, cost);
-        std::fill(s, s + dn, uint16_t(0));
-        auto add = [&](const uint8_t* buf, const uint8_t* mins, int qx) {
-            const uint16_t mq = mins[qx];
-            add_transition(s, buf + size_t(qx) * stride, dn, mq, p1, uint16_t(mq + p2));
-        };
-        if (x > 0) add(cur, cur_min, x - 1);                // left
-        if (has_above) {
-            if (x > 0) add(prev, prev_min, x - 1);          // top-left
-            add(prev, prev_min, x);                         // top
-            if (x + 1 < w) add(prev, prev_min, x + 1);      // top-right
+// CensusImage codes (one CensusCode per pixel) in the kernel's byte planes.
+void to_planes(const CensusImage& c, bool mirrored, kernel::CensusPlanes& out) {
+    const int rows = c.width > 0 ? int(c.code.size() / size_t(c.width)) : 0;
+    out.reset(c.width, c.height, c.window, c.row0, c.row0 + rows, mirrored);
+    for (int y = c.row0; y < c.row0 + rows; ++y)
+        for (int j = 0; j < out.planes; ++j) {
+            uint8_t* dst = out.plane(y, j);
+            std::memset(dst, 0, out.pitch);
+            const CensusCode* src = c.row(y);
+            for (int x = 0; x < c.width; ++x) {
+                const uint64_t word = j < 8 ? src[x].lo : src[x].hi;
+                dst[mirrored ? c.width - 1 - x : x] = uint8_t(word >> (8 * (j & 7)));
+            }
         }
-        int arg = 0;
-        cur_min[x] = finish_vector(cost, s, cur + size_t(x) * stride + 1, dn, &arg);
-        drow[x] = left.valid(x, y) ? uint8_t(arg) : 0;
-    }
 }
 
-// The row loop compiled twice (AVX2 and baseline), chosen once at load time.
-#define SVP_ROW_ARGS                                                                                       \
-    const CensusImage &left, const CensusImage &right, int y, bool has_above, int dn, size_t stride,       \
-        uint16_t p1, uint16_t p2, uint16_t cmax, const uint8_t *prev, const uint8_t *prev_min, uint8_t *cur, \
-        uint8_t *cur_min, uint16_t *cost, uint16_t *s, uint8_t *drow
-__attribute__((target_clones("avx2", "default"))) void sgm_row_narrow(SVP_ROW_ARGS) {
-    sgm_row<false>(left, right, y, has_above, dn, stride, p1, p2, cmax, prev, prev_min, cur, cur_min, cost, s, drow);
-}
-__attribute__((target_clones("avx2", "default"))) void sgm_row_wide(SVP_ROW_ARGS) {
-    sgm_row<true>(left, right, y, has_above, dn, stride, p1, p2, cmax, prev, prev_min, cur, cur_min, cost, s, drow);
-}
-
-void sgm_section_impl(const CensusImage& left, const CensusImage& right, const SgmConfig& cfg, RowRange rows,
-                      uint8_t* out) {
-    const int w = left.width, dn = cfg.disparities;
-    const size_t stride = size_t((dn + 2 + 15) & ~15);
-    std::vector<uint8_t> prev(size_t(w) * stride, kPad), cur(size_t(w) * stride, kPad);
-    std::vector<uint8_t> prev_min(w, 255), cur_min(w, 255);
-    std::vector<uint16_t> cost(dn), s(dn);
-    const uint16_t p1 = uint16_t(cfg.p1), p2 = uint16_t(cfg.p2), cmax = uint16_t(cfg.cmax());
-    auto row = cfg.window > 8 ? sgm_row_wide : sgm_row_narrow;
-    for (int y = rows.begin; y < rows.end; ++y) {
-        row(left, right, y, y > rows.begin, dn, stride, p1, p2, cmax, prev.data(), prev_min.data(), cur.data(),
-            cur_min.data(), cost.data(), s.data(), out + size_t(y - rows.begin) * w);
-        std::swap(prev, cur);
-        std::swap(prev_min, cur_min);
-    }
+kernel::AggregationParams params_of(const SgmConfig& cfg) {
+    kernel::AggregationParams p;
+    p.disparities = cfg.disparities;
+    p.p1 = cfg.p1;
+    p.p2 = cfg.p2;
+    return p;
 }
 
 void check_pair(const cv::Mat& left, const cv::Mat& right, const SgmConfig& cfg) {
@@ -159,7 +82,10 @@ void parallel_for(int n, unsigned threads, F&& f) {
 
 void sgm_section(const CensusImage& left, const CensusImage& right, const SgmConfig& cfg,
                  RowRange rows, uint8_t* out) {
-    sgm_section_impl(left, right, cfg, rows, out);
+    kernel::CensusPlanes pl, pr;
+    to_planes(left, false, pl);
+    to_planes(right, true, pr);
+    kernel::aggregate_rows(pl, pr, params_of(cfg), rows.begin, rows.end, out);
 }
 
 cv::Mat sgm_disparity(const cv::Mat& left, const cv::Mat& right, const SgmConfig& cfg,
@@ -172,52 +98,57 @@ cv::Mat sgm_disparity(const cv::Mat& left, const cv::Mat& right, const SgmConfig
     return disp;
 }
 
-// The hardware-matching options (config.h), all outside the per-pixel loops:
+namespace {
+// One block's work buffers, kept for the next frame (kernel::Pool).
+struct BlockWork {
+    kernel::CensusPlanes left, right;
+    std::vector<uint8_t> rows;  // aggregated rows when they are not the output rows
+    cv::Mat inv_left, inv_right;
+};
+kernel::Pool<BlockWork> g_block_work;
+}  // namespace
+
+// The hardware-matching options (config.h) stay outside the kernel's loops:
 // census_compare = Le is run as the SPEC census of the inverted images
 // (255 - I(q) < 255 - I(p) <=> I(q) > I(p), the complement of I(q) <= I(p); a
 // complement leaves every Hamming distance, so every cost, unchanged);
 // section_overlap aggregates extra rows above the section and drops them;
 // out_col_shift moves each output row afterwards.
-static void sgm_block_hw(const cv::Mat& left, const cv::Mat& right, const SgmConfig& cfg, int k,
-                         uint8_t* out_rows) {
-    const int w = cfg.width, r = cfg.radius();
+void sgm_block(const cv::Mat& left, const cv::Mat& right, const SgmConfig& cfg, int k,
+               uint8_t* out_rows) {
+    const int w = cfg.width;
     const RowRange out = section_rows(cfg.height, cfg.blocks, k);
     const RowRange agg{std::max(0, out.begin - cfg.section_overlap), out.end};
-    const RowRange in{std::max(0, agg.begin - r), std::min(cfg.height, agg.end + r)};
-    cv::Mat l = left, rt = right;  // shared headers: never write through them
+    auto work = g_block_work.take();
+    const cv::Mat* l = &left;
+    const cv::Mat* rt = &right;
     if (cfg.census_compare == SgmConfig::CensusCompare::Le) {
-        cv::Mat li, ri;
-        cv::bitwise_not(left, li);
-        cv::bitwise_not(right, ri);
-        l = li;
-        rt = ri;
+        cv::bitwise_not(left, work->inv_left);
+        cv::bitwise_not(right, work->inv_right);
+        l = &work->inv_left;
+        rt = &work->inv_right;
     }
-    const CensusImage cl = census_transform(l, cfg.window, in.begin, in.end);
-    const CensusImage cr = census_transform(rt, cfg.window, in.begin, in.end);
-    std::vector<uint8_t> buf(size_t(agg.size()) * w);
-    sgm_section(cl, cr, cfg, agg, buf.data());
+    // Census of the aggregated rows only: row y's codes read image rows
+    // y - r .. y + r (SPEC 6's input rows), straight from the frame.
+    kernel::census_planes(l->ptr<uint8_t>(), l->step, w, cfg.height, cfg.window, agg.begin, agg.end, false,
+                          work->left);
+    kernel::census_planes(rt->ptr<uint8_t>(), rt->step, w, cfg.height, cfg.window, agg.begin, agg.end, true,
+                          work->right);
     const int s = cfg.out_col_shift;
+    if (s == 0 && agg.begin == out.begin) {
+        kernel::aggregate_rows(work->left, work->right, params_of(cfg), out.begin, out.end, out_rows);
+        return;
+    }
+    work->rows.resize(size_t(agg.size()) * w);
+    kernel::aggregate_rows(work->left, work->right, params_of(cfg), agg.begin, agg.end, work->rows.data());
     for (int y = out.begin; y < out.end; ++y) {
-        const uint8_t* src = &buf[size_t(y - agg.begin) * w];
+        const uint8_t* src = &work->rows[size_t(y - agg.begin) * w];
         uint8_t* dst = out_rows + size_t(y - out.begin) * w;
         for (int x = 0; x < w; ++x) {
             const int xs = x - s;
             dst[x] = (xs >= 0 && xs < w) ? src[xs] : 0;
         }
     }
-}
-
-void sgm_block(const cv::Mat& left, const cv::Mat& right, const SgmConfig& cfg, int k,
-               uint8_t* out_rows) {
-    if (cfg.census_compare != SgmConfig::CensusCompare::Lt || cfg.out_col_shift != 0 ||
-        cfg.section_overlap != 0) {
-        sgm_block_hw(left, right, cfg, k, out_rows);
-        return;
-    }
-    const RowRange in = section_input_rows(cfg.height, cfg.blocks, k, cfg.radius());
-    const CensusImage cl = census_transform(left, cfg.window, in.begin, in.end);
-    const CensusImage cr = census_transform(right, cfg.window, in.begin, in.end);
-    sgm_section(cl, cr, cfg, section_rows(cfg.height, cfg.blocks, k), out_rows);
 }
 
 }  // namespace svp

@@ -1,8 +1,12 @@
 #include <gtest/gtest.h>
 #include "svp/golden/census.h"
+#include "kernel_targets.h"
+
+class Census : public svp::test::KernelTarget {};
+SVP_FOR_EACH_KERNEL_TARGET(Census);
 
 // Hand-worked 3x3 case: bit k set where the neighbour is strictly darker.
-TEST(Census, HandWorked3x3) {
+TEST_P(Census, HandWorked3x3) {
     cv::Mat img = (cv::Mat_<uint8_t>(3, 3) << 10, 50, 20,
                                               60, 30, 30,
                                               70, 5, 40);
@@ -16,7 +20,7 @@ TEST(Census, HandWorked3x3) {
     EXPECT_EQ(c.at(0, 0).lo, 0u);
 }
 
-TEST(Census, Window9UsesHighWord) {
+TEST_P(Census, Window9UsesHighWord) {
     cv::Mat img(9, 9, CV_8UC1, cv::Scalar(0));
     img.at<uint8_t>(4, 4) = 1;  // every neighbour darker: 80 bits set
     svp::CensusImage c = svp::census_transform(img, 9);

@@ -11,6 +11,11 @@
 #include "svp/golden/census.h"
 #include "svp/golden/config.h"
 #include "svp/golden/sgm.h"
+#include "kernel_targets.h"
+
+// Every case runs once per kernel target (kernel_targets.h).
+class SgmCases : public svp::test::KernelTarget {};
+SVP_FOR_EACH_KERNEL_TARGET(SgmCases);
 
 namespace {
 
@@ -50,7 +55,7 @@ svp::SgmConfig config(int w, int h, int d, int window, int blocks, int p1 = 8, i
 // A textured image and its copy shifted by 1 px: disparity 1 wherever the
 // census is valid and x - 1 >= r (so d = 1 has a real cost, which is 0), and
 // 0 on the census border x < r, x >= W-r, y < r, y >= H-r.
-TEST(SgmCases, ShiftByOneAndBorders) {
+TEST_P(SgmCases, ShiftByOneAndBorders) {
     std::mt19937 rng(99);
     const int W = 60, H = 40;
     const cv::Mat left = noise(rng, W, H);
@@ -81,7 +86,7 @@ TEST(SgmCases, ShiftByOneAndBorders) {
 }
 
 // A larger shift (default window and penalties, D = 32, N = 3).
-TEST(SgmCases, ShiftBySeven) {
+TEST_P(SgmCases, ShiftBySeven) {
     std::mt19937 rng(5);
     const int W = 80, H = 30, s = 7;
     const cv::Mat left = noise(rng, W, H);
@@ -119,7 +124,7 @@ TEST(SgmCases, ShiftBySeven) {
 //   Every other pixel ends with L(.,0) minimal -> 0 ((3,2): S0 <= 1, so
 //   L = [0, >= 1]).
 // P1 = 0, P2 = 255: every T is 0 -> (2,2) is 1.
-TEST(SgmCases, HandWorkedAggregation) {
+TEST_P(SgmCases, HandWorkedAggregation) {
     const int W = 5, H = 4;
     auto make = [&](bool right) {
         svp::CensusImage c;
@@ -156,7 +161,7 @@ TEST(SgmCases, HandWorkedAggregation) {
 // sub-image the r rows above a are not census-valid, so their vectors are
 // flat (all CMAX) and a flat neighbour contributes T = 0, exactly what SPEC 4
 // says an out-of-section neighbour does.
-TEST(SgmCases, SectionEqualsItsRowsAlone) {
+TEST_P(SgmCases, SectionEqualsItsRowsAlone) {
     std::mt19937 rng(31);
     const int W = 48, H = 50;
     const cv::Mat left = noise(rng, W, H), right = noise(rng, W, H);
@@ -184,7 +189,7 @@ TEST(SgmCases, SectionEqualsItsRowsAlone) {
 // (identical to N = 1), and in the first row of every later section (its
 // aggregation restarts there). Random, unrelated images make the aggregation
 // matter everywhere.
-TEST(SgmCases, BlocksChangeOnlyLaterSections) {
+TEST_P(SgmCases, BlocksChangeOnlyLaterSections) {
     std::mt19937 rng(77);
     const int W = 64, H = 60;
     const cv::Mat left = noise(rng, W, H), right = noise(rng, W, H);
@@ -207,7 +212,7 @@ TEST(SgmCases, BlocksChangeOnlyLaterSections) {
 }
 
 // D = 1: only d = 0 exists, every disparity is 0.
-TEST(SgmCases, SingleDisparity) {
+TEST_P(SgmCases, SingleDisparity) {
     std::mt19937 rng(3);
     const cv::Mat left = noise(rng, 30, 20), right = noise(rng, 30, 20);
     const cv::Mat d = svp::sgm_disparity(left, right, config(30, 20, 1, 5, 4));
@@ -215,7 +220,7 @@ TEST(SgmCases, SingleDisparity) {
 }
 
 // Section boundaries: floor(k*H/N).
-TEST(SgmCases, SectionRows) {
+TEST(SgmSections, Rows) {
     EXPECT_EQ(svp::section_rows(480, 5, 0).begin, 0);
     EXPECT_EQ(svp::section_rows(480, 5, 0).end, 96);
     EXPECT_EQ(svp::section_rows(480, 5, 4).begin, 384);

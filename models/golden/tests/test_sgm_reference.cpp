@@ -15,6 +15,7 @@
 #include "svp/golden/census.h"
 #include "svp/golden/config.h"
 #include "svp/golden/sgm.h"
+#include "kernel_targets.h"
 
 namespace ref {
 
@@ -38,7 +39,8 @@ struct Census {
     int bit(int x, int y, int k) const { return bits[(size_t(y) * width + x) * nbits + k]; }
 };
 
-inline Census census(const Image& img, int window) {
+// `le`: the board's comparison (a board-arithmetic option, config.h), bit = I(q) <= I(p).
+inline Census census(const Image& img, int window, bool le = false) {
     Census c;
     c.width = img.width;
     c.height = img.height;
@@ -54,7 +56,8 @@ inline Census census(const Image& img, int window) {
             for (int dy = -r; dy <= r; ++dy) {
                 for (int dx = -r; dx <= r; ++dx) {
                     if (dx == 0 && dy == 0) continue;
-                    int b = img.at(x + dx, y + dy) < img.at(x, y) ? 1 : 0;
+                    const int q = img.at(x + dx, y + dy), centre = img.at(x, y);
+                    int b = (le ? q <= centre : q < centre) ? 1 : 0;
                     c.bits[(size_t(y) * c.width + x) * c.nbits + k] = char(b);
                     k = k + 1;
                 }
@@ -77,6 +80,10 @@ inline int cost(const Census& left, const Census& right, int x, int y, int d) {
 
 struct Params {
     int disparities = 92, window = 7, p1 = 8, p2 = 96, blocks = 5;
+    // The board-arithmetic options (config.h), read as their descriptions say:
+    bool census_le = false;   // census bit I(q) <= I(p)
+    int out_col_shift = 0;    // disparity of column x written at column x + shift, 0 where no source
+    int section_overlap = 0;  // each block aggregates this many rows above its section first
 };
 
 // SPEC 6: output rows of block k.
@@ -89,12 +96,14 @@ inline int section_first_row(int height, int blocks, int k) {
 inline std::vector<int> sgm(const Image& left_img, const Image& right_img, const Params& p,
                             long* saturated = nullptr) {
     const int W = left_img.width, H = left_img.height, D = p.disparities;
-    const Census left = census(left_img, p.window);
-    const Census right = census(right_img, p.window);
+    const Census left = census(left_img, p.window, p.census_le);
+    const Census right = census(right_img, p.window, p.census_le);
     std::vector<int> disparity(size_t(W) * H, 0);
 
     for (int k = 0; k < p.blocks; ++k) {
-        const int first = section_first_row(H, p.blocks, k);
+        const int out_first = section_first_row(H, p.blocks, k);
+        // the aggregation starts section_overlap rows earlier (not above row 0)
+        const int first = std::max(0, out_first - p.section_overlap);
         const int last = section_first_row(H, p.blocks, k + 1);  // exclusive
         // One cost vector L(p, .) per pixel of the section.
         std::vector<int> L(size_t(last - first) * W * D, 0);
@@ -136,9 +145,18 @@ inline std::vector<int> sgm(const Image& left_img, const Image& right_img, const
                         best_d = d;
                     }
                 }
-                disparity[size_t(y) * W + x] = left.valid(x, y) ? best_d : 0;
+                if (y >= out_first) disparity[size_t(y) * W + x] = left.valid(x, y) ? best_d : 0;
             }
         }
+    }
+    if (p.out_col_shift != 0) {
+        std::vector<int> shifted(size_t(W) * H, 0);
+        for (int y = 0; y < H; ++y)
+            for (int x = 0; x < W; ++x) {
+                const int from = x - p.out_col_shift;
+                if (from >= 0 && from < W) shifted[size_t(y) * W + x] = disparity[size_t(y) * W + from];
+            }
+        disparity = shifted;
     }
     return disparity;
 }
@@ -202,6 +220,9 @@ cv::Mat to_mat(const ref::Image& img) {
 
 svp::SgmConfig to_config(const ref::Params& p, int w, int h) {
     svp::SgmConfig c;
+    c.census_compare = p.census_le ? svp::SgmConfig::CensusCompare::Le : svp::SgmConfig::CensusCompare::Lt;
+    c.out_col_shift = p.out_col_shift;
+    c.section_overlap = p.section_overlap;
     c.width = w;
     c.height = h;
     c.disparities = p.disparities;
@@ -234,8 +255,12 @@ long compare(const cv::Mat& fast, const std::vector<int>& expected, int w, int h
 
 }  // namespace
 
+// Every test runs once per kernel target this CPU executes (kernel_targets.h).
+class SgmReference : public svp::test::KernelTarget {};
+SVP_FOR_EACH_KERNEL_TARGET(SgmReference);
+
 // SPEC 2: the census codes of svp::census_transform against the plain bits.
-TEST(SgmReference, CensusMatchesPlainBits) {
+TEST_P(SgmReference, CensusMatchesPlainBits) {
     std::mt19937 rng(12345);
     for (int window : {3, 5, 7, 9}) {
         for (int levels : {256, 3}) {  // 3 levels: many equal neighbours (strict <)
@@ -269,7 +294,7 @@ TEST(SgmReference, CensusMatchesPlainBits) {
 }
 
 // SPEC 3-6 against sgm_disparity on ~50 random cases.
-TEST(SgmReference, RandomCasesBitExact) {
+TEST_P(SgmReference, RandomCasesBitExact) {
     std::mt19937 rng(20240613);
     const int windows[4] = {3, 5, 7, 9};
     const char* kinds[4] = {"noise", "smooth+shift", "two-shifts+jitter", "3-level noise"};
@@ -350,7 +375,7 @@ TEST(SgmReference, RandomCasesBitExact) {
 }
 
 // Upper edges: D = 256 with w = 9 (80-bit codes, CMAX 80, saturation at 255).
-TEST(SgmReference, D256Window9) {
+TEST_P(SgmReference, D256Window9) {
     std::mt19937 rng(7);
     const int w = 290, h = 14;
     ref::Params p;
@@ -371,7 +396,9 @@ TEST(SgmReference, D256Window9) {
 }
 
 // The SPEC defaults at 640x480 (D = 92, w = 7, P1 = 8, P2 = 96, N = 5).
-TEST(SgmReference, Default640x480) {
+// The plain reference at this size takes ~2 s, so it is computed once and
+// every target is forced in turn in this one test; a failure names the target.
+TEST(SgmReferenceEveryTarget, Default640x480) {
     std::mt19937 rng(640480);
     const int w = 640, h = 480;
     ref::Params p;  // defaults
@@ -386,12 +413,21 @@ TEST(SgmReference, Default640x480) {
     const auto t0 = std::chrono::steady_clock::now();
     const std::vector<int> want = ref::sgm(left, right, p);
     const auto t1 = std::chrono::steady_clock::now();
-    const cv::Mat got = svp::sgm_disparity(to_mat(left), to_mat(right), to_config(p, w, h));
-    const auto t2 = std::chrono::steady_clock::now();
-    EXPECT_EQ(compare(got, want, w, h), 0);
-    std::printf("reference %.2f s, sgm_disparity %.3f s\n",
-                std::chrono::duration<double>(t1 - t0).count(),
-                std::chrono::duration<double>(t2 - t1).count());
+    std::printf("reference %.2f s\n", std::chrono::duration<double>(t1 - t0).count());
+    const std::vector<int64_t> targets = svp::test::runnable_kernel_targets();
+    ASSERT_FALSE(targets.empty());
+    for (int64_t target : targets) {
+        hwy::SetSupportedTargetsForTest(target);
+        ASSERT_EQ(svp::kernel::dispatched_target(), target);
+        SCOPED_TRACE(std::string("target ") + svp::kernel::target_name(target));
+        const auto t2 = std::chrono::steady_clock::now();
+        const cv::Mat got = svp::sgm_disparity(to_mat(left), to_mat(right), to_config(p, w, h));
+        const auto t3 = std::chrono::steady_clock::now();
+        EXPECT_EQ(compare(got, want, w, h), 0);
+        std::printf("%s: sgm_disparity %.3f s\n", svp::kernel::target_name(target),
+                    std::chrono::duration<double>(t3 - t2).count());
+    }
+    hwy::SetSupportedTargetsForTest(0);
     // the right disparities dominate each band
     long right_d = 0;
     for (int y = 10; y < h - 10; ++y)
@@ -405,7 +441,7 @@ TEST(SgmReference, Default640x480) {
 // The 255 cap of L matters only when capped entries feed a neighbour whose
 // M + P2 exceeds 255: boundaries between regions of different disparity on
 // sharp texture with w = 9 and large penalties.
-TEST(SgmReference, SaturationAtDisparityBoundaries) {
+TEST_P(SgmReference, SaturationAtDisparityBoundaries) {
     std::mt19937 rng(255);
     const int w = 72, h = 40;
     long saturated_total = 0, cases_saturating = 0;
@@ -440,4 +476,132 @@ TEST(SgmReference, SaturationAtDisparityBoundaries) {
     EXPECT_GT(saturated_total, 10000);
     EXPECT_GE(cases_saturating, 8);
     std::printf("%ld of 32 cases reach the 255 cap, %ld entries in all\n", cases_saturating, saturated_total);
+}
+
+// The board-arithmetic options (census_compare = le, out_col_shift,
+// section_overlap), alone and together, against the plain reference with the
+// options read as config.h describes them.
+TEST_P(SgmReference, BoardOptionsBitExact) {
+    std::mt19937 rng(1010);
+    for (int i = 0; i < 24; ++i) {
+        const int w = ref::uniform(rng, 24, 70), h = ref::uniform(rng, 8, 40);
+        ref::Params p;
+        p.window = 3 + 2 * ref::uniform(rng, 0, 3);
+        p.disparities = ref::uniform(rng, 1, std::min(w, 40));
+        p.p1 = ref::uniform(rng, 0, 30);
+        p.p2 = ref::uniform(rng, p.p1, 200);
+        p.blocks = ref::uniform(rng, 1, std::min(6, h));
+        p.census_le = i % 2 == 1 || i % 7 == 0;
+        switch (i % 4) {
+            case 0: p.out_col_shift = 0; break;
+            case 1: p.out_col_shift = p.window / 2; break;  // the board's
+            case 2: p.out_col_shift = ref::uniform(rng, -8, 8); break;
+            default: p.out_col_shift = ref::uniform(rng, -std::min(64, w + 2), std::min(64, w + 2)); break;  // some >= W: all 0
+        }
+        switch ((i / 4) % 3) {
+            case 0: p.section_overlap = 0; break;
+            case 1: p.section_overlap = ref::uniform(rng, 1, std::min(12, h)); break;
+            default: p.section_overlap = h; break;  // the largest allowed: back to row 0 for every block
+        }
+        // 3 grey levels make equal neighbours common, so < and <= differ
+        ref::Image left = i % 3 == 0 ? ref::noise(rng, w, h, 3) : ref::smooth(ref::noise(rng, w, h), 1);
+        ref::Image right = ref::shifted(rng, left, ref::uniform(rng, 0, std::min(p.disparities - 1, 9)),
+                                        ref::uniform(rng, 0, std::min(p.disparities - 1, 9)), ref::uniform(rng, 0, w), 1);
+        std::ostringstream what;
+        what << describe(p, w, h, "options") << " le=" << p.census_le << " shift=" << p.out_col_shift
+             << " overlap=" << p.section_overlap;
+        SCOPED_TRACE("case " + std::to_string(i) + ": " + what.str());
+        const svp::SgmConfig cfg = to_config(p, w, h);
+        ASSERT_NO_THROW(cfg.validate());
+        const std::vector<int> want = ref::sgm(left, right, p);
+        EXPECT_EQ(compare(svp::sgm_disparity(to_mat(left), to_mat(right), cfg, unsigned(i % 3)), want, w, h), 0);
+    }
+    // the options matter on these inputs: each alone changes the output
+    std::mt19937 rng2(3);
+    const int w = 60, h = 30;
+    const ref::Image left = ref::noise(rng2, w, h, 3), right = ref::shifted(rng2, left, 3, 3, w, 1);
+    ref::Params base;
+    base.disparities = 16;
+    base.blocks = 3;
+    const std::vector<int> plain = ref::sgm(left, right, base);
+    ref::Params le = base, shift = base, overlap = base;
+    le.census_le = true;
+    shift.out_col_shift = 3;
+    overlap.section_overlap = 8;
+    EXPECT_NE(ref::sgm(left, right, le), plain);
+    EXPECT_NE(ref::sgm(left, right, shift), plain);
+    EXPECT_NE(ref::sgm(left, right, overlap), plain);
+}
+
+// The right image's codes in the kernel's mirrored byte planes (column x at
+// index W-1-x), against the plain bits, with the pads 0.
+TEST_P(SgmReference, MirroredCensusPlanesMatchPlainBits) {
+    std::mt19937 rng(4321);
+    for (int window : {3, 5, 7, 9}) {
+        const int w = ref::uniform(rng, 20, 150), h = ref::uniform(rng, 10, 20);
+        const ref::Image img = ref::noise(rng, w, h, window == 5 ? 3 : 256);
+        const ref::Census want = ref::census(img, window);
+        const cv::Mat m = to_mat(img);
+        for (bool mirrored : {false, true}) {
+            SCOPED_TRACE("window " + std::to_string(window) + (mirrored ? " mirrored" : ""));
+            svp::kernel::CensusPlanes planes;
+            svp::kernel::census_planes(m.ptr<uint8_t>(), m.step, w, h, window, 1, h - 1, mirrored, planes);
+            ASSERT_EQ(planes.planes, (window * window - 1 + 7) / 8);
+            long bad = 0, pad = 0;
+            for (int y = 1; y < h - 1; ++y)
+                for (int j = 0; j < planes.planes; ++j) {
+                    const uint8_t* row = planes.plane(y, j);
+                    for (int x = 0; x < w; ++x) {
+                        const int byte = row[mirrored ? w - 1 - x : x];
+                        for (int b = 0; b < 8; ++b) {
+                            const int k = 8 * j + b;
+                            const int expect = k < want.nbits && want.valid(x, y) ? want.bit(x, y, k) : 0;
+                            bad += ((byte >> b) & 1) != expect;
+                        }
+                    }
+                    for (size_t i = size_t(w); i < planes.pitch; ++i) pad += row[i] != 0;
+                }
+            EXPECT_EQ(bad, 0);
+            EXPECT_EQ(pad, 0);
+        }
+    }
+}
+
+// S >> 2 in 8-bit lanes (the kernel's QuarterSum, proof in sgm_kernel.cpp)
+// against (a + b + c + e) >> 2: every (a, b) pair with (c, e) over values
+// that cover every residue mod 4 at the low, middle and top of the range,
+// then random quadruples.
+TEST_P(SgmReference, QuarterSumExact) {
+    const int cs[] = {0, 1, 2, 3, 126, 127, 128, 129, 252, 253, 254, 255};
+    const size_t exhaustive = size_t(12 * 12) << 16, random = size_t(1) << 18;
+    std::vector<uint8_t> a(exhaustive + random), b(a.size()), c(a.size()), e(a.size());
+    size_t n = 0;
+    for (int x : cs)
+        for (int z : cs)
+            for (int u = 0; u < 256; ++u)
+                for (int v = 0; v < 256; ++v, ++n) {
+                    a[n] = uint8_t(u);
+                    b[n] = uint8_t(v);
+                    c[n] = uint8_t(x);
+                    e[n] = uint8_t(z);
+                }
+    std::mt19937 rng(44);
+    for (; n < a.size(); ++n) {
+        const uint32_t word = rng();
+        a[n] = uint8_t(word);
+        b[n] = uint8_t(word >> 8);
+        c[n] = uint8_t(word >> 16);
+        e[n] = uint8_t(word >> 24);
+    }
+    ASSERT_EQ(a.size() % 64, 0u);  // whole vectors on every target: no scalar tail
+    std::vector<uint8_t> got(a.size());
+    svp::kernel::quarter_sum(a.data(), b.data(), c.data(), e.data(), a.size(), got.data());
+    long bad = 0;
+    for (size_t i = 0; i < a.size(); ++i) {
+        const int want = (a[i] + b[i] + c[i] + e[i]) >> 2;
+        if (got[i] != want && ++bad <= 5)
+            ADD_FAILURE() << int(a[i]) << "+" << int(b[i]) << "+" << int(c[i]) << "+" << int(e[i]) << ": " << int(got[i])
+                          << ", want " << want;
+    }
+    EXPECT_EQ(bad, 0);
 }
