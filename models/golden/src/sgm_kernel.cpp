@@ -131,24 +131,27 @@ void CensusRows(const uint8_t* image, size_t stride, CensusPlanes* out_planes) {
 // Lane i of the result: cur[i-1], and prev's last lane at i = 0. This is
 // L(d-1) for the chunk `cur`, with `prev` the chunk below (or all 255: the
 // d = -1 term "left out" of SPEC 4 never wins a min against L(d) <= 255).
-HWY_INLINE V8 ShiftUp1(D8 d, V8 cur, V8 prev) {
-#if HWY_TARGET == HWY_SCALAR
-    (void)d;
-    (void)cur;
-    return prev;
-#else
-    if constexpr (kN == 16) {
+template <class D, class V = hn::Vec<D>>
+HWY_INLINE V ShiftUp1(D d, V cur, V prev) {
+    constexpr size_t N = hn::MaxLanes(D());
+    if constexpr (N == 1) {
+        (void)d;
+        (void)cur;
+        return prev;
+    }
+#if HWY_TARGET != HWY_SCALAR  // (SCALAR has no block ops; N == 1 there)
+    else if constexpr (N == 16) {
         return hn::CombineShiftRightBytes<15>(d, cur, prev);
-    } else if constexpr (kN == 32) {
+    } else if constexpr (N == 32) {
         // t: each 128-bit block of t = the block below it in (prev, cur)
-        const V8 t = hn::ConcatLowerUpper(d, cur, prev);
+        const V t = hn::ConcatLowerUpper(d, cur, prev);
         return hn::CombineShiftRightBytes<15>(d, cur, t);
     } else {
 #if HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX3_DL
-        const V8 t{_mm512_alignr_epi32(cur.raw, prev.raw, 12)};  // blocks: prev3 cur0 cur1 cur2
+        const V t{_mm512_alignr_epi32(cur.raw, prev.raw, 12)};  // blocks: prev3 cur0 cur1 cur2
         return hn::CombineShiftRightBytes<15>(d, cur, t);
 #else
-        static_assert(kN <= 32, "no 1-lane shift for this vector width");
+        static_assert(N <= 32, "no 1-lane shift for this vector width");
         return cur;
 #endif
     }
@@ -156,56 +159,60 @@ HWY_INLINE V8 ShiftUp1(D8 d, V8 cur, V8 prev) {
 }
 
 // Lane i: cur[i+1], and next's first lane at the last lane (L(d+1)).
-HWY_INLINE V8 ShiftDown1(D8 d, V8 cur, V8 next) {
-#if HWY_TARGET == HWY_SCALAR
-    (void)d;
-    (void)cur;
-    return next;
-#else
-    if constexpr (kN == 16) {
+template <class D, class V = hn::Vec<D>>
+HWY_INLINE V ShiftDown1(D d, V cur, V next) {
+    constexpr size_t N = hn::MaxLanes(D());
+    if constexpr (N == 1) {
+        (void)d;
+        (void)cur;
+        return next;
+    }
+#if HWY_TARGET != HWY_SCALAR  // (SCALAR has no block ops; N == 1 there)
+    else if constexpr (N == 16) {
         return hn::CombineShiftRightBytes<1>(d, next, cur);
-    } else if constexpr (kN == 32) {
-        const V8 t = hn::ConcatLowerUpper(d, next, cur);  // blocks: cur1 next0
+    } else if constexpr (N == 32) {
+        const V t = hn::ConcatLowerUpper(d, next, cur);  // blocks: cur1 next0
         return hn::CombineShiftRightBytes<1>(d, t, cur);
     } else {
 #if HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX3_DL
-        const V8 t{_mm512_alignr_epi32(next.raw, cur.raw, 4)};  // blocks: cur1 cur2 cur3 next0
+        const V t{_mm512_alignr_epi32(next.raw, cur.raw, 4)};  // blocks: cur1 cur2 cur3 next0
         return hn::CombineShiftRightBytes<1>(d, t, cur);
 #else
-        static_assert(kN <= 32, "no 1-lane shift for this vector width");
+        static_assert(N <= 32, "no 1-lane shift for this vector width");
         return cur;
 #endif
     }
 #endif
 }
 
-#if HWY_TARGET != HWY_SCALAR
-template <class D>
-HWY_INLINE auto MinTo128(D d, hn::Vec<D> v) {
-    if constexpr (hn::MaxLanes(D()) > 16) {
-        const hn::Half<D> dh;
-        return MinTo128(dh, hn::Min(hn::LowerHalf(dh, v), hn::UpperHalf(dh, v)));
-    } else {
+// min over the lanes of v, in every lane, by a butterfly that never leaves
+// the vector registers: the low byte of each 16-, 32-, 64-bit lane, then of
+// each 128-bit block, then across blocks, then byte 0 copied to every byte
+// of its block (PSHUFB with index 0).
+template <class D, class V = hn::Vec<D>>
+HWY_INLINE V MinOfLanesU8(D d, V v) {
+    constexpr size_t N = hn::MaxLanes(D());
+    if constexpr (N == 1) {
         (void)d;
         return v;
     }
-}
+#if HWY_TARGET != HWY_SCALAR
+    else {
+        const hn::Repartition<uint16_t, D> d16;
+        const hn::Repartition<uint32_t, D> d32;
+        const hn::Repartition<uint64_t, D> d64;
+        v = hn::Min(v, hn::BitCast(d, hn::ShiftRight<8>(hn::BitCast(d16, v))));
+        v = hn::Min(v, hn::BitCast(d, hn::ShiftRight<16>(hn::BitCast(d32, v))));
+        v = hn::Min(v, hn::BitCast(d, hn::ShiftRight<32>(hn::BitCast(d64, v))));
+        v = hn::Min(v, hn::BitCast(d, hn::Shuffle01(hn::BitCast(d64, v))));
+        if constexpr (N >= 32) v = hn::Min(v, hn::ConcatLowerUpper(d, v, v));  // swap the two halves
+        if constexpr (N == 64) {
+#if HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX3_DL
+            v = hn::Min(v, V{_mm512_shuffle_i64x2(v.raw, v.raw, _MM_SHUFFLE(2, 3, 0, 1))});  // blocks in each half
 #endif
-
-// min over the lanes of v, in every lane.
-HWY_INLINE V8 MinOfLanesU8(D8 d, V8 v) {
-#if HWY_TARGET == HWY_SCALAR
-    (void)d;
-    return v;
-#else
-    const hn::Full128<uint8_t> d128;
-    const hn::Full128<uint16_t> d16;
-    const auto m8 = MinTo128(d, v);
-    // byte pairs -> the min in the low byte of each 16-bit lane, then the
-    // 16-bit min of lanes (PHMINPOSUW on SSE4 and later)
-    const auto pairs = hn::Min(m8, hn::BitCast(d128, hn::ShiftRight<8>(hn::BitCast(d16, m8))));
-    const auto m16 = hn::MinOfLanes(d16, hn::And(hn::BitCast(d16, pairs), hn::Set(d16, uint16_t{0xFF})));
-    return hn::Set(d, uint8_t(hn::GetLane(m16)));
+        }
+        return hn::TableLookupBytes(v, hn::Zero(d));
+    }
 #endif
 }
 
@@ -224,9 +231,10 @@ HWY_INLINE V8 MinOfLanesU8(D8 d, V8 v) {
 // and the result is >= 0, so nothing wraps. The tests check it against
 // (a+b+c+e) >> 2 exhaustively over the residues mod 4 and on random values,
 // per target (SgmKernel.QuarterSumExact).
-HWY_INLINE V8 QuarterSum(V8 a, V8 b, V8 c, V8 e, V8 one) {
-    const V8 p = hn::AverageRound(a, b), q = hn::AverageRound(c, e);
-    const V8 odd = hn::And(hn::Or(hn::Or(hn::Xor(a, b), hn::Xor(c, e)), hn::Xor(p, q)), one);
+template <class V>
+HWY_INLINE V QuarterSum(V a, V b, V c, V e, V one) {
+    const V p = hn::AverageRound(a, b), q = hn::AverageRound(c, e);
+    const V odd = hn::And(hn::Or(hn::Or(hn::Xor(a, b), hn::Xor(c, e)), hn::Xor(p, q)), one);
     return hn::Sub(hn::AverageRound(p, q), odd);
 }
 
@@ -241,16 +249,17 @@ void QuarterSumLanes(const uint8_t* a, const uint8_t* b, const uint8_t* c, const
     for (; i < n; ++i) out[i] = uint8_t((a[i] + b[i] + c[i] + e[i]) >> 2);  // tail: n is a multiple of 64 in the tests
 }
 
-constexpr int kMaxChunks = int(256 / kN);  // D <= 256
 
 // One section's rows. NC = the number of chunks of kN disparities when it is
 // known at compile time (the chunk vectors then live in registers), 0 for
 // the general case (nc from the arguments, vectors in stack arrays).
-template <int NC>
+template <class D8, int NC>
 void AggregateRowsT(const CensusPlanes& left, const CensusPlanes& right, const AggregationParams& p, int nc_run,
                     int row_begin, int row_end, uint8_t* out, uint8_t* tbuf) {
+    using V8 = hn::Vec<D8>;
     const D8 d;
-    constexpr int kArr = NC > 0 ? NC : kMaxChunks;
+    constexpr size_t kN = hn::MaxLanes(D8());
+    constexpr int kArr = NC > 0 ? NC : int(256 / kN);  // D <= 256
     const int nc = NC > 0 ? NC : nc_run;
     const int w = left.width, h = left.height, r = left.window / 2, nb = left.planes;
     const int dn = p.disparities;
@@ -324,17 +333,14 @@ void AggregateRowsT(const CensusPlanes& left, const CensusPlanes& right, const A
             const V8 mv = MinOfLanesU8(d, m);  // M(p) in every lane
 
             // SPEC 5: the smallest d with L(d) = M (pad lanes come after every real one).
-            int disp = 0;
-            if (valid) {
-                for (int c = 0; c < nc; ++c) {
-                    const intptr_t i = hn::FindFirstTrue(d, hn::Eq(lv[c], mv));
-                    if (i >= 0) {
-                        disp = c * int(kN) + int(i);
-                        break;
-                    }
-                }
+            // (FindFirstTrue branches; a branch-free select from the mask bits
+            // measured slower: 7.0 against 6.1-6.5 ms per frame.)
+            intptr_t disp = 0;
+            for (int c = nc - 1; c >= 0; --c) {
+                const intptr_t i = hn::FindFirstTrue(d, hn::Eq(lv[c], mv));
+                disp = i >= 0 ? intptr_t(c) * intptr_t(kN) + i : disp;
             }
-            drow[x] = uint8_t(disp);
+            drow[x] = valid ? uint8_t(disp) : 0;
 
             // T_p(d) = min(L(d), L(d-1) + P1, L(d+1) + P1, M + P2) - M (SPEC 4), for
             // the pixel right of p and the three below it. Saturating adds are
@@ -355,16 +361,25 @@ void AggregateRowsT(const CensusPlanes& left, const CensusPlanes& right, const A
     }
 }
 
+template <class D8>
+void AggregateRowsWidth(const CensusPlanes* left, const CensusPlanes* right, const AggregationParams* p,
+                        int row_begin, int row_end, uint8_t* out, uint8_t* tbuf) {
+    constexpr size_t N = hn::MaxLanes(D8());
+    const int nc = int((size_t(p->disparities) + N - 1) / N);
+    switch (nc) {
+        case 1: return AggregateRowsT<D8, 1>(*left, *right, *p, nc, row_begin, row_end, out, tbuf);
+        case 2: return AggregateRowsT<D8, 2>(*left, *right, *p, nc, row_begin, row_end, out, tbuf);
+        case 3: return AggregateRowsT<D8, 3>(*left, *right, *p, nc, row_begin, row_end, out, tbuf);
+        case 4: return AggregateRowsT<D8, 4>(*left, *right, *p, nc, row_begin, row_end, out, tbuf);
+        default: return AggregateRowsT<D8, 0>(*left, *right, *p, nc, row_begin, row_end, out, tbuf);
+    }
+}
+
 void AggregateRows(const CensusPlanes* left, const CensusPlanes* right, const AggregationParams* p, int row_begin,
                    int row_end, uint8_t* out, uint8_t* tbuf) {
-    const int nc = int((size_t(p->disparities) + kN - 1) / kN);
-    switch (nc) {
-        case 1: return AggregateRowsT<1>(*left, *right, *p, nc, row_begin, row_end, out, tbuf);
-        case 2: return AggregateRowsT<2>(*left, *right, *p, nc, row_begin, row_end, out, tbuf);
-        case 3: return AggregateRowsT<3>(*left, *right, *p, nc, row_begin, row_end, out, tbuf);
-        case 4: return AggregateRowsT<4>(*left, *right, *p, nc, row_begin, row_end, out, tbuf);
-        default: return AggregateRowsT<0>(*left, *right, *p, nc, row_begin, row_end, out, tbuf);
-    }
+    // (AVX3 with 256-bit vectors, 96 lanes for D = 92 instead of 128, measured
+    // no faster on this CPU: full width everywhere.)
+    AggregateRowsWidth<D8>(left, right, p, row_begin, row_end, out, tbuf);
 }
 
 }  // namespace HWY_NAMESPACE
