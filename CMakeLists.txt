@@ -11,8 +11,8 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  # x86-64-v2 gives POPCNT for the census Hamming distances; the hot kernels
-  # add an AVX2 clone chosen at run time.
+  # x86-64-v2 is the baseline; the golden SIMD kernel (Highway) compiles its
+  # own SSSE3..AVX-512 versions and picks one at run time.
   add_compile_options(-march=x86-64-v2)
 endif()
 add_compile_options(-Wall -Wextra)

@@ -21,8 +21,11 @@ run: build
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
+# every benchmark executable (tests/bench/: svp_bench, svp_bench_golden, ...)
 bench: build
-	@$(BUILD)/tests/bench/svp_bench
+	@for b in $(BUILD)/tests/bench/svp_bench*; do \
+	  if [ -f "$$b" ] && [ -x "$$b" ]; then echo "== $$b"; "$$b" || exit 1; fi; \
+	done
 
 accuracy: build
 	@bash scripts/accuracy.sh

@@ -3,7 +3,8 @@
 # Only Debian's own packages are used; nothing is downloaded at build time.
 set -euo pipefail
 PKGS=(build-essential cmake pkg-config libsystemc-dev libopencv-dev libyaml-cpp-dev
-      nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev gnuplot-nox libssl-dev libxml2-dev)
+      nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev gnuplot-nox libssl-dev libxml2-dev
+      libhwy-dev g++-aarch64-linux-gnu)
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -7,14 +7,18 @@
 // Layout and arithmetic (the argument for each step is next to its code):
 //  * census codes in byte planes (sgm_kernel.h): the Hamming distance of a
 //    pixel to D right pixels is, per plane, one XOR + one 8-bit popcount per
-//    vector of disparities (VPOPCNTB on AVX3_DL, a nibble table elsewhere);
+//    vector of disparities (VPOPCNTB of AVX512_BITALG on AVX3_DL, a nibble
+//    table elsewhere; VPOPCNTDQ counts 32/64-bit lanes, which would need the
+//    costs repacked into bytes, so the byte form is the one that fits);
 //  * one vector of D 8-bit lanes per pixel, in chunks of the vector width N,
 //    lanes d >= D padded with 255;
 //  * the single storage keeps, per pixel of the row above, not L but its
 //    transition vector T_q (SPEC 4): T_q depends on q alone, and each q is
 //    the left neighbour of one pixel and the top-right, top and top-left
 //    neighbour of three, so T is computed once per pixel, right after its L;
-//  * S >> 2 of four 8-bit T's without widening (proof at quarter_sum).
+//  * S >> 2 of four 8-bit T's without widening (proof at QuarterSum);
+//  * disparities are indexed as int (chunk * N + lane), never in 8-bit lanes,
+//    so D = 256 (d = 0..255, 258 entries with the two 255 pads) needs nothing special.
 //
 // Targets: x86 SCALAR (GCC 12.2 has EMU128 disabled by Highway, HWY_BROKEN_EMU128,
 // so SCALAR is the portable fallback), SSSE3, SSE4, AVX2, AVX3 (AVX-512
