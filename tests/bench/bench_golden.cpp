@@ -7,7 +7,7 @@
 // otherwise: D = 92, 7x7, P1 = 8, P2 = 96, 5 sections.
 //   BM_GoldenFrame/threads        sgm_disparity, 640x480, on 1 and 2 threads
 //   BM_GoldenCensus               census of both images (byte planes), 1 thread
-//   BM_GoldenAggregation          the 5 sections' aggregation from those planes, 1 thread
+//   BM_GoldenAggregation/D        the 5 sections' aggregation from those planes, 1 thread, D = 92, 64, 128, 256
 //   BM_GoldenFrameTarget/T        one frame, 1 thread, with the kernel forced to target T
 //   BM_OpenCVSgbm/mode            StereoSGBM MODE_SGBM (0) / MODE_SGBM_3WAY (1), 640x480, 96 disparities, 1 thread
 //   BM_VersusSgbm/W/H/D           golden (1 thread), SGBM and SGBM_3WAY on the same images in the
@@ -110,7 +110,7 @@ BENCHMARK(BM_GoldenCensus)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_GoldenAggregation(benchmark::State& state) {
     const Pair& im = images(640, 480);
-    const svp::SgmConfig cfg = config(640, 480, 92);
+    const svp::SgmConfig cfg = config(640, 480, int(state.range(0)));
     svp::kernel::CensusPlanes l, r;
     svp::kernel::census_planes(im.first.data, im.first.step, 640, 480, 7, 0, 480, false, l);
     svp::kernel::census_planes(im.second.data, im.second.step, 640, 480, 7, 0, 480, true, r);
@@ -127,7 +127,7 @@ void BM_GoldenAggregation(benchmark::State& state) {
         benchmark::DoNotOptimize(disp.data);
     }
 }
-BENCHMARK(BM_GoldenAggregation)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_GoldenAggregation)->ArgName("D")->Arg(92)->Arg(64)->Arg(128)->Arg(256)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_GoldenFrameTarget(benchmark::State& state, int64_t target) {
     const Pair& im = images(640, 480);
