@@ -12,13 +12,14 @@
 //   BM_OpenCVSgbm/mode            StereoSGBM MODE_SGBM (0) / MODE_SGBM_3WAY (1), 640x480, 96 disparities, 1 thread
 //   BM_VersusSgbm/W/H/D           golden (1 thread), SGBM and SGBM_3WAY on the same images in the
 //                                 same iteration; counters: the min over iterations of each, in ms,
-//                                 and the ratios golden/SGBM, golden/SGBM_3WAY
+//                                 wall and thread CPU time, and the ratios golden/SGBM, golden/SGBM_3WAY
 // SGBM: numDisparities = D rounded up to 16 (OpenCV's constraint), blockSize 5,
 // P1 = 8*25, P2 = 32*25, no post-processing (as svp-accuracy); cv::setNumThreads(1).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <filesystem>
 #include <limits>
@@ -157,36 +158,58 @@ void BM_OpenCVSgbm(benchmark::State& state) {
 BENCHMARK(BM_OpenCVSgbm)->ArgName("mode")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The iteration time is the golden frame's (manual time); SGBM and
-// SGBM_3WAY run in the same iteration on the same images.
+// SGBM_3WAY run in the same iteration on the same images. Each runs on the
+// calling thread alone, so its thread CPU time is reported too: on a loaded
+// machine it is the steadier figure (wall time includes waiting for a core).
+struct Clock {
+    std::chrono::steady_clock::time_point wall = std::chrono::steady_clock::now();
+    double cpu = thread_cpu_ms();
+    static double thread_cpu_ms() {
+        timespec t{};
+        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+        return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+    }
+    // {wall ms, cpu ms} since construction
+    std::pair<double, double> lap() const { return {ms_since(wall), thread_cpu_ms() - cpu}; }
+};
+
 void BM_VersusSgbm(benchmark::State& state) {
     const int w = int(state.range(0)), h = int(state.range(1)), d = int(state.range(2));
     const Pair& im = images(w, h);
     const svp::SgmConfig cfg = config(w, h, d);
     cv::setNumThreads(1);
     const cv::Ptr<cv::StereoSGBM> full = sgbm(d, cv::StereoSGBM::MODE_SGBM), three = sgbm(d, cv::StereoSGBM::MODE_SGBM_3WAY);
-    double best_g = std::numeric_limits<double>::max(), best_s = best_g, best_3 = best_g;
+    constexpr double kMax = std::numeric_limits<double>::max();
+    double wall[3] = {kMax, kMax, kMax}, cpu[3] = {kMax, kMax, kMax};
+    auto keep = [&](int i, std::pair<double, double> t) {
+        wall[i] = std::min(wall[i], t.first);
+        cpu[i] = std::min(cpu[i], t.second);
+    };
     cv::Mat disp;
     for (auto _ : state) {
-        auto t0 = std::chrono::steady_clock::now();
+        Clock c0;
         benchmark::DoNotOptimize(svp::sgm_disparity(im.first, im.second, cfg, 1));
-        const double g = ms_since(t0);
-        t0 = std::chrono::steady_clock::now();
+        const auto g = c0.lap();
+        keep(0, g);
+        Clock c1;
         full->compute(im.first, im.second, disp);
-        const double s = ms_since(t0);
-        t0 = std::chrono::steady_clock::now();
+        keep(1, c1.lap());
+        Clock c2;
         three->compute(im.first, im.second, disp);
-        const double s3 = ms_since(t0);
+        keep(2, c2.lap());
         benchmark::DoNotOptimize(disp.data);
-        best_g = std::min(best_g, g);
-        best_s = std::min(best_s, s);
-        best_3 = std::min(best_3, s3);
-        state.SetIterationTime(g / 1000.0);
+        state.SetIterationTime(g.first / 1000.0);
     }
-    state.counters["golden_min_ms"] = best_g;
-    state.counters["sgbm_min_ms"] = best_s;
-    state.counters["sgbm3way_min_ms"] = best_3;
-    state.counters["golden_over_sgbm"] = best_g / best_s;
-    state.counters["golden_over_3way"] = best_g / best_3;
+    state.counters["golden_min_ms"] = wall[0];
+    state.counters["sgbm_min_ms"] = wall[1];
+    state.counters["sgbm3way_min_ms"] = wall[2];
+    state.counters["golden_over_sgbm"] = wall[0] / wall[1];
+    state.counters["golden_over_3way"] = wall[0] / wall[2];
+    state.counters["golden_cpu_min_ms"] = cpu[0];
+    state.counters["sgbm_cpu_min_ms"] = cpu[1];
+    state.counters["sgbm3way_cpu_min_ms"] = cpu[2];
+    state.counters["cpu_golden_over_sgbm"] = cpu[0] / cpu[1];
+    state.counters["cpu_golden_over_3way"] = cpu[0] / cpu[2];
     state.counters["sgbm_D"] = double((d + 15) / 16 * 16);
 }
 BENCHMARK(BM_VersusSgbm)
