@@ -251,7 +251,7 @@ HWY_INLINE V MinOfLanesU8(D d, V v) {
 // (c^e) | (P^Q)) & 1). Every intermediate is an average of bytes (<= 255)
 // and the result is >= 0, so nothing wraps. The tests check it against
 // (a+b+c+e) >> 2 exhaustively over the residues mod 4 and on random values,
-// per target (SgmKernel.QuarterSumExact).
+// per target (SgmReference.QuarterSumExact).
 template <class V>
 HWY_INLINE V QuarterSum(V a, V b, V c, V e, V one) {
     const V p = hn::AverageRound(a, b), q = hn::AverageRound(c, e);
@@ -267,19 +267,18 @@ void QuarterSumLanes(const uint8_t* a, const uint8_t* b, const uint8_t* c, const
     for (; i + kN <= n; i += kN)
         hn::StoreU(QuarterSum(hn::LoadU(d, a + i), hn::LoadU(d, b + i), hn::LoadU(d, c + i), hn::LoadU(d, e + i), one),
                    d, out + i);
-    for (; i < n; ++i) out[i] = uint8_t((a[i] + b[i] + c[i] + e[i]) >> 2);  // tail: n is a multiple of 64 in the tests
+    for (; i < n; ++i) out[i] = uint8_t((a[i] + b[i] + c[i] + e[i]) >> 2);  // tail (the tests use none)
 }
 
-
-// One section's rows. NC = the number of chunks of kN disparities when it is
+// One section's rows with vectors of tag DT. NC = the number of chunks of kN disparities when it is
 // known at compile time (the chunk vectors then live in registers), 0 for
 // the general case (nc from the arguments, vectors in stack arrays).
-template <class D8, int NC>
+template <class DT, int NC>
 void AggregateRowsT(const CensusPlanes& left, const CensusPlanes& right, const AggregationParams& p, int nc_run,
                     int row_begin, int row_end, uint8_t* out, uint8_t* tbuf) {
-    using V8 = hn::Vec<D8>;
-    const D8 d;
-    constexpr size_t kN = hn::MaxLanes(D8());
+    using V8 = hn::Vec<DT>;
+    const DT d;
+    constexpr size_t kN = hn::MaxLanes(DT());
     constexpr int kArr = NC > 0 ? NC : int(256 / kN);  // D <= 256
     const int nc = NC > 0 ? NC : nc_run;
     const int w = left.width, h = left.height, r = left.window / 2, nb = left.planes;
@@ -382,17 +381,17 @@ void AggregateRowsT(const CensusPlanes& left, const CensusPlanes& right, const A
     }
 }
 
-template <class D8>
+template <class DT>
 void AggregateRowsWidth(const CensusPlanes* left, const CensusPlanes* right, const AggregationParams* p,
                         int row_begin, int row_end, uint8_t* out, uint8_t* tbuf) {
-    constexpr size_t N = hn::MaxLanes(D8());
+    constexpr size_t N = hn::MaxLanes(DT());
     const int nc = int((size_t(p->disparities) + N - 1) / N);
     switch (nc) {
-        case 1: return AggregateRowsT<D8, 1>(*left, *right, *p, nc, row_begin, row_end, out, tbuf);
-        case 2: return AggregateRowsT<D8, 2>(*left, *right, *p, nc, row_begin, row_end, out, tbuf);
-        case 3: return AggregateRowsT<D8, 3>(*left, *right, *p, nc, row_begin, row_end, out, tbuf);
-        case 4: return AggregateRowsT<D8, 4>(*left, *right, *p, nc, row_begin, row_end, out, tbuf);
-        default: return AggregateRowsT<D8, 0>(*left, *right, *p, nc, row_begin, row_end, out, tbuf);
+        case 1: return AggregateRowsT<DT, 1>(*left, *right, *p, nc, row_begin, row_end, out, tbuf);
+        case 2: return AggregateRowsT<DT, 2>(*left, *right, *p, nc, row_begin, row_end, out, tbuf);
+        case 3: return AggregateRowsT<DT, 3>(*left, *right, *p, nc, row_begin, row_end, out, tbuf);
+        case 4: return AggregateRowsT<DT, 4>(*left, *right, *p, nc, row_begin, row_end, out, tbuf);
+        default: return AggregateRowsT<DT, 0>(*left, *right, *p, nc, row_begin, row_end, out, tbuf);
     }
 }
 
