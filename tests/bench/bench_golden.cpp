@@ -6,6 +6,7 @@
 // the size, with a note on stderr. SPEC defaults unless the name says
 // otherwise: D = 92, 7x7, P1 = 8, P2 = 96, 5 sections.
 //   BM_GoldenFrame/threads        sgm_disparity, 640x480, on 1 and 2 threads
+//   BM_GoldenFrameTwoThreadsCpu   the same two-thread split, reporting the busier thread's CPU time
 //   BM_GoldenCensus               census of both images (byte planes), 1 thread
 //   BM_GoldenAggregation/D        the 5 sections' aggregation from those planes, 1 thread, D = 92, 64, 128, 256
 //   BM_GoldenFrameTarget/T        one frame, 1 thread, with the kernel forced to target T
@@ -18,6 +19,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <ctime>
 #include <cstdio>
@@ -25,6 +27,7 @@
 #include <limits>
 #include <map>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 #include <hwy/targets.h>
@@ -89,6 +92,19 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// Wall and this thread's CPU time from construction.
+struct Clock {
+    std::chrono::steady_clock::time_point wall = std::chrono::steady_clock::now();
+    double cpu = thread_cpu_ms();
+    static double thread_cpu_ms() {
+        timespec t{};
+        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+        return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
+    }
+    // {wall ms, cpu ms} since construction
+    std::pair<double, double> lap() const { return {ms_since(wall), thread_cpu_ms() - cpu}; }
+};
+
 void BM_GoldenFrame(benchmark::State& state) {
     const Pair& im = images(640, 480);
     const svp::SgmConfig cfg = config(640, 480, 92);
@@ -96,6 +112,37 @@ void BM_GoldenFrame(benchmark::State& state) {
     state.counters["frames_per_s"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_GoldenFrame)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// sgm_disparity's two-thread split (each thread takes the next section
+// until none is left), with each thread's CPU time: the busier thread's is
+// what a frame takes on two idle cores, a figure a loaded machine cannot
+// give as wall time.
+void BM_GoldenFrameTwoThreadsCpu(benchmark::State& state) {
+    const Pair& im = images(640, 480);
+    const svp::SgmConfig cfg = config(640, 480, 92);
+    cv::Mat disp(480, 640, CV_8UC1);
+    double busiest_min = std::numeric_limits<double>::max(), sum = 0;
+    for (auto _ : state) {
+        std::atomic<int> next{0};
+        double cpu[2] = {0, 0};
+        auto worker = [&](int t) {
+            const double c0 = Clock::thread_cpu_ms();
+            for (int k; (k = next++) < cfg.blocks;)
+                svp::sgm_block(im.first, im.second, cfg, k, disp.ptr<uint8_t>(svp::section_rows(480, cfg.blocks, k).begin));
+            cpu[t] = Clock::thread_cpu_ms() - c0;
+        };
+        std::thread other(worker, 1);
+        worker(0);
+        other.join();
+        const double busiest = std::max(cpu[0], cpu[1]);
+        busiest_min = std::min(busiest_min, busiest);
+        sum += busiest;
+        benchmark::DoNotOptimize(disp.data);
+    }
+    state.counters["busiest_thread_cpu_ms"] = sum / double(state.iterations());
+    state.counters["busiest_thread_cpu_min_ms"] = busiest_min;
+}
+BENCHMARK(BM_GoldenFrameTwoThreadsCpu)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_GoldenCensus(benchmark::State& state) {
     const Pair& im = images(640, 480);
@@ -161,18 +208,6 @@ BENCHMARK(BM_OpenCVSgbm)->ArgName("mode")->Arg(0)->Arg(1)->Unit(benchmark::kMill
 // SGBM_3WAY run in the same iteration on the same images. Each runs on the
 // calling thread alone, so its thread CPU time is reported too: on a loaded
 // machine it is the steadier figure (wall time includes waiting for a core).
-struct Clock {
-    std::chrono::steady_clock::time_point wall = std::chrono::steady_clock::now();
-    double cpu = thread_cpu_ms();
-    static double thread_cpu_ms() {
-        timespec t{};
-        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-        return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
-    }
-    // {wall ms, cpu ms} since construction
-    std::pair<double, double> lap() const { return {ms_since(wall), thread_cpu_ms() - cpu}; }
-};
-
 void BM_VersusSgbm(benchmark::State& state) {
     const int w = int(state.range(0)), h = int(state.range(1)), d = int(state.range(2));
     const Pair& im = images(w, h);
