@@ -108,6 +108,19 @@ refuse set-disparities-1 "sgm.disparities" 10 -- "$SVP" run --set sgm.disparitie
 refuse set-huge-image "does not fit" 5 -- "$SVP" run --set image.width=4096 --set image.height=4096 --out "$T/o"
 refuse set-nan "sgm.p1" 10 -- "$SVP" run --set sgm.p1=nan --out "$T/o"
 
+# ------------------------------------------------------------------ topology (issue 8)
+refuse topo-no-interconnect "no interconnect 'nope'" 10 -- "$SVP" run --set sgm.master=nope --out "$T/o"
+refuse topo-no-path "no path to DDR" 10 -- "$SVP" run --set interconnects.sc1.drives=none --set remap.master=sc1 --out "$T/o"
+refuse topo-port-twice "already driven by" 10 -- "$SVP" run --set interconnects.sc1.drives=S_AXI_HP0 --out "$T/o"
+refuse topo-bad-port "interconnects.sc1.drives" 10 -- "$SVP" run --set interconnects.sc1.drives=S_AXI_HP5 --out "$T/o"
+refuse topo-bad-name "unknown key" 10 -- "$SVP" run --set interconnects.1sc.drives=S_AXI_HP1 --out "$T/o"
+refuse topo-irq-twice "on one interrupt line" 10 -- "$SVP" run --set remap.irq=2 --set sgm.irq=3 --out "$T/o"
+refuse topo-irq-none "no interrupt line" 10 -- "$SVP" run --set sgm.irq=none --out "$T/o"
+refuse topo-irq-bad "sgm.irq" 10 -- "$SVP" run --set sgm.irq=x7 --out "$T/o"
+refuse topo-gp1-off "ps7.m_axi_gp1.enable" 10 -- "$SVP" run --set sgm.base=0x80000000 --out "$T/o"
+refuse topo-remap-odd "must be even" 10 -- "$SVP" run --set remap.count=3 --out "$T/o"
+refuse topo-renamed-key "is now" 10 -- "$SVP" run --set smartconnect.latency_cycles=3 --out "$T/o"
+
 # ------------------------------------------------------------------ .hwh
 py "
 ent='x'*100000

@@ -1,8 +1,10 @@
+#include <map>
 // The virtual platform against the paper's figures, the model's own timing
 // formula, the golden model (bit-exactness) and bad input.
 #include <gtest/gtest.h>
 #include <filesystem>
 #include <functional>
+#include <fstream>
 #include <set>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -146,7 +148,7 @@ TEST(BitExact, MiddleburyTeddyRectified) {
 
 // An image sequence: every disparity frame equals the golden model on the
 // camera frame it came from (the report says which).
-TEST(BitExact, ImageSequenceFrameByFrame) {
+void expect_sequence_frame_by_frame(const std::vector<std::string>& extra, int blocks, int frames) {
     const std::string mb = std::string(SVP_SHARED_DIR) + "/reference/middlebury/";
     if (!fs::exists(mb + "Teddy/im2.png")) GTEST_SKIP() << "no " << mb << " (shared reference data absent)";
     const std::string dir = tmpdir("seq");
@@ -165,13 +167,16 @@ TEST(BitExact, ImageSequenceFrameByFrame) {
     req.left = dir + "/l_%04d.png";
     req.right = dir + "/r_%04d.png";
     req.sets = {"image.width=450", "image.height=375", "sgm.disparities=64", "camera.fps=10"};
-    req.frames = 3;
+    req.sets.insert(req.sets.end(), extra.begin(), extra.end());
+    req.frames = frames;
     req.out = dir + "/out";
     const json rep = run_ok(req);
     svp::SgmConfig cfg;
     cfg.width = 450;
     cfg.height = 375;
     cfg.disparities = 64;
+    cfg.blocks = blocks;
+    ASSERT_EQ(rep["frames"].get<int>(), frames);
     std::set<int64_t> seen;
     for (const json& f : rep["frame_detail"]) {
         const int64_t seq = f["camera_seq"].get<int64_t>();
@@ -184,6 +189,60 @@ TEST(BitExact, ImageSequenceFrameByFrame) {
         EXPECT_EQ(cv::countNonZero(got != svp::sgm_disparity(p.first, p.second, cfg)), 0) << "frame " << f["index"];
     }
     EXPECT_GE(seen.size(), 2u) << "the sequence should reach the matcher as different frames";
+    fs::remove_all(dir);
+}
+
+TEST(BitExact, ImageSequenceFrameByFrame) { expect_sequence_frame_by_frame({}, 5, 3); }
+
+// Several whole pipelines (frames dealt in turn, each pipeline its own
+// sections): still every frame the golden model of its own camera frame.
+TEST(BitExact, ImageSequenceOverTwoPipelines) {
+    expect_sequence_frame_by_frame({"pipelines.count=2", "sgm.blocks=3", "sgm.base=0x43D00000", "platform.device=xc7z045"}, 3, 4);
+}
+
+// Two remap pairs, each rectifying half of the image (map and output
+// pointers at its band): the same rectified frames as one pair.
+TEST(BitExact, BuiltinSceneTwoRemapBands) {
+    expect_bit_exact_builtin({"remap.count=4", "sgm.base=0x43D00000", "platform.device=xc7z045"});
+}
+
+TEST(BitExact, BuiltinSceneTwoPipelines) {
+    expect_bit_exact_builtin({"pipelines.count=2", "sgm.blocks=2", "sgm.base=0x43D00000", "platform.device=xc7z045"});
+}
+
+// The structure from a platform file: remaps on their own interconnect into
+// S_AXI_HP1, the SGM blocks spread over two more (HP2, HP3): each port carries
+// its masters' bytes, and the report lists them by interconnect.
+TEST(Topology, MastersOnThreeHpPorts) {
+    const std::string dir = tmpdir("topo");
+    fs::create_directories(dir);
+    const std::string f = dir + "/three_hp.yml";
+    std::ofstream(f) << "platform: {device: xc7z045}\n"
+                        "interconnects:\n"
+                        "  smartconnect: {drives: S_AXI_HP0}\n"
+                        "  sc_remap: {drives: S_AXI_HP1}\n"
+                        "  sc_a: {drives: S_AXI_HP2}\n"
+                        "  sc_b: {drives: S_AXI_HP3}\n"
+                        "remap: {master: sc_remap}\n"
+                        "sgm: {master: sc_a+sc_b}\n";
+    RunRequest req;
+    req.platform = f;
+    req.frames = 2;
+    const json r = run_ok(req);
+    std::map<std::string, double> bytes;
+    for (const auto& p : r["ports"]) bytes[p["name"].get<std::string>()] = p["read_bytes"].get<double>() + p["write_bytes"].get<double>();
+    EXPECT_GT(bytes["sc_remap/remap_hls_0"], 0);
+    EXPECT_GT(bytes["sc_a/SGM_GreyCost_0"], 0);
+    EXPECT_GT(bytes["sc_b/SGM_GreyCost_1"], 0);
+    EXPECT_GT(bytes["sc_a/SGM_GreyCost_4"], 0);
+    EXPECT_GT(bytes["smartconnect/vga_scanout"], 0);
+    for (const char* p : {"ddr/S_AXI_HP0", "ddr/S_AXI_HP1", "ddr/S_AXI_HP2", "ddr/S_AXI_HP3"}) EXPECT_GT(bytes[p], 0) << p;
+    EXPECT_EQ(bytes["ddr/S_AXI_HP1"], bytes["sc_remap/remap_hls_0"] + bytes["sc_remap/remap_hls_1"]);
+    // two HP ports per DDRC port: HP0/HP1 share port 1, HP2/HP3 port 2
+    for (const auto& d : r["ddrc_ports"]) {
+        const std::string n = d["name"].get<std::string>();
+        if (n.rfind("port1", 0) == 0 || n.rfind("port2", 0) == 0) EXPECT_TRUE(d["shared"].get<bool>()) << n;
+    }
     fs::remove_all(dir);
 }
 
