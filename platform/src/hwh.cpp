@@ -275,6 +275,90 @@ HwhDesign read_hwh(const std::string& path) {
     d.sgms = find_ips(path, modules, ps7, "SGM_GreyCost");
     if (d.sgms.empty()) throw Error(path + ": no SGM_GreyCost instance (the model needs at least one SGM block)");
 
+    // Master connections: IP m_axi net -> an interconnect's slave interface;
+    // that interconnect's master interface net -> the PS7's S_AXI_* port.
+    struct End {
+        const xmlNode* module;
+        std::string iface, type;
+        int width;
+    };
+    std::map<std::string, std::vector<End>> nets;
+    for (const xmlNode* m : modules)
+        for (const xmlNode* bi : grand(m, "BUSINTERFACES", "BUSINTERFACE")) {
+            if (attr(bi, "VLNV").find(":aximm:") == std::string::npos) continue;
+            const std::string w = attr(bi, "DATAWIDTH");
+            nets[attr(bi, "BUSNAME")].push_back({m, attr(bi, "NAME"), attr(bi, "TYPE"), w.empty() ? 0 : int(number(path, "DATAWIDTH", w))});
+        }
+    auto other_end = [&](const std::string& net, const xmlNode* self, const char* type) -> const End* {
+        for (const End& e : nets[net])
+            if (e.module != self && e.type == type) return &e;
+        return nullptr;
+    };
+    for (const auto* list : {&d.remaps, &d.sgms})
+        for (const HwhIp& ip : *list) {
+            const xmlNode* mod = nullptr;
+            for (const xmlNode* m : modules)
+                if (attr(m, "INSTANCE") == ip.instance) mod = m;
+            std::string net;
+            for (const xmlNode* bi : grand(mod, "BUSINTERFACES", "BUSINTERFACE"))
+                if (attr(bi, "TYPE") == "MASTER" && attr(bi, "VLNV").find(":aximm:") != std::string::npos) net = attr(bi, "BUSNAME");
+            if (net.empty()) continue;  // no master in the file: the model's default applies
+            const End* ic = other_end(net, mod, "SLAVE");
+            if (!ic) throw Error(path + ": " + ip.instance + "'s m_axi (net " + net + ") is not connected");
+            HwhDesign::Path pth;
+            if (ic->module == ps7) {  // straight into a PS7 port: an interconnect of its own in the model
+                pth.interconnect = ip.instance + "_direct";
+                pth.ps7_port = ic->iface;
+                pth.data_bits = ic->width ? ic->width : 64;
+            } else {
+                pth.interconnect = attr(ic->module, "INSTANCE");
+                for (const xmlNode* bi : grand(ic->module, "BUSINTERFACES", "BUSINTERFACE")) {
+                    if (attr(bi, "TYPE") != "MASTER" || attr(bi, "VLNV").find(":aximm:") == std::string::npos) continue;
+                    const End* ps = other_end(attr(bi, "BUSNAME"), ic->module, "SLAVE");
+                    if (ps && ps->module == ps7) {
+                        pth.ps7_port = ps->iface;
+                        const std::string w = attr(bi, "DATAWIDTH");
+                        pth.data_bits = w.empty() ? 64 : int(number(path, "DATAWIDTH", w));
+                    }
+                }
+                if (pth.ps7_port.empty())
+                    throw Error(path + ": " + ip.instance + " reaches " + pth.interconnect +
+                                ", which has no path to a PS7 slave port (S_AXI_HP0..3, S_AXI_ACP)");
+            }
+            d.master_path[ip.instance] = pth;
+        }
+    {
+        // interconnects as the file has them; the instances of each group by address
+        std::map<std::string, HwhDesign::Path> ics;
+        for (const auto& [ip, pth] : d.master_path) ics[pth.interconnect] = pth;
+        if (!ics.empty()) {
+            bool default_kept = false;
+            for (const auto& [name, pth] : ics) {
+                keys.push_back({"interconnects." + name + ".drives", pth.ps7_port});
+                keys.push_back({"interconnects." + name + ".data_bits", std::to_string(pth.data_bits)});
+                default_kept |= name == "smartconnect";
+            }
+            if (!default_kept) keys.push_back({"interconnects.smartconnect.drives", "none"});
+            auto group_master = [&](const std::vector<HwhIp>& ips, const char* key) {
+                std::vector<std::string> m;
+                for (const HwhIp& ip : ips)
+                    if (d.master_path.count(ip.instance)) m.push_back(d.master_path[ip.instance].interconnect);
+                if (m.size() != ips.size() || m.empty()) return;
+                bool same = true;
+                for (const auto& x : m) same &= x == m[0];
+                std::string v = m[0];
+                if (!same)
+                    for (size_t i = 1; i < m.size(); ++i) v += "+" + m[i];  // one per instance, in address order
+                keys.push_back({key, v});
+            };
+            group_master(d.remaps, "remap.master");
+            group_master(d.sgms, "sgm.master");
+            // the file has no VGA scanout (the model adds one): on the SGM blocks' first interconnect
+            if (!d.sgms.empty() && d.master_path.count(d.sgms[0].instance))
+                keys.push_back({"vga.master", d.master_path[d.sgms[0].instance].interconnect});
+        }
+    }
+
     // PL clock: the accelerators' ap_clk (one clock in the model), else FCLK_CLK0
     double pl = 0;
     std::string pl_from;

@@ -5,6 +5,7 @@
 // becomes platform keys with origin = the .hwh path; every other key keeps
 // its built-in default and is listed by PlatformConfig::defaulted().
 #include <cstdint>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -23,6 +24,13 @@ struct HwhDesign {
     std::string board, device, part;   // "tul.com.tw:pynq-z2:part0:1.0", "xc7z020", "xc7z020clg400-1"
     std::string ps7_instance;
     std::vector<HwhIp> remaps, sgms;   // sorted by base address
+    // The master side: which interconnect each IP's m_axi reaches and which
+    // PS7 slave port that interconnect drives (from the BUSINTERFACE nets).
+    struct Path {
+        std::string interconnect, ps7_port;
+        int data_bits = 64;
+    };
+    std::map<std::string, Path> master_path;  // by IP instance
     // The platform keys the file determines, in the order they are applied.
     std::vector<std::pair<std::string, std::string>> keys;
 };

@@ -10,6 +10,7 @@
 #include <unistd.h>
 #include <nlohmann/json.hpp>
 #include "hwh.h"
+#include "soc.h"
 #include "run.h"
 #include "svp/golden/error.h"
 
@@ -50,6 +51,37 @@ std::string tiny_hwh(const std::vector<std::string>& bases, bool irqs = false) {
         s << "<MEMRANGE BASEVALUE=\"" << bases[k] << "\" HIGHVALUE=\"0x7FFFFFFF\" INSTANCE=\"SGM_GreyCost_" << k
           << "\" MASTERBUSINTERFACE=\"M_AXI_GP0\" MEMTYPE=\"REGISTER\"/>\n";
     s << "</MEMORYMAP></MODULE>\n</MODULES>\n</EDKSYSTEM>\n";
+    return s.str();
+}
+
+// SGM blocks whose m_axi nets reach two SmartConnects, one into S_AXI_HP0 and
+// one into S_AXI_HP2 (bus interfaces as Vivado writes them).
+std::string two_port_hwh() {
+    std::ostringstream s;
+    auto bi = [&](const std::string& net, const char* name, const char* type, int width) {
+        s << "<BUSINTERFACE BUSNAME=\"" << net << "\" DATAWIDTH=\"" << width << "\" NAME=\"" << name << "\" TYPE=\"" << type
+          << "\" VLNV=\"xilinx.com:interface:aximm:1.0\"/>";
+    };
+    s << "<?xml version=\"1.0\"?>\n<EDKSYSTEM><SYSTEMINFO ARCH=\"zynq\" DEVICE=\"7z020\"/><MODULES>\n";
+    for (int k = 0; k < 4; ++k) {
+        s << "<MODULE INSTANCE=\"SGM_GreyCost_" << k << "\" MODTYPE=\"SGM_GreyCost\"><BUSINTERFACES>";
+        bi("SGM_GreyCost_" + std::to_string(k) + "_m_axi_gmem", "m_axi_gmem", "MASTER", 32);
+        s << "</BUSINTERFACES></MODULE>\n";
+    }
+    for (int c = 0; c < 2; ++c) {
+        s << "<MODULE INSTANCE=\"smc_" << c << "\" MODTYPE=\"smartconnect\"><BUSINTERFACES>";
+        for (int k = c; k < 4; k += 2) bi("SGM_GreyCost_" + std::to_string(k) + "_m_axi_gmem", "S00_AXI", "SLAVE", 32);
+        bi("smc_" + std::to_string(c) + "_M00_AXI", "M00_AXI", "MASTER", 64);
+        s << "</BUSINTERFACES></MODULE>\n";
+    }
+    s << "<MODULE INSTANCE=\"processing_system7_0\" MODTYPE=\"processing_system7\"><BUSINTERFACES>";
+    bi("smc_0_M00_AXI", "S_AXI_HP0", "SLAVE", 64);
+    bi("smc_1_M00_AXI", "S_AXI_HP2", "SLAVE", 64);
+    s << "</BUSINTERFACES><MEMORYMAP>\n";
+    for (int k = 0; k < 4; ++k)
+        s << "<MEMRANGE BASEVALUE=\"0x43C" << (2 + k) << "0000\" HIGHVALUE=\"0x43C" << (2 + k)
+          << "FFFF\" INSTANCE=\"SGM_GreyCost_" << k << "\" MASTERBUSINTERFACE=\"M_AXI_GP0\" MEMTYPE=\"REGISTER\"/>\n";
+    s << "</MEMORYMAP></MODULE>\n</MODULES></EDKSYSTEM>\n";
     return s.str();
 }
 
@@ -123,6 +155,27 @@ TEST(Hwh, HandWrittenFileAndInterrupts) {
     EXPECT_EQ(c.integer("ddr.bus_bits"), 32);
     EXPECT_TRUE(has(c.defaulted(), "ps.cpu_mhz"));
     fs::remove(p);
+}
+
+TEST(Hwh, MasterConnectionsFromTheFile) {
+    const std::string p = write("twoport.hwh", two_port_hwh());
+    const PlatformConfig c = svp::load_platform(p, {});
+    EXPECT_EQ(c.text("interconnects.smc_0.drives"), "S_AXI_HP0");
+    EXPECT_EQ(c.text("interconnects.smc_1.drives"), "S_AXI_HP2");
+    EXPECT_EQ(c.text("interconnects.smartconnect.drives"), "none");  // the default one is not in this design
+    EXPECT_EQ(c.text("sgm.master"), "smc_0+smc_1+smc_0+smc_1");     // one per instance, by address
+    EXPECT_EQ(c.text("vga.master"), "smc_0");
+    const svp::Platform pl = c.platform();
+    const auto ips = svp::instances_of(pl);
+    for (const auto& ip : ips)
+        if (ip.kind == "SGM_GreyCost") EXPECT_EQ(ip.master, ip.index % 2 ? "smc_1" : "smc_0") << ip.name;
+    // a master net that ends nowhere is refused
+    std::string broken = two_port_hwh();
+    broken.replace(broken.find("smc_1_M00_AXI\" DATAWIDTH=\"64\" NAME=\"S_AXI_HP2"), 13, "dangling_net0");
+    const std::string q = write("dangling.hwh", broken);
+    EXPECT_NE(refusal(q).find("has no path to a PS7 slave port"), std::string::npos) << refusal(q);
+    fs::remove(p);
+    fs::remove(q);
 }
 
 TEST(Hwh, MalformedFilesAreRefusedInOneLine) {
