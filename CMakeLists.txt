@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(stereo-vp VERSION 0.1 LANGUAGES CXX)
+project(stereo-vp VERSION 0.3 LANGUAGES CXX)
 
 # Debian's libsystemc-dev was built as C++17: its API symbol
 # (sc_api_version_2_3_4_cxx201703L) only links from C++17 code.

@@ -12,6 +12,14 @@ target_link_libraries(svp_platform PRIVATE LibXml2::LibXml2)
 set_source_files_properties(src/regress.cpp PROPERTIES COMPILE_DEFINITIONS SVP_SHARED_DIR="${SVP_SHARED_DIR}")
 
 add_executable(stereo-vp src/main.cpp src/cmd_golden.cpp src/cmd_platform.cpp)
+# --version: the project version and the commit it was built from
+find_package(Git QUIET)
+set(SVP_GIT "unknown commit")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                  OUTPUT_VARIABLE SVP_GIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+endif()
+set_source_files_properties(src/main.cpp PROPERTIES COMPILE_DEFINITIONS "SVP_VERSION=\"${PROJECT_VERSION} ${SVP_GIT}\"")
 target_link_libraries(stereo-vp PRIVATE svp_platform svp_golden CLI11::CLI11)
 # build/stereo-vp, where SPEC section 12 says it is
 set_target_properties(stereo-vp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -2,6 +2,7 @@
 #include "commands.h"
 
 #include <cstdio>
+#include <nlohmann/json.hpp>
 #include <iostream>
 #include <opencv2/imgproc.hpp>
 #include "svp/golden/error.h"
@@ -38,14 +39,20 @@ void add_golden_commands(CLI::App& app) {
         cmd->add_option("--right", *right, "right image")->required();
         cmd->add_option("--set", *sets, "KEY=VALUE (sgm.disparities, sgm.window, sgm.p1, sgm.p2, sgm.blocks)");
         cmd->add_option("--out", *out, "disparity PNG/PGM")->required();
-        cmd->add_option("--threads", *threads, "worker threads for the sections (0 = all cores)")->check(CLI::Range(0, 256));
+        cmd->add_option("--jobs,--threads", *threads, "worker threads for the sections (0 = all cores)")->check(CLI::Range(0, 256));
+        auto json = std::make_shared<bool>(false);
+        cmd->add_flag("--json", *json, "print one JSON object (size, valid pixels, output file)");
         cmd->callback([=] {
             const cv::Mat l = read_grey(*left), r = read_grey(*right);
             if (l.size() != r.size())
                 throw Error("left " + *left + " is " + std::to_string(l.cols) + "x" + std::to_string(l.rows) +
                             " but right " + *right + " is " + std::to_string(r.cols) + "x" + std::to_string(r.rows));
             const SgmConfig cfg = sgm_config_from_sets(*sets, l.cols, l.rows);
-            write_image(*out, sgm_disparity(l, r, cfg, *threads));
+            const cv::Mat d = sgm_disparity(l, r, cfg, *threads);
+            write_image(*out, d);
+            if (*json)
+                std::printf("{\"out\": %s, \"width\": %d, \"height\": %d, \"valid_pixels\": %d}\n",
+                            nlohmann::json(*out).dump().c_str(), d.cols, d.rows, cv::countNonZero(d));
         });
     }
     {
@@ -55,6 +62,8 @@ void add_golden_commands(CLI::App& app) {
         cmd->add_option("--in", *in, "raw image")->required();
         cmd->add_option("--map", *map, "OpenCV FileStorage map (map1/map2 or rmap0/rmap1)")->required();
         cmd->add_option("--out", *out, "rectified PNG/PGM")->required();
+        auto json = std::make_shared<bool>(false);
+        cmd->add_flag("--json", *json, "print one JSON object (size, output file)");
         cmd->callback([=] {
             const cv::Mat src = read_grey(*in);
             const FixedMap m = load_map(*map);
@@ -62,6 +71,9 @@ void add_golden_commands(CLI::App& app) {
                 throw Error(*map + ": map is " + std::to_string(m.width()) + "x" + std::to_string(m.height()) +
                             " but " + *in + " is " + std::to_string(src.cols) + "x" + std::to_string(src.rows));
             write_image(*out, remap_fixed(src, m));
+            if (*json)
+                std::printf("{\"out\": %s, \"width\": %d, \"height\": %d}\n", nlohmann::json(*out).dump().c_str(), m.width(),
+                            m.height());
         });
     }
     {
@@ -70,7 +82,7 @@ void add_golden_commands(CLI::App& app) {
              mask = std::make_shared<std::string>();
         auto opt = std::make_shared<EvalOptions>();
         auto json = std::make_shared<bool>(false);
-        cmd->add_option("--disparity", *disp, "8-bit disparity image")->required();
+        cmd->add_option("--disparity,--in", *disp, "8-bit disparity image")->required();
         cmd->add_option("--gt", *gt, "ground-truth image (0 = unknown)")->required();
         cmd->add_option("--gt-scale", opt->gt_scale, "ground-truth value per pixel of disparity")->required();
         cmd->add_option("--mask", *mask, "evaluate only where the mask is nonzero");

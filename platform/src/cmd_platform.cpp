@@ -13,7 +13,24 @@ namespace svp::cli {
 void add_platform_commands(CLI::App& app) {
     {
         auto* keys = app.add_subcommand("keys", "list every platform key with its default, range and meaning");
-        keys->callback([] {
+        auto json_keys = std::make_shared<bool>(false);
+        keys->add_flag("--json", *json_keys, "one JSON array of {key, kind, default, min, max, choices, help}");
+        keys->callback([json_keys] {
+            if (*json_keys) {
+                nlohmann::json a = nlohmann::json::array();
+                static const char* kinds[] = {"int", "real", "text", "flag"};
+                for (const KeySpec& k : key_registry()) {
+                    nlohmann::json j = {{"key", k.key}, {"kind", kinds[k.kind]}, {"default", k.fallback}, {"help", k.help}};
+                    if (k.kind == KeySpec::Int || k.kind == KeySpec::Real) {
+                        j["min"] = k.min;
+                        j["max"] = k.max;
+                    }
+                    if (!k.choices.empty()) j["choices"] = k.choices;
+                    a.push_back(j);
+                }
+                std::printf("%s\n", a.dump(2).c_str());
+                return;
+            }
             for (const KeySpec& k : key_registry()) {
                 std::string range;
                 const bool address = k.kind == KeySpec::Int && k.max >= 0x10000000;  // bases and strides: hex
@@ -51,12 +68,16 @@ void add_platform_commands(CLI::App& app) {
     cmd->add_option("--out", req->out, "output folder (report.json, disparity_NNNN.png, vga.png)");
     cmd->add_option("--vcd", req->vcd, "write a VCD waveform");
     cmd->add_option("--timeline", req->timeline, "write a Chrome/Perfetto trace-event JSON");
-    cmd->add_flag("--json", *json_out, "print the report JSON instead of the table");
+    cmd->add_flag("--json", *json_out, "print the report JSON instead of the table (stdout: that document only)");
+    cmd->add_flag("--quiet,-q", req->quiet, "no progress on stderr");
     cmd->callback([=] {
         const nlohmann::json r = run_platform(*req);
-        if (*json_out) std::printf("%s\n", r.dump(2).c_str());
-        else std::printf("%s", summary_table(r).c_str());
-        if (!req->out.empty()) std::printf("results in %s\n", req->out.c_str());
+        if (*json_out) {
+            std::printf("%s\n", r.dump(2).c_str());
+        } else {
+            std::printf("%s", summary_table(r).c_str());
+            if (!req->out.empty()) std::printf("results in %s\n", req->out.c_str());
+        }
     });
     add_sweep_command(app);
     add_regress_command(app);

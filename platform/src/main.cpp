@@ -24,7 +24,11 @@ int main(int argc, char** argv) {
     // reach the user through the exceptions the loaders turn into messages.
     cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
     svp::install_stop_handlers();
-    CLI::App app{"stereo-vp: virtual platform of the single-storage SGM stereo SoC"};
+    CLI::App app{"stereo-vp: virtual platform of the single-storage SGM stereo SoC\n"
+                 "exit codes: 0 ok, 1 a check or comparison failed (regress differences), 2 bad usage or bad input,\n"
+                 "3 internal error, 130/143 stopped by SIGINT/SIGTERM"};
+    app.set_version_flag("--version", std::string("stereo-vp ") + SVP_VERSION + " (SystemC " + sc_core::sc_release() + ", OpenCV " +
+                                          CV_VERSION + ")");
     app.require_subcommand(1);
     svp::cli::add_golden_commands(app);
     svp::cli::add_platform_commands(app);
@@ -35,6 +39,8 @@ int main(int argc, char** argv) {
     } catch (const CLI::CallForHelp& e) {
         return app.exit(e);
     } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
         return app.exit(e);
     } catch (const CLI::RuntimeError& e) {  // a command's own exit code (regress: 1 = differences)
         return e.get_exit_code();
@@ -55,8 +61,8 @@ int main(int argc, char** argv) {
         std::string msg = e.what();
         for (char& c : msg)
             if (c == '\n') c = ' ';
-        std::fprintf(stderr, "stereo-vp: error: %s\n", msg.c_str());
-        return 1;
+        std::fprintf(stderr, "stereo-vp: internal error: %s\n", msg.c_str());
+        return 3;
     }
     return 0;
 }

@@ -580,14 +580,15 @@ int run_regress(const RegressOptions& opt) {
         const size_t i = it->second.first;
         results[i] = collect_run(it->second.second, status);
         fs::remove_all(it->second.second.work);
-        std::printf("regress: %-12s %s in %.1f s\n", scenarios[i].name.c_str(), results[i].ok ? "ran" : "FAILED",
-                    results[i].wall_s);
-        std::fflush(stdout);
+        std::fprintf(opt.json ? stderr : stdout, "regress: %-12s %s in %.1f s\n", scenarios[i].name.c_str(),
+                     results[i].ok ? "ran" : "FAILED", results[i].wall_s);
+        std::fflush(nullptr);
         running.erase(it);
     };
     for (; next < scenarios.size(); ++next) {
         if (!scenarios[next].skip.empty()) {
-            std::printf("regress: %-12s SKIPPED (%s)\n", scenarios[next].name.c_str(), scenarios[next].skip.c_str());
+            std::fprintf(opt.json ? stderr : stdout, "regress: %-12s SKIPPED (%s)\n", scenarios[next].name.c_str(),
+                         scenarios[next].skip.c_str());
             continue;
         }
         while (running.size() >= jobs) wait_one();
@@ -623,13 +624,29 @@ int run_regress(const RegressOptions& opt) {
             ++updated;
         }
     }
-    print_table(rows);
-    for (const auto& n : notes) std::printf("%s\n", n.c_str());
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("regress: %zu scenarios, %d differ, %d failed, %d skipped, %.1f s", scenarios.size(), differ, failed,
-                skipped, wall);
-    if (opt.update) std::printf("; references of %d rewritten in %s", updated, opt.dir.c_str());
-    std::printf("\n");
+    if (opt.json) {
+        json j;
+        j["rows"] = json::array();
+        for (const Row& r : rows)
+            j["rows"].push_back({{"scenario", r.scenario}, {"what", r.what}, {"expected", r.expected}, {"got", r.got},
+                                 {"delta", r.delta}, {"status", r.status}});
+        j["notes"] = notes;
+        j["scenarios"] = scenarios.size();
+        j["differ"] = differ;
+        j["failed"] = failed;
+        j["skipped"] = skipped;
+        j["updated"] = updated;
+        j["wall_s"] = wall;
+        std::printf("%s\n", j.dump(2).c_str());
+    } else {
+        print_table(rows);
+        for (const auto& n : notes) std::printf("%s\n", n.c_str());
+        std::printf("regress: %zu scenarios, %d differ, %d failed, %d skipped, %.1f s", scenarios.size(), differ, failed,
+                    skipped, wall);
+        if (opt.update) std::printf("; references of %d rewritten in %s", updated, opt.dir.c_str());
+        std::printf("\n");
+    }
     if (failed) return 1;
     return (differ && !opt.update) ? 1 : 0;
 }
@@ -642,7 +659,8 @@ void add_regress_command(CLI::App& app) {
     cmd->add_option("dir", opt->dir, "folder of scenario folders (default traces)");
     cmd->add_flag("--update", opt->update, "rewrite the references from the new runs");
     cmd->add_option("--shared", opt->shared, "the shared/ folder for shared: inputs (default " SVP_SHARED_DIR ")");
-    cmd->add_option("--jobs", opt->jobs, "scenarios simulated at once (default 1)")->check(CLI::PositiveNumber);
+    cmd->add_option("--jobs", opt->jobs, "scenarios simulated at once (default 1)")->check(CLI::Range(1, 256));
+    cmd->add_flag("--json", opt->json, "print one JSON document (every row, the counts) instead of the table");
     cmd->callback([opt] {
         const int rc = run_regress(*opt);
         std::fflush(stdout);

@@ -18,6 +18,7 @@ struct RegressOptions {
     std::string exe;             // stereo-vp to run; empty = /proc/self/exe
     bool update = false;
     int jobs = 1;
+    bool json = false;  // stdout: one JSON document (rows, counts) instead of the table
 };
 
 // Prints the table; returns 0 when everything matches (skipped scenarios do

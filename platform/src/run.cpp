@@ -12,6 +12,7 @@
 #include "hwh.h"
 #include "report.h"
 #include "resources.h"
+#include "progress.h"
 #include "signals.h"
 #include "soc.h"
 #include "svp/golden/error.h"
@@ -372,14 +373,17 @@ nlohmann::json run_platform(const RunRequest& req) {
 
     const auto t0 = std::chrono::steady_clock::now();
     Soc soc("soc", cfg, std::move(in));
-    if (stage.active() && req.write_images) {
-        // each frame written as it completes: nothing per frame is kept in memory
-        soc.on_frame = [&stage](size_t i, const cv::Mat& image) {
+    Progress progress("run", size_t(plat.firmware.frames), "frames", !req.quiet);
+    const bool images = stage.active() && req.write_images;
+    // each frame written as it completes: nothing per frame is kept in memory
+    soc.on_frame = [&stage, &progress, images](size_t i, const cv::Mat& image) {
+        if (images) {
             char n[64];
             std::snprintf(n, sizeof n, "disparity_%04zu.png", i);
             stage.image(n, image);
-        };
-    }
+        }
+        progress.update(i + 1);
+    };
     TraceOutputs traces(req, soc);
     try {
         soc.simulate(sc_core::sc_time(3600, sc_core::SC_SEC));
@@ -393,6 +397,7 @@ nlohmann::json run_platform(const RunRequest& req) {
     if (soc.cpu->exit_code() != 0) throw Error("firmware exited with code " + std::to_string(soc.cpu->exit_code()));
     RunStats stats;
     stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    progress.finish();
     traces.finish();
     nlohmann::json report = make_report(soc, res, stats);
     if (is_hwh_path(req.platform)) report["config_source"] = req.platform;  // (PlatformConfig's source is YAML-only)
