@@ -1,5 +1,5 @@
 add_library(svp_platform STATIC
-  src/platform_config.cpp src/resources.cpp src/soc.cpp src/report.cpp src/power.cpp src/run.cpp src/regress.cpp src/sweep.cpp src/hwh.cpp)
+  src/platform_config.cpp src/resources.cpp src/soc.cpp src/report.cpp src/power.cpp src/run.cpp src/regress.cpp src/sweep.cpp src/hwh.cpp src/profile.cpp)
 target_include_directories(svp_platform PUBLIC src)
 target_link_libraries(svp_platform PUBLIC svp_models svp_firmware yaml-cpp nlohmann_json::nlohmann_json)
 target_compile_definitions(svp_platform PUBLIC SVP_PLATFORM_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

@@ -1,7 +1,7 @@
 # The golden algorithms: plain C++ and OpenCV, no SystemC.
 add_library(svp_golden STATIC
   src/config.cpp src/census.cpp src/sgm.cpp src/remap.cpp src/image_io.cpp
-  src/eval.cpp src/scene.cpp)
+  src/eval.cpp src/scene.cpp src/disparity.cpp src/board_sgm.cpp)
 target_include_directories(svp_golden PUBLIC include)
 target_link_libraries(svp_golden PUBLIC ${OpenCV_LIBS} Threads::Threads)
 

@@ -2,7 +2,7 @@
 
 #include <cstring>
 #include <opencv2/core.hpp>
-#include "svp/golden/sgm.h"
+#include "svp/golden/disparity.h"
 #include "svp/vp/axi.h"
 #include "svp/vp/timeline.h"
 
@@ -22,11 +22,13 @@ void SgmBlock::finished() {
 
 void SgmBlock::run() {
     const int w = cfg_.width, h = cfg_.height, r = cfg_.radius();
-    const RowRange out = section_rows(h, cfg_.blocks, index_);
-    const RowRange in = block_input_rows(cfg_, index_);  // incl. any hardware warm-up rows
-    const uint64_t above = uint64_t(out.begin - in.begin) * w;
-    const uint64_t src_l = uint64_t(ctrl.arg("inL")) - above, src_r = uint64_t(ctrl.arg("inR")) - above;
-    const uint64_t dst = ctrl.arg("outD");
+    // SPEC 6 or the driver geometry (sgm.sections): the rows read from inL/inR
+    // and written from outD on, both relative to the row the registers point at.
+    const BlockRows rows = block_rows(cfg_, index_);
+    const RowRange out = rows.written, in = rows.input;
+    const int64_t above = int64_t(rows.first_row - in.begin) * w;
+    const uint64_t src_l = uint64_t(int64_t(ctrl.arg("inL")) - above), src_r = uint64_t(int64_t(ctrl.arg("inR")) - above);
+    const uint64_t dst = uint64_t(int64_t(ctrl.arg("outD")) + int64_t(out.begin - rows.first_row) * w);
     const uint64_t in_bytes = uint64_t(in.size()) * w, out_bytes = uint64_t(out.size()) * w;
 
     // Function: snapshot the section's input as it is in DDR at ap_start and
@@ -56,7 +58,7 @@ void SgmBlock::run() {
     const int k = index_;
     std::future<std::vector<uint8_t>> result = std::async(std::launch::async, [=] {
         std::vector<uint8_t> o(size_t(out.size()) * w);
-        sgm_block(left, right, cfg, k, o.data());
+        disparity_block(left, right, cfg, k, o.data());
         return o;
     });
     std::vector<uint8_t> disparity;

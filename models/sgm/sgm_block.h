@@ -1,10 +1,11 @@
 #pragma once
 // SGM_GreyCost: one SGM block (census 7x7 + single-storage four-path MGM) as
 // an HLS IP with ap_ctrl_hs registers (inL 0x10, inR 0x18, outD 0x20) and
-// an AXI master. Block k of N computes output rows [kH/N, (k+1)H/N) (SPEC 6);
-// inL/inR/outD point at the section's first output row.
+// an AXI master. Block k of N computes the rows svp::block_rows(cfg, k) gives
+// (SPEC 6: [kH/N, (k+1)H/N); sgm.sections = driver: the authors' driver's
+// 94-row sections); inL/inR/outD point at its first_row.
 //
-// Function: the golden model (svp::sgm_block), run on a worker thread
+// Function: the golden model (svp::disparity_block), run on a worker thread
 // outside the SystemC kernel so the blocks compute in parallel.
 // Timing (sgm_timing.h): the HLS loop nest of the paper, row by row.
 #include <cstdint>

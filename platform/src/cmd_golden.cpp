@@ -8,7 +8,8 @@
 #include "svp/golden/eval.h"
 #include "svp/golden/image_io.h"
 #include "svp/golden/remap.h"
-#include "svp/golden/sgm.h"
+#include "profile.h"
+#include "svp/golden/disparity.h"
 
 namespace svp::cli {
 
@@ -21,7 +22,7 @@ SgmConfig sgm_config_from_sets(const std::vector<std::string>& sets, int width, 
         if (eq == std::string::npos || eq == 0) throw Error("--set '" + kv + "': expected KEY=VALUE");
         const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
         if (!cfg.set(key, value))
-            throw Error("unknown key '" + key + "' (match takes sgm.disparities, sgm.window, sgm.p1, sgm.p2, sgm.blocks)");
+            throw Error("unknown key '" + key + "' (match takes the sgm.* keys: stereo-vp keys lists them)");
     }
     cfg.validate();
     return cfg;
@@ -34,9 +35,11 @@ void add_golden_commands(CLI::App& app) {
              out = std::make_shared<std::string>();
         auto sets = std::make_shared<std::vector<std::string>>();
         auto threads = std::make_shared<unsigned>(0);
+        auto profile = std::make_shared<std::string>();
         cmd->add_option("--left", *left, "left (reference) image")->required();
         cmd->add_option("--right", *right, "right image")->required();
-        cmd->add_option("--set", *sets, "KEY=VALUE (sgm.disparities, sgm.window, sgm.p1, sgm.p2, sgm.blocks)");
+        cmd->add_option("--set", *sets, "KEY=VALUE of an sgm.* key (stereo-vp keys lists them)");
+        cmd->add_option("--profile", *profile, "named key set applied before --set: board (platform/profiles/board.yml) or a YAML file");
         cmd->add_option("--out", *out, "disparity PNG/PGM")->required();
         cmd->add_option("--threads", *threads, "worker threads for the sections (0 = all cores)");
         cmd->callback([=] {
@@ -44,8 +47,10 @@ void add_golden_commands(CLI::App& app) {
             if (l.size() != r.size())
                 throw Error("left " + *left + " is " + std::to_string(l.cols) + "x" + std::to_string(l.rows) +
                             " but right " + *right + " is " + std::to_string(r.cols) + "x" + std::to_string(r.rows));
-            const SgmConfig cfg = sgm_config_from_sets(*sets, l.cols, l.rows);
-            write_image(*out, sgm_disparity(l, r, cfg, *threads));
+            std::vector<std::string> all = profile->empty() ? std::vector<std::string>{} : profile_sets(*profile);
+            all.insert(all.end(), sets->begin(), sets->end());
+            const SgmConfig cfg = sgm_config_from_sets(all, l.cols, l.rows);
+            write_image(*out, disparity(l, r, cfg, *threads));
         });
     }
     {

@@ -6,6 +6,7 @@
 #include "run.h"
 #include "sweep.h"
 #include "platform_config.h"
+#include "profile.h"
 #include "svp/golden/error.h"
 
 namespace svp::cli {
@@ -33,7 +34,9 @@ void add_platform_commands(CLI::App& app) {
     auto req = std::make_shared<RunRequest>();
     auto json_out = std::make_shared<bool>(false);
     cmd->add_option("--platform", req->platform, "platform description: YAML or a Vivado .hwh (default platform/zedboard.yml)");
+    auto profile = std::make_shared<std::string>();
     cmd->add_option("--set", req->sets, "KEY=VALUE override of any platform key");
+    cmd->add_option("--profile", *profile, "named key set applied before --set: board (platform/profiles/board.yml) or a YAML file");
     cmd->add_option("--left", req->left, "left input image, or a printf pattern of a sequence (rectified unless --calib)");
     cmd->add_option("--right", req->right, "right input image (or pattern)");
     cmd->add_option("--video", req->video, "side-by-side stereo video (left half | right half)");
@@ -44,6 +47,11 @@ void add_platform_commands(CLI::App& app) {
     cmd->add_option("--timeline", req->timeline, "write a Chrome/Perfetto trace-event JSON");
     cmd->add_flag("--json", *json_out, "print the report JSON instead of the table");
     cmd->callback([=] {
+        if (!profile->empty()) {
+            std::vector<std::string> sets = profile_sets(*profile);
+            sets.insert(sets.end(), req->sets.begin(), req->sets.end());
+            req->sets = sets;
+        }
         const nlohmann::json r = run_platform(*req);
         if (*json_out) std::printf("%s\n", r.dump(2).c_str());
         else std::printf("%s", summary_table(r).c_str());

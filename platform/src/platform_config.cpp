@@ -43,6 +43,13 @@ const std::vector<KeySpec>& key_registry() {
         {"sgm.census_compare", K::Text, "lt", 0, 0, {"lt", "le"}, "census bit I(q) < I(p) (SPEC) or <= (the board)"},
         {"sgm.out_col_shift", K::Int, "0", -64, 64, {}, "output columns late by this (the board: r)"},
         {"sgm.section_overlap", K::Int, "0", 0, 4096, {}, "warm-up rows each block aggregates above its section"},
+        {"sgm.edges", K::Text, "spec", 0, 0, {"spec", "stream"}, "image edges: SPEC 2/3/5, or the board's streamed window (centre c-r, zeros outside)"},
+        {"sgm.shift_scope", K::Text, "smooth", 0, 0, {"smooth", "total"}, "L = C + (S>>2) (SPEC 4) or (C + S) >> 2 (the board)"},
+        {"sgm.d_first", K::Int, "0", 0, 255, {}, "first disparity searched (the board: 1)"},
+        {"sgm.d_skip_top", K::Int, "0", 0, 255, {}, "disparities not searched at the top: last = D-1-this (the board: 2)"},
+        {"sgm.sections", K::Text, "spec", 0, 0, {"spec", "driver"}, "section geometry: SPEC 6, or the authors' driver (sgm.filter_size)"},
+        {"sgm.filter_size", K::Int, "9", 3, 15, {}, "the driver's FILTER_SIZE: sections of (H - 2*(F/2))/N rows (sgm.sections=driver)"},
+        {"sgm.drop_last_rows", K::Flag, "false", 0, 0, {}, "rows y >= H - 2r are never written (0), as on the board"},
         {"sgm.pipeline_depth", K::Real, "20", 0, 1000, {}, "depth of the II=1 disparity loop"},
         {"sgm.pixel_overhead", K::Real, "5", 0, 1000, {}, "per-pixel loop overhead cycles (calibrated, see README)"},
         {"vga.base", K::Int, "0", 0, 0x7FFF0000, {}, "VGA scanout base (0 = next free 64 KiB slot after the SGM blocks)"},
@@ -187,7 +194,9 @@ SgmConfig sgm_config_of(const PlatformConfig& c) {
     s.p2 = int(c.integer("sgm.p2"));
     s.blocks = int(c.integer("sgm.blocks"));
     // the golden model's hardware-matching options (SPEC defaults in the registry)
-    for (const char* k : {"sgm.census_compare", "sgm.out_col_shift", "sgm.section_overlap"}) s.set(k, c.text(k));
+    for (const char* k : {"sgm.census_compare", "sgm.out_col_shift", "sgm.section_overlap", "sgm.edges", "sgm.shift_scope",
+                          "sgm.d_first", "sgm.d_skip_top", "sgm.sections", "sgm.filter_size", "sgm.drop_last_rows"})
+        s.set(k, c.text(k));
     return s;
 }
 

@@ -3,7 +3,7 @@
 #include <cstring>
 #include "resources.h"
 #include "svp/golden/error.h"
-#include "svp/golden/sgm.h"
+#include "svp/golden/disparity.h"
 
 namespace svp {
 
@@ -146,8 +146,10 @@ Soc::Soc(sc_core::sc_module_name name, const PlatformConfig& cfg, RunInputs in)
         xpar_.sgm_base.push_back(base);
         xpar_.sgm_irq.push_back(attach(n, base, sgms.back()->ctrl.s_axi_control, sgms.back()->m_axi,
                                        &sgms.back()->ctrl.interrupt));
-        sgms.back()->on_done = [this](int blk, uint64_t out, uint64_t run) {
-            const RowRange rows = section_rows(sgm_cfg_.height, sgm_cfg_.blocks, blk);
+        sgms.back()->on_done = [this](int blk, uint64_t out_d, uint64_t run) {
+            const BlockRows br = block_rows(sgm_cfg_, blk);
+            const RowRange rows = br.written;
+            const uint64_t out = uint64_t(int64_t(out_d) + int64_t(rows.begin - br.first_row) * sgm_cfg_.width);
             while (frames_.size() <= run)
                 frames_.push_back({sc_core::SC_ZERO_TIME, cv::Mat(sgm_cfg_.height, sgm_cfg_.width, CV_8UC1, cv::Scalar(0)), {}});
             DisparityFrame& f = frames_[run];
@@ -183,6 +185,7 @@ Soc::Soc(sc_core::sc_module_name name, const PlatformConfig& cfg, RunInputs in)
     app_.buffer_base = uint32_t(cfg.integer("firmware.buffer_base"));
     app_.vga_colour = cfg.flag("vga.colour");
     app_.vga_gain = uint32_t(cfg.integer("vga.gain"));
+    if (sgm_cfg_.sections == SgmConfig::Sections::Driver) app_.sgm_section_rows = driver_section_rows(sgm_cfg_);
     if (buffer_layout(xpar_, app_).end > Ddr::kSize)
         throw Error("firmware.buffer_base = " + hex(app_.buffer_base) + " leaves too little DDR for the buffers");
     if (app_.rectify) {

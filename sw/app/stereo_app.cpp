@@ -130,10 +130,13 @@ int stereo_app(const XParameters& hw, const AppConfig& cfg) {
         XRemap_hls_Start(&dev.remap[0]);
         XRemap_hls_Start(&dev.remap[1]);
     };
-    // Block k's pointers are at its section's first output row.
+    // Block k's pointers are at its section's first output row (SPEC 6), or
+    // k * ADDRESS_OFFSET as in the authors' driver (mgm_overlay_test_image.py).
     auto start_sgm = [&](uint32_t left, uint32_t right, uint32_t out) {
         for (int k = 0; k < nblocks; ++k) {
-            const uint32_t row = uint32_t((int64_t(k) * hw.height) / nblocks) * uint32_t(hw.width);
+            const uint32_t row = (cfg.sgm_section_rows > 0 ? uint32_t(k * cfg.sgm_section_rows)
+                                                            : uint32_t((int64_t(k) * hw.height) / nblocks)) *
+                                 uint32_t(hw.width);
             XSgm_greycost_Set_inL(sgms[k], left + row);
             XSgm_greycost_Set_inR(sgms[k], right + row);
             XSgm_greycost_Set_outD(sgms[k], out + row);

@@ -26,6 +26,10 @@ struct AppConfig {
     bool vga_colour = false;
     uint32_t vga_gain = 32;
     std::string left_map_file = "left_map.bin", right_map_file = "right_map.bin";
+    // Rows between the SGM blocks' inL/inR/outD: 0 = SPEC 6 (block k at row
+    // floor(k*H/N)); else the authors' driver's SECTION_HEIGHT (block k at row
+    // k*SECTION_HEIGHT, ADDRESS_OFFSET = SECTION_HEIGHT*W bytes), e.g. 94.
+    int sgm_section_rows = 0;
 };
 
 // Runs the application; returns 0, or a negative code after printing why.

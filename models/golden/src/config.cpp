@@ -50,6 +50,24 @@ void SgmConfig::validate() const {
                     std::to_string(height) + " image rows");
     check_range("sgm.out_col_shift", out_col_shift, -64, 64);
     check_range("sgm.section_overlap", section_overlap, 0, height);
+    check_range("sgm.d_first", d_first, 0, 255);
+    check_range("sgm.d_skip_top", d_skip_top, 0, 255);
+    if (d_first > d_last())
+        throw Error("sgm.d_first = " + std::to_string(d_first) + " and sgm.d_skip_top = " +
+                    std::to_string(d_skip_top) + " leave no disparity to search (D = " +
+                    std::to_string(disparities) + ")");
+    check_range("sgm.filter_size", filter_size, 3, 15);
+    if (filter_size % 2 == 0)
+        throw Error("sgm.filter_size = " + std::to_string(filter_size) + " must be odd");
+    if (sections == Sections::Driver) {
+        if (section_overlap != 0) throw Error("sgm.section_overlap applies to sgm.sections = spec only");
+        if (height - 2 * (filter_size / 2) < blocks)
+            throw Error("sgm.sections = driver: " + std::to_string(height) + " rows minus 2*(sgm.filter_size/2) " +
+                        "leave less than one row per block");
+    }
+    if (board_path() && section_overlap != 0)
+        throw Error("sgm.section_overlap cannot be combined with the board options (sgm.edges, sgm.shift_scope, "
+                    "sgm.d_first, sgm.d_skip_top, sgm.sections, sgm.drop_last_rows)");
     if (disparities > width)
         throw Error("sgm.disparities = " + std::to_string(disparities) +
                     " is larger than the image width " + std::to_string(width));
@@ -62,6 +80,23 @@ bool SgmConfig::set(const std::string& key, const std::string& value) {
         else throw Error("sgm.census_compare: '" + value + "' is not lt or le");
         return true;
     }
+    auto choose = [&](const char* a, const char* b) {
+        if (value == a) return false;
+        if (value == b) return true;
+        throw Error(key + ": '" + value + "' is not " + a + " or " + b);
+    };
+    if (key == "sgm.edges") { edges = choose("spec", "stream") ? Edges::Stream : Edges::Spec; return true; }
+    if (key == "sgm.shift_scope") {
+        shift_scope = choose("smooth", "total") ? ShiftScope::Total : ShiftScope::Smooth;
+        return true;
+    }
+    if (key == "sgm.sections") { sections = choose("spec", "driver") ? Sections::Driver : Sections::Spec; return true; }
+    if (key == "sgm.drop_last_rows") {
+        if (value == "true" || value == "1" || value == "yes" || value == "on") drop_last_rows = true;
+        else if (value == "false" || value == "0" || value == "no" || value == "off") drop_last_rows = false;
+        else throw Error(key + ": '" + value + "' is not true or false");
+        return true;
+    }
     int* field = nullptr;
     if (key == "sgm.disparities") field = &disparities;
     else if (key == "sgm.window") field = &window;
@@ -70,6 +105,9 @@ bool SgmConfig::set(const std::string& key, const std::string& value) {
     else if (key == "sgm.blocks") field = &blocks;
     else if (key == "sgm.out_col_shift") field = &out_col_shift;
     else if (key == "sgm.section_overlap") field = &section_overlap;
+    else if (key == "sgm.d_first") field = &d_first;
+    else if (key == "sgm.d_skip_top") field = &d_skip_top;
+    else if (key == "sgm.filter_size") field = &filter_size;
     else return false;
     *field = parse_int(value, key);
     return true;

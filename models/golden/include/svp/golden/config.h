@@ -34,6 +34,52 @@ struct SgmConfig {
     // sgm.section_overlap, 0..height.
     int section_overlap = 0;
 
+    // --- Board-faithful options (README "The board profile"; docs/fidelity.md).
+    // Each reproduces one measured property of the authors' board; the defaults
+    // are the SPEC. Any non-default value selects the plain board implementation
+    // (board_sgm.h) instead of the SPEC kernel.
+
+    // Image edges. Spec: SPEC 2/3/5 (census only for census-valid pixels, CMAX
+    // cost for x - d < r, disparity 0 outside). Stream: the HLS loop streams
+    // column c = 0..W-1 and works on the window centred at x = c - r; window
+    // pixels outside the image (or outside the block's input rows) are 0; the
+    // right census codes of the d-window hold 0 for centres never streamed in
+    // this row (x - d < -r); the cost is the popcount for every d; column c of
+    // the output holds the disparity of centre c - r, columns 0 and W-1 are 0;
+    // the aggregation's left and right image edges are at columns 0 and W-1.
+    // Key sgm.edges = spec | stream.
+    enum class Edges { Spec, Stream };
+    Edges edges = Edges::Spec;
+    // Where the >> 2 of SPEC 4 applies. Smooth (SPEC): L = min(C + (S >> 2), 255).
+    // Total: L = min((C + S) >> 2, 255), what the C expression `cost + sum >> 2`
+    // computes (+ binds tighter than >>). Key sgm.shift_scope = smooth | total.
+    enum class ShiftScope { Smooth, Total };
+    ShiftScope shift_scope = ShiftScope::Smooth;
+    // Disparities searched: [d_first, D - 1 - d_skip_top]. The others are not
+    // computed: their L entries stay 255 (like the SPEC 4 pads), so the d-1 / d+1
+    // terms next to the searched range never win. Keys sgm.d_first, sgm.d_skip_top.
+    int d_first = 0;
+    int d_skip_top = 0;
+    // Section geometry. Spec: SPEC 6. Driver: the authors' driver, with
+    // SECTION = (H - 2*(filter_size/2)) / N rows: block k reads input rows
+    // [k*SECTION, k*SECTION + SECTION + filter_size - 1) (clamped to the image),
+    // aggregates from the first of them (centre row k*SECTION - r, window rows
+    // above its input read as 0) and writes every centre row it computes; where
+    // blocks overlap, the lower-numbered block writes last and wins. Keys
+    // sgm.sections = spec | driver, sgm.filter_size (the driver's FILTER_SIZE, odd 3..15).
+    enum class Sections { Spec, Driver };
+    Sections sections = Sections::Spec;
+    int filter_size = 9;
+    // Rows y >= H - 2r are never written (0), as on the board. Key sgm.drop_last_rows.
+    bool drop_last_rows = false;
+
+    // True when any board-faithful option above differs from the SPEC.
+    bool board_path() const {
+        return edges != Edges::Spec || shift_scope != ShiftScope::Smooth || d_first != 0 || d_skip_top != 0 ||
+               sections != Sections::Spec || drop_last_rows;
+    }
+    int d_last() const { return disparities - 1 - d_skip_top; }
+
     int radius() const { return window / 2; }
     int cmax() const { return window * window - 1; }
 

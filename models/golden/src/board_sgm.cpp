@@ -1,0 +1,171 @@
+// The board's arithmetic, written plainly (see board_sgm.h). Every option is
+// a field of SgmConfig; the comments name the README section ("The board
+// profile") that defines it and the SPEC section it departs from.
+#include "svp/golden/board_sgm.h"
+
+#include <algorithm>
+#include <atomic>
+#include <thread>
+#include <vector>
+#include "svp/golden/disparity.h"
+#include "svp/golden/error.h"
+
+namespace svp {
+
+namespace {
+
+// Census code, up to 80 bits (w = 9): bit k in lo for k < 64, else in hi.
+struct Code {
+    uint64_t lo = 0, hi = 0;
+};
+
+int popcount_xor(const Code& a, const Code& b) {
+    return __builtin_popcountll(a.lo ^ b.lo) + __builtin_popcountll(a.hi ^ b.hi);
+}
+
+// Census of the window centred at (x, y) (SPEC 2's raster order, centre
+// skipped). Pixels outside the image columns or outside the block's input
+// rows `in` read 0: the board's line buffers and window registers start at 0.
+Code census_at(const cv::Mat& img, RowRange in, int x, int y, int r, bool le) {
+    auto px = [&](int yy, int xx) -> int {
+        if (yy < in.begin || yy >= in.end || xx < 0 || xx >= img.cols) return 0;
+        return img.at<uint8_t>(yy, xx);
+    };
+    const int p = px(y, x);
+    Code c;
+    int k = 0;
+    for (int dy = -r; dy <= r; ++dy)
+        for (int dx = -r; dx <= r; ++dx) {
+            if (dy == 0 && dx == 0) continue;
+            const int q = px(y + dy, x + dx);
+            const bool bit = le ? q <= p : q < p;  // sgm.census_compare
+            if (bit) {
+                if (k < 64) c.lo |= uint64_t(1) << k;
+                else c.hi |= uint64_t(1) << (k - 64);
+            }
+            ++k;
+        }
+    return c;
+}
+
+void check_inputs(const cv::Mat& left, const cv::Mat& right, const SgmConfig& cfg) {
+    cfg.validate();
+    if (left.type() != CV_8UC1 || right.type() != CV_8UC1) throw Error("stereo inputs must be 8-bit grey");
+    if (left.size() != right.size() || left.cols != cfg.width || left.rows != cfg.height)
+        throw Error("images are " + std::to_string(left.cols) + "x" + std::to_string(left.rows) + " and " +
+                    std::to_string(right.cols) + "x" + std::to_string(right.rows) +
+                    " but the configuration expects " + std::to_string(cfg.width) + "x" +
+                    std::to_string(cfg.height));
+}
+
+}  // namespace
+
+void board_block(const cv::Mat& left, const cv::Mat& right, const SgmConfig& cfg, int k, uint8_t* out_rows) {
+    const int w = cfg.width, h = cfg.height, r = cfg.radius(), nd = cfg.disparities;
+    const int d0 = cfg.d_first, d1 = cfg.d_last();  // searched disparities, inclusive
+    const int cmax = cfg.cmax();
+    const bool stream = cfg.edges == SgmConfig::Edges::Stream;
+    const bool le = cfg.census_compare == SgmConfig::CensusCompare::Le;
+    const bool total = cfg.shift_scope == SgmConfig::ShiftScope::Total;
+    const BlockRows rows = block_rows(cfg, k);
+
+    // L(q, .) of the row above and of the current row, one vector per column;
+    // entries outside [d0, d1] stay 255 (never computed, like SPEC 4's pads).
+    std::vector<int> prev(size_t(w) * nd, 255), cur(size_t(w) * nd, 255);
+    std::vector<int> prev_min(w, 255), cur_min(w, 255);
+    std::vector<Code> lcode(w), rcode(w);
+    std::vector<int> cost(nd), sum(nd);
+    std::vector<uint8_t> line(w);
+
+    for (int y = rows.centres.begin; y < rows.centres.end; ++y) {
+        const bool has_above = y > rows.centres.begin;
+        // Census codes of this row. Column c works on centre x = c (SPEC) or
+        // x = c - r (stream: the window trails the pixel stream by r).
+        for (int c = 0; c < w; ++c) {
+            const int x = stream ? c - r : c;
+            lcode[c] = census_at(left, rows.input, x, y, r, le);
+            rcode[c] = census_at(right, rows.input, x, y, r, le);
+        }
+        for (int c = 0; c < w; ++c) {
+            const int x = stream ? c - r : c;
+            const bool census_valid = x >= r && x < w - r && y >= r && y < h - r;
+            // SPEC 3, or (stream) the popcount for every d: the right codes of
+            // the d window are those streamed so far in this row, 0 before it.
+            for (int d = d0; d <= d1; ++d) {
+                if (stream) {
+                    cost[d] = popcount_xor(lcode[c], c - d >= 0 ? rcode[c - d] : Code{});
+                } else {
+                    cost[d] = census_valid && x - d >= r ? popcount_xor(lcode[c], rcode[x - d]) : cmax;
+                }
+            }
+            // SPEC 4: S(d) = sum over the causal neighbours q of T_q(d).
+            std::fill(sum.begin(), sum.end(), 0);
+            auto add = [&](const int* lq, int mq) {
+                for (int d = d0; d <= d1; ++d) {
+                    int t = lq[d];
+                    if (d > d0) t = std::min(t, lq[d - 1] + cfg.p1);
+                    if (d < d1) t = std::min(t, lq[d + 1] + cfg.p1);
+                    t = std::min(t, mq + cfg.p2);
+                    sum[d] += t - mq;
+                }
+            };
+            if (c > 0) add(&cur[size_t(c - 1) * nd], cur_min[c - 1]);  // left
+            if (has_above) {
+                if (c > 0) add(&prev[size_t(c - 1) * nd], prev_min[c - 1]);  // top-left
+                add(&prev[size_t(c) * nd], prev_min[c]);                      // top
+                if (c + 1 < w) add(&prev[size_t(c + 1) * nd], prev_min[c + 1]);  // top-right
+            }
+            int* lp = &cur[size_t(c) * nd];
+            int best = d0, m = 256;
+            for (int d = d0; d <= d1; ++d) {
+                // sgm.shift_scope: smooth = SPEC 4, total = (C + S) >> 2
+                const int v = total ? (cost[d] + sum[d]) >> 2 : cost[d] + (sum[d] >> 2);
+                lp[d] = std::min(v, 255);
+                if (lp[d] < m) {  // SPEC 5: the smallest d wins a tie
+                    m = lp[d];
+                    best = d;
+                }
+            }
+            cur_min[c] = m;
+            // SPEC 5, or (stream) every column but the first and the last
+            const bool out_valid = stream ? c > 0 && c < w - 1 : census_valid;
+            line[c] = out_valid ? uint8_t(best) : 0;
+        }
+        if (y >= rows.written.begin && y < rows.written.end) {
+            uint8_t* dst = out_rows + size_t(y - rows.written.begin) * w;
+            const int s = cfg.out_col_shift;
+            for (int x = 0; x < w; ++x) dst[x] = x - s >= 0 && x - s < w ? line[x - s] : 0;
+        }
+        std::swap(prev, cur);
+        std::swap(prev_min, cur_min);
+    }
+}
+
+cv::Mat board_disparity(const cv::Mat& left, const cv::Mat& right, const SgmConfig& cfg, unsigned threads) {
+    check_inputs(left, right, cfg);
+    const int n = cfg.blocks, w = cfg.width;
+    std::vector<std::vector<uint8_t>> out(n);
+    std::atomic<int> next{0};
+    auto worker = [&] {
+        for (int k; (k = next++) < n;) {
+            out[k].assign(size_t(block_rows(cfg, k).written.size()) * w, 0);
+            board_block(left, right, cfg, k, out[k].data());
+        }
+    };
+    if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+    std::vector<std::thread> pool;
+    for (unsigned t = 1; t < std::min<unsigned>(threads, unsigned(n)); ++t) pool.emplace_back(worker);
+    worker();
+    for (auto& t : pool) t.join();
+    // Where sections overlap (sgm.sections = driver) block k writes the shared
+    // rows at the end of its run, block k+1 at the start of its: k's win.
+    cv::Mat disp(cfg.height, w, CV_8UC1, cv::Scalar(0));
+    for (int k = n - 1; k >= 0; --k) {
+        const RowRange wr = block_rows(cfg, k).written;
+        for (int y = wr.begin; y < wr.end; ++y)
+            std::copy_n(&out[k][size_t(y - wr.begin) * w], w, disp.ptr<uint8_t>(y));
+    }
+    return disp;
+}
+
+}  // namespace svp

@@ -1,0 +1,16 @@
+# The board-faithful profile: `stereo-vp match|run --profile board`.
+# Every option found by comparing the model with the disparity maps read back
+# from the authors' board (reference/fpga/outputs); docs/fidelity.md has the
+# evidence and README "The board profile" the exact definitions. Keys given
+# with --set win over these.
+sgm:
+  census_compare: le     # bit = I(q) <= I(p)
+  edges: stream          # column c holds centre c - r; zeros outside; popcount for every d
+  shift_scope: total     # L = min((C + S) >> 2, 255): `cost + sum >> 2` in C
+  d_first: 1             # disparities 1 .. D-3 searched: 0 never output, maximum 89 for D = 92
+  d_skip_top: 2
+  sections: driver       # mgm_overlay_test_image.py: 94-row sections from FILTER_SIZE = 9
+  filter_size: 9
+  drop_last_rows: true   # rows y >= H - 2r stay 0
+  p1: 4                  # calibrated on disp_im_buffer_teddy_7sr_7ws (the D = 92, 7x7 build; P1 scan 2..6)
+  p2: 96
