@@ -14,6 +14,8 @@
 #include "svp/golden/image_io.h"
 #include "svp/golden/remap.h"
 #include "svp/golden/sgm.h"
+#include "svp/golden/disparity.h"
+#include "profile.h"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -43,7 +45,8 @@ double fps_of(std::vector<std::string> sets, int frames = 3) {
 // Disparity frames out of the simulated DDR equal the golden model on the
 // same rectified input: computed here from the run's camera frame and the
 // maps the remap hardware decoded from DDR, with cv::remap (independent of
-// the remap model) and svp::sgm_disparity.
+// the remap model) and svp::disparity (the SPEC kernel, or the board
+// implementation when a board option is set).
 void expect_bit_exact_builtin(const std::vector<std::string>& sets) {
     RunRequest req;
     req.sets = sets;
@@ -60,7 +63,7 @@ void expect_bit_exact_builtin(const std::vector<std::string>& sets) {
         const svp::FixedMap m = svp::load_map(req.out + "/remap_" + side[i] + "_map.yml");
         cv::remap(raw, rect[i], m.map1, m.map2, cv::INTER_LINEAR, cv::BORDER_CONSTANT, 0);
     }
-    const cv::Mat want = svp::sgm_disparity(rect[0], rect[1], cfg);
+    const cv::Mat want = svp::disparity(rect[0], rect[1], cfg);
     for (int f = 0; f < 2; ++f) {
         char n[64];
         std::snprintf(n, sizeof n, "/disparity_%04d.png", f);
@@ -121,6 +124,17 @@ TEST(BitExact, BuiltinSceneOtherKeys) {
 
 TEST(BitExact, BuiltinSceneBoardArithmeticOptions) {
     expect_bit_exact_builtin({"sgm.census_compare=le", "sgm.out_col_shift=3", "sgm.section_overlap=16"});
+}
+
+// Every key of --profile board (the driver's 94-row sections, edge streaming,
+// (C + S) >> 2, the searched range, the dropped rows): DDR frames = match.
+TEST(BitExact, BuiltinSceneBoardProfile) { expect_bit_exact_builtin(svp::profile_sets("board")); }
+
+// The board arithmetic with the SPEC 6 sections and another block count.
+TEST(BitExact, BuiltinSceneBoardArithmeticSpecSections) {
+    std::vector<std::string> sets = svp::profile_sets("board");
+    sets.insert(sets.end(), {"sgm.sections=spec", "sgm.blocks=3", "sgm.window=5", "sgm.out_col_shift=2"});
+    expect_bit_exact_builtin(sets);
 }
 
 TEST(BitExact, MiddleburyTeddyRectified) {

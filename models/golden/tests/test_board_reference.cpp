@@ -1,0 +1,369 @@
+// The board-faithful options (README "The board profile") against a plain
+// reference written from that text alone: whole-block volumes, one function
+// per rule, nothing from the code under test except the inputs. Plus: the
+// board implementation with every option at its SPEC value equals the SPEC
+// kernel (which test_sgm_reference.cpp checks against the SPEC text), and
+// hand-worked geometry of the authors' driver.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "svp/golden/board_sgm.h"
+#include "svp/golden/config.h"
+#include "svp/golden/disparity.h"
+#include "svp/golden/error.h"
+#include "svp/golden/sgm.h"
+
+namespace bref {
+
+struct Options {
+    int width = 0, height = 0;
+    int disparities = 92, window = 7, p1 = 8, p2 = 96, blocks = 5;
+    bool le = false;          // census bit I(q) <= I(p) instead of <
+    bool stream = false;      // sgm.edges = stream
+    bool total = false;       // sgm.shift_scope = total
+    int d_first = 0, d_skip_top = 0;
+    bool driver = false;      // sgm.sections = driver
+    int filter_size = 9;
+    bool drop_last_rows = false;
+    int out_col_shift = 0;
+};
+
+using Image = std::vector<int>;  // row-major, width*height
+
+// The rows of one block, as the README defines them.
+struct Rows {
+    int in_begin, in_end;          // input rows
+    int centre_begin, centre_end;  // aggregated centre rows (fresh start at the first)
+    int write_begin, write_end;    // written rows
+};
+
+Rows rows_of(const Options& o, int k) {
+    const int h = o.height, r = o.window / 2;
+    Rows b{};
+    if (!o.driver) {  // SPEC 6
+        const int first = int((long long)k * h / o.blocks), last = int((long long)(k + 1) * h / o.blocks);
+        b.in_begin = std::max(0, first - r);
+        b.in_end = std::min(h, last + r);
+        b.centre_begin = first;
+        b.centre_end = last;
+        b.write_begin = first;
+        b.write_end = last;
+    } else {  // SECTION = (H - 2*(F/2)) / N; block k reads SECTION + F - 1 rows from k*SECTION
+        const int section = (h - 2 * (o.filter_size / 2)) / o.blocks;
+        b.in_begin = k * section;
+        b.in_end = std::min(h, k * section + section + o.filter_size - 1);
+        b.centre_begin = b.in_begin - r;
+        b.centre_end = b.in_end - r;
+        b.write_begin = std::max(0, b.centre_begin);
+        b.write_end = b.centre_end;
+    }
+    if (o.drop_last_rows) b.write_end = std::min(b.write_end, h - 2 * r);
+    return b;
+}
+
+// Window pixels outside the image or outside the block's input rows are 0.
+int pixel(const Options& o, const Image& img, const Rows& b, int x, int y) {
+    if (x < 0 || x >= o.width || y < b.in_begin || y >= b.in_end) return 0;
+    return img[size_t(y) * o.width + x];
+}
+
+// Census bits of the window centred at (x, y), raster order, centre skipped.
+std::vector<int> census_bits(const Options& o, const Image& img, const Rows& b, int x, int y) {
+    const int r = o.window / 2;
+    std::vector<int> bits;
+    const int p = pixel(o, img, b, x, y);
+    for (int dy = -r; dy <= r; ++dy)
+        for (int dx = -r; dx <= r; ++dx) {
+            if (dx == 0 && dy == 0) continue;
+            const int q = pixel(o, img, b, x + dx, y + dy);
+            bits.push_back(o.le ? (q <= p ? 1 : 0) : (q < p ? 1 : 0));
+        }
+    return bits;
+}
+
+int hamming(const std::vector<int>& a, const std::vector<int>& b) {
+    int n = 0;
+    for (size_t i = 0; i < a.size(); ++i) n += a[i] != b[i];
+    return n;
+}
+
+// Matching cost of column c of centre row y at disparity d.
+int cost(const Options& o, const Image& left, const Image& right, const Rows& b, int c, int y, int d) {
+    const int r = o.window / 2, cmax = o.window * o.window - 1;
+    if (o.stream) {
+        // column c works on centre x = c - r; the right window of centre x - d
+        // was streamed at column c - d, or not yet in this row (all-zero code)
+        const int x = c - r;
+        const std::vector<int> cl = census_bits(o, left, b, x, y);
+        std::vector<int> cr(cl.size(), 0);
+        if (c - d >= 0) cr = census_bits(o, right, b, x - d, y);
+        return hamming(cl, cr);
+    }
+    const int x = c;
+    const bool valid = x >= r && x < o.width - r && y >= r && y < o.height - r;
+    if (!valid || x - d < r) return cmax;
+    return hamming(census_bits(o, left, b, x, y), census_bits(o, right, b, x - d, y));
+}
+
+// One block: its written rows, row-major.
+std::vector<int> block(const Options& o, const Image& left, const Image& right, int k) {
+    const Rows b = rows_of(o, k);
+    const int w = o.width, nd = o.disparities, r = o.window / 2;
+    const int lo = o.d_first, hi = nd - 1 - o.d_skip_top;
+    const int rows = b.centre_end - b.centre_begin;
+    // L for every pixel of the block; disparities outside [lo, hi] are 255
+    std::vector<int> L(size_t(rows) * w * nd, 255);
+    auto at = [&](int c, int y, int d) -> int& { return L[(size_t(y - b.centre_begin) * w + c) * nd + d]; };
+    std::vector<int> out(size_t(std::max(0, b.write_end - b.write_begin)) * w, 0);
+    for (int y = b.centre_begin; y < b.centre_end; ++y)
+        for (int c = 0; c < w; ++c) {
+            std::vector<int> S(nd, 0);
+            const int qc[4] = {c - 1, c - 1, c, c + 1}, qy[4] = {y, y - 1, y - 1, y - 1};
+            for (int n = 0; n < 4; ++n) {
+                if (qc[n] < 0 || qc[n] >= w || qy[n] < b.centre_begin) continue;  // T = 0
+                int M = 255;
+                for (int d = lo; d <= hi; ++d) M = std::min(M, at(qc[n], qy[n], d));
+                for (int d = lo; d <= hi; ++d) {
+                    int t = at(qc[n], qy[n], d);
+                    if (d > lo) t = std::min(t, at(qc[n], qy[n], d - 1) + o.p1);
+                    if (d < hi) t = std::min(t, at(qc[n], qy[n], d + 1) + o.p1);
+                    t = std::min(t, M + o.p2);
+                    S[d] += t - M;
+                }
+            }
+            int best = lo, bestL = 1 << 30;
+            for (int d = lo; d <= hi; ++d) {
+                const int C = cost(o, left, right, b, c, y, d);
+                const int v = std::min(o.total ? (C + S[d]) / 4 : C + S[d] / 4, 255);  // all terms >= 0
+                at(c, y, d) = v;
+                if (v < bestL) {
+                    bestL = v;
+                    best = d;
+                }
+            }
+            if (y < b.write_begin || y >= b.write_end) continue;
+            bool valid;
+            if (o.stream) valid = c > 0 && c < w - 1;
+            else valid = c >= r && c < w - r && y >= r && y < o.height - r;
+            const int xo = c + o.out_col_shift;  // written out_col_shift columns later
+            if (xo >= 0 && xo < w) out[size_t(y - b.write_begin) * w + xo] = valid ? best : 0;
+        }
+    return out;
+}
+
+// Every block; where blocks overlap, the lower-numbered block's rows win.
+std::vector<int> frame(const Options& o, const Image& left, const Image& right) {
+    std::vector<int> f(size_t(o.width) * o.height, 0);
+    for (int k = o.blocks - 1; k >= 0; --k) {
+        const Rows b = rows_of(o, k);
+        const std::vector<int> rows = block(o, left, right, k);
+        for (int y = b.write_begin; y < b.write_end; ++y)
+            for (int x = 0; x < o.width; ++x) f[size_t(y) * o.width + x] = rows[size_t(y - b.write_begin) * o.width + x];
+    }
+    return f;
+}
+
+}  // namespace bref
+
+namespace {
+
+int uniform(std::mt19937& rng, int lo, int hi) { return lo + int(rng() % uint32_t(hi - lo + 1)); }
+
+// Smooth texture; right(x) = left(x + s) with a noise fill.
+void make_pair(std::mt19937& rng, int w, int h, int s, bref::Image& l, bref::Image& r) {
+    bref::Image n(size_t(w) * h);
+    for (int& v : n) v = uniform(rng, 0, 255);
+    l.assign(size_t(w) * h, 0);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            int sum = 0;
+            for (int dx = -1; dx <= 1; ++dx) sum += n[size_t(y) * w + std::clamp(x + dx, 0, w - 1)];
+            l[size_t(y) * w + x] = sum / 3;
+        }
+    r.assign(size_t(w) * h, 0);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) r[size_t(y) * w + x] = x + s < w ? l[size_t(y) * w + x + s] : uniform(rng, 0, 255);
+}
+
+cv::Mat to_mat(const bref::Image& img, int w, int h) {
+    cv::Mat m(h, w, CV_8UC1);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) m.at<uint8_t>(y, x) = uint8_t(img[size_t(y) * w + x]);
+    return m;
+}
+
+svp::SgmConfig to_config(const bref::Options& o) {
+    svp::SgmConfig c;
+    c.width = o.width;
+    c.height = o.height;
+    c.disparities = o.disparities;
+    c.window = o.window;
+    c.p1 = o.p1;
+    c.p2 = o.p2;
+    c.blocks = o.blocks;
+    c.census_compare = o.le ? svp::SgmConfig::CensusCompare::Le : svp::SgmConfig::CensusCompare::Lt;
+    c.edges = o.stream ? svp::SgmConfig::Edges::Stream : svp::SgmConfig::Edges::Spec;
+    c.shift_scope = o.total ? svp::SgmConfig::ShiftScope::Total : svp::SgmConfig::ShiftScope::Smooth;
+    c.d_first = o.d_first;
+    c.d_skip_top = o.d_skip_top;
+    c.sections = o.driver ? svp::SgmConfig::Sections::Driver : svp::SgmConfig::Sections::Spec;
+    c.filter_size = o.filter_size;
+    c.drop_last_rows = o.drop_last_rows;
+    c.out_col_shift = o.out_col_shift;
+    return c;
+}
+
+std::string describe(const bref::Options& o) {
+    std::ostringstream s;
+    s << o.width << "x" << o.height << " D=" << o.disparities << " w=" << o.window << " P1=" << o.p1 << " P2=" << o.p2
+      << " N=" << o.blocks << (o.le ? " le" : "") << (o.stream ? " stream" : "") << (o.total ? " total" : "")
+      << " d=[" << o.d_first << ", D-1-" << o.d_skip_top << "]" << (o.driver ? " driver F=" + std::to_string(o.filter_size) : "")
+      << (o.drop_last_rows ? " drop" : "") << " shift=" << o.out_col_shift;
+    return s.str();
+}
+
+long differing(const cv::Mat& got, const std::vector<int>& want, int w, int h) {
+    long bad = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            if (got.at<uint8_t>(y, x) != want[size_t(y) * w + x] && ++bad <= 3)
+                ADD_FAILURE() << "pixel (" << x << ", " << y << "): got " << int(got.at<uint8_t>(y, x)) << ", reference "
+                              << want[size_t(y) * w + x];
+    return bad;
+}
+
+}  // namespace
+
+// Random cases over every board option and their combinations.
+TEST(BoardReference, RandomCasesBitExact) {
+    std::mt19937 rng(1010);
+    for (int i = 0; i < 40; ++i) {
+        bref::Options o;
+        o.width = uniform(rng, 16, 56);
+        o.height = uniform(rng, 10, 40);
+        o.window = 3 + 2 * uniform(rng, 0, 3);
+        o.disparities = uniform(rng, 5, std::min(o.width, 40));  // >= d_first + d_skip_top + 1
+        o.p1 = uniform(rng, 0, 24);
+        o.p2 = uniform(rng, o.p1, 120);
+        o.le = rng() & 1;
+        o.stream = i % 4 != 3;
+        o.total = i % 3 != 2;
+        o.d_first = uniform(rng, 0, 2);
+        o.d_skip_top = uniform(rng, 0, 2);
+        o.driver = i % 2 == 0;
+        o.filter_size = 3 + 2 * uniform(rng, 0, 6);
+        o.blocks = uniform(rng, 1, 5);
+        if (o.driver && o.height - 2 * (o.filter_size / 2) < o.blocks) o.filter_size = 3;
+        o.drop_last_rows = i % 5 != 4;
+        o.out_col_shift = i % 7 == 0 ? uniform(rng, -3, 3) : 0;
+        SCOPED_TRACE("case " + std::to_string(i) + ": " + describe(o));
+        bref::Image l, r;
+        make_pair(rng, o.width, o.height, uniform(rng, 0, o.disparities - 1), l, r);
+        const svp::SgmConfig cfg = to_config(o);
+        ASSERT_NO_THROW(cfg.validate());
+        ASSERT_TRUE(cfg.board_path() || (!o.stream && !o.total && !o.d_first && !o.d_skip_top && !o.driver && !o.drop_last_rows));
+        const cv::Mat got = svp::disparity(to_mat(l, o.width, o.height), to_mat(r, o.width, o.height), cfg, unsigned(i % 3));
+        EXPECT_EQ(differing(got, bref::frame(o, l, r), o.width, o.height), 0);
+    }
+}
+
+// The board implementation with every option at its SPEC value is the SPEC
+// kernel, bit for bit (so it inherits test_sgm_reference's checks).
+TEST(BoardReference, SpecValuesEqualTheSpecKernel) {
+    std::mt19937 rng(77);
+    for (int i = 0; i < 12; ++i) {
+        svp::SgmConfig cfg;
+        cfg.width = uniform(rng, 20, 90);
+        cfg.height = uniform(rng, 8, 50);
+        cfg.window = 3 + 2 * uniform(rng, 0, 3);
+        cfg.disparities = uniform(rng, 1, std::min(cfg.width, 64));
+        cfg.p1 = uniform(rng, 0, 30);
+        cfg.p2 = uniform(rng, cfg.p1, 255);
+        cfg.blocks = uniform(rng, 1, std::min(6, cfg.height));
+        if (i % 2) cfg.census_compare = svp::SgmConfig::CensusCompare::Le;
+        if (i % 3 == 1) cfg.out_col_shift = uniform(rng, -4, 4);
+        bref::Image l, r;
+        make_pair(rng, cfg.width, cfg.height, uniform(rng, 0, cfg.disparities - 1), l, r);
+        const cv::Mat lm = to_mat(l, cfg.width, cfg.height), rm = to_mat(r, cfg.width, cfg.height);
+        ASSERT_FALSE(cfg.board_path());
+        EXPECT_EQ(cv::countNonZero(svp::board_disparity(lm, rm, cfg, 1) != svp::sgm_disparity(lm, rm, cfg, 1)), 0)
+            << "case " << i;
+    }
+}
+
+// The authors' driver at 640x480, N = 5, FILTER_SIZE = 9, 7x7 census: sections
+// of (480 - 8) / 5 = 94 rows; block k at row 94k reads 94 + 8 = 102 rows; the
+// last block stops at 480 - 2r = 474 (worked by hand from the driver's constants).
+TEST(BoardReference, DriverGeometryByHand) {
+    svp::SgmConfig c;
+    c.sections = svp::SgmConfig::Sections::Driver;
+    c.drop_last_rows = true;
+    EXPECT_EQ(svp::driver_section_rows(c), 94);
+    const svp::BlockRows b0 = svp::block_rows(c, 0), b1 = svp::block_rows(c, 1), b4 = svp::block_rows(c, 4);
+    EXPECT_EQ(b0.first_row, 0);
+    EXPECT_EQ(b0.input.begin, 0);
+    EXPECT_EQ(b0.input.end, 102);
+    EXPECT_EQ(b0.centres.begin, -3);
+    EXPECT_EQ(b0.written.begin, 0);
+    EXPECT_EQ(b0.written.end, 99);
+    EXPECT_EQ(b1.first_row, 94);
+    EXPECT_EQ(b1.written.begin, 91);  // three rows above its first row, overwritten by block 0
+    EXPECT_EQ(b4.first_row, 376);
+    EXPECT_EQ(b4.input.end, 478);
+    EXPECT_EQ(b4.written.end, 474);
+    c.blocks = 1;  // one block: (480 - 8) rows of section, all 480 input rows, rows 0..473 written
+    EXPECT_EQ(svp::block_rows(c, 0).input.end, 480);
+    EXPECT_EQ(svp::block_rows(c, 0).written.end, 474);
+}
+
+// What the options do to the output's structure, on a textured pair.
+TEST(BoardReference, OutputStructure) {
+    std::mt19937 rng(5);
+    bref::Image l, r;
+    const int w = 120, h = 60;
+    make_pair(rng, w, h, 9, l, r);
+    svp::SgmConfig c;
+    c.width = w;
+    c.height = h;
+    c.disparities = 32;
+    c.edges = svp::SgmConfig::Edges::Stream;
+    c.d_first = 1;
+    c.d_skip_top = 2;
+    c.drop_last_rows = true;
+    const cv::Mat d = svp::disparity(to_mat(l, w, h), to_mat(r, w, h), c);
+    const int rr = c.radius();
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const int v = d.at<uint8_t>(y, x);
+            if (y >= h - 2 * rr || x == 0 || x == w - 1) EXPECT_EQ(v, 0) << x << "," << y;
+            else EXPECT_TRUE(v >= 1 && v <= 29) << x << "," << y << ": " << v;  // [d_first, D-3]
+        }
+    // edge streaming: column c holds centre c - r, so the shift-9 region reads 9
+    long nine = 0;
+    for (int y = 5; y < h - 2 * rr; ++y)
+        for (int x = 20; x < w - 20; ++x) nine += d.at<uint8_t>(y, x) == 9;
+    EXPECT_GT(nine, long(0.9 * (h - 2 * rr - 5) * (w - 40)));
+}
+
+TEST(BoardReference, BadCombinationsAreRefused) {
+    svp::SgmConfig c;
+    c.d_first = 50;
+    c.d_skip_top = 50;
+    EXPECT_THROW(c.validate(), svp::Error);
+    svp::SgmConfig d;
+    d.sections = svp::SgmConfig::Sections::Driver;
+    d.section_overlap = 8;
+    EXPECT_THROW(d.validate(), svp::Error);
+    svp::SgmConfig e;
+    e.filter_size = 8;
+    EXPECT_THROW(e.validate(), svp::Error);
+    svp::SgmConfig f;
+    EXPECT_THROW(f.set("sgm.edges", "zero"), svp::Error);
+    EXPECT_TRUE(f.set("sgm.shift_scope", "total"));
+    EXPECT_TRUE(f.board_path());
+}
