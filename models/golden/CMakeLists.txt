@@ -6,4 +6,3 @@ target_include_directories(svp_golden PUBLIC include)
 target_link_libraries(svp_golden PUBLIC ${OpenCV_LIBS} Threads::Threads)
 
 add_subdirectory(tests)
-add_subdirectory(tools)

@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     svp::cli::add_golden_commands(app);
     svp::cli::add_platform_commands(app);
+    svp::cli::add_accuracy_command(app);
+    svp::cli::add_agreement_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
