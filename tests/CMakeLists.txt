@@ -10,5 +10,6 @@ add_subdirectory(traces)
 add_subdirectory(platform)
 add_subdirectory(sweep)
 add_subdirectory(hwh)
+add_subdirectory(reference)
 # output folders: missing parents created, stale files never kept
 add_test(NAME cli_out_folders COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/out_folders.sh $<TARGET_FILE:stereo-vp>)

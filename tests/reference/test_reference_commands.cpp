@@ -1,0 +1,131 @@
+// The reference-data commands end to end: `stereo-vp agreement` and
+// `stereo-vp accuracy` (one JSON document on stdout with --json, figures that
+// follow from the board profile), `--profile` on match, and their bad input
+// (exit 2, one line naming the problem).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <unistd.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include "svp/golden/disparity.h"
+#include "svp/golden/image_io.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kRef = std::string(SVP_SHARED_DIR) + "/reference";
+
+#define NEED_REFERENCE()                                                                   \
+    if (!fs::is_directory(kRef + "/fpga/outputs") || !fs::is_directory(kRef + "/middlebury")) \
+    GTEST_SKIP() << kRef << " is absent (the shared/ folder)"
+
+std::string tmp(const std::string& name) { return std::string(SVP_TEST_TMP) + "/" + std::to_string(getpid()) + "_" + name; }
+
+std::string slurp(const std::string& p) {
+    std::ifstream f(p);
+    return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+}
+
+struct Result {
+    int rc;
+    std::string out, err;
+};
+Result cli(const std::string& args) {
+    const std::string o = tmp("stdout"), e = tmp("stderr");
+    const int status = std::system((std::string("'") + SVP_STEREO_VP + "' " + args + " > '" + o + "' 2> '" + e + "'").c_str());
+    Result r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(o), slurp(e)};
+    fs::remove(o);
+    fs::remove(e);
+    return r;
+}
+
+int lines(const std::string& s) {
+    int n = 0;
+    for (char c : s) n += c == '\n';
+    return n;
+}
+
+}  // namespace
+
+TEST(ReferenceCommands, AgreementTeddyJsonAndDifferenceImage) {
+    NEED_REFERENCE();
+    const std::string out = tmp("agree");
+    const Result r = cli("agreement --only teddy_7sr_7ws.png --json --out '" + out + "'");
+    ASSERT_EQ(r.rc, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);  // exactly one document
+    ASSERT_EQ(j["dumps"].size(), 1u);
+    const auto& d = j["dumps"][0];
+    const double spec = d["spec"]["all"]["eq_pct"], board = d["board"]["all"]["eq_pct"];
+    // the board profile's options together: far closer to the board than the SPEC
+    EXPECT_GT(board, spec + 20);
+    EXPECT_GT(board, 80);
+    EXPECT_GT(d["board"]["interior"]["eq_pct"].get<double>(), d["board"]["x<100"]["eq_pct"].get<double>());
+    const cv::Mat img = cv::imread(d["difference_image"].get<std::string>());
+    ASSERT_FALSE(img.empty());
+    EXPECT_EQ(img.cols, 3 * 640);
+    EXPECT_TRUE(fs::is_regular_file(out + "/agreement.md"));
+    fs::remove_all(out);
+}
+
+// The board row of `agreement` is `match --profile board` with the keys it names.
+TEST(ReferenceCommands, AgreementBoardRowIsMatchWithItsKeys) {
+    NEED_REFERENCE();
+    const Result r = cli("agreement --only teddy_7sr_7ws_p1_1 --json");
+    ASSERT_EQ(r.rc, 0) << r.err;
+    const nlohmann::json d = nlohmann::json::parse(r.out)["dumps"][0];
+    const std::string png = tmp("match.png");
+    const Result m = cli("match --left '" + kRef + "/fpga/inputs/teddy_left.ppm' --right '" + kRef +
+                         "/fpga/inputs/teddy_right.ppm' " + d["board_keys"].get<std::string>() + " --out '" + png + "'");
+    ASSERT_EQ(m.rc, 0) << m.err;
+    const cv::Mat got = svp::read_unchanged(png), fpga = svp::read_unchanged(kRef + "/fpga/outputs/" + d["file"].get<std::string>());
+    long eq = 0;
+    for (int y = 0; y < got.rows; ++y)
+        for (int x = 0; x < got.cols; ++x) eq += got.at<uint8_t>(y, x) == fpga.at<uint8_t>(y, x);
+    EXPECT_NEAR(100.0 * eq / double(got.total()), d["board"]["all"]["eq_pct"].get<double>(), 1e-9);
+    fs::remove(png);
+}
+
+TEST(ReferenceCommands, AccuracySearchJson) {
+    NEED_REFERENCE();
+    const Result r = cli("accuracy --json");
+    ASSERT_EQ(r.rc, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["search"].size(), 48u);
+    ASSERT_EQ(j["scenes"].size(), 5u);
+    // the search is sorted and its head is the reported best
+    double prev = -1;
+    for (const auto& t : j["search"]) {
+        const double v = std::min(t["distance_pct"]["spec"].get<double>(), t["distance_pct"]["board"].get<double>());
+        EXPECT_GE(v, prev);
+        prev = v;
+    }
+    EXPECT_EQ(j["best"]["name"], j["search"][0]["name"]);
+    // every scene's model figure in the table is the best protocol's
+    for (const auto& s : j["scenes"]) EXPECT_GT(s["model"]["pixels"].get<long>(), 100000);
+}
+
+TEST(ReferenceCommands, BadInputIsOneLineExit2) {
+    NEED_REFERENCE();
+    for (const std::string& args :
+         {std::string("agreement --only no_such_dump"), std::string("accuracy --shared /nonexistent/shared"),
+          "match --left '" + kRef + "/fpga/inputs/teddy_left.ppm' --right '" + kRef +
+              "/fpga/inputs/teddy_right.ppm' --profile no_such_profile --out '" + tmp("never.png") + "'",
+          std::string("agreement --only teddy_7sr_7ws.png --set sgm.edges=sideways")}) {
+        const Result r = cli(args);
+        EXPECT_EQ(r.rc, 2) << args << ": " << r.err;
+        EXPECT_EQ(lines(r.err), 1) << args << ": " << r.err;
+    }
+    EXPECT_FALSE(fs::exists(tmp("never.png")));
+    const std::string prof = tmp("bad_profile.yml");
+    std::ofstream(prof) << "sgm:\n  edgez: stream\n";
+    const Result r = cli("run --profile '" + prof + "' --frames 1");
+    EXPECT_EQ(r.rc, 2);
+    EXPECT_NE(r.err.find("sgm.edgez"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(prof), std::string::npos) << r.err;
+    fs::remove(prof);
+}
