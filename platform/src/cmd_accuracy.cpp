@@ -278,7 +278,22 @@ void add_accuracy_command(CLI::App& app) {
             if (!r.disp[kDump].empty()) sj["dump"] = {{"file", r.dump_file}, {"rmse", du.rmse}, {"bad5_pct", du.bad5}};
             j["scenes"].push_back(sj);
         }
-        md << "\nHow close: " << close.str() << ".\n\n"
+        // Every dump of a Middlebury scene under the best protocol (the table shows the first).
+        md << "\nHow close: " << close.str() << ".\n\nEvery board dump under this protocol:";
+        j["dumps"] = json::array();
+        for (const refdata::Dump& d : refdata::dumps()) {
+            const fs::path f = dumps_dir / d.file;
+            const SceneRun* run = nullptr;
+            for (const SceneRun& r : runs)
+                if (d.scene && std::string(d.scene) == r.scene->name) run = &r;
+            if (!run || !fs::is_regular_file(f)) continue;
+            const cv::Mat dm = read_unchanged(f.string());
+            if (dm.type() != CV_8UC1 || dm.size() != size) throw Error(f.string() + ": expected an 8-bit 640x480 map");
+            const Score ds = score(dm, run->data, best.p, band_d);
+            md << " " << d.file << " RMSE " << fmt(ds.rmse) << " / " << fmt(ds.bad5, 1) << " %;";
+            j["dumps"].push_back({{"file", d.file}, {"scene", d.scene}, {"rmse", ds.rmse}, {"bad5_pct", ds.bad5}});
+        }
+        md << "\n\n"
            << "Models: golden SPEC = SPEC defaults (D=92, 7x7, P1=8, P2=96, 5 sections); --profile board = "
               "platform/profiles/board.yml. Board's dumps: reference/fpga/outputs (Teddy: teddy_7sr_7ws, from the "
               "fpga/inputs ppm; Books: books_7sr; Dolls: Dolls; Art: art, an earlier D=64 build; Cones: cones, D=64). "
