@@ -66,7 +66,10 @@ void SgmBlock::run() {
     // Timing: the HLS row/column loop, one AXI transaction per row and port.
     qk_.reset();
     std::vector<uint8_t> row_l(w), row_r(w);
-    const double pixel_cycles = cfg_.disparities + timing_.pipeline_depth + timing_.pixel_overhead;
+    // the II=1 disparity loop runs over the searched disparities (D for the SPEC;
+    // d_first .. D-1-d_skip_top with the board's range)
+    const int searched = cfg_.d_last() - cfg_.d_first + 1;
+    const double pixel_cycles = searched + timing_.pipeline_depth + timing_.pixel_overhead;
     int next_out = out.begin;
     for (int y = in.begin; y < in.end; ++y) {
         const uint64_t off = uint64_t(y - in.begin) * w;

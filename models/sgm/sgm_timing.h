@@ -6,6 +6,7 @@
 // on two ports, issued together, each waiting the full DDR round trip), shifts
 // the census windows, then runs the disparity loop pipelined at II=1, so
 //     cycles/pixel = read round trip + D + pipeline_depth + pixel_overhead
+// (D = the disparities the loop searches: sgm.d_first .. D-1-sgm.d_skip_top)
 // and a frame takes rows x columns x that (the paper's T ~ rows x cols x
 // (search range + pipeline depth)). The read round trip is not a constant
 // here: it is what the interconnect and DDR models return, so it grows with

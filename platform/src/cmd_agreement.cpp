@@ -164,6 +164,11 @@ void add_agreement_command(CLI::App& app) {
         const fs::path ref = refdata::reference_dir(*shared, "fpga");
         const fs::path mb = refdata::reference_dir(*shared, "middlebury");
         const std::vector<std::string> profile = profile_sets("board");
+        {  // bad --set values fail here, before any data is read
+            std::vector<std::string> all = profile;
+            all.insert(all.end(), sets->begin(), sets->end());
+            sgm_config_from_sets(all, 640, 480);
+        }
         std::vector<const refdata::Dump*> todo;
         for (const refdata::Dump& d : refdata::dumps())
             if (only->empty() || std::string(d.file).find(*only) != std::string::npos) todo.push_back(&d);

@@ -116,6 +116,13 @@ TEST(Formula, FpsFollowsThePlClock) {
     EXPECT_NEAR(half / base, predicted, 0.03 * predicted);
 }
 
+// The II=1 loop runs over the searched disparities only (sgm.d_first .. D-1-sgm.d_skip_top).
+TEST(Formula, FpsFollowsTheSearchedDisparities) {
+    const double base = fps_of({}), fewer = fps_of({"sgm.d_first=40"});
+    const double predicted = formula_cycles(200, 100) / (formula_cycles(200, 100) - 40);
+    EXPECT_NEAR(fewer / base, predicted, 0.03 * predicted);
+}
+
 TEST(BitExact, BuiltinSceneDefault) { expect_bit_exact_builtin({}); }
 
 TEST(BitExact, BuiltinSceneOtherKeys) {
