@@ -74,6 +74,13 @@ void board_block(const cv::Mat& left, const cv::Mat& right, const SgmConfig& cfg
     std::vector<int> prev(size_t(w) * nd, 255), cur(size_t(w) * nd, 255);
     std::vector<int> prev_min(w, 255), cur_min(w, 255);
     std::vector<Code> lcode(w), rcode(w);
+    // A window entirely outside the image (a right centre never streamed in this row) reads
+    // all 0: its census code is all ones with <=, all zeros with <.
+    Code zero_window;
+    for (int k = 0; k < cmax && le; ++k) {
+        if (k < 64) zero_window.lo |= uint64_t(1) << k;
+        else zero_window.hi |= uint64_t(1) << (k - 64);
+    }
     std::vector<int> cost(nd), sum(nd);
     std::vector<uint8_t> line(w);
 
@@ -90,10 +97,11 @@ void board_block(const cv::Mat& left, const cv::Mat& right, const SgmConfig& cfg
             const int x = stream ? c - r : c;
             const bool census_valid = x >= r && x < w - r && y >= r && y < h - r;
             // SPEC 3, or (stream) the popcount for every d: the right codes of
-            // the d window are those streamed so far in this row, 0 before it.
+            // the d window are those streamed so far in this row, and before
+            // the row's first column the code of an all-zero window.
             for (int d = d0; d <= d1; ++d) {
                 if (stream) {
-                    cost[d] = popcount_xor(lcode[c], c - d >= 0 ? rcode[c - d] : Code{});
+                    cost[d] = popcount_xor(lcode[c], c - d >= 0 ? rcode[c - d] : zero_window);
                 } else {
                     cost[d] = census_valid && x - d >= r ? popcount_xor(lcode[c], rcode[x - d]) : cmax;
                 }

@@ -97,10 +97,10 @@ int cost(const Options& o, const Image& left, const Image& right, const Rows& b,
     const int r = o.window / 2, cmax = o.window * o.window - 1;
     if (o.stream) {
         // column c works on centre x = c - r; the right window of centre x - d
-        // was streamed at column c - d, or not yet in this row (all-zero code)
+        // was streamed at column c - d, or not in this row: a window of zeros
         const int x = c - r;
         const std::vector<int> cl = census_bits(o, left, b, x, y);
-        std::vector<int> cr(cl.size(), 0);
+        std::vector<int> cr(cl.size(), o.le ? 1 : 0);  // every q = p = 0: q <= p holds, q < p not
         if (c - d >= 0) cr = census_bits(o, right, b, x - d, y);
         return hamming(cl, cr);
     }
