@@ -1,5 +1,5 @@
 add_library(svp_platform STATIC
-  src/platform_config.cpp src/resources.cpp src/soc.cpp src/report.cpp src/power.cpp src/run.cpp src/regress.cpp src/sweep.cpp src/hwh.cpp src/signals.cpp src/platform_params.cpp src/topology.cpp)
+  src/platform_config.cpp src/resources.cpp src/soc.cpp src/report.cpp src/power.cpp src/run.cpp src/regress.cpp src/sweep.cpp src/hwh.cpp src/signals.cpp src/platform_params.cpp src/topology.cpp src/profile.cpp)
 target_include_directories(svp_platform PUBLIC src)
 target_link_libraries(svp_platform PUBLIC svp_models svp_firmware yaml-cpp nlohmann_json::nlohmann_json)
 target_compile_definitions(svp_platform PUBLIC SVP_PLATFORM_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
@@ -11,7 +11,10 @@ find_package(LibXml2 REQUIRED)
 target_link_libraries(svp_platform PRIVATE LibXml2::LibXml2)
 set_source_files_properties(src/regress.cpp PROPERTIES COMPILE_DEFINITIONS SVP_SHARED_DIR="${SVP_SHARED_DIR}")
 
-add_executable(stereo-vp src/main.cpp src/cmd_golden.cpp src/cmd_platform.cpp)
+add_executable(stereo-vp src/main.cpp src/cmd_golden.cpp src/cmd_platform.cpp src/cmd_accuracy.cpp src/cmd_agreement.cpp
+  src/reference_data.cpp)
+# accuracy / agreement default --shared to the shared folder
+target_compile_definitions(stereo-vp PRIVATE SVP_SHARED_DIR="${SVP_SHARED_DIR}")
 # --version: the project version and the commit it was built from
 find_package(Git QUIET)
 set(SVP_GIT "unknown commit")

@@ -39,25 +39,6 @@ const ParamTable<AppConfig>& firmware_params() {
     return t;
 }
 
-const ParamTable<SgmConfig>& sgm_params() {
-    using T = SgmConfig;
-    static const ParamTable<T> t{{
-        param::integer("image.width", &T::width, 16, 4096, "frame width"),
-        param::integer("image.height", &T::height, 8, 4096, "frame height"),
-        param::integer("sgm.blocks", &T::blocks, 1, 64, "SGM blocks per pipeline = image sections"),
-        param::integer("sgm.disparities", &T::disparities, 1, 256, "D"),
-        param::integer("sgm.window", &T::window, 3, 9, "census window w (odd)"),
-        param::integer("sgm.p1", &T::p1, 0, 255, "P1"),
-        param::integer("sgm.p2", &T::p2, 0, 255, "P2"),
-        param::choice<T, SgmConfig::CensusCompare>(
-            "sgm.census_compare", &T::census_compare, {"lt", "le"},
-            [](const std::string& v) { return v == "le" ? SgmConfig::CensusCompare::Le : SgmConfig::CensusCompare::Lt; },
-            [](SgmConfig::CensusCompare c) { return std::string(c == SgmConfig::CensusCompare::Le ? "le" : "lt"); },
-            "census bit I(q) < I(p) (SPEC) or <= (the board)"),
-        param::integer("sgm.out_col_shift", &T::out_col_shift, -64, 64, "output columns late by this (the board: r)"),
-        param::integer("sgm.section_overlap", &T::section_overlap, 0, 4096, "warm-up rows each block aggregates above its section"),
-    }};
-    return t;
-}
+const ParamTable<SgmConfig>& sgm_params() { return SgmConfig::params(); }
 
 }  // namespace svp

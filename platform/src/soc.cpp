@@ -5,7 +5,7 @@
 #include "resources.h"
 #include "signals.h"
 #include "svp/golden/error.h"
-#include "svp/golden/sgm.h"
+#include "svp/golden/disparity.h"
 
 namespace svp {
 
@@ -131,7 +131,10 @@ Soc::Soc(sc_core::sc_module_name name, const PlatformConfig& cfg, RunInputs in)
             sgms.back()->on_done = [this, pipeline, pipelines](int blk, uint64_t out, uint64_t run) {
                 // pipeline p matches frames p, p + N, p + 2N, ...
                 const uint64_t frame = run * uint64_t(pipelines) + uint64_t(pipeline);
-                const RowRange rows = section_rows(p_.sgm.height, p_.sgm.blocks, blk);
+                // the rows this block writes (the driver's geometry: sections overlap, outD at its first row)
+                const BlockRows br = block_rows(p_.sgm, blk);
+                const RowRange rows = br.written;
+                out = uint64_t(int64_t(out) + int64_t(rows.begin - br.first_row) * p_.sgm.width);
                 while (frames_.size() <= frame) frames_.push_back({sc_core::SC_ZERO_TIME, {}});
                 Pending& pf = pending_[frame];
                 if (pf.image.empty()) pf.image = cv::Mat(p_.sgm.height, p_.sgm.width, CV_8UC1, cv::Scalar(0));
@@ -160,6 +163,7 @@ Soc::Soc(sc_core::sc_module_name name, const PlatformConfig& cfg, RunInputs in)
     xpar_.height = h;
     xpar_.pipelines = p_.topo.pipelines;
     app_ = p_.firmware;
+    if (p_.sgm.sections == SgmConfig::Sections::Driver) app_.sgm_section_rows = driver_section_rows(p_.sgm);
     if (buffer_layout(xpar_, app_).end > Ddr::kSize)
         throw Error("firmware.buffer_base = " + hex(app_.buffer_base) + " leaves too little DDR for the buffers");
     if (app_.rectify) {

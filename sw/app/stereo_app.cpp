@@ -72,6 +72,12 @@ void wait_all(std::vector<Pending> ips, bool use_irq, unsigned poll_us) {
 
 namespace {
 
+// Block k's first row: SPEC 6's even split, or the authors' driver's fixed
+// section step (sgm.sections = driver).
+uint32_t section_first_row(const XParameters& hw, const AppConfig& cfg, int k, int nblocks) {
+    return cfg.sgm_section_rows > 0 ? uint32_t(k * cfg.sgm_section_rows) : uint32_t((int64_t(k) * hw.height) / nblocks);
+}
+
 // One pipeline's accelerators: its remap pairs (one per image band) and its
 // SGM blocks (one per section).
 struct PipelineDevices {
@@ -163,10 +169,11 @@ int stereo_app(const XParameters& hw, const AppConfig& cfg) {
         }
         for (auto* r : remaps) XRemap_hls_Start(r);
     };
-    // Block k's pointers are at its section's first output row.
+    // Block k's pointers are at its section's first output row (SPEC 6), or
+    // k * ADDRESS_OFFSET as in the authors' driver (mgm_overlay_test_image.py).
     auto start_sgm = [&](uint32_t left, uint32_t right, uint32_t out) {
         for (int k = 0; k < nblocks; ++k) {
-            const uint32_t row = uint32_t((int64_t(k) * hw.height) / nblocks) * uint32_t(hw.width);
+            const uint32_t row = section_first_row(hw, cfg, k, nblocks) * uint32_t(hw.width);
             XSgm_greycost_Set_inL(sgms[size_t(k)], left + row);
             XSgm_greycost_Set_inR(sgms[size_t(k)], right + row);
             XSgm_greycost_Set_outD(sgms[size_t(k)], out + row);
@@ -326,7 +333,7 @@ int multi_pipeline_app(const XParameters& hw, const AppConfig& cfg, const Buffer
                 const uint32_t r = cfg.rectify ? buf.pipe[size_t(p)].rect_right[rb] : buf.raw_right[size_t(s.ready_slot)];
                 const uint32_t out = buf.pipe[size_t(p)].disparity[(s.ready_frame / pipes) % 2];
                 for (int k = 0; k < nblocks; ++k) {
-                    const uint32_t row = uint32_t((int64_t(k) * hw.height) / nblocks) * uint32_t(hw.width);
+                    const uint32_t row = section_first_row(hw, cfg, k, nblocks) * uint32_t(hw.width);
                     XSgm_greycost* b = &dev[size_t(p)].sgm[size_t(k)];
                     XSgm_greycost_Set_inL(b, l + row);
                     XSgm_greycost_Set_inR(b, r + row);

@@ -7,6 +7,45 @@
 
 namespace svp {
 
+const ParamTable<SgmConfig>& SgmConfig::params() {
+    using T = SgmConfig;
+    using param::choice;
+    static const ParamTable<T> t{{
+        param::integer("image.width", &T::width, 16, 4096, "frame width"),
+        param::integer("image.height", &T::height, 8, 4096, "frame height"),
+        param::integer("sgm.blocks", &T::blocks, 1, 64, "SGM blocks per pipeline = image sections"),
+        param::integer("sgm.disparities", &T::disparities, 1, 256, "D"),
+        param::integer("sgm.window", &T::window, 3, 9, "census window w (odd)"),
+        param::integer("sgm.p1", &T::p1, 0, 255, "P1"),
+        param::integer("sgm.p2", &T::p2, 0, 255, "P2"),
+        choice<T, CensusCompare>(
+            "sgm.census_compare", &T::census_compare, {"lt", "le"},
+            [](const std::string& v) { return v == "le" ? CensusCompare::Le : CensusCompare::Lt; },
+            [](CensusCompare c) { return std::string(c == CensusCompare::Le ? "le" : "lt"); },
+            "census bit I(q) < I(p) (SPEC) or <= (the board)"),
+        param::integer("sgm.out_col_shift", &T::out_col_shift, -64, 64, "output columns late by this (the board: r)"),
+        param::integer("sgm.section_overlap", &T::section_overlap, 0, 4096, "warm-up rows each block aggregates above its section"),
+        choice<T, Edges>("sgm.edges", &T::edges, {"spec", "stream"},
+                         [](const std::string& v) { return v == "stream" ? Edges::Stream : Edges::Spec; },
+                         [](Edges e) { return std::string(e == Edges::Stream ? "stream" : "spec"); },
+                         "image edges: SPEC 2/3/5, or the board's streamed window (centre c-r, zeros outside)"),
+        choice<T, ShiftScope>("sgm.shift_scope", &T::shift_scope, {"smooth", "total"},
+                              [](const std::string& v) { return v == "total" ? ShiftScope::Total : ShiftScope::Smooth; },
+                              [](ShiftScope s) { return std::string(s == ShiftScope::Total ? "total" : "smooth"); },
+                              "L = C + (S>>2) (SPEC 4) or (C + S) >> 2 (the board)"),
+        param::integer("sgm.d_first", &T::d_first, 0, 255, "first disparity searched (the board: 1)"),
+        param::integer("sgm.d_skip_top", &T::d_skip_top, 0, 255, "disparities not searched at the top: last = D-1-this (the board: 2)"),
+        choice<T, Sections>("sgm.sections", &T::sections, {"spec", "driver"},
+                            [](const std::string& v) { return v == "driver" ? Sections::Driver : Sections::Spec; },
+                            [](Sections s) { return std::string(s == Sections::Driver ? "driver" : "spec"); },
+                            "section geometry: SPEC 6, or the authors' driver (sgm.filter_size)"),
+        param::integer("sgm.filter_size", &T::filter_size, 3, 15,
+                       "the driver's FILTER_SIZE: sections of (H - 2*(F/2))/N rows (sgm.sections=driver)"),
+        param::flag("sgm.drop_last_rows", &T::drop_last_rows, "rows y >= H - 2r are never written (0), as on the board"),
+    }};
+    return t;
+}
+
 int parse_int(const std::string& text, const std::string& what) {
     errno = 0;
     char* end = nullptr;
@@ -50,6 +89,24 @@ void SgmConfig::validate() const {
                     std::to_string(height) + " image rows");
     check_range("sgm.out_col_shift", out_col_shift, -64, 64);
     check_range("sgm.section_overlap", section_overlap, 0, height);
+    check_range("sgm.d_first", d_first, 0, 255);
+    check_range("sgm.d_skip_top", d_skip_top, 0, 255);
+    if (d_first > d_last())
+        throw Error("sgm.d_first = " + std::to_string(d_first) + " and sgm.d_skip_top = " +
+                    std::to_string(d_skip_top) + " leave no disparity to search (D = " +
+                    std::to_string(disparities) + ")");
+    check_range("sgm.filter_size", filter_size, 3, 15);
+    if (filter_size % 2 == 0)
+        throw Error("sgm.filter_size = " + std::to_string(filter_size) + " must be odd");
+    if (sections == Sections::Driver) {
+        if (section_overlap != 0) throw Error("sgm.section_overlap applies to sgm.sections = spec only");
+        if (height - 2 * (filter_size / 2) < blocks)
+            throw Error("sgm.sections = driver: " + std::to_string(height) + " rows minus 2*(sgm.filter_size/2) " +
+                        "leave less than one row per block");
+    }
+    if (board_path() && section_overlap != 0)
+        throw Error("sgm.section_overlap cannot be combined with the board options (sgm.edges, sgm.shift_scope, "
+                    "sgm.d_first, sgm.d_skip_top, sgm.sections, sgm.drop_last_rows)");
     if (disparities > width)
         throw Error("sgm.disparities = " + std::to_string(disparities) +
                     " is larger than the image width " + std::to_string(width));
@@ -62,6 +119,23 @@ bool SgmConfig::set(const std::string& key, const std::string& value) {
         else throw Error("sgm.census_compare: '" + value + "' is not lt or le");
         return true;
     }
+    auto choose = [&](const char* a, const char* b) {
+        if (value == a) return false;
+        if (value == b) return true;
+        throw Error(key + ": '" + value + "' is not " + a + " or " + b);
+    };
+    if (key == "sgm.edges") { edges = choose("spec", "stream") ? Edges::Stream : Edges::Spec; return true; }
+    if (key == "sgm.shift_scope") {
+        shift_scope = choose("smooth", "total") ? ShiftScope::Total : ShiftScope::Smooth;
+        return true;
+    }
+    if (key == "sgm.sections") { sections = choose("spec", "driver") ? Sections::Driver : Sections::Spec; return true; }
+    if (key == "sgm.drop_last_rows") {
+        if (value == "true" || value == "1" || value == "yes" || value == "on") drop_last_rows = true;
+        else if (value == "false" || value == "0" || value == "no" || value == "off") drop_last_rows = false;
+        else throw Error(key + ": '" + value + "' is not true or false");
+        return true;
+    }
     int* field = nullptr;
     if (key == "sgm.disparities") field = &disparities;
     else if (key == "sgm.window") field = &window;
@@ -70,6 +144,9 @@ bool SgmConfig::set(const std::string& key, const std::string& value) {
     else if (key == "sgm.blocks") field = &blocks;
     else if (key == "sgm.out_col_shift") field = &out_col_shift;
     else if (key == "sgm.section_overlap") field = &section_overlap;
+    else if (key == "sgm.d_first") field = &d_first;
+    else if (key == "sgm.d_skip_top") field = &d_skip_top;
+    else if (key == "sgm.filter_size") field = &filter_size;
     else return false;
     *field = parse_int(value, key);
     return true;
