@@ -56,7 +56,7 @@ void SgmBlock::set_worker_limit(int threads) {
 
 SgmBlock::SgmBlock(sc_core::sc_module_name name, int index, const SgmConfig& cfg, const SgmTiming& timing,
                    const Clock& clock, Provenance* provenance)
-    : HlsIp(name, {{"inL", XSGM_GREYCOST_CONTROL_ADDR_INL_DATA}, {"inR", XSGM_GREYCOST_CONTROL_ADDR_INR_DATA}, {"outD", XSGM_GREYCOST_CONTROL_ADDR_OUTD_DATA}}, clock, "compute"), index_(index), cfg_(cfg),
+    : HlsIp(name, {{"inL", XSGM_GREYCOST_CONTROL_ADDR_INL_DATA}, {"inR", XSGM_GREYCOST_CONTROL_ADDR_INR_DATA}, {"outD", XSGM_GREYCOST_CONTROL_ADDR_OUTD_DATA}}, clock, "compute"), row("row"), index_(index), cfg_(cfg),
       timing_(timing), provenance_(provenance) {}
 
 void SgmBlock::finished() {
@@ -132,6 +132,7 @@ void SgmBlock::run() {
         }
         qk_.set(std::max(dl, dr) + clock_.cycles(w * pixel_cycles + timing_.row_overhead));
         ++rows_;
+        if (trace_rows_) row.write(uint32_t(y - in.begin + 1));
         // an output row is complete once the census window below it is in
         while (next_out < out.end && (next_out + r <= y || y == in.end - 1)) {
             if (disparity.empty()) disparity = result.get();

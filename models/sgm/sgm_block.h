@@ -38,6 +38,10 @@ class SgmBlock : public HlsIp {
     uint64_t rows_processed() const { return rows_; }
     const std::vector<sc_core::sc_time>& done_times() const { return done_times_; }
     uint64_t input_races() const { return races_; }
+    // Input rows read in the current run (a bus value for waveforms; written
+    // only after trace_rows(true), so an untraced run has no such events).
+    sc_core::sc_signal<uint32_t> row;
+    void trace_rows(bool on) { trace_rows_ = on; }
     // Golden computations of all blocks that may run at once (sim.threads; 0 = all cores).
     static void set_worker_limit(int threads);
     // Called in the block's thread when a run ends: (block, outD, run index).
@@ -53,6 +57,7 @@ class SgmBlock : public HlsIp {
     Provenance* provenance_;
     tlm_utils::tlm_quantumkeeper qk_;
     uint64_t rows_ = 0, races_ = 0;
+    bool trace_rows_ = false;
     std::vector<sc_core::sc_time> done_times_;
 };
 

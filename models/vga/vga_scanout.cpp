@@ -21,7 +21,6 @@ VgaScanout::VgaScanout(sc_core::sc_module_name name, const VgaTiming& timing, Pr
       m_axi("m_axi"),
       hsync("hsync"),
       vsync("vsync"),
-      fetching("fetching"),
       timing_(timing),
       provenance_(provenance),
       trace_lines_(trace_lines),
@@ -105,7 +104,14 @@ void VgaScanout::thread() {
         qk_.inc(line * double(timing_.v_front));
         qk_.sync();
         vsync.write(true);
-        qk_.inc(line * double(timing_.v_sync + timing_.v_back));
+        if (trace_lines_) {  // (a waveform: the pulse is v_sync lines, then the back porch)
+            qk_.inc(line * double(timing_.v_sync));
+            qk_.sync();
+            vsync.write(false);
+            qk_.inc(line * double(timing_.v_back));
+        } else {
+            qk_.inc(line * double(timing_.v_sync + timing_.v_back));
+        }
     }
 }
 

@@ -50,7 +50,7 @@ class VgaScanout : public sc_core::sc_module {
   public:
     tlm_utils::simple_target_socket<VgaScanout> s_axi_control;
     tlm_utils::simple_initiator_socket<VgaScanout> m_axi;
-    sc_core::sc_signal<bool> hsync, vsync, fetching;
+    sc_core::sc_signal<bool> hsync, vsync;
 
     VgaScanout(sc_core::sc_module_name name, const VgaTiming& timing, Provenance* provenance, bool trace_lines);
 

@@ -185,12 +185,33 @@ class TraceOutputs {
                 sc_core::sc_trace(tf_, busy, n + ".busy");
             };
             for (auto& r : soc.remaps) hls(*r, r->ctrl, r->busy);
-            for (auto& s : soc.sgms) hls(*s, s->ctrl, s->busy);
+            for (auto& s : soc.sgms) {
+                hls(*s, s->ctrl, s->busy);
+                s->trace_rows(true);
+                sc_core::sc_trace(tf_, s->row, std::string(s->name()) + ".row");  // input rows read in this run
+            }
             const std::string vn = soc.vga->name();
             sc_core::sc_trace(tf_, soc.vga->hsync, vn + ".hsync");
             sc_core::sc_trace(tf_, soc.vga->vsync, vn + ".vsync");
-            sc_core::sc_trace(tf_, soc.vga->fetching, vn + ".fetching");
             sc_core::sc_trace(tf_, soc.camera->irq, std::string(soc.camera->name()) + ".irq");
+            // bus values: disparity frames completed, DDR throughput sampled every 10 us
+            sc_core::sc_trace(tf_, frames_done_, "soc.frames_done");
+            sc_core::sc_trace(tf_, ddr_mb_s_, "soc.ddr.mb_s");
+            Ddr* ddr = soc.ddr;
+            sc_core::sc_spawn(
+                [this, ddr] {
+                    uint64_t last = 0;
+                    const sc_core::sc_time step(10, sc_core::SC_US);
+                    for (;;) {
+                        sc_core::wait(step);
+                        uint64_t bytes = 0;
+                        for (size_t i = 0; i < ddr->ports.size(); ++i)
+                            bytes += ddr->port_stats(i).read_bytes + ddr->port_stats(i).write_bytes;
+                        ddr_mb_s_.write(uint32_t((bytes - last) / 10));  // bytes per us = MB/s
+                        last = bytes;
+                    }
+                },
+                "vcd_ddr_sampler");
         }
         if (!req.timeline.empty()) {
             tl_ = std::make_unique<Timeline>();
@@ -264,6 +285,15 @@ class TraceOutputs {
 
     Soc& soc_;
     sc_core::sc_trace_file* tf_ = nullptr;
+    sc_core::sc_signal<uint32_t> frames_done_{"frames_done"}, ddr_mb_s_{"ddr_mb_s"};
+
+  public:
+    // a disparity frame left DDR (the VCD's frame counter)
+    void frame_done(size_t n) {
+        if (tf_) frames_done_.write(uint32_t(n));
+    }
+
+  private:
     std::unique_ptr<Timeline> tl_;
     std::string vcd_, vcd_tmp_, timeline_, timeline_tmp_;
 };
@@ -376,7 +406,9 @@ nlohmann::json run_platform(const RunRequest& req) {
     Progress progress("run", size_t(plat.firmware.frames), "frames", !req.quiet);
     const bool images = stage.active() && req.write_images;
     // each frame written as it completes: nothing per frame is kept in memory
-    soc.on_frame = [&stage, &progress, images](size_t i, const cv::Mat& image) {
+    TraceOutputs* traced = nullptr;  // (made below: the VCD refers to the SoC's signals)
+    soc.on_frame = [&stage, &progress, images, &traced](size_t i, const cv::Mat& image) {
+        if (traced) traced->frame_done(i + 1);
         if (images) {
             char n[64];
             std::snprintf(n, sizeof n, "disparity_%04zu.png", i);
@@ -385,6 +417,7 @@ nlohmann::json run_platform(const RunRequest& req) {
         progress.update(i + 1);
     };
     TraceOutputs traces(req, soc);
+    traced = &traces;
     try {
         soc.simulate(sc_core::sc_time(3600, sc_core::SC_SEC));
     } catch (const sc_core::sc_report& e) {

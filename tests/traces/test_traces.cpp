@@ -34,6 +34,8 @@ struct Vcd {
     std::map<std::string, std::string> id_of;  // full name -> id
     std::map<std::string, int> rises;          // id -> 0->1 transitions after time 0
     std::map<std::string, int> changes;        // id -> value changes
+    std::map<std::string, std::vector<std::pair<long long, char>>> edges;  // id -> (time, new scalar value)
+    std::map<std::string, long long> last_vector;                         // id -> last vector value
     size_t stamps = 0;
 };
 
@@ -85,10 +87,20 @@ Vcd parse_vcd(const fs::path& p) {
             const std::string id = tok.substr(1);
             const char old = value.count(id) ? value[id] : 'x';
             if (old == '0' && tok[0] == '1') ++v.rises[id];
-            if (old != tok[0]) ++v.changes[id];
+            if (old != tok[0]) {
+                ++v.changes[id];
+                v.edges[id].push_back({last, tok[0]});
+            }
             value[id] = tok[0];
-        } else if (tok[0] == 'b' || tok[0] == 'r') {
-            in >> tok;  // vector / real value, then its id
+        } else if (tok[0] == 'b') {
+            std::string id;
+            in >> id;  // vector value, then its id
+            long long x = 0;
+            for (char c : tok.substr(1)) x = x * 2 + (c == '1');
+            if (!v.last_vector.count(id) || v.last_vector[id] != x) ++v.changes[id];
+            v.last_vector[id] = x;
+        } else if (tok[0] == 'r') {
+            in >> tok;
         }
     }
     return v;
@@ -113,7 +125,7 @@ TEST(Traces, VcdAndTimelineOfATwoFrameRun) {
     EXPECT_EQ(files, (std::set<std::string>{"timeline.json", "waves.vcd"}));
 
     // --- VCD ---
-    const Vcd v = parse_vcd(dir / "waves.vcd");
+    Vcd v = parse_vcd(dir / "waves.vcd");
     EXPECT_FALSE(v.timescale.empty()) << "$timescale";
     EXPECT_GT(v.stamps, 10u);
     for (int k = 0; k < blocks; ++k) {
@@ -128,6 +140,26 @@ TEST(Traces, VcdAndTimelineOfATwoFrameRun) {
     ASSERT_TRUE(v.id_of.count("soc.vga_scanout.vsync"));
     EXPECT_GT(v.changes.count(v.id_of.at("soc.vga_scanout.hsync")) ? v.changes.at(v.id_of.at("soc.vga_scanout.hsync")) : 0, 100)
         << "hsync toggles each line (vga.trace_lines is on with --vcd)";
+    // vsync: a pulse of v_sync = 2 lines (800 pixel clocks each at 25.175 MHz = 31.78 us), SPEC 11
+    {
+        const auto& e = v.edges[v.id_of.at("soc.vga_scanout.vsync")];
+        int pulses = 0;
+        for (size_t i = 1; i < e.size(); ++i)
+            if (e[i - 1].second == '1' && e[i].second == '0') {
+                const double us = double(e[i].first - e[i - 1].first) * 1e-6;  // ps
+                EXPECT_NEAR(us, 2 * 800 / 25.175, 0.5) << "vsync pulse " << pulses;
+                ++pulses;
+            }
+        EXPECT_GT(pulses, 5);
+    }
+    // bus values: the frame counter ends at the frames made, the rows of a block count up, DDR throughput changes
+    ASSERT_TRUE(v.id_of.count("soc.frames_done"));
+    EXPECT_EQ(v.last_vector[v.id_of.at("soc.frames_done")], kFrames);
+    ASSERT_TRUE(v.id_of.count("soc.SGM_GreyCost_0.row"));
+    EXPECT_GT(v.changes[v.id_of.at("soc.SGM_GreyCost_0.row")], 50);
+    ASSERT_TRUE(v.id_of.count("soc.ddr.mb_s"));
+    EXPECT_GT(v.changes[v.id_of.at("soc.ddr.mb_s")], 10);
+    EXPECT_FALSE(v.id_of.count("soc.vga_scanout.fetching")) << "an undriven signal is not traced";
 
     // --- timeline ---
     std::ifstream tin(dir / "timeline.json");
