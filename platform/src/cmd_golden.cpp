@@ -44,7 +44,9 @@ void add_golden_commands(CLI::App& app) {
         cmd->add_option("--out", *out, "disparity PNG/PGM")->required();
         cmd->add_option("--jobs,--threads", *threads, "worker threads for the sections (0 = all cores)")->check(CLI::Range(0, 256));
         auto json = std::make_shared<bool>(false);
+        auto colour = std::make_shared<std::string>();
         cmd->add_flag("--json", *json, "print one JSON object (size, valid pixels, output file)");
+        cmd->add_option("--colour", *colour, "also write a colour-mapped PNG with its disparity scale");
         cmd->callback([=] {
             const cv::Mat l = read_grey(*left), r = read_grey(*right);
             if (l.size() != r.size())
@@ -55,6 +57,7 @@ void add_golden_commands(CLI::App& app) {
             const SgmConfig cfg = sgm_config_from_sets(all, l.cols, l.rows);
             const cv::Mat d = disparity(l, r, cfg, *threads);
             write_image(*out, d);
+            if (!colour->empty()) write_image(*colour, colour_disparity(d, cfg.disparities - 1));
             if (*json)
                 std::printf("{\"out\": %s, \"width\": %d, \"height\": %d, \"valid_pixels\": %d}\n",
                             nlohmann::json(*out).dump().c_str(), d.cols, d.rows, cv::countNonZero(d));

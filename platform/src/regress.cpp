@@ -247,7 +247,10 @@ RunResult collect_run(const Child& c, int status) {
         std::vector<fs::path> pngs;
         for (const auto& e : fs::directory_iterator(out)) {
             const std::string n = e.path().filename().string();
-            if (n.rfind("disparity_", 0) == 0 && e.path().extension() == ".png") pngs.push_back(e.path());
+            // disparity_NNNN.png (not the colour-mapped companions)
+            if (n.size() == 18 && n.rfind("disparity_", 0) == 0 && n.compare(14, 4, ".png") == 0 &&
+                n.find_first_not_of("0123456789", 10) == 14)
+                pngs.push_back(e.path());
         }
         std::sort(pngs.begin(), pngs.end());
         for (const auto& p : pngs) {

@@ -407,12 +407,15 @@ nlohmann::json run_platform(const RunRequest& req) {
     const bool images = stage.active() && req.write_images;
     // each frame written as it completes: nothing per frame is kept in memory
     TraceOutputs* traced = nullptr;  // (made below: the VCD refers to the SoC's signals)
-    soc.on_frame = [&stage, &progress, images, &traced](size_t i, const cv::Mat& image) {
+    const int top_disparity = plat.sgm.disparities - 1;
+    soc.on_frame = [&stage, &progress, images, &traced, top_disparity](size_t i, const cv::Mat& image) {
         if (traced) traced->frame_done(i + 1);
         if (images) {
             char n[64];
             std::snprintf(n, sizeof n, "disparity_%04zu.png", i);
-            stage.image(n, image);
+            stage.image(n, image);  // the values (SPEC 1), and a colour-mapped companion with its scale
+            std::snprintf(n, sizeof n, "disparity_%04zu_colour.png", i);
+            stage.image(n, colour_disparity(image, top_disparity));
         }
         progress.update(i + 1);
     };

@@ -267,3 +267,41 @@ void write_image(const std::string& path, const cv::Mat& img) {
 void write_text(const std::string& path, const std::string& text) { write_bytes(path, text.data(), text.size()); }
 
 }  // namespace svp
+
+#include <opencv2/imgproc.hpp>
+
+namespace svp {
+
+cv::Mat colour_disparity(const cv::Mat& d, int max_disparity) {
+    CV_Assert(d.type() == CV_8UC1);
+    const int top = std::max(1, max_disparity);
+    cv::Mat scaled;
+    d.convertTo(scaled, CV_8U, 255.0 / top);
+    cv::Mat jet;
+    cv::applyColorMap(scaled, jet, cv::COLORMAP_JET);
+    jet.setTo(cv::Scalar::all(0), d == 0);
+    // colour bar: 24 px of colour, labels beside it
+    const int bar_w = 24, label_w = 56, pad = 8, h = d.rows;
+    cv::Mat out(h, d.cols + pad + bar_w + label_w, CV_8UC3, cv::Scalar::all(255));
+    jet.copyTo(out(cv::Rect(0, 0, d.cols, h)));
+    const int y0 = 12, y1 = h - 12;
+    for (int y = y0; y <= y1; ++y) {
+        const double v = double(y1 - y) / double(y1 - y0);  // top = far... near = high disparity at the top
+        cv::Mat one(1, 1, CV_8UC1, cv::Scalar(uint8_t(v * 255 + 0.5))), c;
+        cv::applyColorMap(one, c, cv::COLORMAP_JET);
+        cv::line(out, {d.cols + pad, y}, {d.cols + pad + bar_w - 1, y}, cv::Scalar(c.at<cv::Vec3b>(0)), 1);
+    }
+    cv::rectangle(out, {d.cols + pad, y0}, {d.cols + pad + bar_w - 1, y1}, cv::Scalar::all(0), 1);
+    const double font = h >= 240 ? 0.42 : 0.3;
+    for (int i = 0; i <= 4; ++i) {
+        const int v = int(std::lround(top * i / 4.0));
+        const std::string label = std::to_string(v) + (i == 4 ? " px" : "");
+        const int y = y1 - int(std::lround((y1 - y0) * i / 4.0));
+        cv::line(out, {d.cols + pad + bar_w, y}, {d.cols + pad + bar_w + 3, y}, cv::Scalar::all(0), 1);
+        cv::putText(out, label, {d.cols + pad + bar_w + 6, y + 4}, cv::FONT_HERSHEY_SIMPLEX, font,
+                    cv::Scalar::all(0), 1, cv::LINE_AA);
+    }
+    return out;
+}
+
+}  // namespace svp

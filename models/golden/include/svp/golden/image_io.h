@@ -39,3 +39,10 @@ void write_text(const std::string& path, const std::string& text);
 // checked (a full disk or a file-size limit fails here, naming the path).
 void write_bytes(const std::string& path, const void* data, size_t size);
 }  // namespace svp
+
+namespace svp {
+// A disparity map as a person reads it: jet colours (near = red) with a
+// colour bar and its scale in pixels of disparity on the right; 0 (invalid)
+// is black. `max_disparity` sets the top of the scale (D - 1).
+cv::Mat colour_disparity(const cv::Mat& disparity, int max_disparity);
+}  // namespace svp
