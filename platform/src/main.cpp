@@ -54,17 +54,23 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "stereo-vp: error: %s (see stereo-vp --help)\n", msg.c_str());
         return 2;
     } catch (const svp::Interrupted& e) {
+        // Cleanup ran while unwinding. A simulation stopped mid-run can leave
+        // an SGM block's golden worker thread computing (its SystemC thread is
+        // never resumed): leave without static destructors under its feet.
         std::fprintf(stderr, "stereo-vp: %s\n", e.what());
-        return e.code();
+        std::fflush(nullptr);
+        std::_Exit(e.code());
     } catch (const svp::Error& e) {
         std::fprintf(stderr, "stereo-vp: error: %s\n", e.what());
-        return 2;
+        std::fflush(nullptr);
+        std::_Exit(2);
     } catch (const std::exception& e) {
         std::string msg = e.what();
         for (char& c : msg)
             if (c == '\n') c = ' ';
         std::fprintf(stderr, "stereo-vp: internal error: %s\n", msg.c_str());
-        return 3;
+        std::fflush(nullptr);
+        std::_Exit(3);
     }
     return 0;
 }
