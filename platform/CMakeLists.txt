@@ -11,7 +11,7 @@ find_package(LibXml2 REQUIRED)
 target_link_libraries(svp_platform PRIVATE LibXml2::LibXml2)
 set_source_files_properties(src/regress.cpp PROPERTIES COMPILE_DEFINITIONS SVP_SHARED_DIR="${SVP_SHARED_DIR}")
 
-add_executable(stereo-vp src/main.cpp src/cmd_golden.cpp src/cmd_platform.cpp)
+add_executable(stereo-vp src/main.cpp src/cmd_golden.cpp src/cmd_platform.cpp src/match.cpp)
 target_link_libraries(stereo-vp PRIVATE svp_platform svp_golden CLI11::CLI11)
 # build/stereo-vp, where SPEC section 12 says it is
 set_target_properties(stereo-vp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

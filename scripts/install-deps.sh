@@ -4,7 +4,8 @@
 set -euo pipefail
 PKGS=(build-essential cmake pkg-config libsystemc-dev libopencv-dev libyaml-cpp-dev
       nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev gnuplot-nox libssl-dev libxml2-dev
-      libhwy-dev g++-aarch64-linux-gnu)
+      libhwy-dev g++-aarch64-linux-gnu
+      python3-dev pybind11-dev python3-numpy python3-opencv)  # the stereo_vp Python module and its tests
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

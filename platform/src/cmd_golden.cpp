@@ -1,5 +1,6 @@
 // `stereo-vp match | remap | eval`: the golden models alone, no simulation.
 #include "commands.h"
+#include "match.h"
 
 #include <cstdio>
 #include <iostream>
@@ -11,21 +12,6 @@
 #include "svp/golden/sgm.h"
 
 namespace svp::cli {
-
-SgmConfig sgm_config_from_sets(const std::vector<std::string>& sets, int width, int height) {
-    SgmConfig cfg;
-    cfg.width = width;
-    cfg.height = height;
-    for (const std::string& kv : sets) {
-        auto eq = kv.find('=');
-        if (eq == std::string::npos || eq == 0) throw Error("--set '" + kv + "': expected KEY=VALUE");
-        const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
-        if (!cfg.set(key, value))
-            throw Error("unknown key '" + key + "' (match takes sgm.disparities, sgm.window, sgm.p1, sgm.p2, sgm.blocks)");
-    }
-    cfg.validate();
-    return cfg;
-}
 
 void add_golden_commands(CLI::App& app) {
     {
@@ -44,8 +30,7 @@ void add_golden_commands(CLI::App& app) {
             if (l.size() != r.size())
                 throw Error("left " + *left + " is " + std::to_string(l.cols) + "x" + std::to_string(l.rows) +
                             " but right " + *right + " is " + std::to_string(r.cols) + "x" + std::to_string(r.rows));
-            const SgmConfig cfg = sgm_config_from_sets(*sets, l.cols, l.rows);
-            write_image(*out, sgm_disparity(l, r, cfg, *threads));
+            write_image(*out, match_disparity(l, r, *sets, *threads));
         });
     }
     {
