@@ -76,6 +76,6 @@ for window in (5, 7, 9):
 # (each point one child process; `stereo-vp sweep` does the same in parallel, with plots)
 
 # %%
-for blocks in (1, 3, 5):
+for blocks in (1, 5):
     r = stereo_vp.run(set={"sgm.blocks": blocks}, frames=2)
     print(f"{blocks} blocks: {r['fps']:5.2f} fps, PL {r['power_w']['pl']:.2f} W, BRAM36 {r['resources']['bram36']}")

@@ -208,6 +208,22 @@ class TestMatch(Folder):
         for t in (0, 2, 7):
             np.testing.assert_array_equal(stereo_vp.match(left, right, disparities=40, threads=t), one)
 
+    def test_threads_of_python_side_by_side(self):
+        pairs = [stereo_pair(80, 120, seed=60 + i) for i in range(4)]
+        alone = [stereo_vp.match(l, r, disparities=36, threads=1) for l, r in pairs]
+        got = [None] * 4
+
+        def work(i):
+            got[i] = stereo_vp.match(*pairs[i], disparities=36, threads=1)
+
+        threads = [threading.Thread(target=work, args=(i,)) for i in range(4)]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+        for a, g in zip(alone, got):
+            np.testing.assert_array_equal(g, a)
+
     def test_gil_released_while_matching(self):
         # With a switch interval of 100 s the interpreter never takes the GIL from a thread: the
         # main thread runs again during the match only if the module releases it. The match
@@ -594,11 +610,12 @@ class TestErrors(Folder):
         left, right = stereo_pair(40, 60, seed=41)
         png_write(self.path("l.png"), left)
         png_write(self.path("r.png"), right)
-        cases = [({"p1": 300}, "sgm.p1=300"), ({"window": 4}, "sgm.window=4"), ({"disparities": 0}, "sgm.disparities=0"),
+        # one of each kind of refusal (range, odd window, against the image, between keys, choice,
+        # not a whole number, unknown key); each is a process start of the tool, ~0.4 s of CPU
+        cases = [({"p1": 300}, "sgm.p1=300"), ({"window": 4}, "sgm.window=4"),
                  ({"disparities": 61}, "sgm.disparities=61"), ({"p1": 50, "p2": 40}, "sgm.p1=50 sgm.p2=40"),
-                 ({"blocks": 41}, "sgm.blocks=41"), ({"census_compare": "ge"}, "sgm.census_compare=ge"),
-                 ({"p1": "8x"}, "sgm.p1=8x"), ({"p1": 8.0}, "sgm.p1=8.0"), ({"bogus": 1}, "sgm.bogus=1"),
-                 ({"out_col_shift": 65}, "sgm.out_col_shift=65")]
+                 ({"census_compare": "ge"}, "sgm.census_compare=ge"), ({"p1": 8.0}, "sgm.p1=8.0"),
+                 ({"bogus": 1}, "sgm.bogus=1")]
         for keys, sets in cases:
             args = ["match", "--left", self.path("l.png"), "--right", self.path("r.png"), "--out", self.path("d.png")]
             for s in sets.split():
