@@ -12,7 +12,7 @@ target_link_libraries(svp_platform PRIVATE LibXml2::LibXml2)
 set_source_files_properties(src/regress.cpp PROPERTIES COMPILE_DEFINITIONS SVP_SHARED_DIR="${SVP_SHARED_DIR}")
 
 add_executable(stereo-vp src/main.cpp src/cmd_golden.cpp src/cmd_platform.cpp src/cmd_accuracy.cpp src/cmd_agreement.cpp
-  src/reference_data.cpp)
+  src/reference_data.cpp src/match.cpp)
 # accuracy / agreement default --shared to the shared folder
 target_compile_definitions(stereo-vp PRIVATE SVP_SHARED_DIR="${SVP_SHARED_DIR}")
 # --version: the project version and the commit it was built from

@@ -1,5 +1,6 @@
 // `stereo-vp match | remap | eval`: the golden models alone, no simulation.
 #include "commands.h"
+#include "match.h"
 
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -13,21 +14,6 @@
 #include "svp/golden/disparity.h"
 
 namespace svp::cli {
-
-SgmConfig sgm_config_from_sets(const std::vector<std::string>& sets, int width, int height) {
-    SgmConfig cfg;
-    cfg.width = width;
-    cfg.height = height;
-    for (const std::string& kv : sets) {
-        auto eq = kv.find('=');
-        if (eq == std::string::npos || eq == 0) throw Error("--set '" + kv + "': expected KEY=VALUE");
-        const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
-        if (!cfg.set(key, value))
-            throw Error("unknown key '" + key + "' (match takes the sgm.* keys: stereo-vp keys lists them)");
-    }
-    cfg.validate();
-    return cfg;
-}
 
 void add_golden_commands(CLI::App& app) {
     {
@@ -54,10 +40,10 @@ void add_golden_commands(CLI::App& app) {
                             " but right " + *right + " is " + std::to_string(r.cols) + "x" + std::to_string(r.rows));
             std::vector<std::string> all = profile->empty() ? std::vector<std::string>{} : profile_sets(*profile);
             all.insert(all.end(), sets->begin(), sets->end());
-            const SgmConfig cfg = sgm_config_from_sets(all, l.cols, l.rows);
-            const cv::Mat d = disparity(l, r, cfg, *threads);
+            const cv::Mat d = match_disparity(l, r, all, *threads);
             write_image(*out, d);
-            if (!colour->empty()) write_image(*colour, colour_disparity(d, cfg.disparities - 1));
+            if (!colour->empty())
+                write_image(*colour, colour_disparity(d, sgm_config_from_sets(all, l.cols, l.rows).disparities - 1));
             if (*json)
                 std::printf("{\"out\": %s, \"width\": %d, \"height\": %d, \"valid_pixels\": %d}\n",
                             nlohmann::json(*out).dump().c_str(), d.cols, d.rows, cv::countNonZero(d));
