@@ -1,5 +1,7 @@
 // The shared-resource calendar: gap filling, out-of-order arrivals, spreading.
 #include <gtest/gtest.h>
+#include <map>
+#include <random>
 #include "svp/vp/link.h"
 
 using sc_core::sc_time;
@@ -44,4 +46,114 @@ TEST(SharedLink, CatchUpVersusDependentLateness) {
     // 4 pieces of 10 ns every 100 ns, the first held up by 50 ns
     EXPECT_EQ(a.book_spread(ns(0), ns(40), ns(400), 4, true), sc_core::SC_ZERO_TIME);  // outstanding: recovers
     EXPECT_EQ(b.book_spread(ns(0), ns(40), ns(400), 4, false), ns(50));                // dependent: carries it
+}
+
+// ---------------------------------------------------------------------------
+// The flat calendar against a deliberately plain one: a start -> end std::map
+// holding the busy intervals, each piece searched and inserted on its own, as
+// the text of link.h's header describes (the model's calendar up to the flat
+// version). Every result, the busy time and the number of intervals held
+// must be identical on random workloads that mix what the SoC's masters do.
+namespace {
+
+class PlainLink {
+  public:
+    sc_time fill(const sc_time& now, const sc_time& arrival, const sc_time& occupy) {
+        while (!m_.empty() && m_.begin()->second <= now) m_.erase(m_.begin());  // forget what ended
+        busy_ += occupy;
+        sc_time t = arrival, remaining = occupy;
+        while (remaining > sc_core::SC_ZERO_TIME) {
+            // the interval containing t, or the first one after it
+            auto it = m_.upper_bound(t);
+            if (it != m_.begin() && std::prev(it)->second > t) --it;
+            if (it != m_.end() && it->first <= t) {
+                t = it->second;
+                continue;
+            }
+            const sc_time gap_end = it == m_.end() ? t + remaining : std::min(it->first, t + remaining);
+            join(m_.emplace(t, gap_end).first);
+            remaining -= gap_end - t;
+            t = gap_end;
+        }
+        return t;
+    }
+    sc_time book_spread(const sc_time& now, const sc_time& arrival, const sc_time& occupy, const sc_time& span,
+                        int chunks, bool catch_up) {
+        if (chunks <= 1) return fill(now, arrival, occupy) - (arrival + occupy);
+        const sc_time piece = occupy / double(chunks), step = std::max(span, occupy) / double(chunks);
+        sc_time late = sc_core::SC_ZERO_TIME, end = arrival;
+        for (int i = 0; i < chunks; ++i) {
+            const sc_time ideal = arrival + step * double(i);
+            const sc_time want = catch_up ? std::max(ideal, end) : ideal + late;
+            end = fill(now, want, piece);
+            late = catch_up ? std::max(sc_core::SC_ZERO_TIME, end - (ideal + piece)) : late + (end - (want + piece));
+        }
+        return late;
+    }
+    const sc_time& busy() const { return busy_; }
+    size_t intervals() const { return m_.size(); }
+
+  private:
+    void join(std::map<sc_time, sc_time>::iterator it) {  // with the intervals touching it
+        auto next = std::next(it);
+        if (next != m_.end() && next->first == it->second) {
+            it->second = next->second;
+            m_.erase(next);
+        }
+        if (it != m_.begin() && std::prev(it)->second == it->first) {
+            std::prev(it)->second = it->second;
+            m_.erase(it);
+        }
+    }
+    std::map<sc_time, sc_time> m_;
+    sc_time busy_ = sc_core::SC_ZERO_TIME;
+};
+
+sc_time ps(uint64_t v) { return sc_time::from_value(v); }
+
+}  // namespace
+
+TEST(SharedLink, SameAsAPlainMapCalendarOnRandomTraffic) {
+    std::mt19937_64 rng(20240611);
+    for (int trial = 0; trial < 40; ++trial) {
+        svp::SharedLink flat;
+        PlainLink plain;
+        uint64_t now = 0;
+        const int masters = 1 + int(rng() % 6);
+        std::vector<uint64_t> local(masters, 0);  // each master's own time, ahead of the kernel
+        for (int op = 0; op < 400; ++op) {
+            const int m = int(rng() % masters);
+            // the kernel advances now and then; a master runs ahead of it by up to ~1 ms
+            if (rng() % 8 == 0) now += rng() % 20000;
+            local[m] = std::max(local[m], now) + rng() % 3000;
+            const uint64_t arrival = local[m] + (rng() % 4 == 0 ? rng() % 1000000 : 0);
+            const uint64_t occupy = rng() % 7 == 0 ? 0 : 1 + rng() % (rng() % 2 ? 200 : 20000);
+            const uint64_t span = rng() % 3 == 0 ? 0 : rng() % 2000000;
+            const int chunks = int(rng() % 3 == 0 ? 1 + rng() % 3 : 1 + rng() % 64);
+            const bool catch_up = rng() % 2;
+            const sc_time a = flat.book_spread_at(ps(now), ps(arrival), ps(occupy), ps(span), chunks, catch_up);
+            const sc_time b = plain.book_spread(ps(now), ps(arrival), ps(occupy), ps(span), chunks, catch_up);
+            ASSERT_EQ(a, b) << "trial " << trial << " op " << op;
+            ASSERT_EQ(flat.busy(), plain.busy()) << "trial " << trial << " op " << op;
+            ASSERT_EQ(flat.intervals(), plain.intervals()) << "trial " << trial << " op " << op;
+            if (rng() % 5 == 0) {  // a plain fill too
+                const uint64_t t = std::max(local[m], now) + rng() % 5000, o = rng() % 500;
+                ASSERT_EQ(flat.fill_at(ps(now), ps(t), ps(o)), plain.fill(ps(now), ps(t), ps(o)));
+            }
+        }
+    }
+}
+
+TEST(SharedLink, AdjacentPiecesAreHeldAsOneInterval) {
+    svp::SharedLink l;
+    // 8 back-to-back pieces of 10 ns (span <= occupy): one busy interval [0, 80)
+    EXPECT_EQ(l.book_spread_at(ns(0), ns(0), ns(80), ns(0), 8, true), sc_core::SC_ZERO_TIME);
+    EXPECT_EQ(l.intervals(), 1u);
+    EXPECT_EQ(l.fill_at(ns(0), ns(0), ns(5)), ns(85));  // the gap after it, not one inside
+    EXPECT_EQ(l.intervals(), 1u);
+    // intervals that ended are forgotten
+    l.fill_at(ns(0), ns(200), ns(10));
+    EXPECT_EQ(l.intervals(), 2u);
+    l.fill_at(ns(100), ns(300), ns(10));
+    EXPECT_EQ(l.intervals(), 2u);  // [0,85) dropped, [300,310) added
 }

@@ -7,34 +7,32 @@
 // its arrival: a master that is early in simulated time is not penalised
 // because another one, later in time, was called first, and a transfer uses
 // any gap, however short (arbitration at beat level, as round-robin does).
+//
+// The calendar is a flat sorted array of disjoint busy intervals [start, end)
+// in kernel ticks, adjacent intervals merged (so it is the same set of
+// intervals, interval for interval, as a start -> end map would hold).
+// Intervals that ended before the kernel's current time are dropped from the
+// front. One transaction's pieces are placed against the calendar as it was
+// before the transaction (a later piece never starts before an earlier one
+// ends, so it cannot collide with it) and merged in with one pass at the end:
+// a transaction of k pieces costs one search, a walk over the intervals it
+// spans and one array splice, instead of k tree searches and insertions.
 #include <algorithm>
-#include <iterator>
-#include <map>
+#include <cstdint>
+#include <vector>
 #include <systemc>
 
 namespace svp {
 
 class SharedLink {
   public:
+    using ticks = sc_core::sc_time::value_type;
+
     // Books `occupy` of resource time from `arrival` on, filling free gaps of
     // any size in time order (arbitration at beat level: a transfer is not
     // held back until one gap fits it whole); returns when it completes.
     sc_core::sc_time fill(const sc_core::sc_time& arrival, const sc_core::sc_time& occupy) {
-        prune(sc_core::sc_time_stamp());
-        busy_ += occupy;
-        sc_core::sc_time t = arrival, remaining = occupy;
-        while (remaining > sc_core::SC_ZERO_TIME) {
-            auto it = first_ending_after(t);
-            if (it != busy_map_.end() && it->first <= t) {  // t is inside a busy interval
-                t = it->second;
-                continue;
-            }
-            const sc_core::sc_time gap_end = it == busy_map_.end() ? t + remaining : std::min(it->first, t + remaining);
-            insert(t, gap_end);
-            remaining -= gap_end - t;
-            t = gap_end;
-        }
-        return t;
+        return fill_at(sc_core::sc_time_stamp(), arrival, occupy);
     }
 
     // A transaction whose beats are spread over `span` (single beats issued
@@ -49,54 +47,141 @@ class SharedLink {
     // single beats) every hold-up adds to all that follow.
     sc_core::sc_time book_spread(const sc_core::sc_time& arrival, const sc_core::sc_time& occupy,
                                  const sc_core::sc_time& span, int chunks, bool catch_up = false) {
-        if (chunks <= 1) return fill(arrival, occupy) - (arrival + occupy);
+        return book_spread_at(sc_core::sc_time_stamp(), arrival, occupy, span, chunks, catch_up);
+    }
+
+    // The same with the kernel's current time given (tests, benchmarks):
+    // intervals that ended at or before `now` are forgotten. Arrivals are
+    // never before `now` in a simulation (a delay is never negative).
+    sc_core::sc_time fill_at(const sc_core::sc_time& now, const sc_core::sc_time& arrival,
+                             const sc_core::sc_time& occupy) {
+        begin(now.value(), arrival.value());
+        busy_ += occupy;
+        const ticks end = place(arrival.value(), occupy.value());
+        commit();
+        return sc_core::sc_time::from_value(end);
+    }
+    sc_core::sc_time book_spread_at(const sc_core::sc_time& now, const sc_core::sc_time& arrival,
+                                    const sc_core::sc_time& occupy, const sc_core::sc_time& span, int chunks,
+                                    bool catch_up = false) {
+        if (chunks <= 1) return fill_at(now, arrival, occupy) - (arrival + occupy);
         // span <= occupy: back to back pieces, which other masters' pieces may
         // still interleave with (no master holds the resource for a whole
         // long transfer, as with round-robin arbitration of bursts)
-        const sc_core::sc_time piece = occupy / double(chunks),
-                               step = std::max(span, occupy) / double(chunks);
-        sc_core::sc_time late = sc_core::SC_ZERO_TIME, end = arrival;
+        const sc_core::sc_time step = std::max(span, occupy) / double(chunks);
+        const ticks piece = (occupy / double(chunks)).value(), a = arrival.value();
+        begin(now.value(), a);
+        // in ticks (exact integer arithmetic, as sc_time's own + and -)
+        ticks late = 0, end = a;
         for (int i = 0; i < chunks; ++i) {
-            const sc_core::sc_time ideal = arrival + step * double(i);
-            const sc_core::sc_time want = catch_up ? std::max(ideal, end) : ideal + late;
-            end = fill(want, piece);
-            late = catch_up ? std::max(sc_core::SC_ZERO_TIME, end - (ideal + piece)) : late + (end - (want + piece));
+            const ticks ideal = a + (step * double(i)).value();
+            const ticks want = catch_up ? std::max(ideal, end) : ideal + late;
+            end = place(want, piece);
+            late = catch_up ? std::max<ticks>(0, end - (ideal + piece)) : late + (end - (want + piece));
         }
-        return late;
+        commit();
+        busy_ += sc_core::sc_time::from_value(piece * ticks(chunks));
+        return sc_core::sc_time::from_value(late);
     }
     const sc_core::sc_time& busy() const { return busy_; }
+    // Intervals held now (after merging), for tests and benchmarks.
+    size_t intervals() const { return cal_.size() - head_; }
 
   private:
-    // The interval containing t or the first one after it.
-    std::map<sc_core::sc_time, sc_core::sc_time>::iterator first_ending_after(const sc_core::sc_time& t) {
-        auto it = busy_map_.upper_bound(t);
-        if (it != busy_map_.begin()) {
-            auto prev = std::prev(it);
-            if (prev->second > t) return prev;
+    struct Interval {
+        ticks start, end;
+    };
+
+    // Drops what ended at or before `now` and finds where `t` falls.
+    void begin(ticks now, ticks t) {
+        const size_t n = cal_.size();
+        while (head_ < n && cal_[head_].end <= now) ++head_;
+        if (head_ >= 256 && 2 * head_ >= n) {  // compact now and then: amortised O(1)
+            cal_.erase(cal_.begin(), cal_.begin() + ptrdiff_t(head_));
+            head_ = 0;
         }
-        return it;
-    }
-    void insert(sc_core::sc_time s, sc_core::sc_time e) {
-        auto next = busy_map_.lower_bound(s);
-        if (next != busy_map_.begin()) {  // merge with an interval ending at s
-            auto prev = std::prev(next);
-            if (prev->second == s) {
-                s = prev->first;
-                busy_map_.erase(prev);
-            }
-        }
-        next = busy_map_.find(e);
-        if (next != busy_map_.end()) {  // merge with one starting at e
-            e = next->second;
-            busy_map_.erase(next);
-        }
-        busy_map_[s] = e;
-    }
-    void prune(const sc_core::sc_time& now) {
-        while (!busy_map_.empty() && busy_map_.begin()->second <= now) busy_map_.erase(busy_map_.begin());
+        cursor_ = size_t(std::partition_point(cal_.begin() + ptrdiff_t(head_), cal_.end(),
+                                              [t](const Interval& iv) { return iv.end <= t; }) -
+                         cal_.begin());
+        placed_end_ = 0;
     }
 
-    std::map<sc_core::sc_time, sc_core::sc_time> busy_map_;  // start -> end, disjoint
+    // Moves the cursor to the first interval ending after t (t not before the
+    // previous piece's end, so forward: a few steps, then a binary search).
+    void seek(ticks t) {
+        const size_t n = cal_.size();
+        for (int k = 0; k < 8; ++k) {
+            if (cursor_ == n || cal_[cursor_].end > t) return;
+            ++cursor_;
+        }
+        cursor_ = size_t(std::partition_point(cal_.begin() + ptrdiff_t(cursor_), cal_.end(),
+                                              [t](const Interval& iv) { return iv.end <= t; }) -
+                         cal_.begin());
+    }
+
+    // One piece: `remaining` ticks from t on, in the gaps of the calendar.
+    ticks place(ticks t, ticks remaining) {
+        if (remaining == 0) return t;
+        if (t < placed_end_) {  // would overlap this transaction's own pieces (not expected): merge them first
+            commit();
+            begin(0, t);
+        }
+        seek(t);
+        const size_t n = cal_.size();
+        while (remaining > 0) {
+            if (cursor_ < n && cal_[cursor_].start <= t) {  // t is inside a busy interval
+                t = cal_[cursor_].end;
+                ++cursor_;
+                continue;
+            }
+            const ticks gap_end = cursor_ == n ? t + remaining : std::min(cal_[cursor_].start, t + remaining);
+            if (!pending_.empty() && pending_.back().end == t) pending_.back().end = gap_end;
+            else pending_.push_back({t, gap_end});
+            remaining -= gap_end - t;
+            t = gap_end;
+        }
+        placed_end_ = t;
+        return t;
+    }
+
+    // Merges the transaction's pieces into the calendar (adjacent intervals join).
+    void commit() {
+        if (pending_.empty()) return;
+        const ticks s0 = pending_.front().start, e1 = pending_.back().end;
+        const auto first = cal_.begin() + ptrdiff_t(head_);
+        // the intervals that can touch the pieces: from the one ending at s0 to the one starting at e1
+        const auto lo = std::partition_point(first, cal_.end(), [s0](const Interval& iv) { return iv.end < s0; });
+        const auto hi = std::partition_point(lo, cal_.end(), [e1](const Interval& iv) { return iv.start <= e1; });
+        merged_.clear();
+        auto add = [this](const Interval& iv) {
+            if (!merged_.empty() && merged_.back().end == iv.start) merged_.back().end = iv.end;
+            else merged_.push_back(iv);
+        };
+        auto a = lo;
+        auto b = pending_.begin();
+        while (a != hi || b != pending_.end()) {
+            if (b == pending_.end() || (a != hi && a->start < b->start)) add(*a++);
+            else add(*b++);
+        }
+        const size_t at = size_t(lo - cal_.begin()), old_n = size_t(hi - lo), new_n = merged_.size();
+        if (new_n > old_n) {
+            const size_t tail = cal_.size() - (at + old_n);
+            cal_.resize(cal_.size() + new_n - old_n);
+            std::move_backward(cal_.begin() + ptrdiff_t(at + old_n), cal_.begin() + ptrdiff_t(at + old_n + tail),
+                               cal_.end());
+        } else if (new_n < old_n) {
+            std::move(cal_.begin() + ptrdiff_t(at + old_n), cal_.end(), cal_.begin() + ptrdiff_t(at + new_n));
+            cal_.resize(cal_.size() - (old_n - new_n));
+        }
+        std::copy(merged_.begin(), merged_.end(), cal_.begin() + ptrdiff_t(at));
+        pending_.clear();
+    }
+
+    std::vector<Interval> cal_;  // disjoint, sorted, adjacent ones merged; [head_, size) live
+    size_t head_ = 0;
+    size_t cursor_ = 0;                      // first interval ending after the piece being placed
+    ticks placed_end_ = 0;                   // end of this transaction's last piece
+    std::vector<Interval> pending_, merged_; // this transaction's pieces; scratch for the merge
     sc_core::sc_time busy_ = sc_core::SC_ZERO_TIME;
 };
 
