@@ -5,7 +5,11 @@
 // child's own wall time for the simulation alone is reported as well.
 #include <benchmark/benchmark.h>
 #include <chrono>
+#include <queue>
+#include <random>
 #include "../vp/child.h"
+#include "svp/vp/link.h"
+#include "tests/plain_link.h"
 #include "svp/golden/remap.h"
 #include "svp/golden/scene.h"
 #include "svp/golden/sgm.h"
@@ -49,5 +53,114 @@ static void BM_RemapFrame(benchmark::State& state) {
     for (auto _ : state) benchmark::DoNotOptimize(svp::remap_fixed(s.left, m));
 }
 BENCHMARK(BM_RemapFrame)->Unit(benchmark::kMillisecond);
+
+// ---------------------------------------------------------------- the calendar alone
+// The bookings of one simulated frame (100 ms) of the default board on its two
+// shared links (SmartConnect data path, DDR bus), in the pattern the models
+// make them: 5 SGM blocks (per input row two dependent 640-beat reads in 40
+// pieces spread over the row's compute, one posted 640-beat write), 2 remaps
+// (map burst, 1280 scattered reads in 64 pieces over the pixel loop, row
+// write), VGA line fetches every 31.8 us. Each request reaches the link up to
+// one 10 us quantum ahead of the kernel. The same list is replayed on the flat
+// calendar and on the plain std::map one (tests/plain_link.h).
+namespace {
+
+struct Booking {
+    int link;  // 0 SmartConnect, 1 DDR
+    uint64_t now, arrival, occupy, span;
+    int chunks;
+    bool catch_up;
+};
+
+std::vector<Booking> frame_bookings() {
+    const uint64_t ns = 1000, cyc = 10 * ns;  // ps; 100 MHz
+    struct Master {
+        uint64_t t;
+        int kind, index;
+    };
+    auto later = [](const Master& a, const Master& b) { return a.t > b.t; };
+    std::priority_queue<Master, std::vector<Master>, decltype(later)> q(later);
+    for (int k = 0; k < 5; ++k) q.push({uint64_t(k) * 3 * ns, 0, k});
+    for (int k = 0; k < 2; ++k) q.push({uint64_t(k) * 5 * ns, 1, k});
+    q.push({0, 2, 0});
+    std::mt19937_64 rng(7);
+    std::vector<Booking> out;
+    uint64_t now = 0;
+    const uint64_t end = 100'000'000 * ns;  // 100 ms
+    auto book = [&](uint64_t t, uint64_t occ_ic, uint64_t occ_ddr, uint64_t span_ic, uint64_t span_ddr, int chunks,
+                    bool cu) {
+        out.push_back({0, now, t, occ_ic, span_ic, chunks, cu});
+        out.push_back({1, now, t + 12 * cyc, occ_ddr, span_ddr, chunks, cu});
+    };
+    while (!q.empty()) {
+        Master m = q.top();
+        q.pop();
+        if (m.t > end) continue;
+        const uint64_t behind = rng() % (10'000 * ns);  // the kernel lags the master by up to a quantum
+        now = std::max(now, m.t > behind ? m.t - behind : 0);
+        const uint64_t beat_ddr = 10 * ns;  // one BL8 single access at 75 %
+        if (m.kind == 0) {  // SGM block: one input row
+            const uint64_t compute = 640 * 117 * cyc;
+            for (int port = 0; port < 2; ++port)
+                book(m.t, 640 * cyc, 640 * beat_ddr, 12 * cyc * 640 + compute, 210 * ns * 640 + compute, 40, false);
+            book(m.t + compute, 640 * cyc, 640 * beat_ddr, compute, compute, 40, true);
+            m.t += 640 * 150 * cyc;
+        } else if (m.kind == 1) {  // remap: one output row
+            const uint64_t loop = 640 * 8 * cyc;
+            book(m.t, 320 * cyc, 2560 * 1000 / 3838, 0, 0, 20, true);
+            book(m.t + 50 * cyc, 1280 * cyc, 1280 * beat_ddr, loop, loop, 64, true);
+            book(m.t + loop, 80 * cyc, 640 * 1000 / 3838, 0, 0, 5, true);
+            m.t += loop + 400 * cyc;
+        } else {  // VGA: one line
+            book(m.t, 80 * cyc, 640 * 1000 / 3838, 0, 0, 5, true);
+            m.t += 31'778 * ns;
+        }
+        q.push(m);
+    }
+    return out;
+}
+
+template <typename Link, typename Book>
+void replay_frame(benchmark::State& state, Book book) {
+    static const std::vector<Booking> bookings = frame_bookings();
+    using sc_core::sc_time;
+    double held = 0;  // intervals held, averaged over the bookings (outside the timing)
+    {
+        Link links[2];
+        for (const Booking& b : bookings) {
+            book(links[b.link], sc_time::from_value(b.now), sc_time::from_value(b.arrival), sc_time::from_value(b.occupy),
+                 sc_time::from_value(b.span), b.chunks, b.catch_up);
+            held += double(links[b.link].intervals());
+        }
+    }
+    uint64_t pieces = 0;
+    for (auto _ : state) {
+        Link links[2];
+        for (const Booking& b : bookings)
+            benchmark::DoNotOptimize(book(links[b.link], sc_time::from_value(b.now), sc_time::from_value(b.arrival),
+                                          sc_time::from_value(b.occupy), sc_time::from_value(b.span), b.chunks,
+                                          b.catch_up));
+        for (const Booking& b : bookings) pieces += uint64_t(b.chunks);
+    }
+    state.counters["pieces_per_s"] = benchmark::Counter(double(pieces), benchmark::Counter::kIsRate);
+    state.counters["time_per_piece"] =
+        benchmark::Counter(double(pieces), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+    state.counters["bookings"] = double(bookings.size());
+    state.counters["intervals_held"] = held / double(bookings.size());
+}
+
+}  // namespace
+
+// The model's calendar (svp/vp/link.h: flat array, one splice per transaction)
+static void BM_CalendarFrame(benchmark::State& state) {
+    replay_frame<svp::SharedLink>(state, [](svp::SharedLink& l, auto... a) { return l.book_spread_at(a...); });
+}
+BENCHMARK(BM_CalendarFrame)->Unit(benchmark::kMillisecond);
+
+// The plain std::map calendar (the model's until this version), same bookings
+static void BM_CalendarFramePlainMap(benchmark::State& state) {
+    replay_frame<svp::test::PlainLink>(state, [](svp::test::PlainLink& l, auto... a) { return l.book_spread(a...); });
+}
+BENCHMARK(BM_CalendarFramePlainMap)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
