@@ -30,8 +30,15 @@ void SgmBlock::run() {
     const uint64_t in_bytes = uint64_t(in.size()) * w, out_bytes = uint64_t(out.size()) * w;
 
     // Function: snapshot the section's input as it is in DDR at ap_start and
-    // compute it on a worker thread while the timing below runs.
-    cv::Mat left(h, w, CV_8UC1, cv::Scalar(0)), right(h, w, CV_8UC1, cv::Scalar(0));
+    // compute it on a worker thread while the timing below runs. The snapshot
+    // frames are allocated (zero) once: every run rewrites the same rows, and
+    // the previous run's worker has finished when run() returned (joined at
+    // the first output row, or by the future's destructor).
+    if (snap_l_.empty()) {
+        snap_l_ = cv::Mat(h, w, CV_8UC1, cv::Scalar(0));
+        snap_r_ = cv::Mat(h, w, CV_8UC1, cv::Scalar(0));
+    }
+    cv::Mat left = snap_l_, right = snap_r_;
     auto dbg_read = [&](uint64_t addr, uint8_t* p, uint64_t len) {
         tlm::tlm_generic_payload gp;
         gp.set_command(tlm::TLM_READ_COMMAND);

@@ -16,6 +16,7 @@
 #include <tlm>
 #include <tlm_utils/simple_initiator_socket.h>
 #include <tlm_utils/tlm_quantumkeeper.h>
+#include <opencv2/core.hpp>
 #include "hls_ctrl/hls_ip.h"
 #include "sgm/sgm_timing.h"
 #include "svp/golden/config.h"
@@ -51,6 +52,7 @@ class SgmBlock : public HlsIp {
     tlm_utils::tlm_quantumkeeper qk_;
     uint64_t rows_ = 0, races_ = 0;
     std::vector<sc_core::sc_time> done_times_;
+    cv::Mat snap_l_, snap_r_;  // the input frames as at ap_start (the section's rows)
 };
 
 }  // namespace svp

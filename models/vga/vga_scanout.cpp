@@ -64,21 +64,31 @@ bool VgaScanout::access(tlm::tlm_generic_payload& gp, bool side_effects) {
 void VgaScanout::b_transport(tlm::tlm_generic_payload& gp, sc_time&) { access(gp, true); }
 unsigned VgaScanout::transport_dbg(tlm::tlm_generic_payload& gp) { return access(gp, false) ? 4 : 0; }
 
-void VgaScanout::colour_line(int y, const uint8_t* src) {
-    cv::Vec3b* dst = screen_.ptr<cv::Vec3b>(y);
-    for (int x = 0; x < timing_.h_active; ++x) {
-        const int g = std::min(255, int(src[x]) * int(gain_) / 16);
-        int r = g, gr = g, b = g;
-        if (ctrl_ & 2) {  // jet: blue (far) -> red (near)
-            const double t = g / 255.0;
-            auto ramp = [](double v) { return int(255 * std::clamp(1.5 - std::abs(v), 0.0, 1.0)); };
-            r = ramp(4 * t - 3);
-            gr = ramp(4 * t - 2);
-            b = ramp(4 * t - 1);
-        }
-        // 4 bits per channel on the Zedboard's VGA DAC, shown as v * 17
-        dst[x] = cv::Vec3b(uint8_t((b >> 4) * 17), uint8_t((gr >> 4) * 17), uint8_t((r >> 4) * 17));
+// The colour of one 8-bit disparity value through the gain and the map.
+cv::Vec3b VgaScanout::colour_of(uint8_t v) const {
+    const int g = std::min(255, int(v) * int(gain_) / 16);
+    int r = g, gr = g, b = g;
+    if (ctrl_ & 2) {  // jet: blue (far) -> red (near)
+        const double t = g / 255.0;
+        auto ramp = [](double x) { return int(255 * std::clamp(1.5 - std::abs(x), 0.0, 1.0)); };
+        r = ramp(4 * t - 3);
+        gr = ramp(4 * t - 2);
+        b = ramp(4 * t - 1);
     }
+    // 4 bits per channel on the Zedboard's VGA DAC, shown as v * 17
+    return cv::Vec3b(uint8_t((b >> 4) * 17), uint8_t((gr >> 4) * 17), uint8_t((r >> 4) * 17));
+}
+
+void VgaScanout::colour_line(int y, const uint8_t* src) {
+    // a pixel's colour depends on its value, GAIN and CTRL only: a table of
+    // the 256 colours, rebuilt when the registers change
+    const uint32_t key = gain_ << 2 | (ctrl_ & 2);
+    if (key != lut_key_) {
+        for (int v = 0; v < 256; ++v) lut_[v] = colour_of(uint8_t(v));
+        lut_key_ = key;
+    }
+    cv::Vec3b* dst = screen_.ptr<cv::Vec3b>(y);
+    for (int x = 0; x < timing_.h_active; ++x) dst[x] = lut_[src[x]];
 }
 
 void VgaScanout::thread() {

@@ -62,6 +62,7 @@ class VgaScanout : public sc_core::sc_module {
     unsigned transport_dbg(tlm::tlm_generic_payload& gp);
     bool access(tlm::tlm_generic_payload& gp, bool side_effects);
     void colour_line(int y, const uint8_t* src);
+    cv::Vec3b colour_of(uint8_t v) const;
 
     VgaTiming timing_;
     Provenance* provenance_;
@@ -71,6 +72,8 @@ class VgaScanout : public sc_core::sc_module {
     uint64_t underflow_ = 0, frames_ = 0;
     std::vector<ScanoutEvent> scanouts_;
     cv::Mat screen_;
+    cv::Vec3b lut_[256];
+    uint32_t lut_key_ = ~0u;  // GAIN and CTRL the table was made for
     tlm_utils::tlm_quantumkeeper qk_;
 };
 
