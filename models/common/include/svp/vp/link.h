@@ -69,12 +69,14 @@ class SharedLink {
         // still interleave with (no master holds the resource for a whole
         // long transfer, as with round-robin arbitration of bursts)
         const sc_core::sc_time step = std::max(span, occupy) / double(chunks);
-        const ticks piece = (occupy / double(chunks)).value(), a = arrival.value();
+        const ticks piece = (occupy / double(chunks)).value(), a = arrival.value(), st = step.value();
+        // step * double(i) rounds an exact product when it is below 2^53 ticks (~2.5 hours)
+        const bool exact = st < (ticks(1) << 53) / ticks(chunks);
         begin(now.value(), a);
         // in ticks (exact integer arithmetic, as sc_time's own + and -)
         ticks late = 0, end = a;
         for (int i = 0; i < chunks; ++i) {
-            const ticks ideal = a + (step * double(i)).value();
+            const ticks ideal = a + (exact ? st * ticks(i) : (step * double(i)).value());
             const ticks want = catch_up ? std::max(ideal, end) : ideal + late;
             end = place(want, piece);
             late = catch_up ? std::max<ticks>(0, end - (ideal + piece)) : late + (end - (want + piece));
@@ -90,6 +92,10 @@ class SharedLink {
   private:
     struct Interval {
         ticks start, end;
+    };
+    struct Pending {
+        ticks start, end;
+        size_t gap;  // index of the calendar's first interval after it
     };
 
     // Drops what ended at or before `now` and finds where `t` falls.
@@ -135,8 +141,8 @@ class SharedLink {
                 continue;
             }
             const ticks gap_end = cursor_ == n ? t + remaining : std::min(cal_[cursor_].start, t + remaining);
-            if (!pending_.empty() && pending_.back().end == t) pending_.back().end = gap_end;
-            else pending_.push_back({t, gap_end});
+            if (!pending_.empty() && pending_.back().end == t) pending_.back().end = gap_end;  // same gap
+            else pending_.push_back({t, gap_end, cursor_});
             remaining -= gap_end - t;
             t = gap_end;
         }
@@ -144,36 +150,37 @@ class SharedLink {
         return t;
     }
 
-    // Merges the transaction's pieces into the calendar (adjacent intervals join).
+    // Merges the transaction's pieces into the calendar (touching intervals
+    // join): the calendar's intervals between two pieces are copied as blocks.
     void commit() {
         if (pending_.empty()) return;
-        const ticks s0 = pending_.front().start, e1 = pending_.back().end;
-        const auto first = cal_.begin() + ptrdiff_t(head_);
-        // the intervals that can touch the pieces: from the one ending at s0 to the one starting at e1
-        const auto lo = std::partition_point(first, cal_.end(), [s0](const Interval& iv) { return iv.end < s0; });
-        const auto hi = std::partition_point(lo, cal_.end(), [e1](const Interval& iv) { return iv.start <= e1; });
+        const size_t n = cal_.size();
+        size_t lo = pending_.front().gap, hi = pending_.back().gap;
+        if (lo > head_ && cal_[lo - 1].end == pending_.front().start) --lo;  // joins the one before
+        if (hi < n && cal_[hi].start == pending_.back().end) ++hi;          // joins the one after
         merged_.clear();
-        auto add = [this](const Interval& iv) {
-            if (!merged_.empty() && merged_.back().end == iv.start) merged_.back().end = iv.end;
-            else merged_.push_back(iv);
+        size_t src = lo;
+        auto copy_to = [&](size_t until) {  // cal_[src, until); only its first may touch what is before
+            if (src == until) return;
+            if (!merged_.empty() && merged_.back().end == cal_[src].start) merged_.back().end = cal_[src++].end;
+            merged_.insert(merged_.end(), cal_.begin() + ptrdiff_t(src), cal_.begin() + ptrdiff_t(until));
+            src = until;
         };
-        auto a = lo;
-        auto b = pending_.begin();
-        while (a != hi || b != pending_.end()) {
-            if (b == pending_.end() || (a != hi && a->start < b->start)) add(*a++);
-            else add(*b++);
+        for (const Pending& p : pending_) {
+            copy_to(p.gap);
+            if (!merged_.empty() && merged_.back().end == p.start) merged_.back().end = p.end;
+            else merged_.push_back({p.start, p.end});
         }
-        const size_t at = size_t(lo - cal_.begin()), old_n = size_t(hi - lo), new_n = merged_.size();
+        copy_to(hi);
+        const size_t old_n = hi - lo, new_n = merged_.size();
         if (new_n > old_n) {
-            const size_t tail = cal_.size() - (at + old_n);
-            cal_.resize(cal_.size() + new_n - old_n);
-            std::move_backward(cal_.begin() + ptrdiff_t(at + old_n), cal_.begin() + ptrdiff_t(at + old_n + tail),
-                               cal_.end());
+            cal_.resize(n + new_n - old_n);
+            std::move_backward(cal_.begin() + ptrdiff_t(hi), cal_.begin() + ptrdiff_t(n), cal_.end());
         } else if (new_n < old_n) {
-            std::move(cal_.begin() + ptrdiff_t(at + old_n), cal_.end(), cal_.begin() + ptrdiff_t(at + new_n));
-            cal_.resize(cal_.size() - (old_n - new_n));
+            std::move(cal_.begin() + ptrdiff_t(hi), cal_.end(), cal_.begin() + ptrdiff_t(lo + new_n));
+            cal_.resize(n - (old_n - new_n));
         }
-        std::copy(merged_.begin(), merged_.end(), cal_.begin() + ptrdiff_t(at));
+        std::copy(merged_.begin(), merged_.end(), cal_.begin() + ptrdiff_t(lo));
         pending_.clear();
     }
 
@@ -181,7 +188,8 @@ class SharedLink {
     size_t head_ = 0;
     size_t cursor_ = 0;                      // first interval ending after the piece being placed
     ticks placed_end_ = 0;                   // end of this transaction's last piece
-    std::vector<Interval> pending_, merged_; // this transaction's pieces; scratch for the merge
+    std::vector<Pending> pending_;           // this transaction's pieces, in time order
+    std::vector<Interval> merged_;           // scratch for the merge
     sc_core::sc_time busy_ = sc_core::SC_ZERO_TIME;
 };
 
