@@ -187,11 +187,8 @@ nlohmann::json run_platform(const RunRequest& req) {
     } else if (have_inputs) {
         in.source = make_pair_source({{req.left, req.right}});
     } else {
-        SceneOptions so;
-        so.width = w;
-        so.height = h;
-        so.max_disparity = std::min<int>(int(cfg.integer("sgm.disparities")) - 1, std::max(8, w / 8));
-        const Scene scene = make_scene(so);
+        // (the shared copy: a sweep's parent has made it once for all its points)
+        const Scene scene = make_scene_shared(builtin_scene_options(w, h, int(cfg.integer("sgm.disparities"))));
         if (stage.active()) {  // its exact ground truth, for `stereo-vp eval --gt-scale 256`
             cv::Mat gt16;
             scene.gt.convertTo(gt16, CV_16U, 256.0);
@@ -200,7 +197,7 @@ nlohmann::json run_platform(const RunRequest& req) {
         if (cfg.text("camera.mode") == "raw") {
             const std::string calib = stage.active() ? stage.path("builtin_calibration.yml")
                                                      : (fs::temp_directory_path() / ("svp_calib_" + std::to_string(getpid()) + ".yml")).string();
-            RawScene raw = make_raw_scene(scene, calib);
+            RawScene raw = make_raw_scene_shared(scene, calib);
             in.source = make_memory_source({{raw.left_raw, raw.right_raw}}, "built-in scene (raw, distorted)");
             const StereoMaps maps = maps_from_calibration(calib);
             in.left_map = maps.left;

@@ -3,7 +3,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <exception>
 #include <fstream>
+#include <functional>
+#include <list>
+#include <mutex>
+#include <thread>
 #include <utility>
 #include <vector>
 #include <opencv2/calib3d.hpp>
@@ -12,6 +18,19 @@
 
 namespace svp {
 namespace {
+
+// Rows [0, n) split into contiguous bands, one thread each (at most the
+// number of cores). Every row is a pure function of its index, so the result
+// is the same however it is split.
+void parallel_rows(int n, const std::function<void(int, int)>& band) {
+    const int threads = std::clamp(int(std::thread::hardware_concurrency()), 1, 8);
+    const int k = std::min(threads, std::max(1, n / 16));
+    if (k <= 1) return band(0, n);
+    std::vector<std::thread> pool;
+    for (int i = 1; i < k; ++i) pool.emplace_back(band, int(int64_t(n) * i / k), int(int64_t(n) * (i + 1) / k));
+    band(0, int(int64_t(n) / k));
+    for (std::thread& t : pool) t.join();
+}
 
 // ---------------------------------------------------------------- hashing
 // lowbias32 (Chris Wellons): a full-avalanche 32-bit integer mixer.
@@ -244,8 +263,9 @@ Scene make_scene(const SceneOptions& opt) {
 
     // Per row, each layer's right-view solve xl = xr*inv[k] + off[k], i.e.
     // (xr + a + c*y) / (1 - b); exact (inv = 1, off = a) for fronto layers.
+    parallel_rows(H, [&](int y0, int y1) {
     std::vector<double> inv(n), off(n);
-    for (int y = 0; y < H; ++y) {
+    for (int y = y0; y < y1; ++y) {
         const double yd = y;
         for (int k = 0; k < n; ++k) {
             const Layer& l = layers[k];
@@ -296,6 +316,7 @@ Scene make_scene(const SceneOptions& opt) {
             pr[x] = to_u8(layers[rb].tex.at(rxl, yd), view_noise(x, y, salt_r, opt.noise));
         }
     }
+    });
     return s;
 }
 
@@ -307,10 +328,14 @@ inline uint8_t sample_reflect(const cv::Mat& img, double x, double y) {
     const double fx = std::floor(x), fy = std::floor(y);
     const int ix = int(std::clamp(fx, -1e6, 1e6)), iy = int(std::clamp(fy, -1e6, 1e6));
     const double tx = x - fx, ty = y - fy;
+    // inside the image (all but a border of pixels) no reflection is needed
+    const bool inside = ix >= 0 && iy >= 0 && ix + 1 < img.cols && iy + 1 < img.rows;
     auto px = [&](int xx, int yy) -> double {
-        xx = cv::borderInterpolate(xx, img.cols, cv::BORDER_REFLECT_101);
-        yy = cv::borderInterpolate(yy, img.rows, cv::BORDER_REFLECT_101);
-        return img.at<uint8_t>(yy, xx);
+        if (!inside) {
+            xx = cv::borderInterpolate(xx, img.cols, cv::BORDER_REFLECT_101);
+            yy = cv::borderInterpolate(yy, img.rows, cv::BORDER_REFLECT_101);
+        }
+        return img.ptr<uint8_t>(yy)[xx];
     };
     const double v = (1 - tx) * (1 - ty) * px(ix, iy) + tx * (1 - ty) * px(ix + 1, iy) +
                      (1 - tx) * ty * px(ix, iy + 1) + tx * ty * px(ix + 1, iy + 1);
@@ -324,57 +349,167 @@ cv::Mat distort_view(const cv::Mat& rect, const cv::Mat& M, const cv::Mat& D, co
     cv::Vec2d* p = pts.ptr<cv::Vec2d>();
     for (int y = 0; y < H; ++y)
         for (int x = 0; x < W; ++x) p[size_t(y) * W + x] = cv::Vec2d(x, y);
-    cv::Mat und;
-    // Iterate to convergence (the 5-iteration default leaves ~0.1 px at the corners).
-    cv::undistortPoints(pts, und, M, D, R, P,
-                        cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 50, 1e-9));
-    const cv::Vec2d* q = und.ptr<cv::Vec2d>();
     cv::Mat raw(H, W, CV_8UC1);
-    for (int y = 0; y < H; ++y) {
-        uint8_t* o = raw.ptr<uint8_t>(y);
-        for (int x = 0; x < W; ++x) {
-            const cv::Vec2d r = q[size_t(y) * W + x];
-            o[x] = sample_reflect(rect, r[0], r[1]);
+    // Every point is undistorted on its own, so bands of rows give the same result.
+    parallel_rows(H, [&](int y0, int y1) {
+        const cv::Mat band = pts.colRange(y0 * W, y1 * W);
+        cv::Mat und;
+        // Iterate to convergence (the 5-iteration default leaves ~0.1 px at the corners).
+        cv::undistortPoints(band, und, M, D, R, P,
+                            cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 50, 1e-9));
+        const cv::Vec2d* q = und.ptr<cv::Vec2d>();
+        for (int y = y0; y < y1; ++y) {
+            uint8_t* o = raw.ptr<uint8_t>(y);
+            for (int x = 0; x < W; ++x) {
+                const cv::Vec2d r = q[size_t(y - y0) * W + x];
+                o[x] = sample_reflect(rect, r[0], r[1]);
+            }
         }
-    }
+    });
     return raw;
 }
 
 }  // namespace
 
-RawScene make_raw_scene(const Scene& scene, const std::string& calib_path) {
+namespace {
+
+// The stereo camera of the raw scene (see scene.h) for a W x H image.
+struct RawCamera {
+    cv::Mat M1, M2, D1, D2, R, T;
+};
+RawCamera raw_camera(int W, int H) {
+    const double s = W / 640.0;  // keep the field of view when the size changes
+    const double ccx = (W - 1) * 0.5, ccy = (H - 1) * 0.5;
+    RawCamera c;
+    c.M1 = (cv::Mat_<double>(3, 3) << 600.0 * s, 0, ccx + 3.2 * s, 0, 600.0 * s, ccy - 2.6 * s, 0, 0, 1);
+    c.M2 = (cv::Mat_<double>(3, 3) << 603.5 * s, 0, ccx - 2.1 * s, 0, 602.8 * s, ccy + 3.7 * s, 0, 0, 1);
+    c.D1 = (cv::Mat_<double>(1, 5) << -0.080, 0.020, 0.0004, -0.0003, 0.0);
+    c.D2 = (cv::Mat_<double>(1, 5) << -0.076, 0.018, -0.0002, 0.0005, 0.0);
+    cv::Rodrigues(cv::Vec3d(0.0035, -0.0085, 0.0050), c.R);  // ~0.60 deg
+    c.T = (cv::Mat_<double>(3, 1) << -0.06, 0.002, 0.0);
+    return c;
+}
+
+void check_raw_input(const Scene& scene) {
     if (scene.left.empty() || scene.left.type() != CV_8UC1 || scene.right.type() != CV_8UC1 ||
         scene.left.size() != scene.right.size())
         throw Error("raw scene: the scene must be two 8-bit grey images of the same size");
+}
+
+}  // namespace
+
+void write_raw_calibration(const Scene& scene, const std::string& calib_path) {
+    check_raw_input(scene);
     const int W = scene.left.cols, H = scene.left.rows;
-    const double s = W / 640.0;  // keep the field of view when the size changes
-    const double ccx = (W - 1) * 0.5, ccy = (H - 1) * 0.5;
-    const cv::Mat M1 = (cv::Mat_<double>(3, 3) << 600.0 * s, 0, ccx + 3.2 * s, 0, 600.0 * s, ccy - 2.6 * s, 0, 0, 1);
-    const cv::Mat M2 = (cv::Mat_<double>(3, 3) << 603.5 * s, 0, ccx - 2.1 * s, 0, 602.8 * s, ccy + 3.7 * s, 0, 0, 1);
-    const cv::Mat D1 = (cv::Mat_<double>(1, 5) << -0.080, 0.020, 0.0004, -0.0003, 0.0);
-    const cv::Mat D2 = (cv::Mat_<double>(1, 5) << -0.076, 0.018, -0.0002, 0.0005, 0.0);
-    cv::Mat R;
-    cv::Rodrigues(cv::Vec3d(0.0035, -0.0085, 0.0050), R);  // ~0.60 deg
-    const cv::Mat T = (cv::Mat_<double>(3, 1) << -0.06, 0.002, 0.0);
-    {
-        // Probe first so an unwritable path gives our one-line error, not OpenCV's log.
-        if (!std::ofstream(calib_path)) throw Error(calib_path + ": cannot write calibration file");
-        cv::FileStorage fs;
-        try {
-            fs.open(calib_path, cv::FileStorage::WRITE);
-        } catch (const cv::Exception&) {
-        }
-        if (!fs.isOpened()) throw Error(calib_path + ": cannot write calibration file");
-        fs << "image_width" << W << "image_height" << H << "M1" << M1 << "D1" << D1 << "M2" << M2
-           << "D2" << D2 << "R" << R << "T" << T;
+    const RawCamera c = raw_camera(W, H);
+    // Probe first so an unwritable path gives our one-line error, not OpenCV's log.
+    if (!std::ofstream(calib_path)) throw Error(calib_path + ": cannot write calibration file");
+    cv::FileStorage fs;
+    try {
+        fs.open(calib_path, cv::FileStorage::WRITE);
+    } catch (const cv::Exception&) {
     }
+    if (!fs.isOpened()) throw Error(calib_path + ": cannot write calibration file");
+    fs << "image_width" << W << "image_height" << H << "M1" << c.M1 << "D1" << c.D1 << "M2" << c.M2 << "D2" << c.D2
+       << "R" << c.R << "T" << c.T;
+}
+
+RawScene make_raw_scene(const Scene& scene, const std::string& calib_path) {
+    write_raw_calibration(scene, calib_path);
+    const int W = scene.left.cols, H = scene.left.rows;
+    const RawCamera c = raw_camera(W, H);
     // Exactly the call of maps_from_calibration (remap.cpp).
     cv::Mat R1, R2, P1, P2, Q;
     const cv::Size size(W, H);
-    cv::stereoRectify(M1, D1, M2, D2, size, R, T, R1, R2, P1, P2, Q, cv::CALIB_ZERO_DISPARITY, 0, size);
+    cv::stereoRectify(c.M1, c.D1, c.M2, c.D2, size, c.R, c.T, R1, R2, P1, P2, Q, cv::CALIB_ZERO_DISPARITY, 0, size);
     RawScene raw;
-    raw.left_raw = distort_view(scene.left, M1, D1, R1, P1);
-    raw.right_raw = distort_view(scene.right, M2, D2, R2, P2);
+    // the two views at once
+    std::exception_ptr failed;
+    std::thread right([&] {
+        try {
+            raw.right_raw = distort_view(scene.right, c.M2, c.D2, R2, P2);
+        } catch (...) {
+            failed = std::current_exception();
+        }
+    });
+    try {
+        raw.left_raw = distort_view(scene.left, c.M1, c.D1, R1, P1);
+    } catch (...) {
+        right.join();
+        throw;
+    }
+    right.join();
+    if (failed) std::rethrow_exception(failed);
+    return raw;
+}
+
+// ---------------------------------------------------------------- shared copies
+SceneOptions builtin_scene_options(int width, int height, int disparities) {
+    SceneOptions so;
+    so.width = width;
+    so.height = height;
+    so.max_disparity = std::min<int>(disparities - 1, std::max(8, width / 8));
+    return so;
+}
+
+namespace {
+
+bool same_mat(const cv::Mat& a, const cv::Mat& b) {
+    if (a.size() != b.size() || a.type() != b.type()) return false;
+    const size_t row = a.cols * a.elemSize();
+    for (int y = 0; y < a.rows; ++y)
+        if (std::memcmp(a.ptr(y), b.ptr(y), row) != 0) return false;
+    return true;
+}
+bool same_options(const SceneOptions& a, const SceneOptions& b) {
+    return a.width == b.width && a.height == b.height && a.seed == b.seed && a.max_disparity == b.max_disparity &&
+           a.min_disparity == b.min_disparity && a.noise == b.noise;
+}
+Scene copy_of(const Scene& s) { return {s.left.clone(), s.right.clone(), s.gt.clone(), s.occlusion.clone()}; }
+
+// A few of the most recent, most recent first (a sweep's grid has a handful of image sizes and D).
+constexpr size_t kShared = 4;
+std::mutex shared_mutex;
+std::list<std::pair<SceneOptions, Scene>> shared_scenes;
+std::list<std::pair<Scene, RawScene>> shared_raw;  // keyed by the scene's left and right images
+
+}  // namespace
+
+Scene make_scene_shared(const SceneOptions& opt) {
+    {
+        std::lock_guard<std::mutex> lock(shared_mutex);
+        for (auto it = shared_scenes.begin(); it != shared_scenes.end(); ++it)
+            if (same_options(it->first, opt)) {
+                shared_scenes.splice(shared_scenes.begin(), shared_scenes, it);
+                return copy_of(it->second);
+            }
+    }
+    Scene s = make_scene(opt);
+    std::lock_guard<std::mutex> lock(shared_mutex);
+    shared_scenes.emplace_front(opt, copy_of(s));
+    if (shared_scenes.size() > kShared) shared_scenes.pop_back();
+    return s;
+}
+
+RawScene make_raw_scene_shared(const Scene& scene, const std::string& calib_path) {
+    {
+        std::lock_guard<std::mutex> lock(shared_mutex);
+        for (auto it = shared_raw.begin(); it != shared_raw.end(); ++it)
+            if (same_mat(it->first.left, scene.left) && same_mat(it->first.right, scene.right)) {
+                shared_raw.splice(shared_raw.begin(), shared_raw, it);
+                const RawScene raw{it->second.left_raw.clone(), it->second.right_raw.clone()};
+                // the calibration file is the caller's: written every time (it is small)
+                write_raw_calibration(scene, calib_path);
+                return raw;
+            }
+    }
+    RawScene raw = make_raw_scene(scene, calib_path);
+    std::lock_guard<std::mutex> lock(shared_mutex);
+    Scene key;
+    key.left = scene.left.clone();
+    key.right = scene.right.clone();
+    shared_raw.emplace_front(std::move(key), RawScene{raw.left_raw.clone(), raw.right_raw.clone()});
+    if (shared_raw.size() > kShared) shared_raw.pop_back();
     return raw;
 }
 

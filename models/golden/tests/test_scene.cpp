@@ -274,3 +274,37 @@ TEST(Scene, GenerationIsFast) {
     std::printf("[ scene    ] make_scene 640x480: %.1f ms\n", ms);
     EXPECT_LT(ms, 1000.0);  // loose: the machine is shared; the target is well under 100 ms
 }
+
+// The process-wide copies a sweep shares with its forked points: the same
+// images as made afresh, the caller's own copies, the calibration file written
+// on every call.
+TEST(Scene, SharedCopiesAreTheSameAndIndependent) {
+    svp::SceneOptions o = svp::builtin_scene_options(320, 240, 64);
+    EXPECT_EQ(o.max_disparity, 40);  // min(D - 1, max(8, w / 8))
+    EXPECT_EQ(svp::builtin_scene_options(640, 480, 64).max_disparity, 63);
+    EXPECT_EQ(svp::builtin_scene_options(640, 480, 92).max_disparity, 80);
+    const svp::Scene fresh = svp::make_scene(o);
+    svp::Scene a = svp::make_scene_shared(o);
+    EXPECT_TRUE(same(a.left, fresh.left) && same(a.right, fresh.right) && same(a.gt, fresh.gt) &&
+                same(a.occlusion, fresh.occlusion));
+    a.left.setTo(0);  // the caller's copy: the next one is untouched
+    const svp::Scene b = svp::make_scene_shared(o);
+    EXPECT_TRUE(same(b.left, fresh.left));
+    o.seed = 3;
+    EXPECT_FALSE(same(svp::make_scene_shared(o).left, fresh.left));
+
+    const std::string c1 = ::testing::TempDir() + "svp_shared_calib_1.yml", c2 = ::testing::TempDir() + "svp_shared_calib_2.yml";
+    const svp::RawScene r0 = svp::make_raw_scene(fresh, c1);
+    std::remove(c1.c_str());
+    svp::RawScene r1 = svp::make_raw_scene_shared(b, c1);
+    r1.left_raw.setTo(0);
+    const svp::RawScene r2 = svp::make_raw_scene_shared(b, c2);  // from the shared copy
+    EXPECT_TRUE(same(r2.left_raw, r0.left_raw) && same(r2.right_raw, r0.right_raw));
+    for (const std::string& c : {c1, c2}) {
+        cv::FileStorage fs(c, cv::FileStorage::READ);
+        EXPECT_TRUE(fs.isOpened()) << c;
+        EXPECT_EQ(int(fs["image_width"]), 320) << c;
+        std::remove(c.c_str());
+    }
+    EXPECT_THROW(svp::make_raw_scene_shared(b, "/nonexistent-dir/x.yml"), svp::Error);  // still checked on a hit
+}

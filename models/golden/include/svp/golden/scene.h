@@ -59,5 +59,18 @@ struct RawScene {
     cv::Mat left_raw, right_raw;
 };
 RawScene make_raw_scene(const Scene& scene, const std::string& calib_path);
+// Only the calibration file of make_raw_scene (same checks and errors).
+void write_raw_calibration(const Scene& scene, const std::string& calib_path);
+
+// The built-in scene a platform of width x height and D disparities runs on
+// (max_disparity = min(D - 1, max(8, width / 8)), the other options default).
+SceneOptions builtin_scene_options(int width, int height, int disparities);
+
+// make_scene / make_raw_scene remembered for the life of the process (the
+// last few, compared by options / by the scene's images): a sweep makes the
+// built-in inputs once in its parent and every forked point reuses them.
+// Return their own copies; make_raw_scene_shared writes calib_path each time.
+Scene make_scene_shared(const SceneOptions& opt);
+RawScene make_raw_scene_shared(const Scene& scene, const std::string& calib_path);
 
 }  // namespace svp
