@@ -7,11 +7,21 @@
 //
 // The grid is the cartesian product of the --grid lists, the first --grid
 // varying slowest. Every point is validated before anything runs. Each point
-// is simulated in its own child process (SystemC elaborates once per
-// process), --jobs at a time. DIR/sweep.csv and DIR/sweep.json are rewritten
-// atomically after each point; points already in DIR/sweep.json (same
-// resolved configuration) are skipped, so an interrupted sweep resumes.
-// Plots (gnuplot, PNG) are written next to the CSV.
+// is simulated in its own child process, forked from the sweep (SystemC
+// elaborates once per process; the built-in scene is made once, before the
+// fork), --jobs at a time.
+//
+// DIR/sweep.jsonl holds the records, append-only: a header line (the sweep's
+// definition) then one line per finished point (its values, status ok /
+// failed / crashed, resolved configuration and report). At the end,
+// DIR/sweep.csv (SPEC 12), the summary DIR/sweep.json (no configurations or
+// reports) and the plots (gnuplot, PNG) are written once. A rerun skips the
+// points recorded "ok" (matched by resolved configuration; infeasible designs
+// are simulated, so they are "ok") and runs the failed and crashed ones
+// again, so an interrupted sweep resumes. SIGINT/SIGTERM stop the children,
+// remove the temporary files, leave DIR as it was apart from complete records
+// and end the sweep with the same signal. --merge reads the shards' records
+// and writes nothing unless every folder and field checks out.
 #include <string>
 #include <utility>
 #include <vector>
@@ -26,7 +36,8 @@ struct SweepRequest {
     std::string platform;                 // empty = built-in Zedboard defaults
     std::vector<std::string> sets;        // fixed KEY=VALUE overrides
     std::vector<std::string> grid;        // "KEY=V1,V2,..." each
-    int frames = 0;                       // 0 = firmware.frames of the platform
+    int frames = 0;                       // with frames_set: firmware.frames for every point (1..100000)
+    bool frames_set = false;              // --frames given (else firmware.frames of the platform)
     int jobs = 0;                         // 0 = number of cores
     std::string shard;                    // "K/N" (1-based K), empty = all points
     std::vector<std::string> merge;       // shard folders to join instead of running

@@ -1,3 +1,6 @@
 # stereo-vp sweep: grid validation, parallel points, infeasible designs, shard + merge, resume
 add_test(NAME cli_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep.sh $<TARGET_FILE:stereo-vp>)
 set_tests_properties(cli_sweep PROPERTIES TIMEOUT 600)
+# hostile record files, merge validation, signals, crashed points retried, --frames range, write failures
+add_test(NAME cli_sweep_hardening COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hardening.sh $<TARGET_FILE:stereo-vp>)
+set_tests_properties(cli_sweep_hardening PROPERTIES TIMEOUT 600)
