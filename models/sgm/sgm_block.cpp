@@ -59,14 +59,29 @@ void SgmBlock::run() {
     if (provenance_) {
         provenance_->propagate(src_l, in_bytes, dst, out_bytes);
     }
-    const SgmConfig cfg = cfg_;
-    const int k = index_;
-    std::future<std::vector<uint8_t>> result = std::async(std::launch::async, [=] {
-        std::vector<uint8_t> o(size_t(out.size()) * w);
-        sgm_block(left, right, cfg, k, o.data());
-        return o;
-    });
+    // The function is a pure one of the section's input rows (the rows outside
+    // them stay zero): the same rows as the last run give the same output, which
+    // is kept (a static scene, a repeated frame) instead of computed again.
+    const uint8_t* now_l = left.ptr<uint8_t>(in.begin);
+    const uint8_t* now_r = right.ptr<uint8_t>(in.begin);
     std::vector<uint8_t> disparity;
+    std::future<std::vector<uint8_t>> result;
+    if (!last_out_.empty() && last_in_l_.size() == in_bytes && std::memcmp(last_in_l_.data(), now_l, in_bytes) == 0 &&
+        std::memcmp(last_in_r_.data(), now_r, in_bytes) == 0) {
+        disparity = last_out_;
+        ++reused_;
+    } else {
+        last_in_l_.assign(now_l, now_l + in_bytes);
+        last_in_r_.assign(now_r, now_r + in_bytes);
+        last_out_.clear();
+        const SgmConfig cfg = cfg_;
+        const int k = index_;
+        result = std::async(std::launch::async, [=] {
+            std::vector<uint8_t> o(size_t(out.size()) * w);
+            sgm_block(left, right, cfg, k, o.data());
+            return o;
+        });
+    }
 
     // Timing: the HLS row/column loop, one AXI transaction per row and port.
     qk_.reset();
@@ -91,7 +106,7 @@ void SgmBlock::run() {
         ++rows_;
         // an output row is complete once the census window below it is in
         while (next_out < out.end && (next_out + r <= y || y == in.end - 1)) {
-            if (disparity.empty()) disparity = result.get();
+            if (disparity.empty()) last_out_ = disparity = result.get();
             sc_time d = qk_.get_local_time();
             axi_transport(m_axi, name(), tlm::TLM_WRITE_COMMAND, dst + uint64_t(next_out - out.begin) * w,
                           disparity.data() + size_t(next_out - out.begin) * w, w, d, AxiPattern::posted, w, 1,

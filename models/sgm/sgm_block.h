@@ -38,6 +38,8 @@ class SgmBlock : public HlsIp {
     uint64_t rows_processed() const { return rows_; }
     const std::vector<sc_core::sc_time>& done_times() const { return done_times_; }
     uint64_t input_races() const { return races_; }
+    // Runs whose input rows were those of the run before: its output reused, not computed.
+    uint64_t outputs_reused() const { return reused_; }
     // Called in the block's thread when a run ends: (block, outD, run index).
     std::function<void(int, uint64_t, uint64_t)> on_done;
 
@@ -53,6 +55,9 @@ class SgmBlock : public HlsIp {
     uint64_t rows_ = 0, races_ = 0;
     std::vector<sc_core::sc_time> done_times_;
     cv::Mat snap_l_, snap_r_;  // the input frames as at ap_start (the section's rows)
+    // the last computed run: its input rows and output, reused while the input is the same
+    std::vector<uint8_t> last_in_l_, last_in_r_, last_out_;
+    uint64_t reused_ = 0;
 };
 
 }  // namespace svp

@@ -465,7 +465,6 @@ bool same_options(const SceneOptions& a, const SceneOptions& b) {
     return a.width == b.width && a.height == b.height && a.seed == b.seed && a.max_disparity == b.max_disparity &&
            a.min_disparity == b.min_disparity && a.noise == b.noise;
 }
-Scene copy_of(const Scene& s) { return {s.left.clone(), s.right.clone(), s.gt.clone(), s.occlusion.clone()}; }
 
 // A few of the most recent, most recent first (a sweep's grid has a handful of image sizes and D).
 constexpr size_t kShared = 4;
@@ -481,12 +480,12 @@ Scene make_scene_shared(const SceneOptions& opt) {
         for (auto it = shared_scenes.begin(); it != shared_scenes.end(); ++it)
             if (same_options(it->first, opt)) {
                 shared_scenes.splice(shared_scenes.begin(), shared_scenes, it);
-                return copy_of(it->second);
+                return it->second;  // shared, read-only (see scene.h)
             }
     }
     Scene s = make_scene(opt);
     std::lock_guard<std::mutex> lock(shared_mutex);
-    shared_scenes.emplace_front(opt, copy_of(s));
+    shared_scenes.emplace_front(opt, s);
     if (shared_scenes.size() > kShared) shared_scenes.pop_back();
     return s;
 }
@@ -497,7 +496,7 @@ RawScene make_raw_scene_shared(const Scene& scene, const std::string& calib_path
         for (auto it = shared_raw.begin(); it != shared_raw.end(); ++it)
             if (same_mat(it->first.left, scene.left) && same_mat(it->first.right, scene.right)) {
                 shared_raw.splice(shared_raw.begin(), shared_raw, it);
-                const RawScene raw{it->second.left_raw.clone(), it->second.right_raw.clone()};
+                const RawScene raw = it->second;  // shared, read-only
                 // the calibration file is the caller's: written every time (it is small)
                 write_raw_calibration(scene, calib_path);
                 return raw;
@@ -505,10 +504,10 @@ RawScene make_raw_scene_shared(const Scene& scene, const std::string& calib_path
     }
     RawScene raw = make_raw_scene(scene, calib_path);
     std::lock_guard<std::mutex> lock(shared_mutex);
-    Scene key;
+    Scene key;  // the scene's images as they are now (the caller's may change)
     key.left = scene.left.clone();
     key.right = scene.right.clone();
-    shared_raw.emplace_front(std::move(key), RawScene{raw.left_raw.clone(), raw.right_raw.clone()});
+    shared_raw.emplace_front(std::move(key), raw);
     if (shared_raw.size() > kShared) shared_raw.pop_back();
     return raw;
 }

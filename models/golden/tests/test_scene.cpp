@@ -276,19 +276,19 @@ TEST(Scene, GenerationIsFast) {
 }
 
 // The process-wide copies a sweep shares with its forked points: the same
-// images as made afresh, the caller's own copies, the calibration file written
-// on every call.
+// images as made afresh, shared (not copied) on a second call, the
+// calibration file written on every call.
 TEST(Scene, SharedCopiesAreTheSameAndIndependent) {
     svp::SceneOptions o = svp::builtin_scene_options(320, 240, 64);
     EXPECT_EQ(o.max_disparity, 40);  // min(D - 1, max(8, w / 8))
     EXPECT_EQ(svp::builtin_scene_options(640, 480, 64).max_disparity, 63);
     EXPECT_EQ(svp::builtin_scene_options(640, 480, 92).max_disparity, 80);
     const svp::Scene fresh = svp::make_scene(o);
-    svp::Scene a = svp::make_scene_shared(o);
+    const svp::Scene a = svp::make_scene_shared(o);
     EXPECT_TRUE(same(a.left, fresh.left) && same(a.right, fresh.right) && same(a.gt, fresh.gt) &&
                 same(a.occlusion, fresh.occlusion));
-    a.left.setTo(0);  // the caller's copy: the next one is untouched
     const svp::Scene b = svp::make_scene_shared(o);
+    EXPECT_EQ(b.left.data, a.left.data);  // shared, not made again
     EXPECT_TRUE(same(b.left, fresh.left));
     o.seed = 3;
     EXPECT_FALSE(same(svp::make_scene_shared(o).left, fresh.left));
@@ -296,9 +296,11 @@ TEST(Scene, SharedCopiesAreTheSameAndIndependent) {
     const std::string c1 = ::testing::TempDir() + "svp_shared_calib_1.yml", c2 = ::testing::TempDir() + "svp_shared_calib_2.yml";
     const svp::RawScene r0 = svp::make_raw_scene(fresh, c1);
     std::remove(c1.c_str());
-    svp::RawScene r1 = svp::make_raw_scene_shared(b, c1);
-    r1.left_raw.setTo(0);
-    const svp::RawScene r2 = svp::make_raw_scene_shared(b, c2);  // from the shared copy
+    const svp::RawScene r1 = svp::make_raw_scene_shared(b, c1);
+    EXPECT_TRUE(same(r1.left_raw, r0.left_raw) && same(r1.right_raw, r0.right_raw));
+    const svp::Scene b2 = {b.left.clone(), b.right.clone(), b.gt, b.occlusion};  // equal images, elsewhere
+    const svp::RawScene r2 = svp::make_raw_scene_shared(b2, c2);  // found by the images' contents
+    EXPECT_EQ(r2.left_raw.data, r1.left_raw.data);
     EXPECT_TRUE(same(r2.left_raw, r0.left_raw) && same(r2.right_raw, r0.right_raw));
     for (const std::string& c : {c1, c2}) {
         cv::FileStorage fs(c, cv::FileStorage::READ);

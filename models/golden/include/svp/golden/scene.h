@@ -68,8 +68,9 @@ SceneOptions builtin_scene_options(int width, int height, int disparities);
 
 // make_scene / make_raw_scene remembered for the life of the process (the
 // last few, compared by options / by the scene's images): a sweep makes the
-// built-in inputs once in its parent and every forked point reuses them.
-// Return their own copies; make_raw_scene_shared writes calib_path each time.
+// built-in inputs once in its parent and every forked point reuses them
+// without copying. The images returned are shared and read-only (clone one
+// to change it); make_raw_scene_shared writes calib_path each time.
 Scene make_scene_shared(const SceneOptions& opt);
 RawScene make_raw_scene_shared(const Scene& scene, const std::string& calib_path);
 
