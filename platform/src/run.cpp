@@ -230,9 +230,10 @@ nlohmann::json run_platform(const RunRequest& req) {
     }
     const Resources res = estimate_resources(cfg);
 
-    // What the remap hardware sees: the maps decoded back from their DDR words.
+    // What the remap hardware sees: the maps decoded back from their DDR words
+    // (only written with the images: a sweep's points skip it).
     FixedMap seen_left, seen_right;
-    if (in.have_maps && cfg.text("camera.mode") == "raw") {
+    if (stage.active() && req.write_images && in.have_maps && cfg.text("camera.mode") == "raw") {
         const auto wl = map_to_ddr(in.left_map), wr = map_to_ddr(in.right_map);
         seen_left = map_from_ddr(wl.data(), w, h);
         seen_right = map_from_ddr(wr.data(), w, h);
