@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
+#include <sys/mman.h>
 #include "svp/vp/timeline.h"
 
 namespace svp {
@@ -16,9 +17,14 @@ using sc_core::SC_NS;
 Ddr::Ddr(sc_core::sc_module_name name, const DdrTiming& timing, const std::vector<std::string>& port_names,
          uint64_t base)
     : sc_module(name), timing_(timing), base_(base), stats_(port_names.size()), names_(port_names) {
-    // calloc: the kernel hands out zero pages lazily, so 512 MiB costs only what is touched.
-    mem_ = static_cast<uint8_t*>(std::calloc(kSize, 1));
-    if (!mem_) SC_REPORT_FATAL("svp/ddr", "cannot allocate 512 MiB of DDR storage");
+    // Anonymous memory: the kernel hands out zero pages lazily, so 512 MiB costs
+    // only what is touched; in 2 MiB pages where the kernel has them (madvise
+    // mode), so the few MiB a run touches take a handful of page faults, not
+    // thousands (each process of a sweep starts with a fresh DDR).
+    void* m = ::mmap(nullptr, kSize, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+    if (m == MAP_FAILED) SC_REPORT_FATAL("svp/ddr", "cannot allocate 512 MiB of DDR storage");
+    ::madvise(m, kSize, MADV_HUGEPAGE);  // a hint: without it, 4 KiB pages
+    mem_ = static_cast<uint8_t*>(m);
     for (size_t i = 0; i < port_names.size(); ++i) {
         auto s = std::make_unique<tlm_utils::simple_target_socket_tagged<Ddr>>(port_names[i].c_str());
         s->register_b_transport(this, &Ddr::b_transport, int(i));
@@ -28,7 +34,7 @@ Ddr::Ddr(sc_core::sc_module_name name, const DdrTiming& timing, const std::vecto
     }
 }
 
-Ddr::~Ddr() { std::free(mem_); }
+Ddr::~Ddr() { ::munmap(mem_, kSize); }
 
 bool Ddr::decode(tlm::tlm_generic_payload& gp, uint64_t& offset) const {
     const uint64_t a = gp.get_address(), len = gp.get_data_length();

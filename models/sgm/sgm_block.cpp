@@ -1,5 +1,6 @@
 #include "sgm/sgm_block.h"
 
+#include <cstdlib>
 #include <cstring>
 #include <opencv2/core.hpp>
 #include "svp/golden/sgm.h"
@@ -33,10 +34,15 @@ void SgmBlock::run() {
     // compute it on a worker thread while the timing below runs. The snapshot
     // frames are allocated (zero) once: every run rewrites the same rows, and
     // the previous run's worker has finished when run() returned (joined at
-    // the first output row, or by the future's destructor).
+    // the first output row, or by the future's destructor). calloc: the rows
+    // outside the section stay untouched zero pages.
     if (snap_l_.empty()) {
-        snap_l_ = cv::Mat(h, w, CV_8UC1, cv::Scalar(0));
-        snap_r_ = cv::Mat(h, w, CV_8UC1, cv::Scalar(0));
+        for (auto* b : {&snap_mem_l_, &snap_mem_r_}) {
+            b->reset(static_cast<uint8_t*>(std::calloc(size_t(h) * w, 1)));
+            if (!*b) SC_REPORT_FATAL("svp/sgm", "cannot allocate the input snapshot");
+        }
+        snap_l_ = cv::Mat(h, w, CV_8UC1, snap_mem_l_.get());
+        snap_r_ = cv::Mat(h, w, CV_8UC1, snap_mem_r_.get());
     }
     cv::Mat left = snap_l_, right = snap_r_;
     auto dbg_read = [&](uint64_t addr, uint8_t* p, uint64_t len) {

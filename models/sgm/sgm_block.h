@@ -8,6 +8,8 @@
 // outside the SystemC kernel so the blocks compute in parallel.
 // Timing (sgm_timing.h): the HLS loop nest of the paper, row by row.
 #include <cstdint>
+#include <cstdlib>
+#include <memory>
 #include <functional>
 #include <future>
 #include <string>
@@ -54,7 +56,11 @@ class SgmBlock : public HlsIp {
     tlm_utils::tlm_quantumkeeper qk_;
     uint64_t rows_ = 0, races_ = 0;
     std::vector<sc_core::sc_time> done_times_;
-    cv::Mat snap_l_, snap_r_;  // the input frames as at ap_start (the section's rows)
+    struct Free {
+        void operator()(uint8_t* p) const { std::free(p); }
+    };
+    std::unique_ptr<uint8_t[], Free> snap_mem_l_, snap_mem_r_;
+    cv::Mat snap_l_, snap_r_;  // the input frames as at ap_start (the section's rows), on snap_mem_*
     // the last computed run: its input rows and output, reused while the input is the same
     std::vector<uint8_t> last_in_l_, last_in_r_, last_out_;
     uint64_t reused_ = 0;

@@ -199,7 +199,7 @@ nlohmann::json run_platform(const RunRequest& req) {
                                                      : (fs::temp_directory_path() / ("svp_calib_" + std::to_string(getpid()) + ".yml")).string();
             RawScene raw = make_raw_scene_shared(scene, calib);
             in.source = make_memory_source({{raw.left_raw, raw.right_raw}}, "built-in scene (raw, distorted)");
-            const StereoMaps maps = maps_from_calibration(calib);
+            const StereoMaps maps = maps_from_calibration_shared(calib);
             in.left_map = maps.left;
             in.right_map = maps.right;
             in.have_maps = true;

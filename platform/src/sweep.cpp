@@ -1259,9 +1259,12 @@ fs::path prepare_out(const std::string& out) {
     return p;
 }
 
-// The built-in scene of every distinct image size, D and camera mode among the
-// points, made once here: the forked points find them (make_scene_shared).
+// The built-in scene (and its rectification maps) of every distinct image
+// size, D and camera mode among the points, made once here: the forked points
+// find them (make_scene_shared and the others).
 void warm_builtin_inputs(const std::vector<Point>& points, const std::vector<size_t>& todo) {
+    // without OpenCV's thread pool: the forked points could not use one started here
+    cv::setNumThreads(0);
     std::vector<std::string> done;
     for (size_t i : todo) {
         const json& c = points[i].config;
@@ -1279,6 +1282,7 @@ void warm_builtin_inputs(const std::vector<Point>& points, const std::vector<siz
                 const std::string path = "/proc/self/fd/" + std::to_string(fd);
                 try {
                     make_raw_scene_shared(s, path);
+                    maps_from_calibration_shared(path);
                 } catch (...) {
                 }
                 ::close(fd);

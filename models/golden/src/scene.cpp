@@ -15,6 +15,7 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 #include "svp/golden/error.h"
+#include "svp/golden/remap.h"
 
 namespace svp {
 namespace {
@@ -471,6 +472,7 @@ constexpr size_t kShared = 4;
 std::mutex shared_mutex;
 std::list<std::pair<SceneOptions, Scene>> shared_scenes;
 std::list<std::pair<Scene, RawScene>> shared_raw;  // keyed by the scene's left and right images
+std::list<std::pair<std::string, StereoMaps>> shared_maps;  // keyed by the calibration file's bytes
 
 }  // namespace
 
@@ -510,6 +512,32 @@ RawScene make_raw_scene_shared(const Scene& scene, const std::string& calib_path
     shared_raw.emplace_front(std::move(key), raw);
     if (shared_raw.size() > kShared) shared_raw.pop_back();
     return raw;
+}
+
+StereoMaps maps_from_calibration_shared(const std::string& calib_path) {
+    std::string bytes;
+    {
+        std::ifstream f(calib_path, std::ios::binary);
+        char b[4096];
+        while (f && bytes.size() <= (1u << 20)) {
+            f.read(b, sizeof b);
+            bytes.append(b, size_t(f.gcount()));
+        }
+    }
+    if (bytes.empty() || bytes.size() > (1u << 20)) return maps_from_calibration(calib_path);  // (its own errors)
+    {
+        std::lock_guard<std::mutex> lock(shared_mutex);
+        for (auto it = shared_maps.begin(); it != shared_maps.end(); ++it)
+            if (it->first == bytes) {
+                shared_maps.splice(shared_maps.begin(), shared_maps, it);
+                return it->second;  // shared, read-only
+            }
+    }
+    StereoMaps m = maps_from_calibration(calib_path);
+    std::lock_guard<std::mutex> lock(shared_mutex);
+    shared_maps.emplace_front(std::move(bytes), m);
+    if (shared_maps.size() > kShared) shared_maps.pop_back();
+    return m;
 }
 
 }  // namespace svp

@@ -310,3 +310,21 @@ TEST(Scene, SharedCopiesAreTheSameAndIndependent) {
     }
     EXPECT_THROW(svp::make_raw_scene_shared(b, "/nonexistent-dir/x.yml"), svp::Error);  // still checked on a hit
 }
+
+TEST(Scene, SharedMapsAreThoseOfTheCalibrationFile) {
+    const svp::Scene s = svp::make_scene(svp::builtin_scene_options(320, 240, 64));
+    const std::string c1 = ::testing::TempDir() + "svp_maps_calib_1.yml", c2 = ::testing::TempDir() + "svp_maps_calib_2.yml";
+    (void)svp::make_raw_scene(s, c1);
+    (void)svp::make_raw_scene(s, c2);  // the same bytes under another name
+    const svp::StereoMaps a = svp::maps_from_calibration(c1);
+    const svp::StereoMaps b = svp::maps_from_calibration_shared(c1);
+    const svp::StereoMaps c = svp::maps_from_calibration_shared(c2);
+    for (const auto& [x, y] : {std::pair{a.left, b.left}, {a.right, b.right}, {a.left, c.left}}) {
+        EXPECT_TRUE(same(x.map1, y.map1));
+        EXPECT_TRUE(same(x.map2, y.map2));
+    }
+    EXPECT_EQ(b.left.map1.data, c.left.map1.data);  // found by the file's bytes
+    std::remove(c1.c_str());
+    std::remove(c2.c_str());
+    EXPECT_THROW(svp::maps_from_calibration_shared(c1), svp::Error);  // a missing file still errs as before
+}

@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <string>
 #include <opencv2/core.hpp>
+#include "svp/golden/remap.h"
 
 namespace svp {
 
@@ -73,5 +74,8 @@ SceneOptions builtin_scene_options(int width, int height, int disparities);
 // to change it); make_raw_scene_shared writes calib_path each time.
 Scene make_scene_shared(const SceneOptions& opt);
 RawScene make_raw_scene_shared(const Scene& scene, const std::string& calib_path);
+// maps_from_calibration (remap.h) likewise, remembered by the file's bytes
+// (the built-in scene's calibration is the same file in every point).
+StereoMaps maps_from_calibration_shared(const std::string& calib_path);
 
 }  // namespace svp
