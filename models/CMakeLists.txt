@@ -7,7 +7,18 @@ add_library(svp_models STATIC
   camera/camera.cpp camera/frame_source.cpp intc/gic.cpp cpu/arm_cpu.cpp
   common/src/timeline.cpp)
 target_include_directories(svp_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} common/include)
-target_link_libraries(svp_models PUBLIC svp_golden svp_firmware PkgConfig::SYSTEMC)
+target_link_libraries(svp_models PUBLIC svp_golden svp_firmware PkgConfig::SYSTEMC ${CMAKE_DL_LIBS})
+
+# The video input (cv::VideoCapture) in a module of its own, loaded when
+# `run --video` needs it: OpenCV's videoio and its ~100 libraries would
+# otherwise be relocated at every process start (camera/video_module.h).
+# (opencv_videoio: an imported target of the top-level find_package(OpenCV))
+add_library(svp_video MODULE camera/video_module.cpp)
+target_include_directories(svp_video PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(svp_video PRIVATE opencv_core opencv_videoio)
+set_target_properties(svp_video PROPERTIES PREFIX "lib" OUTPUT_NAME svp_video LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+add_dependencies(svp_models svp_video)
+target_compile_definitions(svp_models PRIVATE SVP_VIDEO_MODULE="$<TARGET_FILE:svp_video>")
 
 # Every executable that links the models gets the (unused) sc_main stub.
 add_library(svp_sc_main INTERFACE)
@@ -16,7 +27,8 @@ target_link_libraries(svp_models PUBLIC svp_sc_main)
 
 # Unit tests of the models, each next to its block (one testbench per forked child).
 add_executable(model_tests hls_ctrl/test_hls_ctrl.cpp common/test_link.cpp interconnect/test_interconnect.cpp
-  ddr/test_ddr.cpp)
+  ddr/test_ddr.cpp camera/test_frame_source.cpp)
 target_include_directories(model_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(model_tests PRIVATE svp_models GTest::gtest_main)
+# (videoio only to write the test's video)
+target_link_libraries(model_tests PRIVATE svp_models GTest::gtest_main opencv_videoio)
 gtest_discover_tests(model_tests DISCOVERY_TIMEOUT 60)

@@ -2,8 +2,11 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <mutex>
+#include <dlfcn.h>
+#include <unistd.h>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
+#include "camera/video_module.h"
 #include "svp/golden/error.h"
 #include "svp/golden/image_io.h"
 
@@ -34,18 +37,44 @@ void check_pair(const cv::Mat& l, const cv::Mat& r, const std::string& ln, const
                     " is " + std::to_string(r.cols) + "x" + std::to_string(r.rows));
 }
 
+// libsvp_video.so (video_module.h): where the build put it, else next to the executable.
+OpenVideoFn video_module(const std::string& video) {
+    static std::once_flag once;
+    static OpenVideoFn fn = nullptr;
+    static std::string why;
+    std::call_once(once, [] {
+        std::vector<std::string> tries = {SVP_VIDEO_MODULE};
+        char exe[4096];
+        const ssize_t n = ::readlink("/proc/self/exe", exe, sizeof exe - 1);
+        if (n > 0) tries.push_back((std::filesystem::path(std::string(exe, size_t(n))).parent_path() / "libsvp_video.so").string());
+        for (const std::string& t : tries) {
+            if (void* h = ::dlopen(t.c_str(), RTLD_NOW | RTLD_LOCAL)) {
+                fn = reinterpret_cast<OpenVideoFn>(::dlsym(h, kOpenVideoSymbol));
+                if (fn) return;
+            }
+            if (why.empty()) {
+                const char* e = ::dlerror();
+                why = e ? e : t + ": no " + kOpenVideoSymbol;
+            }
+        }
+    });
+    if (!fn) throw Error(video + ": cannot load the video input module: " + why);
+    return fn;
+}
+
 class VideoSource : public FrameSource {
   public:
     explicit VideoSource(const std::string& path) : path_(path) {
         if (!std::filesystem::is_regular_file(path)) throw Error(path + ": no such file");
-        if (!cap_.open(path)) throw Error(path + ": not a readable video");
+        cap_.reset(video_module(path)(path.c_str()));
+        if (!cap_) throw Error(path + ": not a readable video");
         cv::Mat f;
-        if (!cap_.read(f) || f.cols < 2) throw Error(path + ": video has no frames");
+        if (!cap_->read(f) || f.cols < 2) throw Error(path + ": video has no frames");
         push(f);
     }
     std::pair<cv::Mat, cv::Mat> frame(int i) override {
         cv::Mat f;
-        while (int(frames_.size()) <= i && cap_.read(f)) push(f);
+        while (int(frames_.size()) <= i && cap_->read(f)) push(f);
         return frames_[std::min<size_t>(i, frames_.size() - 1)];
     }
     cv::Size size() const override { return frames_[0].first.size(); }
@@ -60,7 +89,7 @@ class VideoSource : public FrameSource {
         frames_.push_back({g(cv::Rect(0, 0, w, g.rows)).clone(), g(cv::Rect(w, 0, w, g.rows)).clone()});
     }
     std::string path_;
-    cv::VideoCapture cap_;
+    std::unique_ptr<VideoReader> cap_;
     std::vector<std::pair<cv::Mat, cv::Mat>> frames_;
 };
 

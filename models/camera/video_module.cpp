@@ -1,0 +1,37 @@
+// libsvp_video.so: cv::VideoCapture behind the VideoReader interface (see video_module.h).
+#include "camera/video_module.h"
+
+#include <opencv2/videoio.hpp>
+
+namespace {
+
+class CaptureReader : public svp::VideoReader {
+  public:
+    bool open(const char* path) { return cap_.open(path); }
+    bool read(cv::Mat& frame) override {
+        try {
+            return cap_.read(frame);
+        } catch (const cv::Exception&) {
+            return false;
+        }
+    }
+
+  private:
+    cv::VideoCapture cap_;
+};
+
+}  // namespace
+
+extern "C" __attribute__((visibility("default"))) svp::VideoReader* svp_open_video(const char* path) {
+    auto* r = new CaptureReader;
+    bool ok = false;
+    try {
+        ok = r->open(path);
+    } catch (const cv::Exception&) {
+    }
+    if (!ok) {
+        delete r;
+        return nullptr;
+    }
+    return r;
+}
