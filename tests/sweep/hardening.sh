@@ -72,51 +72,58 @@ refuse "merge of $REC nested 2e5 deep" "$REC" "$T/deep_new" "$VP" sweep --merge 
 [ -e "$T/deep_merged" ] && fail "failed merge created --out"
 
 # --- 3. merge validates every field; a refused merge writes nothing
-# mutate NAME PYTHON-EXPR-ON-RECORD: a copy of shard 2 whose first point record is changed
-mutate() {
-    local name=$1 code=$2
-    rm -rf "$T/$name" && cp -r "$T/s2" "$T/$name"
-    python3 - "$T/$name/$REC" "$code" <<'EOF'
-import json, sys
-path, code = sys.argv[1], sys.argv[2]
-lines = open(path).read().splitlines()
-hdr = json.loads(lines[0])
-r = json.loads(lines[1])
-before = list(lines)
-exec(code)
-if lines == before:  # the code changed the record, not the lines
-    lines[1] = json.dumps(r)
-open(path, "w").write("\n".join(lines) + "\n")
+# Copies of shard 2 whose first point record (or header line) is changed, all
+# made by one python run: NAME<TAB>CODE per line (CODE sees r, hdr, lines).
+make_mutants() {
+    python3 - "$T" "$T/s2" "$REC" <<'EOF'
+import json, os, shutil, sys
+root, src, rec = sys.argv[1], sys.argv[2], sys.argv[3]
+specs = {
+    "idx_huge": 'r["index"] = 1e20',
+    "idx_range": 'r["index"] = 4',
+    "idx_neg": 'r["index"] = -1',
+    "pt_value": 'r["point"]["sgm.blocks"] = "7"',
+    "pt_key": 'r["point"]["sgm.nosuch"] = "1"',
+    "val_type": 'r["values"]["fps"] = "fast"',
+    "feas_type": 'r["feasible"] = "yes"',
+    "cap_type": 'r["bram36_capacity"] = "lots"',
+    "cfg_key": 'r["config"]["no.such"] = "1"',
+    "grid_empty": 'hdr["sweep"]["grid"] = []; lines[0] = json.dumps(hdr)',
+    "grid_values": 'hdr["sweep"]["grid"][0]["values"] = []; lines[0] = json.dumps(hdr)',
+    "grid_key": 'hdr["sweep"]["grid"][0]["key"] = "sgm.nosuch"; lines[0] = json.dumps(hdr)',
+    "points": 'hdr["sweep"]["points"] = 1e20; lines[0] = json.dumps(hdr)',
+    "notjson": 'lines[1] = "{not json"',
+}
+for name, code in specs.items():
+    d = os.path.join(root, name)
+    shutil.rmtree(d, ignore_errors=True)
+    shutil.copytree(src, d)
+    path = os.path.join(d, rec)
+    lines = open(path).read().splitlines()
+    hdr = json.loads(lines[0])
+    r = json.loads(lines[1])
+    before = list(lines)
+    exec(code)
+    if lines == before:  # the code changed the record, not the lines
+        lines[1] = json.dumps(r)
+    open(path, "w").write("\n".join(lines) + "\n")
 EOF
 }
-mutate idx_huge 'r["index"] = 1e20'
+make_mutants
 refuse "merge with index 1e20" "index" "$T/s1" "$VP" sweep --merge "$T/s1" "$T/idx_huge" --out "$T/m"
-mutate idx_range 'r["index"] = 4'
 refuse "merge with index out of range" "index" "$T/s1" "$VP" sweep --merge "$T/s1" "$T/idx_range" --out "$T/m"
-mutate idx_neg 'r["index"] = -1'
 refuse "merge with a negative index" "index" "$T/s1" "$VP" sweep --merge "$T/s1" "$T/idx_neg" --out "$T/m"
-mutate pt_value 'r["point"]["sgm.blocks"] = "7"'
 refuse "merge with a point value not of its index" "sgm.blocks" "$T/s1" "$VP" sweep --merge "$T/s1" "$T/pt_value" --out "$T/m"
-mutate pt_key 'r["point"]["sgm.nosuch"] = "1"'
 refuse "merge with an unknown key in a point" "sgm.nosuch" "$T/s1" "$VP" sweep --merge "$T/s1" "$T/pt_key" --out "$T/m"
-mutate val_type 'r["values"]["fps"] = "fast"'
 refuse "merge with a text fps" "fps" "$T/s1" "$VP" sweep --merge "$T/s1" "$T/val_type" --out "$T/m"
-mutate feas_type 'r["feasible"] = "yes"'
 refuse "merge with feasible not true/false" "feasible" "$T/s1" "$VP" sweep --merge "$T/s1" "$T/feas_type" --out "$T/m"
-mutate cap_type 'r["bram36_capacity"] = "lots"'
 refuse "merge with a text BRAM capacity" "bram36_capacity" "$T/s1" "$VP" sweep --merge "$T/s1" "$T/cap_type" --out "$T/m"
-mutate cfg_key 'r["config"]["no.such"] = "1"'
 refuse "merge with an unknown config key" "no.such" "$T/s1" "$VP" sweep --merge "$T/s1" "$T/cfg_key" --out "$T/m"
 # the sweep definition in the header line
-mutate grid_empty 'hdr["sweep"]["grid"] = []; lines[0] = json.dumps(hdr)'
 refuse "merge with an empty grid" "grid" "$T/s1" "$VP" sweep --merge "$T/grid_empty" --out "$T/m"
-mutate grid_values 'hdr["sweep"]["grid"][0]["values"] = []; lines[0] = json.dumps(hdr)'
 refuse "merge with a grid key without values" "grid" "$T/s1" "$VP" sweep --merge "$T/grid_values" --out "$T/m"
-mutate grid_key 'hdr["sweep"]["grid"][0]["key"] = "sgm.nosuch"; lines[0] = json.dumps(hdr)'
 refuse "merge with an unknown grid key" "sgm.nosuch" "$T/s1" "$VP" sweep --merge "$T/grid_key" --out "$T/m"
-mutate points 'hdr["sweep"]["points"] = 1e20; lines[0] = json.dumps(hdr)'
 refuse "merge with points 1e20" "points" "$T/s1" "$VP" sweep --merge "$T/points" --out "$T/m"
-mutate notjson 'lines[1] = "{not json"'
 refuse "merge with a line that is not JSON" "$REC" "$T/s1" "$VP" sweep --merge "$T/s1" "$T/notjson" --out "$T/m"
 [ -e "$T/m" ] && fail "a refused merge created --out"
 # a legacy sweep.json (before sweep.jsonl) whose row would break the plots after the CSV (was: CSV written, exit 1)
