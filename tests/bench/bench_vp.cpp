@@ -3,11 +3,19 @@
 // and reports simulated frames per wall-clock second. SystemC elaborates
 // once per process, so each iteration simulates in a forked child; the
 // child's own wall time for the simulation alone is reported as well.
+// The built-in scene is static, so the SGM blocks compute its first frame
+// and reuse the output after (sgm_block.h); BM_Run5BlocksChangingFrames feeds
+// two alternating scenes (raw frames + calibration, the same board) so every
+// frame is computed: the difference is the golden kernel's share.
 #include <benchmark/benchmark.h>
 #include <chrono>
+#include <cstdio>
+#include <filesystem>
 #include <queue>
 #include <random>
+#include <unistd.h>
 #include "../vp/child.h"
+#include "svp/golden/image_io.h"
 #include "svp/vp/link.h"
 #include "tests/plain_link.h"
 #include "svp/golden/remap.h"
@@ -31,7 +39,54 @@ static void BM_Run5Blocks(benchmark::State& state) {
     state.counters["frames_per_wall_s"] = benchmark::Counter(double(frames) * state.iterations(), benchmark::Counter::kIsRate);
     state.counters["sim_only_frames_per_wall_s"] = sim_frames / sim_wall;
 }
-BENCHMARK(BM_Run5Blocks)->Arg(10)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_Run5Blocks)->Arg(10)->Arg(20)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+// Two built-in scenes (seeds 1 and 2) as raw frames alternating in an image
+// sequence, with the calibration that rectifies them: the default board, but
+// no frame repeats the one before.
+static void BM_Run5BlocksChangingFrames(benchmark::State& state) {
+    const int frames = int(state.range(0));
+    char tmpl[] = "/tmp/svp_bench_seq_XXXXXX";
+    if (!mkdtemp(tmpl)) {
+        state.SkipWithError("mkdtemp failed");
+        return;
+    }
+    const std::filesystem::path dir = tmpl;
+    std::string calib;
+    for (int k = 0; k < 2; ++k) {
+        svp::SceneOptions o = svp::builtin_scene_options(640, 480, 92);
+        o.seed = uint32_t(k + 1);
+        const svp::Scene sc = svp::make_scene(o);
+        calib = (dir / "calib.yml").string();
+        const svp::RawScene raw = svp::make_raw_scene(sc, calib);  // (the same camera for both)
+        for (int i = k; i < frames; i += 2) {
+            char l[32], r[32];
+            std::snprintf(l, sizeof l, "left_%04d.png", i);
+            std::snprintf(r, sizeof r, "right_%04d.png", i);
+            svp::write_image((dir / l).string(), raw.left_raw);
+            svp::write_image((dir / r).string(), raw.right_raw);
+        }
+    }
+    double sim_wall = 0, sim_frames = 0;
+    for (auto _ : state) {
+        svp::RunRequest req;
+        req.frames = frames;
+        req.left = (dir / "left_%04d.png").string();
+        req.right = (dir / "right_%04d.png").string();
+        req.calib = calib;
+        const nlohmann::json r = svp::test::run_child(req);
+        if (!r["ok"].get<bool>()) {
+            state.SkipWithError(r["error"].get<std::string>().c_str());
+            break;
+        }
+        sim_wall += r["report"]["sim"]["wall_s"].get<double>();
+        sim_frames += r["report"]["frames"].get<double>();
+    }
+    std::filesystem::remove_all(dir);
+    state.counters["frames_per_wall_s"] = benchmark::Counter(double(frames) * state.iterations(), benchmark::Counter::kIsRate);
+    if (sim_wall > 0) state.counters["sim_only_frames_per_wall_s"] = sim_frames / sim_wall;
+}
+BENCHMARK(BM_Run5BlocksChangingFrames)->Arg(20)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
 static void BM_GoldenFrame(benchmark::State& state) {
     const svp::Scene s = svp::make_scene();
