@@ -59,7 +59,7 @@ struct Point {
     size_t index = 0;
     std::vector<std::string> values;  // one per axis
     std::vector<std::string> sets;    // base --set then the grid values
-    json config;                      // the resolved platform: identity of the point
+    std::string config;               // the resolved platform (JSON text): identity of the point
     Resources res;
     std::string label;                // "sgm.blocks=3 pl.clock_mhz=150"
 };
@@ -148,8 +148,8 @@ std::vector<Point> expand(const SweepRequest& req, const std::vector<Axis>& axes
             c.set(axes[k].key, p.values[k], "--grid");
         }
         p.label = label_of(axes, p.values);
-        p.config = config_json(c);
-        if (!seen.insert(p.config.dump()).second) throw Error("--grid: point " + p.label + " repeats an earlier point");
+        p.config = config_json(c).dump();  // (as text: a few kB a point, not a tree of strings)
+        if (!seen.insert(p.config).second) throw Error("--grid: point " + p.label + " repeats an earlier point");
         try {
             p.res = estimate_resources(c);
         } catch (const Error& e) {
@@ -238,7 +238,7 @@ json make_row(const Point& p, const std::vector<Axis>& axes, const json* report,
                 {"device", res.device.name},
                 {"bram36_capacity", res.device.bram36},
                 {"wall_s", wall_s},
-                {"config", p.config}};
+                {"config", json::parse(p.config)}};
     if (report) {
         json r = *report;
         r.erase("config");  // it is the row's config
@@ -1267,7 +1267,7 @@ void warm_builtin_inputs(const std::vector<Point>& points, const std::vector<siz
     cv::setNumThreads(0);
     std::vector<std::string> done;
     for (size_t i : todo) {
-        const json& c = points[i].config;
+        const json c = json::parse(points[i].config);
         auto get = [&](const char* k) { return c.contains(k) ? c.at(k).get<std::string>() : std::string(); };
         const std::string key = get("image.width") + "x" + get("image.height") + " D" + get("sgm.disparities") + " " + get("camera.mode");
         if (std::find(done.begin(), done.end(), key) != done.end()) continue;
@@ -1369,7 +1369,7 @@ void run_points(const SweepRequest& req) {
 
     // resume: records of a previous run of this sweep, matched by resolved configuration
     std::map<std::string, size_t> by_config;
-    for (const Point& p : points) by_config[p.config.dump()] = p.index;
+    for (const Point& p : points) by_config[p.config] = p.index;
     RecordFile old;
     const bool have_old = fs::is_directory(out) && read_records(out, old, false);
     std::map<size_t, json> done;       // lean rows of the points with a result
@@ -1542,7 +1542,7 @@ void run_points(const SweepRequest& req) {
     const double wall = std::chrono::duration<double>(Clock::now() - t_start).count();
     std::vector<json> rows;
     for (auto& [i, r] : done) rows.push_back(r);
-    const json first_config = rows.empty() ? json::object() : points[rows.front().at("index").get<size_t>()].config;
+    const json first_config = rows.empty() ? json::object() : json::parse(points[rows.front().at("index").get<size_t>()].config);
     write_outputs(out, def, shard, axes, rows, first_config, sig, left);
     std::fprintf(stderr, "sweep: %zu point(s) in %.1f s (%zu run, %zu skipped); results in %s\n", mine, wall, todo.size(),
                  skipped, (out / "sweep.csv").string().c_str());
