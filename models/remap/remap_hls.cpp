@@ -1,5 +1,6 @@
 #include "remap/remap_hls.h"
 
+#include <cstring>
 #include <opencv2/core.hpp>
 #include "svp/golden/remap.h"
 #include "svp/vp/axi.h"
@@ -35,6 +36,15 @@ void RemapHls::run() {
         }
     }
     if (provenance_) provenance_->propagate(pin, frame, pout, frame);
+    // An output row is a pure function of the raw frame and the row's map
+    // words: rows whose raw frame and words are those of a row computed
+    // before (a static scene, a repeated frame, the same maps) reuse it.
+    if (last_raw_.size() != frame || std::memcmp(last_raw_.data(), raw.data, frame) != 0) {
+        last_raw_.assign(raw.data, raw.data + frame);
+        last_words_.assign(size_t(w) * h, 0);
+        last_out_.assign(size_t(w) * h, 0);
+        row_known_.assign(size_t(h), false);
+    }
 
     qk_.reset();
     std::vector<uint32_t> words(w);
@@ -51,8 +61,17 @@ void RemapHls::run() {
         axi_transport(m_axi, name(), tlm::TLM_READ_COMMAND, pin + uint64_t(std::min(y, h - 2)) * w, scratch.data(),
                       uint32_t(2 * w), reads, AxiPattern::random, 2 * w, 2, loop);
         const sc_time compute = qk_.get_local_time() + loop;
-        const FixedMap m = map_from_ddr(words.data(), w, 1);
-        remap_rows(raw, m, 0, 1, out.data());  // this row of the map = output row y
+        uint32_t* known_words = last_words_.data() + size_t(y) * w;
+        uint8_t* known_out = last_out_.data() + size_t(y) * w;
+        if (row_known_[size_t(y)] && std::memcmp(known_words, words.data(), size_t(w) * 4) == 0) {
+            std::memcpy(out.data(), known_out, size_t(w));
+        } else {
+            const FixedMap m = map_from_ddr(words.data(), w, 1);
+            remap_rows(raw, m, 0, 1, out.data());  // this row of the map = output row y
+            std::memcpy(known_words, words.data(), size_t(w) * 4);
+            std::memcpy(known_out, out.data(), size_t(w));
+            row_known_[size_t(y)] = true;
+        }
         sc_time wr = std::max(reads, compute);
         axi_transport(m_axi, name(), tlm::TLM_WRITE_COMMAND, pout + uint64_t(y) * w, out.data(), uint32_t(w), wr);
         qk_.set(wr);

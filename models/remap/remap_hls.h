@@ -53,6 +53,10 @@ class RemapHls : public HlsIp {
     Provenance* provenance_;
     tlm_utils::tlm_quantumkeeper qk_;
     uint64_t rows_ = 0;
+    // the raw frame of the last run, and per output row the map words and output computed from it
+    std::vector<uint8_t> last_raw_, last_out_;
+    std::vector<uint32_t> last_words_;
+    std::vector<bool> row_known_;
 };
 
 }  // namespace svp
