@@ -15,6 +15,7 @@
 #include <sstream>
 #include <thread>
 #include <fcntl.h>
+#include <malloc.h>
 #include <spawn.h>
 #include <sys/mman.h>
 #include <sys/prctl.h>
@@ -1183,6 +1184,7 @@ class RecordAppender {
 // run's output into a memfd, the report (or the error) into another.
 [[noreturn]] void child_main(const SweepRequest& req, const Point& p, const Child& c, const Signals& sig, pid_t parent) {
     sig.restore_in_child();
+    ::mallopt(M_MXFAST, 64 * sizeof(size_t) / 4);  // glibc's default again
     ::prctl(PR_SET_PDEATHSIG, SIGKILL);
     if (::getppid() != parent) _exit(1);  // the sweep died before the line above
     ::dup2(c.log_fd, 1);
@@ -1415,6 +1417,10 @@ void run_points(const SweepRequest& req) {
     }
     const int jobs = req.jobs > 0 ? req.jobs : std::max(1, int(std::thread::hardware_concurrency()));
 
+    // The parent's own allocations run between forks: glibc's fastbin
+    // consolidation would then write all over heap pages the children still
+    // share (a copy-on-write fault per page); without fastbins it does not.
+    ::mallopt(M_MXFAST, 0);
     Signals sig;  // from here on a stop request is honoured
     Leftovers left;
     const bool created = !fs::exists(out);
