@@ -3,8 +3,11 @@
 #include <cctype>
 #include <cstdio>
 #include <filesystem>
+#include <mutex>
+#include <dlfcn.h>
+#include <unistd.h>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
+#include "camera/video_module.h"
 #include "svp/golden/error.h"
 #include "svp/golden/image_io.h"
 #include "svp/golden/input_limits.h"
@@ -36,6 +39,31 @@ void check_pair(const cv::Mat& l, const cv::Mat& r, const std::string& ln, const
                     " is " + std::to_string(r.cols) + "x" + std::to_string(r.rows));
 }
 
+// libsvp_video.so (video_module.h): where the build put it, else next to the executable.
+OpenVideoFn video_module(const std::string& video) {
+    static std::once_flag once;
+    static OpenVideoFn fn = nullptr;
+    static std::string why;
+    std::call_once(once, [] {
+        std::vector<std::string> tries = {SVP_VIDEO_MODULE};
+        char exe[4096];
+        const ssize_t n = ::readlink("/proc/self/exe", exe, sizeof exe - 1);
+        if (n > 0) tries.push_back((std::filesystem::path(std::string(exe, size_t(n))).parent_path() / "libsvp_video.so").string());
+        for (const std::string& t : tries) {
+            if (void* h = ::dlopen(t.c_str(), RTLD_NOW | RTLD_LOCAL)) {
+                fn = reinterpret_cast<OpenVideoFn>(::dlsym(h, kOpenVideoSymbol));
+                if (fn) return;
+            }
+            if (why.empty()) {
+                const char* e = ::dlerror();
+                why = e ? e : t + ": no " + kOpenVideoSymbol;
+            }
+        }
+    });
+    if (!fn) throw Error(video + ": cannot load the video input module: " + why);
+    return fn;
+}
+
 // Decodes on demand and keeps only the frame last asked for: the camera asks
 // in increasing order, so memory does not grow with the video's length.
 class VideoSource : public FrameSource {
@@ -63,11 +91,12 @@ class VideoSource : public FrameSource {
 
   private:
     void open() {
-        cap_.release();
+        cap_.reset();
+        const OpenVideoFn open_video = video_module(path_);
         CaughtStderr caught;  // FFmpeg's own lines
-        const bool ok = cap_.open(path_);
+        cap_.reset(open_video(path_.c_str()));
         const std::string why = caught.first_line();
-        if (!ok) throw Error(path_ + ": not a readable video" + (why.empty() ? "" : " (" + why + ")"));
+        if (!cap_) throw Error(path_ + ": not a readable video" + (why.empty() ? "" : " (" + why + ")"));
         ended_ = false;
     }
     bool next() {
@@ -75,7 +104,7 @@ class VideoSource : public FrameSource {
         bool ok;
         {
             CaughtStderr caught;
-            ok = cap_.read(f);
+            ok = cap_->read(f);
         }
         if (!ok || f.cols < 2) {
             ended_ = true;
@@ -92,7 +121,7 @@ class VideoSource : public FrameSource {
         return true;
     }
     std::string path_;
-    cv::VideoCapture cap_;
+    std::unique_ptr<VideoReader> cap_;
     cv::Size size_;
     int index_ = -1;
     bool ended_ = false;

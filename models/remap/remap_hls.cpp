@@ -2,6 +2,7 @@
 #include "drivers/xremap_hls_hw.h"
 
 #include <algorithm>
+#include <cstring>
 #include <opencv2/core.hpp>
 #include "svp/golden/remap.h"
 #include "svp/vp/axi.h"
@@ -45,6 +46,15 @@ void RemapHls::run() {
         }
     }
     if (provenance_) provenance_->propagate(pin, frame, pout, uint64_t(w) * rows_out_);
+    // An output row is a pure function of the raw frame and the row's map
+    // words: rows whose raw frame and words are those of a row computed
+    // before (a static scene, a repeated frame, the same maps) reuse it.
+    if (last_raw_.size() != frame || std::memcmp(last_raw_.data(), raw.data, frame) != 0) {
+        last_raw_.assign(raw.data, raw.data + frame);
+        last_words_.assign(size_t(w) * rows_out_, 0);
+        last_out_.assign(size_t(w) * rows_out_, 0);
+        row_known_.assign(size_t(rows_out_), false);
+    }
 
     qk_.reset();
     std::vector<uint32_t> words(w);
@@ -59,12 +69,27 @@ void RemapHls::run() {
         sc_time reads = t;
         scratch.resize(size_t(2) * w);
         // (the source rows of a band: where its map points, near the middle of the row)
-        const FixedMap m = map_from_ddr(words.data(), w, 1);
-        const int src_row = rows_out_ == h ? y : int(m.map1.at<cv::Vec2s>(0, w / 2)[1]);
+        int src_row = y;
+        if (rows_out_ != h) {
+            int16_t sx, sy;
+            uint16_t fi;
+            unpack_map_word(words[size_t(w / 2)], sx, sy, fi);
+            src_row = sy;
+        }
         axi_transport(m_axi, name(), tlm::TLM_READ_COMMAND, pin + uint64_t(std::clamp(src_row, 0, h - 2)) * w, scratch.data(),
                       uint32_t(2 * w), reads, AxiPattern::random, 2 * w, 2, loop);
         const sc_time compute = qk_.get_local_time() + loop;
-        remap_rows(raw, m, 0, 1, out.data());  // this row of the map = output row y
+        uint32_t* known_words = last_words_.data() + size_t(y) * w;
+        uint8_t* known_out = last_out_.data() + size_t(y) * w;
+        if (row_known_[size_t(y)] && std::memcmp(known_words, words.data(), size_t(w) * 4) == 0) {
+            std::memcpy(out.data(), known_out, size_t(w));
+        } else {
+            const FixedMap m = map_from_ddr(words.data(), w, 1);
+            remap_rows(raw, m, 0, 1, out.data());  // this row of the map = output row y
+            std::memcpy(known_words, words.data(), size_t(w) * 4);
+            std::memcpy(known_out, out.data(), size_t(w));
+            row_known_[size_t(y)] = true;
+        }
         sc_time wr = std::max(reads, compute);
         axi_transport(m_axi, name(), tlm::TLM_WRITE_COMMAND, pout + uint64_t(y) * w, out.data(), uint32_t(w), wr);
         qk_.set(wr);

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <condition_variable>
+#include <cstdlib>
 #include <cstring>
 #include <mutex>
 #include <thread>
@@ -76,8 +77,20 @@ void SgmBlock::run() {
     const uint64_t in_bytes = uint64_t(in.size()) * w, out_bytes = uint64_t(out.size()) * w;
 
     // Function: snapshot the section's input as it is in DDR at ap_start and
-    // compute it on a worker thread while the timing below runs.
-    cv::Mat left(h, w, CV_8UC1, cv::Scalar(0)), right(h, w, CV_8UC1, cv::Scalar(0));
+    // compute it on a worker thread while the timing below runs. The snapshot
+    // frames are allocated (zero) once: every run rewrites the same rows, and
+    // the previous run's worker has finished when run() returned (joined at
+    // the first output row, or by the future's destructor). calloc: the rows
+    // outside the section stay untouched zero pages.
+    if (snap_l_.empty()) {
+        for (auto* b : {&snap_mem_l_, &snap_mem_r_}) {
+            b->reset(static_cast<uint8_t*>(std::calloc(size_t(h) * w, 1)));
+            if (!*b) SC_REPORT_FATAL("svp/sgm", "cannot allocate the input snapshot");
+        }
+        snap_l_ = cv::Mat(h, w, CV_8UC1, snap_mem_l_.get());
+        snap_r_ = cv::Mat(h, w, CV_8UC1, snap_mem_r_.get());
+    }
+    cv::Mat left = snap_l_, right = snap_r_;
     auto dbg_read = [&](uint64_t addr, uint8_t* p, uint64_t len) {
         tlm::tlm_generic_payload gp;
         gp.set_command(tlm::TLM_READ_COMMAND);
@@ -98,15 +111,30 @@ void SgmBlock::run() {
     if (provenance_) {
         provenance_->propagate(src_l, in_bytes, dst, out_bytes);
     }
-    const SgmConfig cfg = cfg_;
-    const int k = index_;
-    std::future<std::vector<uint8_t>> result = std::async(std::launch::async, [=] {
-        std::vector<uint8_t> o(size_t(out.size()) * w);
-        const WorkerSlot slot;  // at most sim.threads of these at once
-        disparity_block(left, right, cfg, k, o.data());
-        return o;
-    });
+    // The function is a pure one of the section's input rows (the rows outside
+    // them stay zero): the same rows as the last run give the same output, which
+    // is kept (a static scene, a repeated frame) instead of computed again.
+    const uint8_t* now_l = left.ptr<uint8_t>(in.begin);
+    const uint8_t* now_r = right.ptr<uint8_t>(in.begin);
     std::vector<uint8_t> disparity;
+    std::future<std::vector<uint8_t>> result;
+    if (!last_out_.empty() && last_in_l_.size() == in_bytes && std::memcmp(last_in_l_.data(), now_l, in_bytes) == 0 &&
+        std::memcmp(last_in_r_.data(), now_r, in_bytes) == 0) {
+        disparity = last_out_;
+        ++reused_;
+    } else {
+        last_in_l_.assign(now_l, now_l + in_bytes);
+        last_in_r_.assign(now_r, now_r + in_bytes);
+        last_out_.clear();
+        const SgmConfig cfg = cfg_;
+        const int k = index_;
+        result = std::async(std::launch::async, [=] {
+            std::vector<uint8_t> o(size_t(out.size()) * w);
+            const WorkerSlot slot;  // at most sim.threads of these at once
+            disparity_block(left, right, cfg, k, o.data());
+            return o;
+        });
+    }
 
     // Timing: the HLS row/column loop, one AXI transaction per row and port.
     qk_.reset();
@@ -135,7 +163,7 @@ void SgmBlock::run() {
         if (trace_rows_) row.write(uint32_t(y - in.begin + 1));
         // an output row is complete once the census window below it is in
         while (next_out < out.end && (next_out + r <= y || y == in.end - 1)) {
-            if (disparity.empty()) disparity = result.get();
+            if (disparity.empty()) last_out_ = disparity = result.get();
             sc_time d = qk_.get_local_time();
             axi_transport(m_axi, name(), tlm::TLM_WRITE_COMMAND, dst + uint64_t(next_out - out.begin) * w,
                           disparity.data() + size_t(next_out - out.begin) * w, w, d, AxiPattern::posted, w, 1,

@@ -9,6 +9,8 @@
 // outside the SystemC kernel so the blocks compute in parallel.
 // Timing (sgm_timing.h): the HLS loop nest of the paper, row by row.
 #include <cstdint>
+#include <cstdlib>
+#include <memory>
 #include <functional>
 #include <future>
 #include <string>
@@ -17,6 +19,7 @@
 #include <tlm>
 #include <tlm_utils/simple_initiator_socket.h>
 #include <tlm_utils/tlm_quantumkeeper.h>
+#include <opencv2/core.hpp>
 #include "hls_ctrl/hls_ip.h"
 #include "sgm/sgm_timing.h"
 #include "svp/golden/config.h"
@@ -44,6 +47,8 @@ class SgmBlock : public HlsIp {
     void trace_rows(bool on) { trace_rows_ = on; }
     // Golden computations of all blocks that may run at once (sim.threads; 0 = all cores).
     static void set_worker_limit(int threads);
+    // Runs whose input rows were those of the run before: its output reused, not computed.
+    uint64_t outputs_reused() const { return reused_; }
     // Called in the block's thread when a run ends: (block, outD, run index).
     std::function<void(int, uint64_t, uint64_t)> on_done;
 
@@ -59,6 +64,14 @@ class SgmBlock : public HlsIp {
     uint64_t rows_ = 0, races_ = 0;
     bool trace_rows_ = false;
     std::vector<sc_core::sc_time> done_times_;
+    struct Free {
+        void operator()(uint8_t* p) const { std::free(p); }
+    };
+    std::unique_ptr<uint8_t[], Free> snap_mem_l_, snap_mem_r_;
+    cv::Mat snap_l_, snap_r_;  // the input frames as at ap_start (the section's rows), on snap_mem_*
+    // the last computed run: its input rows and output, reused while the input is the same
+    std::vector<uint8_t> last_in_l_, last_in_r_, last_out_;
+    uint64_t reused_ = 0;
 };
 
 }  // namespace svp

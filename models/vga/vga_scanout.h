@@ -67,6 +67,7 @@ class VgaScanout : public sc_core::sc_module {
     void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
     unsigned transport_dbg(tlm::tlm_generic_payload& gp);
     void colour_line(int y, const uint8_t* src);
+    cv::Vec3b colour_of(uint8_t v) const;
 
     VgaTiming timing_;
     Provenance* provenance_;
@@ -77,6 +78,8 @@ class VgaScanout : public sc_core::sc_module {
     Register ctrl_, fb_base_, status_, underflow_reg_, gain_;
     std::vector<ScanoutEvent> scanouts_;
     cv::Mat screen_;
+    cv::Vec3b lut_[256];
+    uint32_t lut_key_ = ~0u;  // GAIN and CTRL the table was made for
     tlm_utils::tlm_quantumkeeper qk_;
 };
 

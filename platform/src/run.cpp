@@ -352,11 +352,8 @@ nlohmann::json run_platform(const RunRequest& req) {
     } else if (have_inputs) {
         in.source = make_pair_source({{req.left, req.right}});
     } else {
-        SceneOptions so;
-        so.width = w;
-        so.height = h;
-        so.max_disparity = std::min<int>(plat.sgm.disparities - 1, std::max(8, w / 8));
-        const Scene scene = make_scene(so);
+        // (the shared copy: a sweep's parent has made it once for all its points)
+        const Scene scene = make_scene_shared(builtin_scene_options(w, h, plat.sgm.disparities));
         if (stage.active()) {  // its exact ground truth, for `stereo-vp eval --gt-scale 256`
             cv::Mat gt16;
             scene.gt.convertTo(gt16, CV_16U, 256.0);
@@ -366,9 +363,9 @@ nlohmann::json run_platform(const RunRequest& req) {
             std::unique_ptr<TempFile> tmp;
             if (!stage.active()) tmp = std::make_unique<TempFile>("svp_calib_");
             const std::string calib = stage.active() ? stage.path("builtin_calibration.yml") : tmp->path();
-            RawScene raw = make_raw_scene(scene, calib);
+            RawScene raw = make_raw_scene_shared(scene, calib);
             in.source = make_memory_source({{raw.left_raw, raw.right_raw}}, "built-in scene (raw, distorted)");
-            const StereoMaps maps = maps_from_calibration(calib);
+            const StereoMaps maps = maps_from_calibration_shared(calib);
             in.left_map = maps.left;
             in.right_map = maps.right;
             in.have_maps = true;
@@ -392,9 +389,10 @@ nlohmann::json run_platform(const RunRequest& req) {
                     std::to_string(in.left_map.height()) + " but the platform is " + std::to_string(w) + "x" + std::to_string(h));
     const Resources res = estimate_resources(cfg);
 
-    // What the remap hardware sees: the maps decoded back from their DDR words.
+    // What the remap hardware sees: the maps decoded back from their DDR words
+    // (only written with the images: a sweep's points skip it).
     FixedMap seen_left, seen_right;
-    if (in.have_maps && plat.camera.raw) {
+    if (stage.active() && req.write_images && in.have_maps && plat.camera.raw) {
         const auto wl = map_to_ddr(in.left_map), wr = map_to_ddr(in.right_map);
         seen_left = map_from_ddr(wl.data(), w, h);
         seen_right = map_from_ddr(wr.data(), w, h);

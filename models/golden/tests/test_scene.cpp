@@ -274,3 +274,57 @@ TEST(Scene, GenerationIsFast) {
     std::printf("[ scene    ] make_scene 640x480: %.1f ms\n", ms);
     EXPECT_LT(ms, 1000.0);  // loose: the machine is shared; the target is well under 100 ms
 }
+
+// The process-wide copies a sweep shares with its forked points: the same
+// images as made afresh, shared (not copied) on a second call, the
+// calibration file written on every call.
+TEST(Scene, SharedCopiesAreTheSameAndIndependent) {
+    svp::SceneOptions o = svp::builtin_scene_options(320, 240, 64);
+    EXPECT_EQ(o.max_disparity, 40);  // min(D - 1, max(8, w / 8))
+    EXPECT_EQ(svp::builtin_scene_options(640, 480, 64).max_disparity, 63);
+    EXPECT_EQ(svp::builtin_scene_options(640, 480, 92).max_disparity, 80);
+    const svp::Scene fresh = svp::make_scene(o);
+    const svp::Scene a = svp::make_scene_shared(o);
+    EXPECT_TRUE(same(a.left, fresh.left) && same(a.right, fresh.right) && same(a.gt, fresh.gt) &&
+                same(a.occlusion, fresh.occlusion));
+    const svp::Scene b = svp::make_scene_shared(o);
+    EXPECT_EQ(b.left.data, a.left.data);  // shared, not made again
+    EXPECT_TRUE(same(b.left, fresh.left));
+    o.seed = 3;
+    EXPECT_FALSE(same(svp::make_scene_shared(o).left, fresh.left));
+
+    const std::string c1 = ::testing::TempDir() + "svp_shared_calib_1.yml", c2 = ::testing::TempDir() + "svp_shared_calib_2.yml";
+    const svp::RawScene r0 = svp::make_raw_scene(fresh, c1);
+    std::remove(c1.c_str());
+    const svp::RawScene r1 = svp::make_raw_scene_shared(b, c1);
+    EXPECT_TRUE(same(r1.left_raw, r0.left_raw) && same(r1.right_raw, r0.right_raw));
+    const svp::Scene b2 = {b.left.clone(), b.right.clone(), b.gt, b.occlusion};  // equal images, elsewhere
+    const svp::RawScene r2 = svp::make_raw_scene_shared(b2, c2);  // found by the images' contents
+    EXPECT_EQ(r2.left_raw.data, r1.left_raw.data);
+    EXPECT_TRUE(same(r2.left_raw, r0.left_raw) && same(r2.right_raw, r0.right_raw));
+    for (const std::string& c : {c1, c2}) {
+        cv::FileStorage fs(c, cv::FileStorage::READ);
+        EXPECT_TRUE(fs.isOpened()) << c;
+        EXPECT_EQ(int(fs["image_width"]), 320) << c;
+        std::remove(c.c_str());
+    }
+    EXPECT_THROW(svp::make_raw_scene_shared(b, "/nonexistent-dir/x.yml"), svp::Error);  // still checked on a hit
+}
+
+TEST(Scene, SharedMapsAreThoseOfTheCalibrationFile) {
+    const svp::Scene s = svp::make_scene(svp::builtin_scene_options(320, 240, 64));
+    const std::string c1 = ::testing::TempDir() + "svp_maps_calib_1.yml", c2 = ::testing::TempDir() + "svp_maps_calib_2.yml";
+    (void)svp::make_raw_scene(s, c1);
+    (void)svp::make_raw_scene(s, c2);  // the same bytes under another name
+    const svp::StereoMaps a = svp::maps_from_calibration(c1);
+    const svp::StereoMaps b = svp::maps_from_calibration_shared(c1);
+    const svp::StereoMaps c = svp::maps_from_calibration_shared(c2);
+    for (const auto& [x, y] : {std::pair{a.left, b.left}, {a.right, b.right}, {a.left, c.left}}) {
+        EXPECT_TRUE(same(x.map1, y.map1));
+        EXPECT_TRUE(same(x.map2, y.map2));
+    }
+    EXPECT_EQ(b.left.map1.data, c.left.map1.data);  // found by the file's bytes
+    std::remove(c1.c_str());
+    std::remove(c2.c_str());
+    EXPECT_THROW(svp::maps_from_calibration_shared(c1), svp::Error);  // a missing file still errs as before
+}
