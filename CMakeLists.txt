@@ -16,6 +16,8 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   add_compile_options(-march=x86-64-v2)
 endif()
 add_compile_options(-Wall -Wextra)
+# -DSVP_SANITIZE=address,undefined|thread, -DSVP_FUZZ=ON (clang): sanitizer and fuzzing builds
+include(cmake/Sanitizers.cmake)
 # ccache when the machine has it (rebuilds across worktrees); CI builds without it.
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
@@ -38,6 +40,14 @@ include(GoogleTest)
 set(SVP_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "the shared/ folder with reference/ (tests skip without it)")
 
 add_subdirectory(models)
+# sanitizer run-time defaults (sanitizers/defaults.cpp) in every executable; empty without SVP_SANITIZE
+target_link_libraries(svp_golden PUBLIC svp_sanitizer_defaults)
+if(SVP_SANITIZE MATCHES "address")
+  # ASan's view of the main stack after sc_start (SystemC 2.3.4's unannotated coroutine abort)
+  target_sources(svp_models INTERFACE ${CMAKE_SOURCE_DIR}/sanitizers/systemc_asan.cpp)
+endif()
 add_subdirectory(sw)
 add_subdirectory(platform)
 add_subdirectory(tests)
+# libFuzzer targets (SVP_FUZZ=ON) and, in every build, the replay tests of fuzz/regressions/
+add_subdirectory(fuzz)

@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS  ?= $(shell nproc)
 OUT   ?= out/run
 
-.PHONY: deps configure build run test bench accuracy clean
+.PHONY: deps configure build run test bench accuracy sanitize fuzz clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -27,5 +27,15 @@ bench: build
 accuracy: build
 	@bash scripts/accuracy.sh
 
+# ASan+UBSan over the whole suite, TSan over the threaded tests (build-asan/, build-tsan/, clang 14)
+sanitize:
+	@bash scripts/install-deps.sh --sanitizers
+	@JOBS=$(JOBS) bash scripts/sanitize.sh
+
+# every libFuzzer target for FUZZ_SECONDS (default 30) each, in build-asan/
+fuzz:
+	@bash scripts/install-deps.sh --sanitizers
+	@JOBS=$(JOBS) bash scripts/fuzz.sh
+
 clean:
-	@rm -rf $(BUILD)
+	@rm -rf $(BUILD) build-asan build-tsan

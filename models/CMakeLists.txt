@@ -16,7 +16,7 @@ target_link_libraries(svp_models PUBLIC svp_sc_main)
 
 # Unit tests of the models, each next to its block (one testbench per forked child).
 add_executable(model_tests hls_ctrl/test_hls_ctrl.cpp common/test_link.cpp interconnect/test_interconnect.cpp
-  ddr/test_ddr.cpp)
+  ddr/test_ddr.cpp camera/test_camera.cpp)
 target_include_directories(model_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(model_tests PRIVATE svp_models GTest::gtest_main)
 gtest_discover_tests(model_tests DISCOVERY_TIMEOUT 60)

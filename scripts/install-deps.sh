@@ -1,9 +1,15 @@
 #!/usr/bin/env bash
 # Installs the Debian packages stereo-vp builds against, when any is missing.
 # Only Debian's own packages are used; nothing is downloaded at build time.
+#   scripts/install-deps.sh               what `make run` / `make test` need
+#   scripts/install-deps.sh --sanitizers  also clang 14 with its sanitizer runtimes
+#                                         and libFuzzer (`make sanitize`, `make fuzz`)
 set -euo pipefail
 PKGS=(build-essential cmake pkg-config libsystemc-dev libopencv-dev libyaml-cpp-dev
       nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev gnuplot-nox libssl-dev libxml2-dev)
+if [ "${1:-}" = "--sanitizers" ]; then
+  PKGS+=(clang-14 libclang-rt-14-dev libfuzzer-14-dev)
+fi
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

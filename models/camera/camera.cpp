@@ -111,6 +111,11 @@ void Camera::thread() {
                       transfer);
         axi_transport(m_axi, name(), tlm::TLM_WRITE_COMMAND, right_[slot], r.data, bytes, dr, AxiPattern::burst, 0, 0,
                       transfer);
+        // The DDR holds the frame now (b_transport copies); drop our references
+        // before waiting: SystemC never unwinds a thread still waiting when the
+        // simulation ends, so images held across this wait were never freed.
+        l.release();
+        r.release();
         const sc_time d = std::max(dl, dr);
         wait(d);
         ++seq_;

@@ -85,7 +85,7 @@ void VgaScanout::thread() {
     const sc_time pixel(1.0 / timing_.pixel_mhz, sc_core::SC_US);
     const sc_time line = pixel * double(timing_.h_total());
     const int w = timing_.h_active;
-    std::vector<uint8_t> buf(w);
+    line_.assign(size_t(w), 0);
     qk_.reset();
     for (;;) {
         // frame start: vertical active region begins; latch the framebuffer
@@ -105,9 +105,9 @@ void VgaScanout::thread() {
                 // the fetch for this line starts one line earlier (line FIFO of two)
                 sc_time d = qk_.get_local_time() - std::min(qk_.get_local_time(), line);
                 const sc_time issued = d;
-                axi_transport(m_axi, name(), tlm::TLM_READ_COMMAND, uint64_t(fb) + uint64_t(y) * w, buf.data(), w, d);
+                axi_transport(m_axi, name(), tlm::TLM_READ_COMMAND, uint64_t(fb) + uint64_t(y) * w, line_.data(), w, d);
                 if (d - issued > line) ++underflow_;
-                colour_line(y, buf.data());
+                colour_line(y, line_.data());
             }
             if (trace_lines_) {
                 qk_.sync();

@@ -71,6 +71,10 @@ class VgaScanout : public sc_core::sc_module {
     uint64_t underflow_ = 0, frames_ = 0;
     std::vector<ScanoutEvent> scanouts_;
     cv::Mat screen_;
+    // The line just fetched (part of line_fifo): module state, not a local of
+    // thread(), because SystemC never unwinds a thread still waiting when the
+    // simulation ends, so a local's heap buffer would never be freed.
+    std::vector<uint8_t> line_;
     tlm_utils::tlm_quantumkeeper qk_;
 };
 

@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# `make sanitize`: the whole CTest suite under ASan+UBSan, then the threaded
+# paths under TSan (README "Fuzzing and sanitizers").
+#
+#   build-asan/  clang 14, -DSVP_SANITIZE=address,undefined -DSVP_FUZZ=ON
+#                (-fno-sanitize-recover=undefined): every test of `make test`;
+#                the same tree builds the fuzz targets of `make fuzz`
+#   build-tsan/  clang 14, -DSVP_SANITIZE=thread: the tests that run threads
+#                (golden sections, the SGM blocks' workers, sweeps), TSAN_TESTS
+#
+#   scripts/sanitize.sh [--asan-only | --tsan-only | --configure-only]
+#   BUILD_ASAN, BUILD_TSAN   build trees
+#   TSAN_TESTS               ctest -R regex of the TSan run
+#   JOBS                     build and ctest parallelism (default: cores)
+#
+# Run-time options and suppressions are compiled into the executables
+# (sanitizers/defaults.cpp, sanitizers/*.supp), so `ctest` in either tree
+# alone behaves the same.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BA=${BUILD_ASAN:-build-asan}
+BT=${BUILD_TSAN:-build-tsan}
+JOBS=${JOBS:-$(nproc)}
+CXX14=${SVP_CLANG:-clang++-14}
+# Threads in the project: the golden model's sections (parallel_for in
+# models/golden/src/sgm.cpp: Sgm*, Scene.GoldenSgm*, Remap via the scene), the
+# SGM blocks' workers beside the SystemC kernel (models/sgm/sgm_block.cpp:
+# every simulation: BitExact, Figures, Latency, Vga, Faults, Traces), and sweeps
+# (cli_sweep, fuzz_seeds.sweep_*: forked children, each with worker threads).
+TSAN_TESTS=${TSAN_TESTS:-'^(Sgm|Scene\.GoldenSgm|Scene\.RawFrames|BitExact\.|Figures\.|Latency\.|Vga\.|Faults\.|cli_sweep|fuzz_seeds\.sweep)'}
+
+mode=all
+case "${1:-}" in
+  --asan-only) mode=asan ;;
+  --tsan-only) mode=tsan ;;
+  --configure-only) mode=configure ;;
+  "") ;;
+  *) echo "usage: scripts/sanitize.sh [--asan-only|--tsan-only|--configure-only]" >&2; exit 2 ;;
+esac
+command -v "$CXX14" >/dev/null || { echo "sanitize: $CXX14 not found (scripts/install-deps.sh --sanitizers)" >&2; exit 1; }
+
+configure() {  # tree, sanitizers, extra cmake args...
+  local b=$1 s=$2; shift 2
+  if [ ! -f "$b/CMakeCache.txt" ] || ! grep -q "^SVP_SANITIZE:STRING=$s\$" "$b/CMakeCache.txt"; then
+    cmake -S . -B "$b" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$CXX14" -DSVP_SANITIZE="$s" "$@" >/dev/null
+  fi
+}
+
+step() {  # name, command...: runs and prints the wall time
+  local name=$1 t0=$SECONDS; shift
+  echo "sanitize: $name ..."
+  "$@"
+  echo "sanitize: $name: $((SECONDS - t0)) s"
+}
+
+if [ "$mode" != tsan ]; then
+  configure "$BA" address,undefined -DSVP_FUZZ=ON
+fi
+if [ "$mode" = configure ]; then
+  exit 0
+fi
+
+if [ "$mode" = all ] || [ "$mode" = asan ]; then
+  step "ASan+UBSan build ($BA)" cmake --build "$BA" -j "$JOBS" -- --no-print-directory
+  (cd "$BA" && step "ASan+UBSan: whole suite" ctest --output-on-failure -j "$JOBS")
+fi
+if [ "$mode" = all ] || [ "$mode" = tsan ]; then
+  configure "$BT" thread
+  step "TSan build ($BT)" cmake --build "$BT" -j "$JOBS" -- --no-print-directory
+  (cd "$BT" && step "TSan: threaded tests" ctest --output-on-failure -j "$JOBS" -R "$TSAN_TESTS")
+fi
