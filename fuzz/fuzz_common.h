@@ -78,18 +78,19 @@ int report_fd();
 
 #ifdef SVP_FUZZ_REPLAY
 // Into the replay driver: registered by name.
-#define SVP_FUZZ_TARGET(NAME, INIT)                                                                  \
-    static int SVP_FUZZ_CAT(svp_fuzz_one_, NAME)(const uint8_t* data, size_t size);                \
-    static const ::svp::fuzz::Register SVP_FUZZ_CAT(svp_fuzz_reg_, NAME)(#NAME, SVP_FUZZ_CAT(svp_fuzz_one_, NAME), INIT); \
+#define SVP_FUZZ_TARGET(NAME, INIT)                                                                     \
+    static int SVP_FUZZ_CAT(svp_fuzz_one_, NAME)(const uint8_t* data, size_t size);                   \
+    static const ::svp::fuzz::Register SVP_FUZZ_CAT(svp_fuzz_reg_, NAME)(#NAME, SVP_FUZZ_CAT(svp_fuzz_one_, NAME), \
+                                                                          INIT);                        \
     static int SVP_FUZZ_CAT(svp_fuzz_one_, NAME)(const uint8_t* data, size_t size)
 #else
 // A libFuzzer executable of its own.
-#define SVP_FUZZ_TARGET(NAME, INIT)                                                                  \
-    extern "C" int LLVMFuzzerInitialize(int*, char***) {                                           \
-        ::svp::fuzz::report_fd();                                                                   \
-        ::svp::fuzz::InitFn svp_fuzz_init_fn = INIT;                                                          \
-        if (svp_fuzz_init_fn) svp_fuzz_init_fn();                                                                         \
-        return 0;                                                                                   \
-    }                                                                                               \
+#define SVP_FUZZ_TARGET(NAME, INIT)                                                                     \
+    extern "C" int LLVMFuzzerInitialize(int*, char***) {                                              \
+        ::svp::fuzz::report_fd();                                                                      \
+        ::svp::fuzz::InitFn svp_fuzz_init_fn = INIT;                                                   \
+        if (svp_fuzz_init_fn) svp_fuzz_init_fn();                                                      \
+        return 0;                                                                                      \
+    }                                                                                                  \
     extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 #endif

@@ -1,0 +1,1 @@
+sgm: &s {blocks: 5, a: *s}

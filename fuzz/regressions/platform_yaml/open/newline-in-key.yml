@@ -1,0 +1,2 @@
+smartconnect:
+  "latency\ncycles": 12
