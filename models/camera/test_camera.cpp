@@ -50,10 +50,10 @@ TEST(Camera, HoldsNoFrameWhileTheTransferRuns) {
             return b;
         },
         [](svp::test::Checks& c) {
-            reg_write(0x20, 0x100000);  // slot 0: left, right
-            reg_write(0x24, 0x200000);
-            reg_write(0x14, 1);
-            reg_write(0x00, 1);
+            reg_write(camera_hw::SLOT_LEFT, 0x100000);  // slot 0
+            reg_write(camera_hw::SLOT_RIGHT, 0x200000);
+            reg_write(camera_hw::NSLOTS, 1);
+            reg_write(camera_hw::CTRL, 1);
             // frame 0 is due at 1/30 s; 2 x 4096 bytes at 35 MB/s take 117 us: look in the middle
             sc_core::wait(sc_core::sc_time(1.0 / 30 * 1e6 + 50, sc_core::SC_US));
             c.check(bench->camera.frames() == 0, "the transfer of frame 0 is still running");

@@ -2,7 +2,30 @@
 #include <string>
 #include <opencv2/core.hpp>
 
+#include <cstdio>
+
 namespace svp {
+// While alive, the process's stderr goes to a temporary file (third-party
+// decoders' chatter); first_line() restores stderr and returns what was said.
+class CaughtStderr {
+  public:
+    CaughtStderr();
+    ~CaughtStderr();
+    CaughtStderr(const CaughtStderr&) = delete;
+    CaughtStderr& operator=(const CaughtStderr&) = delete;
+    std::string first_line();
+
+  private:
+    void restore();
+    std::FILE* file_ = nullptr;
+    int saved_ = -1;
+};
+
+// Every read checks the file (size, format, width and height from its own
+// header, at most limits::kImageSide a side) before decoding, and decodes
+// with the decoders' own stderr chatter caught: one message, naming the file.
+// Width x height of an image file from its header alone (PNG, PNM, BMP, JPEG, TIFF).
+cv::Size image_size(const std::string& path);
 // Reads an image as 8-bit grey (IMREAD_GRAYSCALE); throws svp::Error naming the file.
 cv::Mat read_grey(const std::string& path);
 // Reads an 8- or 16-bit single-channel image unchanged (ground truth, masks).
@@ -12,4 +35,7 @@ cv::Mat read_unchanged(const std::string& path);
 void write_image(const std::string& path, const cv::Mat& img);
 // Same temp-and-rename write for text.
 void write_text(const std::string& path, const std::string& text);
+// Bytes to a temporary file renamed into place; every write and the close are
+// checked (a full disk or a file-size limit fails here, naming the path).
+void write_bytes(const std::string& path, const void* data, size_t size);
 }  // namespace svp
