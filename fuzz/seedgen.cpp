@@ -332,7 +332,7 @@ void remap_seeds(const fs::path& tmp) {
     // image-sequence patterns, relative to the target's folder of img_0000.png, img_0001.png
     put("sequence", "ok-pattern", "img_%04d.png");
     put("sequence", "ok-two", "img_%04d.png\nimg_%04d.png");
-    put("sequence", "ok-width", "img_%04u.png\nimg_%4.4d.png");
+    put("sequence", "width-forms", "img_%04u.png\nimg_%4.4d.png");  // other printf forms (refused: one %d or %0Nd)
     put("sequence", "missing", "left_%d.png");
     dict("sequence", {"%d", "%04d", "%u", "%i", "%x", "%%", "%s", "%n", "%*d", "%.4d", "%ld", "img_", ".png", "/", "../"});
 }
@@ -429,11 +429,13 @@ int main(int argc, char** argv) {
         const fs::path tmp = g_out / ".work";
         fs::create_directories(tmp);
         setenv("TMPDIR", tmp.c_str(), 1);
+        // the forked simulations first: a child forked after OpenCV has started
+        // its worker threads cannot start threads under TSan (die_after_fork)
+        sweep_seeds(tmp);
+        scenario_seeds(tmp);
         platform_and_set_seeds();
         hwh_seeds();
         remap_seeds(tmp);
-        sweep_seeds(tmp);
-        scenario_seeds(tmp);
         if (argc > 2) board_seeds(argv[2]);
         fs::remove_all(tmp);
     } catch (const std::exception& e) {

@@ -1,7 +1,7 @@
 // Image-sequence patterns (`run --left 'left_%04d.png' --right ...`): the
 // user's printf pattern, counted from 0 until a file is missing
 // (make_sequence_source). Input: the left pattern on the first line, the
-// right one on the second (the left one again when absent), both relative to
+// right one on the second (the left one again when absent or empty), both relative to
 // a scratch folder holding seq/img_0000.png and seq/img_0001.png. Called only
 // for patterns with a '%', as `run` does.
 #include <opencv2/core.hpp>
@@ -27,6 +27,7 @@ SVP_FUZZ_TARGET(sequence, init) {
     const std::string l = s.substr(0, nl);
     std::string r = nl == std::string::npos ? l : s.substr(nl + 1);
     if (const size_t nl2 = r.find('\n'); nl2 != std::string::npos) r.resize(nl2);
+    if (r.empty()) r = l;
     if (l.find('%') == std::string::npos) return 0;
     if (svp::fuzz::refusal_ok("sequence", [&] {
             const auto src = svp::make_sequence_source(g_dir + "/" + l, g_dir + "/" + r);

@@ -29,7 +29,7 @@ std::string tmpdir(const std::string& tag) {
 
 json run_ok(const RunRequest& req) {
     const json r = svp::test::run_child(req);
-    EXPECT_TRUE(r["ok"].get<bool>()) << r.dump();
+    EXPECT_TRUE(r.at("ok").get<bool>()) << r.dump();
     return r.value("report", json::object());
 }
 
@@ -37,7 +37,7 @@ double fps_of(std::vector<std::string> sets, int frames = 3) {
     RunRequest req;
     req.sets = std::move(sets);
     req.frames = frames;
-    return run_ok(req)["fps"].get<double>();
+    return run_ok(req).at("fps").get<double>();
 }
 
 // Disparity frames out of the simulated DDR equal the golden model on the
@@ -50,7 +50,7 @@ void expect_bit_exact_builtin(const std::vector<std::string>& sets) {
     req.frames = 2;
     req.out = tmpdir("exact");
     const json rep = run_ok(req);
-    ASSERT_EQ(rep["frames"].get<int>(), 2);
+    ASSERT_EQ(rep.at("frames").get<int>(), 2);
     svp::SgmConfig cfg;
     for (const auto& s : sets) cfg.set(s.substr(0, s.find('=')), s.substr(s.find('=') + 1));
     cv::Mat rect[2];
@@ -173,15 +173,15 @@ TEST(BitExact, ImageSequenceFrameByFrame) {
     cfg.height = 375;
     cfg.disparities = 64;
     std::set<int64_t> seen;
-    for (const json& f : rep["frame_detail"]) {
-        const int64_t seq = f["camera_seq"].get<int64_t>();
+    for (const json& f : rep.at("frame_detail")) {
+        const int64_t seq = f.at("camera_seq").get<int64_t>();
         ASSERT_GE(seq, 1);
         seen.insert(seq);
         const auto& p = pairs[std::min<size_t>(size_t(seq - 1), pairs.size() - 1)];
         char n[64];
-        std::snprintf(n, sizeof n, "/disparity_%04d.png", f["index"].get<int>());
+        std::snprintf(n, sizeof n, "/disparity_%04d.png", f.at("index").get<int>());
         const cv::Mat got = svp::read_unchanged(req.out + n);
-        EXPECT_EQ(cv::countNonZero(got != svp::sgm_disparity(p.first, p.second, cfg)), 0) << "frame " << f["index"];
+        EXPECT_EQ(cv::countNonZero(got != svp::sgm_disparity(p.first, p.second, cfg)), 0) << "frame " << f.at("index");
     }
     EXPECT_GE(seen.size(), 2u) << "the sequence should reach the matcher as different frames";
     fs::remove_all(dir);
@@ -191,14 +191,14 @@ TEST(Latency, ConsistentWithPeriodAndBuffering) {
     RunRequest req;
     req.frames = 4;
     const json d = run_ok(req);
-    const double period = d["frame_period_ms"].get<double>();
+    const double period = d.at("frame_period_ms").get<double>();
     // double buffering: a frame is rectified in one period and matched in the next
-    EXPECT_GT(d["latency_ms"]["min"].get<double>(), period);
-    EXPECT_LT(d["latency_ms"]["max"].get<double>(), 2 * period + 33.4 + 16.7 + 5);
+    EXPECT_GT(d.at("latency_ms").at("min").get<double>(), period);
+    EXPECT_LT(d.at("latency_ms").at("max").get<double>(), 2 * period + 33.4 + 16.7 + 5);
     req.sets = {"firmware.buffering=single"};
     const json s = run_ok(req);
-    EXPECT_LT(s["fps"].get<double>(), d["fps"].get<double>());
-    EXPECT_LT(s["latency_ms"]["max"].get<double>(), s["frame_period_ms"].get<double>() + 33.4 + 16.7 + 5);
+    EXPECT_LT(s.at("fps").get<double>(), d.at("fps").get<double>());
+    EXPECT_LT(s.at("latency_ms").at("max").get<double>(), s.at("frame_period_ms").get<double>() + 33.4 + 16.7 + 5);
 }
 
 // The VGA fetches each line one line (31.8 us) ahead of the beam: a DDR that
@@ -208,11 +208,11 @@ TEST(Vga, UnderflowsOnlyWhenFetchesMissTheBeam) {
     req.frames = 2;
     req.sets = {"image.width=640", "sgm.blocks=5"};
     const json ok = run_ok(req);
-    EXPECT_EQ(ok["vga"]["underflows"].get<int>(), 0);
-    EXPECT_GT(ok["vga"]["frames_shown"].get<int>(), 5);
+    EXPECT_EQ(ok.at("vga").at("underflows").get<int>(), 0);
+    EXPECT_GT(ok.at("vga").at("frames_shown").get<int>(), 5);
     req.sets = {"ddr.read_latency_ns=40000"};
     const json slow = run_ok(req);
-    EXPECT_GT(slow["vga"]["underflows"].get<int>(), 100);
+    EXPECT_GT(slow.at("vga").at("underflows").get<int>(), 100);
 }
 
 namespace {
@@ -235,7 +235,7 @@ std::string fault_run(const std::vector<std::string>& sets,
         }
         return json::object();
     });
-    return r["ok"].get<bool>() ? "" : r["error"].get<std::string>();
+    return r.at("ok").get<bool>() ? "" : r.at("error").get<std::string>();
 }
 }  // namespace
 
