@@ -6,7 +6,8 @@
 #                                         and libFuzzer (`make sanitize`, `make fuzz`)
 set -euo pipefail
 PKGS=(build-essential cmake pkg-config libsystemc-dev libopencv-dev libyaml-cpp-dev
-      nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev gnuplot-nox libssl-dev libxml2-dev)
+      nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev gnuplot-nox libssl-dev libxml2-dev
+      libhwy-dev g++-aarch64-linux-gnu)
 if [ "${1:-}" = "--sanitizers" ]; then
   PKGS+=(clang-14 libclang-rt-14-dev libfuzzer-14-dev)
 fi

@@ -12,6 +12,7 @@
 #include <tlm_utils/simple_initiator_socket.h>
 #include <tlm_utils/tlm_quantumkeeper.h>
 #include "hls_ctrl/hls_ip.h"
+#include "svp/golden/params.h"
 #include "svp/vp/bram.h"
 #include "svp/vp/clock.h"
 #include "svp/vp/provenance.h"
@@ -25,6 +26,7 @@ struct RemapTiming {
     // blocks when the firmware double-buffers.
     double cycles_per_pixel = 8;
     double row_overhead = 8;
+    static const ParamTable<RemapTiming>& params();  // key remap.cycles_per_pixel (remap_hls.cpp)
 };
 
 inline std::vector<OnChipMemory> remap_memories(int width) {
@@ -39,8 +41,11 @@ inline std::vector<OnChipMemory> remap_memories(int width) {
 class RemapHls : public HlsIp {
   public:
 
+    // width x height: the raw frame it samples; rows: the output rows it is
+    // built for (its band of the image: the whole frame, or 1/B of it when B
+    // remap pairs share a frame; map_data and pout then point at the band).
     RemapHls(sc_core::sc_module_name name, int width, int height, const RemapTiming& timing, const Clock& clock,
-             Provenance* provenance);
+             Provenance* provenance, int rows = 0);
 
     std::vector<OnChipMemory> memories() const { return remap_memories(width_); }
     uint64_t rows_processed() const { return rows_; }
@@ -48,7 +53,7 @@ class RemapHls : public HlsIp {
   private:
     void run() override;
 
-    int width_, height_;
+    int width_, height_, rows_out_;
     RemapTiming timing_;
     Provenance* provenance_;
     tlm_utils::tlm_quantumkeeper qk_;
