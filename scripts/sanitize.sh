@@ -11,6 +11,7 @@
 #   scripts/sanitize.sh [--asan-only | --tsan-only | --configure-only]
 #   BUILD_ASAN, BUILD_TSAN   build trees
 #   TSAN_TESTS               ctest -R regex of the TSan run
+#   ASAN_EXCLUDE             ctest -E regex of the ASan run (timed tests)
 #   JOBS                     build and ctest parallelism (default: cores)
 #
 # Run-time options and suppressions are compiled into the executables
@@ -23,11 +24,13 @@ BT=${BUILD_TSAN:-build-tsan}
 JOBS=${JOBS:-$(nproc)}
 CXX14=${SVP_CLANG:-clang++-14}
 # Threads in the project: the golden model's sections (parallel_for in
-# models/golden/src/sgm.cpp: Sgm*, Scene.GoldenSgm*, Remap via the scene), the
-# SGM blocks' workers beside the SystemC kernel (models/sgm/sgm_block.cpp:
-# every simulation: BitExact, Figures, Latency, Vga, Faults, Traces), and sweeps
+# models/golden/src/sgm.cpp: Targets/Sgm*, Sgm*, Scene.GoldenSgm*), the SGM
+# blocks' workers beside the SystemC kernel (models/sgm/sgm_block.cpp: every
+# simulation: BitExact, Figures, Latency, Vga, Faults, Topology), and sweeps
 # (cli_sweep, fuzz_seeds.sweep_*: forked children, each with worker threads).
-TSAN_TESTS=${TSAN_TESTS:-'^(Sgm|Scene\.GoldenSgm|Scene\.RawFrames|BitExact\.|Figures\.|Latency\.|Vga\.|Faults\.|cli_sweep|fuzz_seeds\.sweep)'}
+TSAN_TESTS=${TSAN_TESTS:-'^(Targets/Sgm|Sgm|Scene\.GoldenSgm|Scene\.RawFrames|BitExact\.|Figures\.|Latency\.|Vga\.|Faults\.|Topology|cli_sweep|fuzz_seeds)'}
+# Left out under ASan: a test that asserts a wall time (sanitizer slowdown is not a defect)
+ASAN_EXCLUDE=${ASAN_EXCLUDE:-'^Scene\.GenerationIsFast$'}
 
 mode=all
 case "${1:-}" in
@@ -62,7 +65,7 @@ fi
 
 if [ "$mode" = all ] || [ "$mode" = asan ]; then
   step "ASan+UBSan build ($BA)" cmake --build "$BA" -j "$JOBS" -- --no-print-directory
-  (cd "$BA" && step "ASan+UBSan: whole suite" ctest --output-on-failure -j "$JOBS")
+  (cd "$BA" && step "ASan+UBSan: whole suite" ctest --output-on-failure -j "$JOBS" -E "$ASAN_EXCLUDE")
 fi
 if [ "$mode" = all ] || [ "$mode" = tsan ]; then
   configure "$BT" thread
