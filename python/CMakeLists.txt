@@ -42,6 +42,7 @@ get_target_property(_golden_libs svp_golden LINK_LIBRARIES)
 # Imported targets are visible only in the folder that found them: svp_golden's
 # own find_package calls (models/golden/CMakeLists.txt) are repeated here.
 find_package(hwy REQUIRED)
+find_package(LibXml2 REQUIRED)
 set(_golden_abs)
 foreach(_s IN LISTS _golden_sources)
   if(IS_ABSOLUTE "${_s}")

@@ -8,5 +8,8 @@ target_include_directories(svp_golden PUBLIC include)
 # Highway re-includes the kernel once per target by the path "src/sgm_kernel.cpp".
 target_include_directories(svp_golden PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(svp_golden PUBLIC ${OpenCV_LIBS} Threads::Threads hwy::hwy)
+# XML FileStorage files are checked well-formed by libxml2 before OpenCV reads them (src/remap.cpp)
+find_package(LibXml2 REQUIRED)
+target_link_libraries(svp_golden PRIVATE LibXml2::LibXml2)
 
 add_subdirectory(tests)

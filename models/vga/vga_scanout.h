@@ -80,6 +80,10 @@ class VgaScanout : public sc_core::sc_module {
     cv::Mat screen_;
     cv::Vec3b lut_[256];
     uint32_t lut_key_ = ~0u;  // GAIN and CTRL the table was made for
+    // The line just fetched (part of line_fifo): module state, not a local of
+    // thread(), because SystemC never unwinds a thread still waiting when the
+    // simulation ends, so a local's heap buffer would never be freed.
+    std::vector<uint8_t> line_;
     tlm_utils::tlm_quantumkeeper qk_;
 };
 

@@ -1,11 +1,31 @@
 #include "svp/golden/input_limits.h"
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include "svp/golden/error.h"
 
 namespace svp {
+
+std::string one_line(const std::string& s) {
+    size_t bad = 0;
+    for (unsigned char c : s) bad += (c < 0x20 || c == 0x7f);
+    if (bad == 0) return s;
+    std::string o;
+    o.reserve(s.size() + 3 * bad);
+    for (unsigned char c : s) {
+        if (c == '\n') o += "\\n";
+        else if (c == '\r') o += "\\r";
+        else if (c == '\t') o += "\\t";
+        else if (c < 0x20 || c == 0x7f) {
+            char b[8];
+            std::snprintf(b, sizeof b, "\\x%02X", c);
+            o += b;
+        } else o += char(c);
+    }
+    return o;
+}
 
 std::string read_text_file(const std::string& path, size_t max_bytes, const std::string& what) {
     namespace fs = std::filesystem;

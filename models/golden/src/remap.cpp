@@ -1,5 +1,8 @@
 #include "svp/golden/remap.h"
 
+#include <libxml/parser.h>
+#include <libxml/xmlerror.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -45,6 +48,23 @@ FixedMap fixed_from_float(const cv::Mat& mapx, const cv::Mat& mapy) {
     return m;
 }
 
+// OpenCV 4.6's XML reader dereferences null on some malformed text (the 8
+// bytes `<?xml n=` crashed `run --calib`: fuzz/regressions/calibration/
+// xml-declaration-cut.xml), so XML is first checked well-formed by libxml2
+// (no network, no entity substitution, no DTD), as the .hwh reader does.
+static void check_xml(const std::string& text, const std::string& path, const std::string& what) {
+    size_t i = text.find_first_not_of(" \t\r\n");
+    if (i == std::string::npos || text[i] != '<') return;  // YAML or JSON
+    xmlDocPtr doc = xmlReadMemory(text.data(), int(text.size()), path.c_str(), nullptr, XML_PARSE_NONET | XML_PARSE_NOERROR |
+                                                                                         XML_PARSE_NOWARNING);
+    if (!doc) {
+        const xmlError* e = xmlGetLastError();
+        throw Error(path + ": not a readable OpenCV FileStorage " + what + " (malformed XML" +
+                    (e ? ", line " + std::to_string(e->line) : std::string()) + ")");
+    }
+    xmlFreeDoc(doc);
+}
+
 // A FileStorage file (YAML, XML or JSON) opened from its text, after the
 // size and nesting checks (OpenCV's parsers recurse: 10^5 '[' overflowed the
 // stack, issue 11). Also avoids FileStorage::open's own stderr line for a
@@ -52,10 +72,19 @@ FixedMap fixed_from_float(const cv::Mat& mapx, const cv::Mat& mapy) {
 static cv::FileStorage open_storage(const std::string& path, const std::string& what) {
     const std::string text = read_text_file(path, limits::kFileStorageBytes, what);
     check_nesting(text, path);
+    check_xml(text, path, what);
     cv::FileStorage fs;
     try {
         if (!fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY))
             throw Error(path + ": not a readable OpenCV FileStorage " + what);
+        // fs["key"] asserts that every top-level node is a map (a YAML file
+        // whose top level is a sequence threw OpenCV's own text)
+        for (int k = 0; k < 64; ++k) {
+            const cv::FileNode r = fs.root(k);
+            if (r.empty() && k > 0) break;
+            if (!r.isMap() && !r.isNone())
+                throw Error(path + ": not an OpenCV FileStorage " + what + " (its top level is not a map of keys)");
+        }
     } catch (const cv::Exception&) {
         throw Error(path + ": not a readable OpenCV FileStorage " + what);
     }
@@ -106,6 +135,27 @@ static cv::Mat read_matrix(const cv::FileStorage& fs, const char* key, const std
     const cv::FileNode n = fs[key];
     if (n.empty() || n.isNone()) return {};
     if (!n.isMap()) throw Error(path + ": " + key + " is not a matrix");
+    // OpenCV allocates rows x cols before it reads the data: a stray byte in
+    // `cols:` asked for 64 GB (fuzz/regressions/map/cols-garbage-allocates-64GB.yml).
+    // So the declared shape is checked first, and against the data's length.
+    const cv::FileNode rows = n["rows"], cols = n["cols"], dt = n["dt"], data = n["data"];
+    if (!rows.isInt() || !cols.isInt() || !dt.isString() || !(data.isSeq() || data.isString()))
+        throw Error(path + ": " + key + " is not a well-formed matrix (rows, cols, dt, data)");
+    const int r = int(rows), c = int(cols);
+    if (r < 0 || c < 0 || r > limits::kImageSide || c > limits::kImageSide)
+        throw Error(path + ": " + key + " declares " + std::to_string(r) + "x" + std::to_string(c) + ", more than " +
+                    std::to_string(limits::kImageSide) + " a side");
+    const std::string t = std::string(dt);
+    size_t per = 0, count = 0;  // values per element: "2s" = 2, "ff" = 2, "3d" = 3 (OpenCV's dt)
+    for (char ch : t) {
+        if (ch >= '0' && ch <= '9') count = std::min<size_t>(count * 10 + size_t(ch - '0'), 1024);
+        else per += count ? count : 1, count = 0;
+    }
+    if (per == 0 || per > 512) throw Error(path + ": " + key + " has an unknown element type '" + t + "'");
+    // (base64 data, a string, is sized by OpenCV from the bounded shape above)
+    if (data.isSeq() && size_t(data.size()) != size_t(r) * size_t(c) * per)
+        throw Error(path + ": " + key + " declares " + std::to_string(r) + "x" + std::to_string(c) + " (" + t + ") but holds " +
+                    std::to_string(data.size()) + " values");
     cv::Mat m;
     try {
         n >> m;
