@@ -22,14 +22,14 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include "platform_config.h"
-#include "regress.h"
-#include "run.h"
+#include "elab/platform_config.h"
+#include "apps/regress.h"
+#include "apps/run.h"
 #include "svp/golden/error.h"
 #include "svp/golden/image_io.h"
 #include "svp/golden/remap.h"
 #include "svp/golden/scene.h"
-#include "sweep.h"
+#include "apps/sweep/sweep.h"
 #include "tiny.h"
 
 namespace fs = std::filesystem;

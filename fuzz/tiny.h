@@ -11,8 +11,9 @@
 #include <filesystem>
 #include <string>
 #include <vector>
-#include "run.h"
-#include "sweep.h"
+#include "apps/run.h"
+#include "util/process_pool.h"
+#include "apps/sweep/sweep.h"
 
 namespace svp::fuzz {
 
@@ -34,26 +35,16 @@ inline SweepRequest tiny_sweep(const std::string& out) {
 // A real `stereo-vp run --out DIR` of the tiny design, in a forked child
 // (SystemC elaborates once per process). Returns false when it failed.
 inline bool tiny_run(const std::string& dir) {
-    std::fflush(nullptr);
-    const pid_t pid = fork();
-    if (pid == 0) {
-        int rc = 0;
-        try {
-            RunRequest req;
-            req.sets = tiny_sets();
-            req.frames = 2;
-            req.out = dir;
-            req.quiet = true;
-            run_platform(req);
-        } catch (...) {
-            rc = 1;
-        }
-        std::fflush(nullptr);
-        _exit(rc);
-    }
-    int st = 0;
-    if (pid < 0 || waitpid(pid, &st, 0) != pid) return false;
-    return WIFEXITED(st) && WEXITSTATUS(st) == 0 && std::filesystem::is_regular_file(dir + "/report.json");
+    const ChildResult r = ProcessPool::run([&](int) {
+        RunRequest req;
+        req.sets = tiny_sets();
+        req.frames = 2;
+        req.out = dir;
+        req.quiet = true;
+        run_platform(req);
+        return 0;
+    });
+    return r.exited_ok() && std::filesystem::is_regular_file(dir + "/report.json");
 }
 
 }  // namespace svp::fuzz

@@ -30,5 +30,5 @@ add_executable(model_tests hls_ctrl/test_hls_ctrl.cpp common/test_link.cpp commo
   ddr/test_ddr.cpp ps7/test_ps7.cpp camera/test_frame_source.cpp camera/test_camera.cpp)
 target_include_directories(model_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # (videoio only to write the test's video)
-target_link_libraries(model_tests PRIVATE svp_models GTest::gtest_main opencv_videoio)
+target_link_libraries(model_tests PRIVATE svp_models svp_util GTest::gtest_main opencv_videoio)
 gtest_discover_tests(model_tests DISCOVERY_TIMEOUT 60)

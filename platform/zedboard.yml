@@ -1,6 +1,6 @@
 # The paper's board: Zedboard (XC7Z020), 5 SGM blocks, D=92, 640x480,
 # FCLK0 100 MHz, DDR3-1066 on a 32-bit bus. Every key is documented in
-# `stereo-vp keys` / platform/src/platform_config.cpp; `--set` overrides any.
+# `stereo-vp keys` / platform/src/elab/platform_config.cpp; `--set` overrides any.
 platform:
   name: zedboard
   device: xc7z020

@@ -1,8 +1,8 @@
 // The Vivado hardware handoff importer (`--platform design.hwh`): load_hwh
 // (libxml2), then check_platform on what it imported.
 #include "../fuzz_common.h"
-#include "hwh.h"
-#include "soc.h"
+#include "elab/hwh.h"
+#include "elab/soc.h"
 
 SVP_FUZZ_TARGET(hwh, nullptr) {
     const std::string path = svp::fuzz::write_input("design.hwh", data, size);

@@ -3,8 +3,8 @@
 // (check_platform: golden-model parameters, address map, interrupts, device
 // capacity).
 #include "../fuzz_common.h"
-#include "platform_config.h"
-#include "soc.h"
+#include "elab/platform_config.h"
+#include "elab/soc.h"
 
 SVP_FUZZ_TARGET(platform_yaml, nullptr) {
     const std::string path = svp::fuzz::write_input("platform.yml", data, size);

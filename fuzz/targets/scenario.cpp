@@ -8,7 +8,7 @@
 #include <filesystem>
 #include "../fuzz_common.h"
 #include "../tiny.h"
-#include "regress.h"
+#include "apps/regress.h"
 
 namespace {
 std::string g_fixture;

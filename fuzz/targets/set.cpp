@@ -3,8 +3,8 @@
 // a run makes before it builds anything (check_platform).
 #include <sstream>
 #include "../fuzz_common.h"
-#include "run.h"
-#include "soc.h"
+#include "apps/run.h"
+#include "elab/soc.h"
 
 SVP_FUZZ_TARGET(set, nullptr) {
     std::vector<std::string> sets;

@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include "../fuzz_common.h"
-#include "sweep.h"
+#include "apps/sweep/sweep.h"
 
 namespace {
 void init() {

@@ -1,38 +1,31 @@
 #pragma once
 // SystemC elaborates once per process: tests that simulate run in a forked
-// child. `body` runs there; the text it returns comes back to the parent
-// (through a temp file), or nothing when the child crashed.
-#include <sys/wait.h>
+// child, through the process pool the sweep and regress use
+// (platform/src/util/process_pool.h). `body` runs there; the text it returns
+// comes back to the parent (through the child's output memfd), or nothing
+// when the child crashed. The child's messages are copied to stderr.
 #include <unistd.h>
-#include <cstdio>
-#include <fstream>
+
 #include <functional>
 #include <optional>
-#include <sstream>
 #include <string>
+#include "util/process_pool.h"
 
 namespace svp::test {
 
 inline std::optional<std::string> in_fork(const std::function<std::string()>& body) {
-    char tmpl[] = "/tmp/svp_child_XXXXXX";
-    close(mkstemp(tmpl));
-    const std::string path = tmpl;
-    std::fflush(nullptr);
-    const pid_t pid = fork();
-    if (pid == 0) {
+    const ChildResult r = ProcessPool::run([&](int out_fd) {
         const std::string out = body();
-        std::ofstream(path) << out;
-        std::fflush(nullptr);
-        _exit(0);
-    }
-    int status = 0;
-    waitpid(pid, &status, 0);
-    std::ifstream f(path);
-    std::stringstream ss;
-    ss << f.rdbuf();
-    std::remove(path.c_str());
-    if (!WIFEXITED(status) || ss.str().empty()) return std::nullopt;
-    return ss.str();
+        size_t done = 0;
+        while (done < out.size()) {
+            const ssize_t n = ::write(out_fd, out.data() + done, out.size() - done);
+            if (n <= 0) return 3;
+            done += size_t(n);
+        }
+        return 0;
+    });
+    if (!r.exited_ok() || r.output.empty()) return std::nullopt;
+    return r.output;
 }
 
 }  // namespace svp::test

@@ -1,7 +1,7 @@
 # LUT / FF / DSP and power model of the PL design (SPEC 9, 11; issue 4).
 #
-# Read by platform/src/resources.cpp (section `resources`) and
-# platform/src/power.cpp (section `power`). BRAM is NOT modelled here: it
+# Read by platform/src/elab/resources.cpp (section `resources`) and
+# platform/src/elab/power.cpp (section `power`). BRAM is NOT modelled here: it
 # comes from the memories each block declares (SPEC 11 mapping).
 #
 # resources.<module>: a list of terms. Each term contributes
@@ -89,7 +89,7 @@ resources:
     - {term: proc_sys_reset, per: one, lut: 20, ff: 40, dsp: 0, basis: estimate,
        source: "proc_sys_reset (PG164: ~20 LUT, ~40 FF); xlconcat is wiring only"}
 
-# Power (platform/src/power.cpp). PL static comes from the device file
+# Power (platform/src/elab/power.cpp). PL static comes from the device file
 # (platform/devices/<device>.yml: static_w). Dynamic power of a module:
 #   P = f_MHz x (LUT c_lut + FF c_ff + BRAM36 c_bram + DSP c_dsp)
 #         x (idle + (1 - idle) x activity)

@@ -9,9 +9,9 @@
 #include <string>
 #include <unistd.h>
 #include <nlohmann/json.hpp>
-#include "hwh.h"
-#include "soc.h"
-#include "run.h"
+#include "elab/hwh.h"
+#include "elab/soc.h"
+#include "apps/run.h"
 #include "svp/golden/error.h"
 
 namespace fs = std::filesystem;

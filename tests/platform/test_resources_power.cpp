@@ -6,10 +6,10 @@
 #include <cmath>
 #include <string>
 #include <vector>
-#include "power.h"
-#include "resources.h"
-#include "run.h"
-#include "soc.h"
+#include "elab/power.h"
+#include "elab/resources.h"
+#include "apps/run.h"
+#include "elab/soc.h"
 #include "svp/golden/error.h"
 
 using namespace svp;

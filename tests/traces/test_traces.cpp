@@ -12,7 +12,7 @@
 #include <unistd.h>
 #include <vector>
 #include <nlohmann/json.hpp>
-#include "run.h"
+#include "apps/run.h"
 #include "svp/golden/error.h"
 
 namespace fs = std::filesystem;

@@ -5,7 +5,7 @@
 #include <string>
 #include <nlohmann/json.hpp>
 #include "tests/fork_child.h"
-#include "run.h"
+#include "apps/run.h"
 #include "svp/golden/error.h"
 
 namespace svp::test {

@@ -10,14 +10,14 @@
 #include <opencv2/imgproc.hpp>
 #include "child.h"
 #include "cpu/arm_cpu.h"
-#include "resources.h"
-#include "soc.h"
+#include "elab/resources.h"
+#include "elab/soc.h"
 #include "bsp/bsp.h"
 #include "svp/golden/image_io.h"
 #include "svp/golden/remap.h"
 #include "svp/golden/sgm.h"
 #include "svp/golden/disparity.h"
-#include "profile.h"
+#include "elab/profile.h"
 
 namespace fs = std::filesystem;
 using nlohmann::json;

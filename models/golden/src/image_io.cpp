@@ -221,7 +221,7 @@ cv::Mat read_unchanged(const std::string& path) {
     return m;
 }
 
-void write_bytes(const std::string& path, const void* data, size_t size) {
+void write_bytes(const std::string& path, const void* data, size_t size, bool durable) {
     const std::string tmp = temp_name(path);
     const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
     if (fd < 0) throw Error(path + ": cannot write file (" + std::strerror(errno) + ")");
@@ -238,6 +238,7 @@ void write_bytes(const std::string& path, const void* data, size_t size) {
         p += n;
         left -= size_t(n);
     }
+    if (!err && durable && ::fsync(fd) != 0) err = errno;
     if (::close(fd) != 0 && !err) err = errno;
     if (err) {
         ::unlink(tmp.c_str());
@@ -264,7 +265,9 @@ void write_image(const std::string& path, const cv::Mat& img) {
     write_bytes(path, buf.data(), buf.size());
 }
 
-void write_text(const std::string& path, const std::string& text) { write_bytes(path, text.data(), text.size()); }
+void write_text(const std::string& path, const std::string& text, bool durable) {
+    write_bytes(path, text.data(), text.size(), durable);
+}
 
 }  // namespace svp
 

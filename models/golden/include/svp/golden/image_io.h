@@ -33,11 +33,15 @@ cv::Mat read_unchanged(const std::string& path);
 // Writes losslessly (PNG/PGM) through a temporary file renamed into place,
 // so a failed write leaves nothing half-written.
 void write_image(const std::string& path, const cv::Mat& img);
-// Same temp-and-rename write for text.
-void write_text(const std::string& path, const std::string& text);
-// Bytes to a temporary file renamed into place; every write and the close are
-// checked (a full disk or a file-size limit fails here, naming the path).
-void write_bytes(const std::string& path, const void* data, size_t size);
+// The project's one atomic file writer (images, reports, references, sweep
+// records and summaries): bytes to a hidden temporary file next to `path`,
+// renamed into place; every write and the close are checked (a full disk or a
+// file-size limit fails here, naming the path) and the temporary is removed
+// on failure. `durable` also fsyncs the file before the rename (a record that
+// must survive a power cut: sweep.jsonl, regress references).
+void write_bytes(const std::string& path, const void* data, size_t size, bool durable = false);
+// The same for text.
+void write_text(const std::string& path, const std::string& text, bool durable = false);
 }  // namespace svp
 
 namespace svp {

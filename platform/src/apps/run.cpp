@@ -1,0 +1,466 @@
+#include "apps/run.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <unistd.h>
+#include <opencv2/imgcodecs.hpp>
+#include "elab/hwh.h"
+#include "elab/report.h"
+#include "elab/resources.h"
+#include "util/progress.h"
+#include "util/signals.h"
+#include "elab/soc.h"
+#include "svp/golden/error.h"
+#include "svp/golden/image_io.h"
+#include "svp/golden/scene.h"
+#include "camera/frame_source.h"
+#include "svp/vp/timeline.h"
+
+namespace fs = std::filesystem;
+
+namespace svp {
+
+std::string default_platform_file() {
+    for (const char* p : {SVP_PLATFORM_DIR "/zedboard.yml", "platform/zedboard.yml"})
+        if (fs::is_regular_file(p)) return p;
+    return "";
+}
+
+PlatformConfig load_platform(const std::string& path, const std::vector<std::string>& sets) {
+    if (is_hwh_path(path)) return load_hwh(path, sets);  // a Vivado hardware handoff
+    return PlatformConfig::load(path.empty() ? default_platform_file() : path, sets);
+}
+
+namespace {
+
+// Output folder written all-or-nothing: files go to a hidden staging folder
+// that replaces --out only when the run succeeded, so --out holds this run's
+// files and nothing else (no frame of an earlier, longer run), and a failed or
+// interrupted run leaves it as it was. A folder that holds anything but an
+// earlier run (no report.json) is refused rather than replaced.
+class Staging {
+  public:
+    explicit Staging(const std::string& out) : out_(out) {
+        if (out.empty()) return;
+        const fs::path p = fs::absolute(out).lexically_normal();
+        target_ = p.filename().empty() ? p.parent_path() : p;
+        std::error_code ec;
+        if (fs::exists(target_, ec)) {
+            if (!fs::is_directory(target_, ec)) throw Error(out + ": exists and is not a folder");
+            if (!fs::is_empty(target_, ec) && !fs::is_regular_file(target_ / "report.json", ec))
+                throw Error(out + ": is a folder with other files (no report.json of an earlier run); give a new or empty folder");
+        }
+        const fs::path parent = target_.parent_path();
+        // SPEC 12a: a run creates missing parent folders (`make run` writes out/run on a fresh clone)
+        fs::create_directories(parent, ec);
+        if (!fs::is_directory(parent)) throw Error(out + ": cannot create the parent folder " + parent.string());
+        dir_ = parent / ("." + target_.filename().string() + ".partial-" + std::to_string(getpid()));
+        fs::remove_all(dir_, ec);
+        if (!fs::create_directory(dir_, ec)) throw Error(out + ": cannot write in " + parent.string() + " (" + ec.message() + ")");
+    }
+    ~Staging() {
+        std::error_code ec;
+        if (!dir_.empty()) fs::remove_all(dir_, ec);
+    }
+    std::string path(const std::string& name) const { return (dir_ / name).string(); }
+    bool active() const { return !dir_.empty(); }
+    // Writes into the staging folder; a failure names the file as the user
+    // will see it (--out/name), not the hidden staging path.
+    template <typename Write>
+    void write(const std::string& name, Write&& w) const {
+        try {
+            w(path(name));
+        } catch (const Interrupted&) {
+            throw;
+        } catch (const Error& e) {
+            std::string msg = e.what();
+            const std::string hidden = path(name);
+            if (msg.rfind(hidden, 0) == 0) msg = (fs::path(out_) / name).string() + msg.substr(hidden.size());
+            throw Error(msg);
+        }
+    }
+    void image(const std::string& name, const cv::Mat& m) const {
+        write(name, [&](const std::string& p) { write_image(p, m); });
+    }
+    void text(const std::string& name, const std::string& t) const {
+        write(name, [&](const std::string& p) { write_text(p, t); });
+    }
+    void commit() {
+        if (dir_.empty()) return;
+        std::error_code ec;
+        const fs::path old = target_.parent_path() / ("." + target_.filename().string() + ".old-" + std::to_string(getpid()));
+        const bool had = fs::exists(target_, ec);
+        if (had) {
+            fs::rename(target_, old, ec);
+            if (ec) throw Error(out_ + ": cannot replace the earlier run (" + ec.message() + ")");
+        }
+        fs::rename(dir_, target_, ec);
+        if (ec) {
+            if (had) fs::rename(old, target_, ec);
+            throw Error(out_ + ": cannot move the run into place (" + ec.message() + ")");
+        }
+        dir_.clear();
+        if (had) fs::remove_all(old, ec);
+    }
+
+  private:
+    std::string out_;
+    fs::path target_, dir_;
+};
+
+// A temporary file removed however the scope ends (error, stop signal).
+class TempFile {
+  public:
+    explicit TempFile(const std::string& stem) {
+        std::string t = (fs::temp_directory_path() / (stem + "XXXXXX")).string();
+        const int fd = mkstemp(t.data());
+        if (fd < 0) throw Error("cannot create a temporary file in " + fs::temp_directory_path().string());
+        close(fd);
+        path_ = t;
+    }
+    ~TempFile() {
+        std::error_code ec;
+        fs::remove(path_, ec);
+    }
+    const std::string& path() const { return path_; }
+
+  private:
+    std::string path_;
+};
+
+// Can a file be created at `p` (checked by creating and removing it)? The
+// message names the user's path, not the hidden name.
+void check_writable(const std::string& p, const std::string& shown, const std::string& what) {
+    const int fd = ::open(p.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+    if (fd < 0) throw Error(shown + ": cannot write the " + what + " (" + std::strerror(errno) + ")");
+    close(fd);
+    ::unlink(p.c_str());
+}
+
+// --vcd / --timeline: each written under a hidden name next to its target
+// and renamed into place by commit(), so a failed run leaves neither behind.
+// Made after the Soc (the VCD refers to its signals) and destroyed before it.
+class TraceOutputs {
+  public:
+    // Before anything is read or simulated: both targets can be written.
+    static void check_targets(const RunRequest& req) {
+        if (!req.vcd.empty()) {
+            const std::string v = vcd_name(req.vcd);
+            check_writable(hidden(v) + ".vcd", v, "VCD");
+        }
+        if (!req.timeline.empty()) check_writable(hidden(req.timeline), req.timeline, "timeline");
+    }
+    TraceOutputs(const RunRequest& req, Soc& soc) : soc_(soc) {
+        // both targets checked before anything is created
+        std::string base;
+        if (!req.vcd.empty()) {
+            vcd_ = vcd_name(req.vcd);
+            base = hidden(vcd_);  // SystemC appends ".vcd"
+        }
+        if (!req.timeline.empty()) {
+            timeline_ = req.timeline;
+            timeline_tmp_ = hidden(timeline_);
+        }
+        if (!req.vcd.empty()) check_writable(base + ".vcd", vcd_, "VCD");
+        if (!req.timeline.empty()) check_writable(timeline_tmp_, timeline_, "timeline");
+        if (!req.vcd.empty()) {
+            vcd_tmp_ = base + ".vcd";
+            tf_ = sc_core::sc_create_vcd_trace_file(base.c_str());
+            if (!tf_) throw Error(vcd_ + ": cannot write the VCD");
+            // (quietly: the report may be JSON on stdout)
+            sc_core::sc_report_handler::set_actions("tracing timescale unit set", sc_core::SC_DO_NOTHING);
+            tf_->set_time_unit(1, sc_core::SC_PS);
+            auto hls = [&](const sc_core::sc_module& m, HlsCtrl& c, const sc_core::sc_signal<bool>& busy) {
+                const std::string n = m.name();
+                sc_core::sc_trace(tf_, c.ap_start, n + ".ap_start");
+                sc_core::sc_trace(tf_, c.ap_done, n + ".ap_done");
+                sc_core::sc_trace(tf_, c.ap_idle, n + ".ap_idle");
+                sc_core::sc_trace(tf_, c.ap_ready, n + ".ap_ready");
+                sc_core::sc_trace(tf_, c.interrupt, n + ".interrupt");
+                sc_core::sc_trace(tf_, busy, n + ".busy");
+            };
+            for (auto& r : soc.remaps) hls(*r, r->ctrl, r->busy);
+            for (auto& s : soc.sgms) {
+                hls(*s, s->ctrl, s->busy);
+                s->trace_rows(true);
+                sc_core::sc_trace(tf_, s->row, std::string(s->name()) + ".row");  // input rows read in this run
+            }
+            const std::string vn = soc.vga->name();
+            sc_core::sc_trace(tf_, soc.vga->hsync, vn + ".hsync");
+            sc_core::sc_trace(tf_, soc.vga->vsync, vn + ".vsync");
+            sc_core::sc_trace(tf_, soc.camera->irq, std::string(soc.camera->name()) + ".irq");
+            // bus values: disparity frames completed, DDR throughput sampled every 10 us
+            sc_core::sc_trace(tf_, frames_done_, "soc.frames_done");
+            sc_core::sc_trace(tf_, ddr_mb_s_, "soc.ddr.mb_s");
+            Ddr* ddr = soc.ddr;
+            sc_core::sc_spawn(
+                [this, ddr] {
+                    uint64_t last = 0;
+                    const sc_core::sc_time step(10, sc_core::SC_US);
+                    for (;;) {
+                        sc_core::wait(step);
+                        uint64_t bytes = 0;
+                        for (size_t i = 0; i < ddr->ports.size(); ++i)
+                            bytes += ddr->port_stats(i).read_bytes + ddr->port_stats(i).write_bytes;
+                        ddr_mb_s_.write(uint32_t((bytes - last) / 10));  // bytes per us = MB/s
+                        last = bytes;
+                    }
+                },
+                "vcd_ddr_sampler");
+        }
+        if (!req.timeline.empty()) {
+            tl_ = std::make_unique<Timeline>();
+            Timeline::install(tl_.get());
+        }
+    }
+    ~TraceOutputs() {
+        close();
+        std::error_code ec;
+        if (!vcd_tmp_.empty()) fs::remove(vcd_tmp_, ec);
+        if (!timeline_tmp_.empty()) fs::remove(timeline_tmp_, ec);
+    }
+    // After the simulation: closes the VCD, adds the frame marks and writes the timeline (still hidden).
+    void finish() {
+        const bool had_vcd = tf_ != nullptr;
+        close();
+        if (had_vcd) check_vcd_complete();
+        if (!tl_) return;
+        const std::string fr = "frames";
+        int i = 0;
+        for (const sc_core::sc_time& t : soc_.camera->capture_times())
+            tl_->instant(fr, "camera", "capture " + std::to_string(i++), t);
+        i = 0;
+        for (const DisparityFrame& f : soc_.frames()) tl_->instant(fr, "disparity", "disparity " + std::to_string(i++) + " done", f.done);
+        for (const ScanoutEvent& e : soc_.vga->scanouts())
+            tl_->instant(fr, "vga", "scanout of camera frame " + std::to_string(e.tag.seq), e.time);
+        try {
+            tl_->write(timeline_tmp_);
+        } catch (const Error& e) {
+            throw Error(timeline_ + ": cannot write the timeline (disk full?)");
+        }
+    }
+    void commit() {
+        if (!vcd_tmp_.empty()) fs::rename(vcd_tmp_, vcd_);
+        if (!timeline_tmp_.empty()) fs::rename(timeline_tmp_, timeline_);
+        vcd_tmp_.clear();
+        timeline_tmp_.clear();
+    }
+
+  private:
+    static std::string vcd_name(const std::string& v) {
+        return v.size() >= 4 && v.compare(v.size() - 4, 4, ".vcd") == 0 ? v : v + ".vcd";
+    }
+    static std::string hidden(const std::string& target) {
+        const fs::path p = fs::absolute(target);
+        if (fs::is_directory(p)) throw Error(target + ": is a folder");
+        if (!fs::is_directory(p.parent_path())) throw Error(target + ": parent folder " + p.parent_path().string() + " does not exist");
+        return (p.parent_path() / ("." + p.filename().string() + ".partial-" + std::to_string(getpid()))).string();
+    }
+    // SystemC writes the VCD through stdio without checking a write: a full
+    // disk would leave a truncated file and exit 0. Its last line is the
+    // closing timestamp (the simulated time now, in the file's ps), so a file
+    // that does not end with it was cut short.
+    void check_vcd_complete() const {
+        const std::string want = "#" + std::to_string(uint64_t(sc_core::sc_time_stamp().to_seconds() * 1e12 + 0.5)) + "\n";
+        std::ifstream f(vcd_tmp_, std::ios::binary | std::ios::ate);
+        const std::streamoff size = f ? std::streamoff(f.tellg()) : 0;
+        std::string tail(size_t(std::min<std::streamoff>(size, std::streamoff(want.size()) + 1)), '\0');
+        if (f && size >= std::streamoff(tail.size())) {
+            f.seekg(size - std::streamoff(tail.size()));
+            f.read(tail.data(), std::streamsize(tail.size()));
+        }
+        if (!f || tail.size() <= want.size() || tail.compare(1, want.size(), want) != 0 || tail[0] != '\n')
+            throw Error(vcd_ + ": the VCD could not be written completely (disk full?)");
+    }
+    void close() {
+        if (tf_) sc_core::sc_close_vcd_trace_file(tf_);
+        tf_ = nullptr;
+        if (tl_) Timeline::install(nullptr);
+    }
+
+    Soc& soc_;
+    sc_core::sc_trace_file* tf_ = nullptr;
+    sc_core::sc_signal<uint32_t> frames_done_{"frames_done"}, ddr_mb_s_{"ddr_mb_s"};
+
+  public:
+    // a disparity frame left DDR (the VCD's frame counter)
+    void frame_done(size_t n) {
+        if (tf_) frames_done_.write(uint32_t(n));
+    }
+
+  private:
+    std::unique_ptr<Timeline> tl_;
+    std::string vcd_, vcd_tmp_, timeline_, timeline_tmp_;
+};
+
+}  // namespace
+
+nlohmann::json run_platform(const RunRequest& req) {
+    if (req.frames < 0 || req.frames > 100000)
+        throw Error("--frames " + std::to_string(req.frames) + " is out of range [1, 100000]");
+    std::vector<std::string> sets = req.sets;
+    if (!req.vcd.empty()) sets.insert(sets.begin(), "vga.trace_lines=true");  // hsync in the VCD; an explicit --set wins
+    if (req.frames > 0) sets.push_back("firmware.frames=" + std::to_string(req.frames));
+    if (!req.video.empty() && (!req.left.empty() || !req.right.empty()))
+        throw Error("--video and --left/--right are alternatives");
+    const bool have_inputs = !req.left.empty() || !req.right.empty() || !req.video.empty();
+    if (req.video.empty() && have_inputs && (req.left.empty() || req.right.empty()))
+        throw Error("--left and --right go together");
+    const bool sequence = have_inputs && req.video.empty() && (is_sequence_pattern(req.left) || is_sequence_pattern(req.right));
+    if (have_inputs && req.calib.empty()) {
+        // a rectified pair: the camera delivers rectified frames, no remap
+        sets.insert(sets.begin(), "camera.mode=rectified");
+        sets.insert(sets.begin(), "remap.count=0");
+    }
+    PlatformConfig cfg = load_platform(req.platform, sets);
+    // Everything that needs no input is checked before any input is read or
+    // made (issue 11: a 4096x4096 design that does not fit was refused only
+    // after 19 s and 735 MB of scene generation).
+    try {
+        check_platform(cfg);
+    } catch (const Error& e) {
+        // the capacity check is the last one check_platform makes: every
+        // other check has passed when it is the one that threw
+        if (!req.ignore_capacity || std::string(e.what()).rfind("the design does not fit the device: ", 0) != 0) throw;
+    }
+    const Platform plat = cfg.platform();
+    const int w = plat.sgm.width, h = plat.sgm.height;
+    if (!have_inputs) {
+        // the built-in scene's own limits, named by the platform keys that set them
+        const int d = plat.sgm.disparities;
+        if (d < 10)
+            throw Error("sgm.disparities = " + std::to_string(d) +
+                        ": the built-in scene needs at least 10 (its disparities start at 8); give --left/--right for fewer");
+        if (w < 64 || h < 64)
+            throw Error("image.width x image.height = " + std::to_string(w) + "x" + std::to_string(h) +
+                        ": the built-in scene needs at least 64x64; give --left/--right for smaller frames");
+    }
+    Staging stage(req.out);
+    TraceOutputs::check_targets(req);
+    throw_if_stopped();
+
+    RunInputs in;
+    if (!req.video.empty()) {
+        in.source = make_video_source(req.video);
+    } else if (sequence) {
+        in.source = make_sequence_source(req.left, req.right);
+    } else if (have_inputs) {
+        in.source = make_pair_source({{req.left, req.right}});
+    } else {
+        // (the shared copy: a sweep's parent has made it once for all its points)
+        const Scene scene = make_scene_shared(builtin_scene_options(w, h, plat.sgm.disparities));
+        if (stage.active()) {  // its exact ground truth, for `stereo-vp eval --gt-scale 256`
+            cv::Mat gt16;
+            scene.gt.convertTo(gt16, CV_16U, 256.0);
+            stage.image("builtin_gt_x256.png", gt16);
+        }
+        if (plat.camera.raw) {
+            std::unique_ptr<TempFile> tmp;
+            if (!stage.active()) tmp = std::make_unique<TempFile>("svp_calib_");
+            const std::string calib = stage.active() ? stage.path("builtin_calibration.yml") : tmp->path();
+            RawScene raw = make_raw_scene_shared(scene, calib);
+            in.source = make_memory_source({{raw.left_raw, raw.right_raw}}, "built-in scene (raw, distorted)");
+            const StereoMaps maps = maps_from_calibration_shared(calib);
+            in.left_map = maps.left;
+            in.right_map = maps.right;
+            in.have_maps = true;
+        } else {
+            in.source = make_memory_source({{scene.left, scene.right}}, "built-in scene (rectified)");
+        }
+    }
+    throw_if_stopped();
+    if (!req.calib.empty()) {
+        const StereoMaps maps = maps_from_calibration(req.calib);
+        in.left_map = maps.left;
+        in.right_map = maps.right;
+        in.have_maps = true;
+    }
+    if (in.source->size() != cv::Size(w, h))
+        throw Error("input frames are " + std::to_string(in.source->size().width) + "x" +
+                    std::to_string(in.source->size().height) + " but the platform is " + std::to_string(w) + "x" +
+                    std::to_string(h) + " (image.width/image.height)");
+    if (in.have_maps && (in.left_map.width() != w || in.left_map.height() != h))
+        throw Error("rectification maps are " + std::to_string(in.left_map.width()) + "x" +
+                    std::to_string(in.left_map.height()) + " but the platform is " + std::to_string(w) + "x" + std::to_string(h));
+    const Resources res = estimate_resources(cfg);
+
+    // What the remap hardware sees: the maps decoded back from their DDR words
+    // (only written with the images: a sweep's points skip it).
+    FixedMap seen_left, seen_right;
+    if (stage.active() && req.write_images && in.have_maps && plat.camera.raw) {
+        const auto wl = map_to_ddr(in.left_map), wr = map_to_ddr(in.right_map);
+        seen_left = map_from_ddr(wl.data(), w, h);
+        seen_right = map_from_ddr(wr.data(), w, h);
+    }
+    const auto first = in.source->frame(0);
+
+    const auto t0 = std::chrono::steady_clock::now();
+    Soc soc("soc", cfg, std::move(in));
+    Progress progress("run", size_t(plat.firmware.frames), "frames", !req.quiet);
+    const bool images = stage.active() && req.write_images;
+    // each frame written as it completes: nothing per frame is kept in memory
+    TraceOutputs* traced = nullptr;  // (made below: the VCD refers to the SoC's signals)
+    const int top_disparity = plat.sgm.disparities - 1;
+    soc.on_frame = [&stage, &progress, images, &traced, top_disparity](size_t i, const cv::Mat& image) {
+        if (traced) traced->frame_done(i + 1);
+        if (images) {
+            char n[64];
+            std::snprintf(n, sizeof n, "disparity_%04zu.png", i);
+            stage.image(n, image);  // the values (SPEC 1), and a colour-mapped companion with its scale
+            std::snprintf(n, sizeof n, "disparity_%04zu_colour.png", i);
+            stage.image(n, colour_disparity(image, top_disparity));
+        }
+        progress.update(i + 1);
+    };
+    TraceOutputs traces(req, soc);
+    traced = &traces;
+    try {
+        soc.simulate(sc_core::sc_time(3600, sc_core::SC_SEC));
+    } catch (const sc_core::sc_report& e) {
+        std::string msg = e.get_msg();
+        for (char& c : msg)
+            if (c == '\n') c = ' ';
+        throw Error("simulation stopped: " + msg);
+    }
+    if (!soc.cpu->finished()) throw Error("simulation stopped before the firmware finished");
+    if (soc.cpu->exit_code() != 0) throw Error("firmware exited with code " + std::to_string(soc.cpu->exit_code()));
+    RunStats stats;
+    stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    progress.finish();
+    traces.finish();
+    nlohmann::json report = make_report(soc, res, stats);
+    if (is_hwh_path(req.platform)) report["config_source"] = req.platform;  // (PlatformConfig's source is YAML-only)
+
+    if (stage.active()) {
+        if (req.write_images) {
+            stage.image("vga.png", soc.vga->screen());
+            stage.image("camera_left_0000.png", first.first);
+            stage.image("camera_right_0000.png", first.second);
+            if (!seen_left.map1.empty()) {
+                stage.write("remap_left_map.yml", [&](const std::string& p) { save_map(p, seen_left); });
+                stage.write("remap_right_map.yml", [&](const std::string& p) { save_map(p, seen_right); });
+            }
+        }
+        stage.text("report.json", report.dump(2) + "\n");
+        std::string trace;  // firmware register accesses, one a line: time ns, R/W, address, value
+        for (const RegAccess& a : soc.cpu->register_trace()) {
+            char l[96];
+            std::snprintf(l, sizeof l, "%.3f %c 0x%08llx 0x%08x\n", a.time.to_seconds() * 1e9, a.write ? 'W' : 'R',
+                          (unsigned long long)a.addr, unsigned(a.value));
+            trace += l;
+        }
+        stage.text("register_trace.txt", trace);
+        throw_if_stopped();
+        stage.commit();
+    }
+    throw_if_stopped();
+    traces.commit();
+    return report;
+}
+
+}  // namespace svp

@@ -1,0 +1,35 @@
+#pragma once
+// One simulation run: inputs resolved, platform checked, SoC simulated,
+// outputs written all-or-nothing.
+#include <string>
+#include <vector>
+#include <nlohmann/json.hpp>
+#include "elab/platform_config.h"
+
+namespace svp {
+
+struct RunRequest {
+    std::string platform;              // YAML (or .hwh) file, empty = built-in Zedboard defaults
+    std::vector<std::string> sets;     // KEY=VALUE overrides
+    std::string left, right, calib;    // inputs; empty = built-in scene. With a printf
+                                       // pattern (left_%04d.png) an image sequence
+    std::string video;                 // side-by-side stereo video (instead of left/right)
+    int frames = 0;                    // 0 = firmware.frames from the platform
+    std::string out;                   // output folder (empty: no files)
+    std::string vcd, timeline;         // optional traces
+    bool quiet = false;
+    bool write_images = true;
+    // Simulate even when the design does not fit the device (BRAM etc.), so a
+    // sweep can show what the architecture would do on a bigger part; the
+    // report still says resources.feasible = false and why.
+    bool ignore_capacity = false;
+};
+
+// Runs and returns the report; throws svp::Error (bad input, AXI errors).
+nlohmann::json run_platform(const RunRequest& req);
+
+// The platform file of the default board.
+std::string default_platform_file();
+PlatformConfig load_platform(const std::string& path, const std::vector<std::string>& sets);
+
+}  // namespace svp

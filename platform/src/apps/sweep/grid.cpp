@@ -1,0 +1,122 @@
+// The grid of a sweep: axes, the points, each point resolved and its resources estimated.
+#include "apps/sweep/internal.h"
+#include "apps/run.h"
+#include "elab/platform_config.h"
+
+namespace svp::sweep_impl {
+
+// ---------------------------------------------------------------- the grid
+
+
+
+std::string flat_line(std::string s) {
+    for (char& c : s)
+        if (c == '\n' || c == '\r') c = ' ';
+    while (!s.empty() && s.back() == ' ') s.pop_back();
+    return s;
+}
+
+std::vector<Axis> parse_grid(const std::vector<std::string>& grid) {
+    std::vector<Axis> axes;
+    for (const std::string& g : grid) {
+        const auto eq = g.find('=');
+        if (eq == std::string::npos || eq == 0 || eq + 1 == g.size())
+            throw Error("--grid '" + g + "': expected KEY=V1,V2,...");
+        Axis a;
+        a.key = g.substr(0, eq);
+        if (!find_key(a.key)) throw Error("--grid '" + g + "': unknown key '" + a.key + "'");
+        for (const Axis& b : axes)
+            if (b.key == a.key) throw Error("--grid: key '" + a.key + "' is given twice");
+        std::stringstream ss(g.substr(eq + 1));
+        std::string v;
+        while (std::getline(ss, v, ',')) {
+            if (v.empty()) throw Error("--grid '" + g + "': empty value");
+            if (std::find(a.values.begin(), a.values.end(), v) != a.values.end())
+                throw Error("--grid '" + g + "': value '" + v + "' is given twice");
+            a.values.push_back(v);
+        }
+        if (g.back() == ',') throw Error("--grid '" + g + "': empty value");
+        axes.push_back(std::move(a));
+    }
+    return axes;
+}
+
+json config_json(const PlatformConfig& c) {
+    json j = json::object();
+    for (const auto& [k, v] : c.values()) j[k] = v;
+    return j;
+}
+
+// The values of point `index` of the grid (the first axis varies slowest).
+std::vector<std::string> values_at(const std::vector<Axis>& axes, size_t index) {
+    std::vector<std::string> v(axes.size());
+    for (size_t k = axes.size(); k-- > 0;) {
+        v[k] = axes[k].values[index % axes[k].values.size()];
+        index /= axes[k].values.size();
+    }
+    return v;
+}
+
+std::string label_of(const std::vector<Axis>& axes, const std::vector<std::string>& v) {
+    std::string l;
+    for (size_t k = 0; k < axes.size(); ++k) l += (k ? " " : "") + axes[k].key + "=" + v[k];
+    return l;
+}
+
+// Every point of the grid, validated: throws before anything runs.
+std::vector<Point> expand(const SweepRequest& req, const std::vector<Axis>& axes) {
+    std::vector<std::string> base_sets = req.sets;
+    PlatformConfig base = load_platform(req.platform, base_sets);  // validates --platform and --set
+    // --frames in the range of the key it sets (firmware.frames, 1..100000)
+    if (req.frames_set) base.set("firmware.frames", std::to_string(req.frames), "--frames");
+    // each value alone first, so the message names the grid entry
+    for (const Axis& a : axes)
+        for (const std::string& v : a.values) {
+            PlatformConfig c = base;
+            c.set(a.key, v, "--grid");
+        }
+    size_t total = 1;
+    for (const Axis& a : axes) {
+        total *= a.values.size();
+        if (total > kMaxPoints) throw Error("--grid: more than 100000 points");
+    }
+    std::vector<Point> pts;
+    std::set<std::string> seen;
+    for (size_t i = 0; i < total; ++i) {
+        Point p;
+        p.index = i;
+        p.values = values_at(axes, i);
+        p.sets = base_sets;
+        PlatformConfig c = base;
+        for (size_t k = 0; k < axes.size(); ++k) {
+            p.sets.push_back(axes[k].key + "=" + p.values[k]);
+            c.set(axes[k].key, p.values[k], "--grid");
+        }
+        p.label = label_of(axes, p.values);
+        p.config = config_json(c).dump();  // (as text: a few kB a point, not a tree of strings)
+        if (!seen.insert(p.config).second) throw Error("--grid: point " + p.label + " repeats an earlier point");
+        try {
+            p.res = estimate_resources(c);
+        } catch (const Error& e) {
+            p.res.feasible = false;
+            p.res.reason = flat_line(e.what());
+        }
+        pts.push_back(std::move(p));
+    }
+    return pts;
+}
+
+json sweep_definition(const SweepRequest& req, const std::vector<Axis>& axes, size_t points) {
+    json g = json::array();
+    for (const Axis& a : axes) g.push_back({{"key", a.key}, {"values", a.values}});
+    return {{"platform", req.platform}, {"sets", req.sets}, {"frames", req.frames_set ? req.frames : 0},
+            {"grid", g}, {"points", points}};
+}
+
+std::vector<Axis> axes_of(const json& def) {
+    std::vector<Axis> axes;
+    for (const json& g : def.at("grid")) axes.push_back({g.at("key").get<std::string>(), g.at("values").get<std::vector<std::string>>()});
+    return axes;
+}
+
+}  // namespace svp::sweep_impl

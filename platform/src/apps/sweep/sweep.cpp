@@ -1,0 +1,367 @@
+#include "apps/sweep/sweep.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
+#include <set>
+#include <sstream>
+#include <thread>
+#include <fcntl.h>
+#include <malloc.h>
+#include <spawn.h>
+#include <sys/mman.h>
+#include <sys/prctl.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <opencv2/core/utility.hpp>
+#include "elab/platform_config.h"
+#include "elab/resources.h"
+#include "apps/run.h"
+#include "svp/golden/error.h"
+#include "svp/golden/scene.h"
+
+#include "apps/sweep/internal.h"
+#include "util/process_pool.h"
+
+namespace svp {
+namespace sweep_impl {
+
+// A point in its forked process (the pool's child: its stdout and stderr are
+// the pool's log memfd, it dies with the sweep): the report, or the error,
+// as JSON into `out_fd`.
+int point_main(const SweepRequest& req, const Point& p, int out_fd) {
+    // OpenCV's own threads (TBB) would be started afresh in every point, for
+    // nothing: the points already run --jobs at a time (results are the same)
+    cv::setNumThreads(0);
+    json out;
+    const auto t0 = Clock::now();
+    try {
+        RunRequest rr;
+        rr.platform = req.platform;
+        rr.sets = p.sets;
+        rr.frames = req.frames_set ? req.frames : 0;
+        rr.quiet = true;
+        rr.write_images = false;
+        rr.ignore_capacity = true;  // simulate what would not fit: the row still says infeasible
+        out["report"] = run_platform(rr);
+    } catch (const std::exception& e) {
+        out["error"] = one_line(e.what());
+    } catch (...) {
+        out["error"] = "unknown error";
+    }
+    out["wall_s"] = std::chrono::duration<double>(Clock::now() - t0).count();
+    std::fflush(nullptr);
+    try {
+        const std::string s = out.dump();
+        size_t done = 0;
+        while (done < s.size()) {
+            const ssize_t n = ::write(out_fd, s.data() + done, s.size() - done);
+            if (n <= 0) return 3;
+            done += size_t(n);
+        }
+    } catch (...) {
+        return 3;
+    }
+    return 0;
+}
+
+int make_memfd(const char* name) {
+    const int fd = ::memfd_create(name, MFD_CLOEXEC);
+    if (fd < 0) throw Error(std::string("sweep: memfd_create failed: ") + std::strerror(errno));
+    return fd;
+}
+
+void parse_shard(const std::string& s, size_t& k, size_t& n) {
+    const auto slash = s.find('/');
+    auto bad = [&] { return Error("--shard '" + s + "': expected K/N with 1 <= K <= N"); };
+    if (slash == std::string::npos) throw bad();
+    try {
+        size_t a = 0, b = 0;
+        const long kk = std::stol(s.substr(0, slash), &a), nn = std::stol(s.substr(slash + 1), &b);
+        if (a != slash || b != s.size() - slash - 1 || kk < 1 || nn < 1 || kk > nn) throw bad();
+        k = size_t(kk);
+        n = size_t(nn);
+    } catch (const std::logic_error&) {
+        throw bad();
+    }
+}
+
+fs::path prepare_out(const std::string& out) {
+    if (out.empty()) throw Error("sweep: --out DIR is required");
+    const fs::path p = fs::absolute(out);
+    if (fs::exists(p) && !fs::is_directory(p)) throw Error(out + ": exists and is not a folder");
+    if (!fs::is_directory(p.parent_path())) throw Error(out + ": parent folder " + p.parent_path().string() + " does not exist");
+    return p;
+}
+
+// The built-in scene (and its rectification maps) of every distinct image
+// size, D and camera mode among the points, made once here: the forked points
+// find them (make_scene_shared and the others).
+void warm_builtin_inputs(const std::vector<Point>& points, const std::vector<size_t>& todo) {
+    // without OpenCV's thread pool: the forked points could not use one started here
+    cv::setNumThreads(0);
+    std::vector<std::string> done;
+    for (size_t i : todo) {
+        const json c = json::parse(points[i].config);
+        auto get = [&](const char* k) { return c.contains(k) ? c.at(k).get<std::string>() : std::string(); };
+        const std::string key = get("image.width") + "x" + get("image.height") + " D" + get("sgm.disparities") + " " + get("camera.mode");
+        if (std::find(done.begin(), done.end(), key) != done.end()) continue;
+        if (done.size() == 4) break;  // as many as the shared copies hold
+        done.push_back(key);
+        try {
+            const int w = std::stoi(get("image.width")), h = std::stoi(get("image.height")), d = std::stoi(get("sgm.disparities"));
+            const Scene s = make_scene_shared(builtin_scene_options(w, h, d));
+            if (get("camera.mode") == "raw") {
+                // its calibration file is not needed here: written into a memfd
+                const int fd = make_memfd("svp-calib");
+                const std::string path = "/proc/self/fd/" + std::to_string(fd);
+                try {
+                    make_raw_scene_shared(s, path);
+                    maps_from_calibration_shared(path);
+                } catch (...) {
+                }
+                ::close(fd);
+            }
+        } catch (const std::exception&) {
+            // the point itself will report it
+        }
+    }
+}
+
+void run_points(const SweepRequest& req) {
+    if (req.grid.empty()) throw Error("sweep: give at least one --grid KEY=V1,V2,... (or --merge DIR...)");
+    if (req.jobs < 0) throw Error("--jobs " + std::to_string(req.jobs) + ": must be >= 1");
+    size_t shard_k = 1, shard_n = 1;
+    if (!req.shard.empty()) parse_shard(req.shard, shard_k, shard_n);
+    const fs::path out = prepare_out(req.out);
+
+    // everything validated before anything runs or is written
+    const std::vector<Axis> axes = parse_grid(req.grid);
+    const std::vector<Point> points = expand(req, axes);
+    const json def = sweep_definition(req, axes, points.size());
+    const std::string shard = shard_n > 1 ? req.shard : "";
+
+    // resume: records of a previous run of this sweep, matched by resolved configuration
+    std::map<std::string, size_t> by_config;
+    for (const Point& p : points) by_config[p.config] = p.index;
+    RecordFile old;
+    const bool have_old = fs::is_directory(out) && read_records(out, old, false);
+    std::map<size_t, json> done;       // lean rows of the points with a result
+    std::map<size_t, std::string> kept;  // their record lines, if the file must be rewritten
+    if (have_old) {
+        size_t foreign = 0;
+        std::string example;
+        for (const auto& [i, r] : old.records) {
+            auto it = by_config.find(r.config);
+            if (it == by_config.end()) {
+                if (!foreign++) example = r.lean.contains("point") ? label_of(axes_of(old.def), values_at(axes_of(old.def), i)) : "";
+                continue;
+            }
+            if (r.status != "ok") continue;  // failed or crashed: run again
+            const Point& p = points[it->second];
+            json row = r.lean;
+            row["index"] = p.index;
+            json point = json::object();
+            for (size_t k = 0; k < axes.size(); ++k) point[axes[k].key] = p.values[k];
+            row["point"] = point;
+            done[p.index] = row;
+            if (old.legacy || old.def != def || old.shard != shard) {
+                json full = json::parse(record_line(old, r));
+                full["index"] = p.index;
+                full["point"] = point;
+                full["status"] = "ok";
+                kept[p.index] = full.dump() + "\n";
+            }
+        }
+        if (foreign)
+            throw Error(old.path.string() + " holds " + std::to_string(foreign) + " point(s) that are not in this sweep (e.g. " +
+                        (example.empty() ? std::string("another configuration") : example) +
+                        "); use another --out or remove it");
+    }
+
+    std::vector<size_t> todo;
+    size_t mine = 0, skipped = 0;
+    for (const Point& p : points) {
+        if (p.index % shard_n != shard_k - 1) continue;
+        ++mine;
+        if (done.count(p.index)) ++skipped;
+        else todo.push_back(p.index);
+    }
+    const int jobs = req.jobs > 0 ? req.jobs : std::max(1, int(std::thread::hardware_concurrency()));
+
+    // The parent's own allocations run between forks: glibc's fastbin
+    // consolidation would then write all over heap pages the children still
+    // share (a copy-on-write fault per page); without fastbins it does not.
+    ::mallopt(M_MXFAST, 0);
+    Signals sig;  // from here on a stop request is honoured
+    Leftovers left;
+    const bool created = !fs::exists(out);
+    {
+        std::error_code ec;
+        fs::create_directories(out, ec);
+        if (!fs::is_directory(out)) throw Error(out.string() + ": cannot create (" + ec.message() + ")");
+        if (created) left.add(out);  // removed again if nothing was recorded
+    }
+    // the record file: appended to, or (new header, earlier format) written afresh with the kept records
+    const fs::path rec_path = out / kRecords;
+    uint64_t valid = 0;
+    if (have_old && !old.legacy && old.def == def && old.shard == shard) {
+        valid = old.valid_bytes;
+    } else {
+        std::string text = header_line(def, shard).dump() + "\n";
+        for (const auto& [i, l] : kept) text += l;
+        write_atomic(rec_path, text, left);
+        valid = text.size();
+    }
+    RecordAppender records(rec_path, valid);
+    bool recorded = false;  // a new --out is removed again if the sweep stops before its first record
+
+    if (skipped)
+        std::fprintf(stderr, "sweep: skipped %zu of %zu points already in %s\n", skipped, mine, rec_path.string().c_str());
+    std::fprintf(stderr, "sweep: %zu point(s) to run%s, %d at a time\n", todo.size(),
+                 shard_n > 1 ? (" (shard " + req.shard + " of " + std::to_string(points.size()) + ")").c_str() : "", jobs);
+
+    const auto t_start = Clock::now();
+    warm_builtin_inputs(points, todo);
+    const double warm_s = std::chrono::duration<double>(Clock::now() - t_start).count();
+    // the points' processes: at most --jobs at once; killed and reaped if the sweep stops or fails
+    ProcessPool pool(jobs, kMaxLine);
+    pool.set_waiter([&](int ms) { sig.wait_child(ms); });  // SIGCHLD or a stop request (Stopped)
+    pool.set_child_setup([&] {
+        sig.restore_in_child();  // the caller's signal mask and dispositions
+        ::mallopt(M_MXFAST, 64 * sizeof(size_t) / 4);  // glibc's default again
+    });
+    size_t next = 0, finished = skipped;
+    double child_wall = 0, child_run = 0, child_sim = 0, record_s = 0;
+    while (next < todo.size() || pool.running() > 0) {
+        sig.check();
+        while (next < todo.size() && !pool.full()) {
+            const Point& p = points[todo[next++]];
+            pool.start(p.index, [&req, &p](int out_fd) { return point_main(req, p, out_fd); });
+        }
+        // a child that ended, or a stop request
+        const ChildResult r = *pool.wait_one();
+        sig.check();  // stopped: what ended now is not recorded
+        const auto t_rec = Clock::now();
+        const Point& p = points[r.tag];
+        const double wall = r.wall_s;
+
+        json result;
+        std::string error, st = "ok";
+        if (r.exited_ok() && !r.output.empty()) {
+            try {
+                result = parse_json(r.output, "result");
+            } catch (const Error&) {
+                error = "simulation wrote an unreadable result";
+                st = "crashed";
+            }
+        } else {
+            error = "simulation " + r.failure();
+            st = "crashed";
+        }
+        if (result.contains("error") && result.at("error").is_string()) error = result.at("error").get<std::string>(), st = "failed";
+        const json* report = result.contains("report") && result.at("report").is_object() ? &result.at("report") : nullptr;
+        if (!report && st == "ok") st = "failed", error = "simulation gave no report";
+        json row = make_row(p, axes, report, error, st, wall);
+        records.append(row.dump() + "\n");
+        if (created && !recorded) left.release(out);
+        recorded = true;
+        done[p.index] = lean(row);
+        child_wall += wall;
+        if (result.contains("wall_s") && result.at("wall_s").is_number()) child_run += result.at("wall_s").get<double>();
+        if (report && report->contains("sim") && report->at("sim").is_object() && report->at("sim").contains("wall_s") &&
+            report->at("sim").at("wall_s").is_number())
+            child_sim += report->at("sim").at("wall_s").get<double>();
+        record_s += std::chrono::duration<double>(Clock::now() - t_rec).count();
+
+        ++finished;
+        std::string what;
+        const json& fps = row.at("values").at("fps");
+        if (fps.is_number()) {
+            char b[48];
+            std::snprintf(b, sizeof b, "%.3g fps", fps.get<double>());
+            what = b;
+        }
+        if (!error.empty()) what += (what.empty() ? "" : " ") + std::string("failed: ") + error;
+        else if (!row.at("feasible").get<bool>()) what += " (infeasible: " + row.at("reason").get<std::string>() + ")";
+        std::fprintf(stderr, "[%zu/%zu] %s: %s\n", finished, mine, p.label.c_str(), what.c_str());
+    }
+    records.close();
+    if (created && !recorded) left.release(out);
+    const double wall = std::chrono::duration<double>(Clock::now() - t_start).count();
+    std::vector<json> rows;
+    for (auto& [i, r] : done) rows.push_back(r);
+    const json first_config = rows.empty() ? json::object() : json::parse(points[rows.front().at("index").get<size_t>()].config);
+    write_outputs(out, def, shard, axes, rows, first_config, sig, left);
+    std::fprintf(stderr, "sweep: %zu point(s) in %.1f s (%zu run, %zu skipped); results in %s\n", mine, wall, todo.size(),
+                 skipped, (out / "sweep.csv").string().c_str());
+    if (!todo.empty()) {
+        rusage ru{};
+        ::getrusage(RUSAGE_CHILDREN, &ru);
+        const double cpu = double(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) + 1e-6 * double(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+        const double n = double(todo.size());
+        std::fprintf(stderr,
+                     "sweep: per point %.3f s wall in its process (run %.3f s, of which simulation %.3f s; fork, exit and "
+                     "result %.3f s), %.2f ms to record, %.3f s CPU; built-in inputs made once in %.2f s\n",
+                     child_wall / n, child_run / n, child_sim / n, (child_wall - child_run) / n, 1e3 * record_s / n,
+                     cpu / n, warm_s);
+    }
+}
+
+}  // namespace sweep_impl
+
+using namespace sweep_impl;
+
+void run_sweep(const SweepRequest& req) {
+    try {
+        if (!req.merge.empty()) return run_merge(req);
+        run_points(req);
+    } catch (const Stopped& s) {
+        // children reaped, temporary files removed (by the unwinding); die of the same signal
+        std::fprintf(stderr, "stereo-vp: sweep stopped by %s; complete records are in %s/%s: the same command resumes\n",
+                     s.signo == SIGINT ? "SIGINT" : "SIGTERM", req.out.c_str(), kRecords);
+        std::fflush(nullptr);
+        std::signal(s.signo, SIG_DFL);
+        sigset_t u;
+        sigemptyset(&u);
+        sigaddset(&u, s.signo);
+        pthread_sigmask(SIG_UNBLOCK, &u, nullptr);
+        ::raise(s.signo);
+        _exit(128 + s.signo);
+    }
+}
+
+namespace cli {
+
+void add_sweep_command(CLI::App& app) {
+    auto* cmd = app.add_subcommand("sweep", "design-space sweep: run the platform over a grid of keys (one process per point)");
+    auto req = std::make_shared<SweepRequest>();
+    cmd->add_option("--platform", req->platform, "platform description: YAML or a Vivado .hwh (default platform/zedboard.yml)");
+    cmd->add_option("--set", req->sets, "KEY=VALUE override fixed for every point");
+    cmd->add_option("--grid", req->grid, "KEY=V1,V2,... swept key (repeatable: cartesian product, first slowest)");
+    auto* frames = cmd->add_option("--frames", req->frames, "disparity frames per point (firmware.frames, 1..100000)");
+    cmd->add_option("--jobs", req->jobs, "points run in parallel (default: number of cores)");
+    cmd->add_option("--shard", req->shard, "K/N: run every N-th point starting at point K (1-based)");
+    cmd->add_option("--merge", req->merge, "join the records (sweep.jsonl) of these shard folders into --out");
+    cmd->add_option("--out", req->out, "output folder (sweep.csv, sweep.jsonl, sweep.json, *.png)")->required();
+    cmd->callback([=] {
+        req->frames_set = frames->count() > 0;
+        run_sweep(*req);
+    });
+}
+
+}  // namespace cli
+}  // namespace svp
+

@@ -1,0 +1,414 @@
+#include "elab/hwh.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <libxml/parser.h>
+#include <libxml/tree.h>
+#include "svp/golden/error.h"
+#include "svp/golden/input_limits.h"
+
+namespace fs = std::filesystem;
+
+namespace svp {
+
+namespace {
+
+using Doc = std::unique_ptr<xmlDoc, void (*)(xmlDocPtr)>;
+
+std::string lower(std::string s) {
+    for (char& ch : s) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+    return s;
+}
+
+bool is(const xmlNode* n, const char* name) {
+    return n && n->type == XML_ELEMENT_NODE && xmlStrcmp(n->name, reinterpret_cast<const xmlChar*>(name)) == 0;
+}
+
+std::string attr(const xmlNode* n, const char* name) {
+    xmlChar* v = xmlGetProp(n, reinterpret_cast<const xmlChar*>(name));
+    if (!v) return "";
+    std::string s(reinterpret_cast<const char*>(v));
+    xmlFree(v);
+    return s;
+}
+
+std::vector<const xmlNode*> children(const xmlNode* n, const char* name) {
+    std::vector<const xmlNode*> out;
+    if (!n) return out;
+    for (const xmlNode* c = n->children; c; c = c->next)
+        if (is(c, name)) out.push_back(c);
+    return out;
+}
+
+const xmlNode* child(const xmlNode* n, const char* name) {
+    auto v = children(n, name);
+    return v.empty() ? nullptr : v.front();
+}
+
+// <X><ITEM/>...</X> under n, e.g. grand(module, "PORTS", "PORT")
+std::vector<const xmlNode*> grand(const xmlNode* n, const char* group, const char* item) {
+    std::vector<const xmlNode*> out;
+    for (const xmlNode* g : children(n, group))
+        for (const xmlNode* i : children(g, item)) out.push_back(i);
+    return out;
+}
+
+std::string one_line(std::string s) {
+    for (char& ch : s)
+        if (ch == '\n' || ch == '\r') ch = ' ';
+    while (!s.empty() && s.back() == ' ') s.pop_back();
+    return s;
+}
+
+std::string num(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.9g", v);
+    return b;
+}
+
+std::string hex(uint64_t v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "0x%08llX", static_cast<unsigned long long>(v));
+    return b;
+}
+
+// A number in the file ("650.000000", "0x43C00000", "100000000"): the file's
+// own value, so a bad one names the file, the element and the attribute.
+double number(const std::string& path, const std::string& what, const std::string& text) {
+    try {
+        return parse_number(text, what);
+    } catch (const Error&) {
+        throw Error(path + ": " + what + " = '" + text + "' is not a number");
+    }
+}
+
+Doc parse(const std::string& path) {
+    const std::string text = read_text_file(path, limits::kHwhFileBytes, "platform file");
+    // A Vivado handoff has no DTD. One with entities could expand a few kB
+    // into gigabytes (issue 11: one 100 kB entity referenced 20,000 times ran
+    // > 150 s at 1 GB), so any DOCTYPE is refused before libxml2 sees it.
+    if (text.find("<!DOCTYPE") != std::string::npos || text.find("<!ENTITY") != std::string::npos)
+        throw Error(path + ": has a DOCTYPE/ENTITY declaration; a Vivado hardware handoff has none");
+    static const bool init = (xmlInitParser(), true);
+    (void)init;
+    xmlResetLastError();
+    // no network, no entity substitution, no DTD loading; libxml2's default
+    // depth limit (256) holds because XML_PARSE_HUGE is not given
+    xmlDocPtr d = xmlReadMemory(text.data(), int(text.size()), path.c_str(), nullptr,
+                                XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING);
+    if (!d) {
+        const xmlError* e = xmlGetLastError();
+        std::string why = e && e->message ? one_line(e->message) : "parse error";
+        const int line = e ? e->line : 0;
+        throw Error(path + ": not a valid hardware handoff (XML error" + (line > 0 ? " at line " + std::to_string(line) : "") +
+                    ": " + why + ")");
+    }
+    return Doc(d, xmlFreeDoc);
+}
+
+// A clock frequency from the file: present means it must be a positive number
+// (issue 11: CLKFREQUENCY 0 or -1 was ignored and the default clock used).
+double frequency(const std::string& path, const std::string& what, const std::string& text, double scale) {
+    const double v = number(path, what, text);
+    if (!(v > 0)) throw Error(path + ": " + what + " = '" + text + "' is not a positive frequency");
+    return v / scale;
+}
+
+// The VLNV's name field ("xilinx.com:hls:remap_hls:1.0" -> "remap_hls").
+std::string vlnv_name(const std::string& vlnv) {
+    std::vector<std::string> f;
+    size_t s = 0;
+    for (size_t i = 0; i <= vlnv.size(); ++i)
+        if (i == vlnv.size() || vlnv[i] == ':') {
+            f.push_back(vlnv.substr(s, i - s));
+            s = i + 1;
+        }
+    return f.size() == 4 ? f[2] : "";
+}
+
+bool of_type(const xmlNode* m, const std::string& type) {
+    return attr(m, "MODTYPE") == type || vlnv_name(attr(m, "VLNV")) == type;
+}
+
+bool irq_connected(const xmlNode* module) {
+    for (const xmlNode* p : grand(module, "PORTS", "PORT"))
+        if (lower(attr(p, "SIGIS")) == "interrupt" && attr(p, "DIR") == "O")
+            return !grand(p, "CONNECTIONS", "CONNECTION").empty();
+    return false;
+}
+
+// ap_clk frequency in MHz (0 when the file does not say)
+double ap_clk_mhz(const std::string& path, const xmlNode* module) {
+    for (const xmlNode* p : grand(module, "PORTS", "PORT"))
+        if (attr(p, "NAME") == "ap_clk" && !attr(p, "CLKFREQUENCY").empty())
+            return frequency(path, attr(module, "INSTANCE") + " ap_clk CLKFREQUENCY", attr(p, "CLKFREQUENCY"), 1e6);
+    return 0;
+}
+
+// Instances of `type`, with their M_AXI_GP0 ranges, sorted by address.
+std::vector<HwhIp> find_ips(const std::string& path, const std::vector<const xmlNode*>& modules, const xmlNode* ps7,
+                            const std::string& type) {
+    std::vector<HwhIp> out;
+    const auto ranges = grand(ps7, "MEMORYMAP", "MEMRANGE");
+    for (const xmlNode* m : modules) {
+        if (!of_type(m, type) || attr(m, "IS_ENABLE") == "0") continue;
+        HwhIp ip;
+        ip.instance = attr(m, "INSTANCE");
+        ip.modtype = attr(m, "MODTYPE");
+        ip.vlnv = attr(m, "VLNV");
+        ip.irq_connected = irq_connected(m);
+        bool mapped = false;
+        for (const xmlNode* r : ranges) {
+            if (attr(r, "INSTANCE") != ip.instance || attr(r, "MASTERBUSINTERFACE") != "M_AXI_GP0") continue;
+            const uint64_t b = uint64_t(number(path, ip.instance + " BASEVALUE", attr(r, "BASEVALUE")));
+            const uint64_t h = uint64_t(number(path, ip.instance + " HIGHVALUE", attr(r, "HIGHVALUE")));
+            if (!mapped || b < ip.base) {
+                ip.base = b;
+                ip.high = h;
+            }
+            mapped = true;
+        }
+        if (!mapped) throw Error(path + ": " + ip.instance + " has no address on the PS7's M_AXI_GP0 (the model maps every accelerator there)");
+        out.push_back(ip);
+    }
+    std::sort(out.begin(), out.end(), [](const HwhIp& a, const HwhIp& b) { return a.base < b.base; });
+    return out;
+}
+
+// base and stride of evenly spaced instances; refuses anything else
+void address_keys(const std::string& path, const std::vector<HwhIp>& ips, const std::string& prefix, const std::string& type,
+                  std::vector<std::pair<std::string, std::string>>& keys) {
+    if (ips.empty()) return;
+    keys.push_back({prefix + ".base", hex(ips[0].base)});
+    if (ips.size() < 2) return;  // one instance: the stride is not in the file
+    const uint64_t stride = ips[1].base - ips[0].base;
+    bool even = stride > 0;
+    for (size_t k = 1; k < ips.size(); ++k) even &= ips[k].base - ips[k - 1].base == stride;
+    if (!even) {
+        std::string all;
+        for (const HwhIp& ip : ips) all += (all.empty() ? "" : ", ") + ip.instance + " " + hex(ip.base);
+        throw Error(path + ": " + type + " instances are not evenly spaced on M_AXI_GP0 (" + all +
+                    "); the model places instance k at base + k*stride");
+    }
+    keys.push_back({prefix + ".stride", hex(stride)});
+}
+
+}  // namespace
+
+bool is_hwh_path(const std::string& path) { return lower(fs::path(path).extension().string()) == ".hwh"; }
+
+HwhDesign read_hwh(const std::string& path) {
+    Doc doc = parse(path);
+    const xmlNode* root = xmlDocGetRootElement(doc.get());
+    if (!is(root, "EDKSYSTEM"))
+        throw Error(path + ": not a Vivado hardware handoff (root element <" +
+                    (root ? std::string(reinterpret_cast<const char*>(root->name)) : std::string("none")) + ">, expected <EDKSYSTEM>)");
+    HwhDesign d;
+    d.path = path;
+    auto& keys = d.keys;
+
+    const std::string stem = fs::path(path).stem().string();
+    if (!stem.empty()) keys.push_back({"platform.name", stem});
+
+    if (const xmlNode* si = child(root, "SYSTEMINFO")) {
+        const std::string arch = attr(si, "ARCH");
+        if (!arch.empty() && arch != "zynq")
+            throw Error(path + ": ARCH is '" + arch + "', not a Zynq-7000 design (stereo-vp models the Zynq-7000 PS7)");
+        d.board = attr(si, "BOARD");
+        std::string dev = lower(attr(si, "DEVICE"));
+        if (!dev.empty()) {
+            if (dev.rfind("xc", 0) != 0) dev = "xc" + dev;
+            d.device = dev;
+            d.part = dev + lower(attr(si, "PACKAGE")) + attr(si, "SPEEDGRADE");
+            keys.push_back({"platform.device", dev});
+        }
+    }
+
+    const std::vector<const xmlNode*> modules = grand(root, "MODULES", "MODULE");
+    const xmlNode* ps7 = nullptr;
+    for (const xmlNode* m : modules)
+        if (of_type(m, "processing_system7")) {
+            ps7 = m;
+            break;
+        }
+    if (!ps7) throw Error(path + ": no processing_system7 instance (stereo-vp models a Zynq-7000 PS7 design)");
+    d.ps7_instance = attr(ps7, "INSTANCE");
+
+    std::map<std::string, std::string> p;
+    for (const xmlNode* n : grand(ps7, "PARAMETERS", "PARAMETER")) p[attr(n, "NAME")] = attr(n, "VALUE");
+    auto param = [&](const char* name) -> std::string {
+        auto it = p.find(name);
+        return it == p.end() ? "" : it->second;
+    };
+    auto first_param = [&](std::initializer_list<const char*> names, std::string& which) -> std::string {
+        for (const char* n : names)
+            if (!param(n).empty()) {
+                which = n;
+                return param(n);
+            }
+        return "";
+    };
+
+    // CPU: the frequency Vivado achieved, else the one requested
+    std::string which;
+    std::string v = first_param({"PCW_ACT_APU_PERIPHERAL_FREQMHZ", "PCW_APU_PERIPHERAL_FREQMHZ"}, which);
+    if (!v.empty()) keys.push_back({"ps.cpu_mhz", num(frequency(path, which, v, 1))});
+
+    // DDR: "16 Bit" -> 16; DDR is double data rate, MT/s = 2 x the clock
+    v = param("PCW_UIPARAM_DDR_BUS_WIDTH");
+    if (!v.empty()) {
+        const std::string bits = v.substr(0, v.find(' '));
+        keys.push_back({"ddr.bus_bits", num(number(path, "PCW_UIPARAM_DDR_BUS_WIDTH", bits))});
+    }
+    v = param("PCW_UIPARAM_DDR_FREQ_MHZ");
+    if (!v.empty()) keys.push_back({"ddr.mt_s", num(2 * frequency(path, "PCW_UIPARAM_DDR_FREQ_MHZ", v, 1))});
+    if (param("PCW_USE_S_AXI_HP0") == "1" && !param("C_S_AXI_HP0_DATA_WIDTH").empty())
+        keys.push_back({"ps7.s_axi_hp0.data_bits", num(number(path, "C_S_AXI_HP0_DATA_WIDTH", param("C_S_AXI_HP0_DATA_WIDTH")))});
+
+    d.remaps = find_ips(path, modules, ps7, "remap_hls");
+    d.sgms = find_ips(path, modules, ps7, "SGM_GreyCost");
+    if (d.sgms.empty()) throw Error(path + ": no SGM_GreyCost instance (the model needs at least one SGM block)");
+
+    // Master connections: IP m_axi net -> an interconnect's slave interface;
+    // that interconnect's master interface net -> the PS7's S_AXI_* port.
+    struct End {
+        const xmlNode* module;
+        std::string iface, type;
+        int width;
+    };
+    std::map<std::string, std::vector<End>> nets;
+    for (const xmlNode* m : modules)
+        for (const xmlNode* bi : grand(m, "BUSINTERFACES", "BUSINTERFACE")) {
+            if (attr(bi, "VLNV").find(":aximm:") == std::string::npos) continue;
+            const std::string w = attr(bi, "DATAWIDTH");
+            nets[attr(bi, "BUSNAME")].push_back({m, attr(bi, "NAME"), attr(bi, "TYPE"), w.empty() ? 0 : int(number(path, "DATAWIDTH", w))});
+        }
+    auto other_end = [&](const std::string& net, const xmlNode* self, const char* type) -> const End* {
+        for (const End& e : nets[net])
+            if (e.module != self && e.type == type) return &e;
+        return nullptr;
+    };
+    for (const auto* list : {&d.remaps, &d.sgms})
+        for (const HwhIp& ip : *list) {
+            const xmlNode* mod = nullptr;
+            for (const xmlNode* m : modules)
+                if (attr(m, "INSTANCE") == ip.instance) mod = m;
+            std::string net;
+            for (const xmlNode* bi : grand(mod, "BUSINTERFACES", "BUSINTERFACE"))
+                if (attr(bi, "TYPE") == "MASTER" && attr(bi, "VLNV").find(":aximm:") != std::string::npos) net = attr(bi, "BUSNAME");
+            if (net.empty()) continue;  // no master in the file: the model's default applies
+            const End* ic = other_end(net, mod, "SLAVE");
+            if (!ic) throw Error(path + ": " + ip.instance + "'s m_axi (net " + net + ") is not connected");
+            HwhDesign::Path pth;
+            if (ic->module == ps7) {  // straight into a PS7 port: an interconnect of its own in the model
+                pth.interconnect = ip.instance + "_direct";
+                pth.ps7_port = ic->iface;
+                pth.data_bits = ic->width ? ic->width : 64;
+            } else {
+                pth.interconnect = attr(ic->module, "INSTANCE");
+                for (const xmlNode* bi : grand(ic->module, "BUSINTERFACES", "BUSINTERFACE")) {
+                    if (attr(bi, "TYPE") != "MASTER" || attr(bi, "VLNV").find(":aximm:") == std::string::npos) continue;
+                    const End* ps = other_end(attr(bi, "BUSNAME"), ic->module, "SLAVE");
+                    if (ps && ps->module == ps7) {
+                        pth.ps7_port = ps->iface;
+                        const std::string w = attr(bi, "DATAWIDTH");
+                        pth.data_bits = w.empty() ? 64 : int(number(path, "DATAWIDTH", w));
+                    }
+                }
+                if (pth.ps7_port.empty())
+                    throw Error(path + ": " + ip.instance + " reaches " + pth.interconnect +
+                                ", which has no path to a PS7 slave port (S_AXI_HP0..3, S_AXI_ACP)");
+            }
+            d.master_path[ip.instance] = pth;
+        }
+    {
+        // interconnects as the file has them; the instances of each group by address
+        std::map<std::string, HwhDesign::Path> ics;
+        for (const auto& [ip, pth] : d.master_path) ics[pth.interconnect] = pth;
+        if (!ics.empty()) {
+            bool default_kept = false;
+            for (const auto& [name, pth] : ics) {
+                keys.push_back({"interconnects." + name + ".drives", pth.ps7_port});
+                keys.push_back({"interconnects." + name + ".data_bits", std::to_string(pth.data_bits)});
+                default_kept |= name == "smartconnect";
+            }
+            if (!default_kept) keys.push_back({"interconnects.smartconnect.drives", "none"});
+            auto group_master = [&](const std::vector<HwhIp>& ips, const char* key) {
+                std::vector<std::string> m;
+                for (const HwhIp& ip : ips)
+                    if (d.master_path.count(ip.instance)) m.push_back(d.master_path[ip.instance].interconnect);
+                if (m.size() != ips.size() || m.empty()) return;
+                bool same = true;
+                for (const auto& x : m) same &= x == m[0];
+                std::string v = m[0];
+                if (!same)
+                    for (size_t i = 1; i < m.size(); ++i) v += "+" + m[i];  // one per instance, in address order
+                keys.push_back({key, v});
+            };
+            group_master(d.remaps, "remap.master");
+            group_master(d.sgms, "sgm.master");
+            // the file has no VGA scanout (the model adds one): on the SGM blocks' first interconnect
+            if (!d.sgms.empty() && d.master_path.count(d.sgms[0].instance))
+                keys.push_back({"vga.master", d.master_path[d.sgms[0].instance].interconnect});
+        }
+    }
+
+    // PL clock: the accelerators' ap_clk (one clock in the model), else FCLK_CLK0
+    double pl = 0;
+    std::string pl_from;
+    for (const auto* list : {&d.remaps, &d.sgms})
+        for (const HwhIp& ip : *list)
+            for (const xmlNode* m : modules)
+                if (attr(m, "INSTANCE") == ip.instance) {
+                    const double f = ap_clk_mhz(path, m);
+                    if (f <= 0) continue;
+                    if (pl > 0 && std::abs(f - pl) > 1e-6)
+                        throw Error(path + ": " + pl_from + " runs at " + num(pl) + " MHz but " + ip.instance + " at " + num(f) +
+                                    " MHz; the model has one PL clock");
+                    pl = f;
+                    pl_from = ip.instance;
+                }
+    if (pl <= 0)
+        for (const xmlNode* port : grand(ps7, "PORTS", "PORT"))
+            if (attr(port, "NAME") == "FCLK_CLK0" && !attr(port, "CLKFREQUENCY").empty())
+                pl = frequency(path, "FCLK_CLK0 CLKFREQUENCY", attr(port, "CLKFREQUENCY"), 1e6);
+    if (pl <= 0) {
+        v = first_param({"PCW_ACT_FPGA0_PERIPHERAL_FREQMHZ", "PCW_FPGA0_PERIPHERAL_FREQMHZ"}, which);
+        if (!v.empty()) pl = frequency(path, which, v, 1);
+    }
+    if (pl > 0) keys.push_back({"pl.clock_mhz", num(pl)});
+
+    keys.push_back({"remap.count", std::to_string(d.remaps.size())});
+    address_keys(path, d.remaps, "remap", "remap_hls", keys);
+    if (d.remaps.empty()) keys.push_back({"camera.mode", "rectified"});  // nothing to rectify raw frames
+    keys.push_back({"sgm.blocks", std::to_string(d.sgms.size())});
+    address_keys(path, d.sgms, "sgm", "SGM_GreyCost", keys);
+
+    // Interrupts: the firmware waits for ap_done by interrupt only when every
+    // accelerator's interrupt is wired and the PS7 takes fabric interrupts.
+    bool all = param("PCW_USE_FABRIC_INTERRUPT") == "1";
+    for (const auto* list : {&d.remaps, &d.sgms})
+        for (const HwhIp& ip : *list) all &= ip.irq_connected;
+    keys.push_back({"firmware.wait", all ? "irq" : "poll"});
+    return d;
+}
+
+PlatformConfig load_hwh(const std::string& path, const std::vector<std::string>& sets) {
+    const HwhDesign d = read_hwh(path);
+    PlatformConfig c = PlatformConfig::defaults();
+    for (const auto& [k, v] : d.keys) c.set(k, v, path);
+    for (const std::string& s : sets) {
+        const auto eq = s.find('=');
+        if (eq == std::string::npos || eq == 0) throw Error("--set '" + s + "': expected KEY=VALUE");
+        c.set(s.substr(0, eq), s.substr(eq + 1), "--set");
+    }
+    return c;
+}
+
+}  // namespace svp

@@ -1,0 +1,272 @@
+#include "elab/platform_config.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <yaml-cpp/yaml.h>
+#include "svp/golden/config.h"
+#include "svp/golden/error.h"
+#include "svp/golden/input_limits.h"
+#include "elab/platform_params.h"
+#include <algorithm>
+#include <cctype>
+#include <cstring>
+
+namespace svp {
+
+namespace {
+
+// Keys renamed when the SoC's structure became data (issue 8).
+const std::map<std::string, std::string>& renamed() {
+    static const std::map<std::string, std::string> m = {
+        {"hp0.data_bits", "ps7.s_axi_hp0.data_bits (and interconnects.smartconnect.data_bits)"},
+        {"smartconnect.latency_cycles", "interconnects.smartconnect.latency_cycles"},
+    };
+    return m;
+}
+
+constexpr const char* kFamily = "interconnects.";
+
+// interconnects.<name>.<field>: the name, or "" when `key` is not of that form
+std::string family_name(const std::string& key, std::string* field = nullptr) {
+    if (key.rfind(kFamily, 0) != 0) return "";
+    const std::string rest = key.substr(std::strlen(kFamily));
+    const auto dot = rest.find('.');
+    if (dot == std::string::npos || dot == 0) return "";
+    const std::string name = rest.substr(0, dot);
+    if (!std::isalpha(static_cast<unsigned char>(name[0]))) return "";
+    for (char c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return "";
+    if (field) *field = rest.substr(dot + 1);
+    return name;
+}
+
+const KeySpec* family_spec(const std::string& field) {
+    static const std::vector<KeySpec> specs = InterconnectSpec::params().specs();
+    for (const KeySpec& k : specs)
+        if (k.key == std::string(kFamily) + "<name>." + field) return &k;
+    return nullptr;
+}
+
+// The interconnect of today's design, declared in the built-in defaults.
+constexpr const char* kDefaultInterconnect = "smartconnect";
+
+}  // namespace
+
+const std::vector<KeySpec>& key_registry() {
+    static const std::vector<KeySpec> keys = [] {
+        std::vector<KeySpec> all;
+        auto add = [&](const std::vector<KeySpec>& v) { all.insert(all.end(), v.begin(), v.end()); };
+        add(BoardParams::params().specs());
+        add(sgm_params().specs());
+        add(CpuTiming::params().specs());
+        add(DdrTiming::params().specs());
+        add(Topology::params().specs());
+        add(InterconnectSpec::params().specs());  // the family, as interconnects.<name>.*
+        add(RemapTiming::params().specs());
+        add(SgmTiming::params().specs());
+        add(VgaTiming::params().specs());
+        add(CameraParams::params().specs());
+        add(firmware_params().specs());
+        add(SimParams::params().specs());
+        return all;
+    }();
+    return keys;
+}
+
+const KeySpec* find_key(const std::string& key) {
+    std::string field;
+    if (!family_name(key, &field).empty()) return family_spec(field);
+    for (const KeySpec& k : key_registry())
+        if (k.key == key && k.key.find('<') == std::string::npos) return &k;
+    return nullptr;
+}
+
+double parse_number(const std::string& t, const std::string& what) {
+    if (t.empty()) throw Error(what + ": empty value");
+    char* end = nullptr;
+    double v;
+    if (t.size() > 2 && t[0] == '0' && (t[1] == 'x' || t[1] == 'X')) v = double(std::strtoull(t.c_str(), &end, 16));
+    else v = std::strtod(t.c_str(), &end);
+    if (*end != '\0' || !std::isfinite(v)) throw Error(what + ": '" + t + "' is not a number");
+    return v;
+}
+
+PlatformConfig PlatformConfig::defaults() {
+    PlatformConfig c;
+    for (const KeySpec& k : key_registry()) {
+        if (k.key.find('<') != std::string::npos) continue;  // a family: instances are declared
+        c.values_[k.key] = k.fallback;
+        c.origin_[k.key] = "default";
+    }
+    // today's design: one SmartConnect into S_AXI_HP0 for every PL master
+    for (const KeySpec& k : InterconnectSpec::params().specs()) {
+        std::string key = k.key;
+        key.replace(key.find("<name>"), 6, kDefaultInterconnect);
+        c.values_[key] = key.size() > 7 && key.compare(key.size() - 7, 7, ".drives") == 0 ? "S_AXI_HP0" : k.fallback;
+        c.origin_[key] = "default";
+    }
+    return c;
+}
+
+void PlatformConfig::set(const std::string& key, const std::string& value, const std::string& origin) {
+    const KeySpec* k = find_key(key);
+    if (!k) {
+        const auto r = renamed().find(key);
+        if (r != renamed().end()) throw Error(origin + ": key '" + key + "' is now " + r->second);
+        throw Error(origin + ": unknown key '" + key + "'");
+    }
+    KeySpec spec = *k;
+    spec.key = key;
+    const std::string v = check_value(spec, value, origin);
+    std::string field;
+    const std::string name = family_name(key, &field);
+    if (!name.empty()) {  // a new interconnect starts from the family's defaults
+        for (const KeySpec& f : InterconnectSpec::params().specs()) {
+            std::string fk = f.key;
+            fk.replace(fk.find("<name>"), 6, name);
+            if (!values_.count(fk)) {
+                values_[fk] = f.fallback;
+                origin_[fk] = "default";
+            }
+        }
+    }
+    values_[key] = v;
+    origin_[key] = origin;
+}
+
+Platform PlatformConfig::platform() const {
+    Platform p;
+    auto value_of = [this](const std::string& k) -> const std::string& { return text(k); };
+    BoardParams::params().apply(p.board, value_of);
+    sgm_params().apply(p.sgm, value_of);
+    CpuTiming::params().apply(p.cpu, value_of);
+    DdrTiming::params().apply(p.ddr, value_of);
+    Topology::params().apply(p.topo, value_of);
+    RemapTiming::params().apply(p.remap_timing, value_of);
+    SgmTiming::params().apply(p.sgm_timing, value_of);
+    VgaTiming::params().apply(p.vga, value_of);
+    CameraParams::params().apply(p.camera, value_of);
+    firmware_params().apply(p.firmware, value_of);
+    SimParams::params().apply(p.sim, value_of);
+    p.topo.sgm.count = p.sgm.blocks;
+    p.topo.vga.count = 1;
+    p.firmware.rectify = p.camera.raw;
+    // the declared interconnects, by name
+    std::vector<std::string> names;
+    for (const auto& [k, v] : values_) {
+        const std::string n = family_name(k);
+        if (!n.empty() && std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
+    }
+    for (const std::string& n : names) {
+        InterconnectSpec ic;
+        ic.name = n;
+        InterconnectSpec::params().apply(ic, [&](const std::string& k) -> const std::string& {
+            std::string fk = k;
+            fk.replace(fk.find("<name>"), 6, n);
+            return text(fk);
+        });
+        p.topo.interconnects.push_back(ic);
+    }
+    return p;
+}
+
+namespace {
+
+// Walks the parsed tree once: bounded depth (an alias that refers to its own
+// node makes yaml-cpp's graph cyclic) and bounded node count (aliases share
+// nodes, so a few hundred bytes can stand for billions: "billion laughs"),
+// and no key twice in one map (yaml-cpp keeps both; the last would win).
+void check_tree(const YAML::Node& n, const std::string& path, const std::string& where, int depth, size_t& nodes) {
+    if (depth > limits::kNestingDepth)
+        throw Error(path + ": " + (where.empty() ? "the document" : "'" + where + "'") + " is nested deeper than " +
+                    std::to_string(limits::kNestingDepth) + " levels (an alias that refers to itself?)");
+    if (++nodes > 16 * limits::kYamlKeys)
+        throw Error(path + ": more than " + std::to_string(16 * limits::kYamlKeys) +
+                    " values (aliases expanding without bound?)");
+    if (n.IsMap()) {
+        std::vector<std::string> seen;
+        for (const auto& kv : n) {
+            const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : "?";
+            if (!kv.first.IsScalar()) throw Error(path + ": a key under '" + where + "' is not a plain name");
+            const std::string full = where.empty() ? k : where + "." + k;
+            for (const std::string& o : seen)
+                if (o == k) throw Error(path + ": duplicate key '" + full + "'");
+            seen.push_back(k);
+            check_tree(kv.second, path, full, depth + 1, nodes);
+        }
+    } else if (n.IsSequence()) {
+        for (const auto& v : n) check_tree(v, path, where, depth + 1, nodes);
+    }
+}
+
+void flatten(const YAML::Node& n, const std::string& prefix, std::vector<std::pair<std::string, std::string>>& out,
+             const std::string& file) {
+    if (n.IsMap()) {
+        for (const auto& kv : n) flatten(kv.second, prefix.empty() ? kv.first.Scalar() : prefix + "." + kv.first.Scalar(), out, file);
+    } else if (n.IsScalar()) {
+        out.push_back({prefix, n.Scalar()});
+    } else if (n.IsNull()) {
+        return;
+    } else {
+        throw Error(file + ": key '" + prefix + "' must be a single value");
+    }
+}
+
+}  // namespace
+
+YAML::Node load_yaml_file(const std::string& path, const std::string& what) {
+    const std::string text = read_text_file(path, limits::kPlatformFileBytes, what);
+    check_nesting(text, path);
+    std::vector<YAML::Node> docs;
+    try {
+        docs = YAML::LoadAll(text);
+    } catch (const YAML::Exception& e) {
+        throw Error(path + ": not valid YAML (line " + std::to_string(e.mark.line + 1) + ": " + e.msg + ")");
+    }
+    if (docs.size() > 1)
+        throw Error(path + ": holds " + std::to_string(docs.size()) + " YAML documents; a " + what + " is one document");
+    YAML::Node root = docs.empty() ? YAML::Node() : docs[0];
+    size_t nodes = 0;
+    check_tree(root, path, "", 0, nodes);
+    return root;
+}
+
+PlatformConfig PlatformConfig::load(const std::string& path, const std::vector<std::string>& sets) {
+    PlatformConfig c = defaults();
+    if (!path.empty()) {
+        const YAML::Node root = load_yaml_file(path, "platform file");
+        if (!root.IsMap() && !root.IsNull()) throw Error(path + ": a platform file is a map of keys (see stereo-vp keys)");
+        std::vector<std::pair<std::string, std::string>> kv;
+        flatten(root, "", kv, path);
+        if (kv.size() > limits::kYamlKeys) throw Error(path + ": more than " + std::to_string(limits::kYamlKeys) + " keys");
+        for (const auto& [k, v] : kv) c.set(k, v, path);
+        c.source_ = path;
+    }
+    for (const std::string& s : sets) {
+        const auto eq = s.find('=');
+        if (eq == std::string::npos || eq == 0) throw Error("--set '" + s + "': expected KEY=VALUE");
+        c.set(s.substr(0, eq), s.substr(eq + 1), "--set");
+    }
+    return c;
+}
+
+const std::string& PlatformConfig::text(const std::string& key) const {
+    auto it = values_.find(key);
+    if (it == values_.end()) throw Error("internal: no key " + key);
+    return it->second;
+}
+double PlatformConfig::real(const std::string& key) const { return parse_number(text(key), key); }
+int64_t PlatformConfig::integer(const std::string& key) const { return int64_t(parse_number(text(key), key)); }
+SgmConfig sgm_config_of(const PlatformConfig& c) { return c.platform().sgm; }
+
+bool PlatformConfig::flag(const std::string& key) const { return text(key) == "true"; }
+
+std::vector<std::string> PlatformConfig::defaulted() const {
+    std::vector<std::string> out;
+    for (const auto& [k, o] : origin_)
+        if (o == "default") out.push_back(k);
+    return out;
+}
+
+}  // namespace svp

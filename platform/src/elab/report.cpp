@@ -1,0 +1,205 @@
+#include "elab/report.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <numeric>
+#include "elab/power.h"
+
+namespace svp {
+
+using nlohmann::json;
+
+static double mb_s(uint64_t bytes, double seconds) { return seconds > 0 ? bytes / seconds / 1e6 : 0; }
+
+json make_report(const Soc& soc, const Resources& res, const RunStats& stats) {
+    const double sim_s = sc_core::sc_time_stamp().to_seconds();
+    json r;
+    const auto& frames = soc.frames();
+    // steady state: between the first and the last completed frame
+    double fps = 0, period_ms = 0;
+    if (frames.size() >= 2) {
+        const double span = (frames.back().done - frames.front().done).to_seconds();
+        fps = span > 0 ? (frames.size() - 1) / span : 0;
+    } else if (frames.size() == 1 && !soc.sgms.empty()) {
+        double busy = 0;
+        for (const auto& b : soc.sgms) busy = std::max(busy, b->busy_cycles());
+        fps = busy > 0 ? soc.pl_clock.mhz() * 1e6 / busy : 0;
+    }
+    if (fps > 0) period_ms = 1e3 / fps;
+    r["fps"] = fps;
+    r["frame_period_ms"] = period_ms;
+    r["frames"] = frames.size();
+    // which camera frame (1-based capture sequence) each disparity frame shows
+    json detail = json::array();
+    for (size_t i = 0; i < frames.size(); ++i)
+        detail.push_back({{"index", i}, {"camera_seq", frames[i].tag.seq}, {"done_ms", frames[i].done.to_seconds() * 1e3}});
+    r["frame_detail"] = detail;
+
+    // latency: capture complete in DDR -> first scanout of the frame
+    std::vector<double> lat;
+    for (const ScanoutEvent& e : soc.vga->scanouts())
+        if (e.tag.seq >= 1) lat.push_back((e.time - e.tag.captured).to_seconds() * 1e3);
+    json l;
+    if (!lat.empty()) {
+        l["min"] = *std::min_element(lat.begin(), lat.end());
+        l["max"] = *std::max_element(lat.begin(), lat.end());
+        l["mean"] = std::accumulate(lat.begin(), lat.end(), 0.0) / lat.size();
+    } else {
+        l["min"] = l["mean"] = l["max"] = nullptr;
+    }
+    l["samples"] = lat.size();
+    r["latency_ms"] = l;
+
+    const double cycles_total = sim_s * soc.pl_clock.mhz() * 1e6;
+    json blocks = json::array();
+    auto block = [&](const HlsIp& b, uint64_t rows) {
+        const double px = double(rows) * soc.sgm_config().width;
+        return json{{"name", b.name()},
+                    {"busy_pct", cycles_total > 0 ? 100.0 * b.busy_cycles() / cycles_total : 0},
+                    {"cycles", b.busy_cycles()},
+                    {"rows", rows},
+                    {"runs", b.runs()},
+                    {"cycles_per_pixel", px > 0 ? b.busy_cycles() / px : 0}};
+    };
+    for (const auto& b : soc.sgms) {
+        json j = block(*b, b->rows_processed());
+        j["input_races"] = b->input_races();
+        blocks.push_back(j);
+    }
+    for (const auto& b : soc.remaps) blocks.push_back(block(*b, b->rows_processed()));
+    r["blocks"] = blocks;
+
+    json ports = json::array();
+    auto port = [&](const std::string& n, const PortStats& s, double capacity_bytes_s) {
+        const uint64_t bytes = s.read_bytes + s.write_bytes;
+        ports.push_back({{"name", n},
+                         {"read_bytes", s.read_bytes},
+                         {"write_bytes", s.write_bytes},
+                         {"transactions", s.transactions},
+                         {"mb_s", mb_s(bytes, sim_s)},
+                         {"utilisation_pct", sim_s > 0 ? 100.0 * s.busy.to_seconds() / sim_s : 0},
+                         {"capacity_mb_s", capacity_bytes_s / 1e6}});
+    };
+    for (const auto& ic : soc.interconnects) {
+        const double cap = ic->data_bytes() * soc.pl_clock.mhz() * 1e6;
+        for (size_t i = 0; i < ic->masters(); ++i)
+            port(std::string(ic->basename()) + "/" + ic->master_name(int(i)), ic->master_stats(int(i)), cap);
+    }
+    const DdrTiming& dt = soc.ddr->timing();
+    // per PS7 slave port, and "PS" for the masters inside the PS (CPU, camera)
+    PortStats ps_masters;
+    for (size_t i = 0; i < soc.ddr->ports.size(); ++i) {
+        const PortStats& st = soc.ddr->port_stats(i);
+        if (soc.ddr->port_name(i).rfind("S_AXI_", 0) == 0) {
+            port("ddr/" + soc.ddr->port_name(i), st, dt.peak_bytes_per_s());
+        } else {
+            ps_masters.read_bytes += st.read_bytes;
+            ps_masters.write_bytes += st.write_bytes;
+            ps_masters.transactions += st.transactions;
+            ps_masters.busy += st.busy;
+        }
+    }
+    port("ddr/PS", ps_masters, dt.peak_bytes_per_s());
+    r["ports"] = ports;
+    // the DDR controller's four AXI ports (UG585 ch. 10)
+    json ddrc = json::array();
+    static const char* kDdrcNames[4] = {"port0 (L2: CPUs, ACP)", "port1 (S_AXI_HP0/HP1)", "port2 (S_AXI_HP2/HP3)",
+                                        "port3 (central interconnect)"};
+    for (int p = 0; p < 4; ++p) {
+        uint64_t rd = 0, wr = 0;
+        std::vector<std::string> via;
+        for (size_t i = 0; i < soc.ddr->ports.size(); ++i)
+            if (soc.ddr->ddrc_port(i) == p) {
+                rd += soc.ddr->port_stats(i).read_bytes;
+                wr += soc.ddr->port_stats(i).write_bytes;
+                via.push_back(soc.ddr->port_name(i));
+            }
+        const double cap = 8.0 * dt.port_mhz * 1e6;
+        ddrc.push_back({{"name", kDdrcNames[p]}, {"interfaces", via}, {"read_bytes", rd}, {"write_bytes", wr},
+                        {"mb_s", mb_s(rd + wr, sim_s)}, {"capacity_mb_s", cap / 1e6}, {"shared", soc.ddr->ddrc_port_shared(p)},
+                        {"utilisation_pct", sim_s > 0 ? 100.0 * soc.ddr->ddrc_port_busy(p).to_seconds() / sim_s : 0}});
+    }
+    r["ddrc_ports"] = ddrc;
+    uint64_t ddr_bytes = 0;
+    for (size_t i = 0; i < soc.ddr->ports.size(); ++i)
+        ddr_bytes += soc.ddr->port_stats(i).read_bytes + soc.ddr->port_stats(i).write_bytes;
+    r["ddr"] = {{"bytes", ddr_bytes},
+                {"mb_s", mb_s(ddr_bytes, sim_s)},
+                {"peak_mb_s", dt.peak_bytes_per_s() / 1e6},
+                {"utilisation_pct", sim_s > 0 ? 100.0 * soc.ddr->bus_busy().to_seconds() / sim_s : 0}};
+    r["vga"] = {{"frames_shown", soc.vga->frames_shown()}, {"underflows", soc.vga->underflows()}};
+    r["camera"] = {{"frames", soc.camera->frames()}, {"dropped", soc.camera->dropped()}, {"fps", soc.camera->fps()}};
+
+    json mods = json::array();
+    for (const auto& m : res.modules) {
+        json mems = json::array();
+        for (const auto& mem : m.memories)
+            mems.push_back({{"name", mem.name}, {"depth", mem.depth}, {"width", mem.width}, {"banks", mem.banks},
+                            {"bram18", bram18_for(mem)}, {"note", mem.note}});
+        mods.push_back({{"name", m.name}, {"bram18", m.bram18}, {"lut", m.lut}, {"ff", m.ff}, {"dsp", m.dsp}, {"memories", mems}});
+    }
+    r["resources"] = {{"device", res.device.name}, {"bram18k", res.bram18}, {"bram36", res.bram36},
+                      {"bram_pct", res.bram_pct}, {"bram36_capacity", res.device.bram36},
+                      {"lut", res.lut}, {"ff", res.ff}, {"dsp", res.dsp},
+                      {"lut_pct", 100.0 * res.lut / res.device.lut}, {"ff_pct", 100.0 * res.ff / res.device.ff},
+                      {"dsp_pct", 100.0 * res.dsp / res.device.dsp},
+                      {"feasible", res.feasible}, {"reason", res.reason}, {"modules", mods}};
+    r["power_w"] = power_report(soc, res, fps);
+    r["sim"] = {{"simulated_s", sim_s}, {"wall_s", stats.wall_s},
+                {"frames_per_wall_s", stats.wall_s > 0 ? frames.size() / stats.wall_s : 0}};
+    json cfg;
+    for (const auto& [k, v] : soc.config().values()) cfg[k] = v;
+    r["config"] = cfg;
+    r["config_source"] = soc.config().source();
+    r["defaults_used"] = soc.config().defaulted();  // the keys the platform file did not set
+    return r;
+}
+
+std::string summary_table(const json& r) {
+    std::string s;
+    char b[256];
+    auto num = [](const json& j) { return j.is_number() ? j.get<double>() : 0.0; };
+    std::snprintf(b, sizeof b, "stereo-vp run: %s, %s, %s blocks, D=%s, %s MHz\n", r["config"]["platform.name"].get<std::string>().c_str(),
+                  r["resources"]["device"].get<std::string>().c_str(), r["config"]["sgm.blocks"].get<std::string>().c_str(),
+                  r["config"]["sgm.disparities"].get<std::string>().c_str(), r["config"]["pl.clock_mhz"].get<std::string>().c_str());
+    s += b;
+    std::snprintf(b, sizeof b, "  fps            %8.2f   (frame period %.2f ms, %d frames)\n", num(r["fps"]),
+                  num(r["frame_period_ms"]), int(r["frames"].get<int>()));
+    s += b;
+    std::snprintf(b, sizeof b, "  latency ms     %8.2f min  %.2f mean  %.2f max  (capture in DDR -> scanout)\n",
+                  num(r["latency_ms"]["min"]), num(r["latency_ms"]["mean"]), num(r["latency_ms"]["max"]));
+    s += b;
+    std::snprintf(b, sizeof b, "  BRAM           %8.1f BRAM36 of %.0f (%.1f %%), %d BRAM18%s\n", num(r["resources"]["bram36"]),
+                  num(r["resources"]["bram36_capacity"]), num(r["resources"]["bram_pct"]), int(r["resources"]["bram18k"].get<int>()),
+                  r["resources"]["feasible"].get<bool>() ? "" : "  DOES NOT FIT");
+    s += b;
+    std::snprintf(b, sizeof b, "  LUT/FF/DSP     %8.0f / %.0f / %.0f\n", num(r["resources"]["lut"]), num(r["resources"]["ff"]),
+                  num(r["resources"]["dsp"]));
+    s += b;
+    std::snprintf(b, sizeof b, "  power W        %8.2f PL  %.2f PS+camera  %.2f total\n", num(r["power_w"]["pl"]),
+                  num(r["power_w"]["ps"]), num(r["power_w"]["total"]));
+    s += b;
+    s += "  block              busy %     cycles/px    rows     runs\n";
+    for (const auto& blk : r["blocks"]) {
+        std::snprintf(b, sizeof b, "  %-18s %6.1f %12.1f %8llu %8llu\n", blk["name"].get<std::string>().c_str(), num(blk["busy_pct"]),
+                      num(blk["cycles_per_pixel"]), (unsigned long long)blk["rows"].get<uint64_t>(),
+                      (unsigned long long)blk["runs"].get<uint64_t>());
+        s += b;
+    }
+    s += "  port                            MB/s     util %\n";
+    for (const auto& p : r["ports"]) {
+        std::snprintf(b, sizeof b, "  %-28s %8.2f %8.2f\n", p["name"].get<std::string>().c_str(), num(p["mb_s"]), num(p["utilisation_pct"]));
+        s += b;
+    }
+    std::snprintf(b, sizeof b, "  DDR            %8.1f MB/s of %.0f peak (%.2f %% busy)\n", num(r["ddr"]["mb_s"]), num(r["ddr"]["peak_mb_s"]),
+                  num(r["ddr"]["utilisation_pct"]));
+    s += b;
+    std::snprintf(b, sizeof b, "  VGA            %8llu frames shown, %llu underflows\n",
+                  (unsigned long long)r["vga"]["frames_shown"].get<uint64_t>(), (unsigned long long)r["vga"]["underflows"].get<uint64_t>());
+    s += b;
+    std::snprintf(b, sizeof b, "  simulation     %8.3f s simulated in %.2f s wall\n", num(r["sim"]["simulated_s"]), num(r["sim"]["wall_s"]));
+    s += b;
+    return s;
+}
+
+}  // namespace svp

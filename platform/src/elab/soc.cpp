@@ -1,0 +1,225 @@
+#include "elab/soc.h"
+
+#include <algorithm>
+#include <cstring>
+#include "elab/resources.h"
+#include "util/signals.h"
+#include "svp/golden/error.h"
+#include "svp/golden/disparity.h"
+
+namespace svp {
+
+using sc_core::sc_time;
+using sc_core::SC_NS;
+
+namespace {
+
+constexpr uint64_t kSlot = 0x10000;
+
+std::string hex(uint64_t v) {
+    char b[24];
+    std::snprintf(b, sizeof b, "0x%08llx", (unsigned long long)v);
+    return b;
+}
+
+// The PS7 ports and interrupt lines a device has (platform/devices/*.yml).
+std::vector<std::string> device_ports(const Device& d) {
+    if (!d.ps7_ports.empty()) return d.ps7_ports;
+    return {"S_AXI_HP0", "S_AXI_HP1", "S_AXI_HP2", "S_AXI_HP3", "S_AXI_ACP"};
+}
+
+}  // namespace
+
+std::vector<IpInstance> instances_of(const Platform& p) {
+    const Device dev = load_device(p.board.device);
+    return place_instances(p.topo, p.topo.remap.count, p.sgm.blocks, p.firmware.use_irq, dev.irq_f2p ? dev.irq_f2p : 16,
+                           device_ports(dev), p.board.device);
+}
+
+void check_platform(const PlatformConfig& cfg) {
+    const Platform p = cfg.platform();
+    p.sgm.validate();
+    if (p.camera.raw && p.topo.remap.count == 0)
+        throw Error("camera.mode = raw needs remap.count >= 2 (set camera.mode=rectified to run without remap)");
+    if (p.topo.remap.count > 2 && p.topo.remap.count / 2 > p.sgm.height)
+        throw Error("remap.count = " + std::to_string(p.topo.remap.count) + ": more image bands than rows");
+    (void)instances_of(p);
+    const Resources res = estimate_resources(cfg);
+    if (!res.feasible) throw Error("the design does not fit the device: " + res.reason);
+}
+
+const Interconnect* Soc::interconnect(const std::string& name) const {
+    for (const auto& ic : interconnects)
+        if (ic->basename() == name) return ic.get();
+    return nullptr;
+}
+
+Soc::Soc(sc_core::sc_module_name name, const PlatformConfig& cfg, RunInputs in)
+    : sc_module(name), pl_clock(cfg.platform().board.pl_clock_mhz), cfg_(cfg), p_(cfg.platform()), irq_tie_low_("irq_tie_low") {
+    const int w = p_.sgm.width, h = p_.sgm.height;
+    instances_ = instances_of(p_);
+    tlm::tlm_global_quantum::instance().set(sc_time(p_.sim.quantum_ns, SC_NS));
+    SgmBlock::set_worker_limit(p_.sim.threads);
+
+    // --- PS: the PS7 with the slave ports the PL's interconnects drive ---
+    std::vector<std::string> used_ports;
+    for (const IpInstance& ip : instances_)
+        if (const InterconnectSpec* ic = p_.topo.find(ip.master))
+            if (std::find(used_ports.begin(), used_ports.end(), ic->drives) == used_ports.end()) used_ports.push_back(ic->drives);
+    Ps7Config pc;
+    pc.cpu = p_.cpu;
+    pc.ddr = p_.ddr;
+    pc.camera = p_.camera;
+    pc.slave_ports = used_ports;
+    pc.gp_enable[0] = p_.topo.gp_enable[0];
+    pc.gp_enable[1] = p_.topo.gp_enable[1];
+    ps = std::make_unique<ZynqPs>("ps7", pc, std::move(in.source), &provenance);
+    ddr = ps->ddr.get();
+    gic = ps->gic.get();
+    cpu = ps->cpu.get();
+    camera = ps->camera.get();
+
+    // --- PL: register decoders on M_AXI_GP0/1 (AXI-Lite, one beat per access) ---
+    for (int g = 0; g < 2; ++g) {
+        if (!p_.topo.gp_enable[g]) continue;
+        gp_periph[g] = std::make_unique<Interconnect>(g ? "m_axi_gp1" : "m_axi_gp0", pl_clock, InterconnectTiming{0, 4});
+        ps->m_axi_gp[size_t(g)].bind(gp_periph[g]->s_axi);
+    }
+    // --- PL interconnects into the PS7's slave ports, in the order their first master attaches ---
+    for (const IpInstance& ip : instances_) {
+        if (interconnect(ip.master)) continue;
+        const InterconnectSpec& spec = *p_.topo.find(ip.master);
+        const int port = spec.drives == "S_AXI_ACP" ? 4 : spec.drives.back() - '0';
+        InterconnectTiming it;
+        it.latency_cycles = spec.latency_cycles;
+        // the data path is the narrower of the interconnect and the port it drives
+        it.data_bytes = std::min(spec.data_bits, port < 4 ? p_.topo.hp_data_bits[port] : 64) / 8.0;
+        interconnects.push_back(std::make_unique<Interconnect>(spec.name.c_str(), pl_clock, it));
+        Interconnect& ic = *interconnects.back();
+        if (port < 4) ic.bind(ps->s_axi_hp[size_t(port)], {"DDR", 0, Ddr::kSize});
+        else ic.bind(ps->s_axi_acp, {"DDR", 0, Ddr::kSize});
+    }
+    auto gp_of = [&](uint64_t base) -> Interconnect& {
+        return *gp_periph[base >= ZynqPs::kGpBase[1] ? 1 : 0];
+    };
+    auto irq_id = [](const IpInstance& ip) { return ip.irq_line >= 0 ? kIrqF2P(ip.irq_line) : -1; };
+    std::vector<bool> line_used(ZynqPs::kIrqF2P, false);
+    auto attach = [&](const IpInstance& ip, auto& control, auto& master, sc_core::sc_signal_in_if<bool>* irq) {
+        gp_of(ip.base).bind(control, {ip.name, ip.base, kSlot});
+        const_cast<Interconnect*>(interconnect(ip.master))->attach(master, ip.name);
+        if (irq && ip.irq_line >= 0) {
+            ps->irq_f2p[size_t(ip.irq_line)].bind(*irq);
+            line_used[size_t(ip.irq_line)] = true;
+        }
+    };
+    const bool irqs = p_.firmware.use_irq;
+    for (const IpInstance& ip : instances_) {
+        if (ip.kind == "remap_hls") {
+            // a pair per image band: each instance rectifies its band's rows
+            const int bands = p_.topo.remap.count / 2, band = ip.local / 2;
+            const int rows = int((int64_t(band + 1) * h) / bands) - int((int64_t(band) * h) / bands);
+            remaps.push_back(std::make_unique<RemapHls>(ip.name.c_str(), w, h, p_.remap_timing, pl_clock, &provenance, rows));
+            attach(ip, remaps.back()->ctrl.s_axi_control, remaps.back()->m_axi, &remaps.back()->ctrl.interrupt);
+            xpar_.remap_base.push_back(ip.base);
+            xpar_.remap_irq.push_back(irqs ? irq_id(ip) : -1);
+        } else if (ip.kind == "SGM_GreyCost") {
+            sgms.push_back(std::make_unique<SgmBlock>(ip.name.c_str(), ip.local, p_.sgm, p_.sgm_timing, pl_clock, &provenance));
+            attach(ip, sgms.back()->ctrl.s_axi_control, sgms.back()->m_axi, &sgms.back()->ctrl.interrupt);
+            xpar_.sgm_base.push_back(ip.base);
+            xpar_.sgm_irq.push_back(irqs ? irq_id(ip) : -1);
+            const int pipeline = ip.pipeline, pipelines = p_.topo.pipelines;
+            sgms.back()->on_done = [this, pipeline, pipelines](int blk, uint64_t out, uint64_t run) {
+                // pipeline p matches frames p, p + N, p + 2N, ...
+                const uint64_t frame = run * uint64_t(pipelines) + uint64_t(pipeline);
+                // the rows this block writes (the driver's geometry: sections overlap, outD at its first row)
+                const BlockRows br = block_rows(p_.sgm, blk);
+                const RowRange rows = br.written;
+                out = uint64_t(int64_t(out) + int64_t(rows.begin - br.first_row) * p_.sgm.width);
+                while (frames_.size() <= frame) frames_.push_back({sc_core::SC_ZERO_TIME, {}});
+                Pending& pf = pending_[frame];
+                if (pf.image.empty()) pf.image = cv::Mat(p_.sgm.height, p_.sgm.width, CV_8UC1, cv::Scalar(0));
+                DisparityFrame& f = frames_[frame];
+                const size_t n = size_t(rows.size()) * p_.sgm.width;
+                if (out + n <= Ddr::kSize) std::memcpy(pf.image.ptr<uint8_t>(rows.begin), ddr->data() + out, n);
+                f.done = std::max(f.done, sc_core::sc_time_stamp());
+                if (blk == 0) f.tag = provenance.lookup(out, n);
+                if (++pf.blocks_done == p_.sgm.blocks) complete(frame);
+            };
+        } else {
+            VgaTiming vt = p_.vga;
+            vga_base_ = ip.base;
+            vga = std::make_unique<VgaScanout>("vga_scanout", vt, &provenance, vt.trace_lines);
+            attach(ip, vga->s_axi_control, vga->m_axi, nullptr);
+        }
+    }
+    for (int n = 0; n < ZynqPs::kIrqF2P; ++n)
+        if (!line_used[size_t(n)]) ps->irq_f2p[size_t(n)].bind(irq_tie_low_);
+
+    // --- firmware ---
+    xpar_.vga_base = vga_base_;
+    xpar_.camera_base = p_.camera.base;
+    xpar_.camera_irq = kIrqUsb0;
+    xpar_.width = w;
+    xpar_.height = h;
+    xpar_.pipelines = p_.topo.pipelines;
+    app_ = p_.firmware;
+    if (p_.sgm.sections == SgmConfig::Sections::Driver) app_.sgm_section_rows = driver_section_rows(p_.sgm);
+    if (buffer_layout(xpar_, app_).end > Ddr::kSize)
+        throw Error("firmware.buffer_base = " + hex(app_.buffer_base) + " leaves too little DDR for the buffers");
+    if (app_.rectify) {
+        if (!in.have_maps) throw Error("camera.mode = raw needs rectification maps (--calib)");
+        auto bytes = [](const FixedMap& m) {
+            const std::vector<uint32_t> words = map_to_ddr(m);
+            std::vector<uint8_t> b(words.size() * 4);
+            std::memcpy(b.data(), words.data(), b.size());
+            return b;
+        };
+        cpu->add_file(app_.left_map_file, bytes(in.left_map));
+        cpu->add_file(app_.right_map_file, bytes(in.right_map));
+    }
+    const XParameters xp = xpar_;
+    const AppConfig ac = app_;
+    cpu->set_firmware([xp, ac] { return stereo_app(xp, ac); });
+}
+
+Soc::~Soc() = default;
+
+void Soc::complete(uint64_t run) {
+    // frames complete in order (each block runs its frames in order), so every
+    // earlier open frame is flushed first
+    while (!pending_.empty() && pending_.begin()->first <= run) {
+        auto it = pending_.begin();
+        if (on_frame) on_frame(size_t(it->first), it->second.image);
+        pending_.erase(it);
+    }
+}
+
+void Soc::flush_frames() {
+    if (!pending_.empty()) complete(pending_.rbegin()->first);
+}
+
+void Soc::simulate(const sc_time& limit) {
+    sc_core::sc_spawn(
+        [this] {
+            sc_core::wait(cpu->finished_event());
+            // let the scanout start showing the last frame (latency ends there)
+            const VgaTiming vt;
+            sc_core::wait(sc_time(2.0 * vt.h_total() * vt.v_total() / vt.pixel_mhz, sc_core::SC_US));
+            sc_core::sc_stop();
+        },
+        "stopper");
+    // the kernel's own "stopped by user" info would land in --json output
+    sc_core::sc_report_handler::set_actions("/OSCI/SystemC", sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
+    // In steps of simulated time, so a stop signal (SIGINT/SIGTERM) is seen
+    // within ~a millisecond of wall time; stepping changes no event order.
+    const sc_time step(1, sc_core::SC_MS);
+    while (sc_core::sc_get_status() != sc_core::SC_STOPPED && sc_core::sc_time_stamp() < limit &&
+           (sc_core::sc_time_stamp() == sc_core::SC_ZERO_TIME || sc_core::sc_pending_activity())) {
+        const sc_time left = limit - sc_core::sc_time_stamp();
+        sc_core::sc_start(left < step ? left : step);
+        throw_if_stopped();
+    }
+    flush_frames();
+}
+
+}  // namespace svp

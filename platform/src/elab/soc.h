@@ -1,0 +1,112 @@
+#pragma once
+// The SoC built from a PlatformConfig: PS (CPU, GIC, DDR, capture), the
+// M_AXI_GP0 register decoder, the PL accelerators and the SmartConnect into
+// S_AXI_HP0. Nothing here is board-specific: counts, addresses, clocks and
+// timing all come from the description.
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+#include <opencv2/core.hpp>
+#include <systemc>
+#include "camera/camera.h"
+#include "cpu/arm_cpu.h"
+#include "ddr/ddr.h"
+#include "intc/gic.h"
+#include "interconnect/interconnect.h"
+#include "elab/platform_params.h"
+#include "ps7/zynq_ps.h"
+#include "elab/topology.h"
+#include "elab/platform_config.h"
+#include "remap/remap_hls.h"
+#include "sgm/sgm_block.h"
+#include "svp/golden/remap.h"
+#include "svp/vp/provenance.h"
+#include "vga/vga_scanout.h"
+#include "app/stereo_app.h"
+
+namespace svp {
+
+// What feeds the camera and how the maps were made.
+struct RunInputs {
+    std::unique_ptr<FrameSource> source;
+    bool have_maps = false;
+    FixedMap left_map, right_map;  // used when camera.mode = raw
+};
+
+// A completed disparity frame: when the last block wrote its section, and
+// which camera frame it shows. The pixels go to Soc::on_frame (streamed, not
+// kept: memory stays flat over long runs, issue 11).
+struct DisparityFrame {
+    sc_core::sc_time done;
+    FrameTag tag;
+};
+
+// The SoC: the Zynq PS (ZynqPs, with the PS7's ports) and the PL built from
+// the platform's topology: the register interconnects on M_AXI_GP0/1, the
+// PL interconnects into the PS7's slave ports, and the IP instances, each
+// bound by address range and attached to its interconnect and IRQ_F2P line.
+class Soc : public sc_core::sc_module {
+  public:
+    Soc(sc_core::sc_module_name name, const PlatformConfig& cfg, RunInputs inputs);
+    ~Soc() override;
+
+    // Simulates until the firmware returns (or `limit` of simulated time).
+    void simulate(const sc_core::sc_time& limit);
+
+    const PlatformConfig& config() const { return cfg_; }
+    const Platform& platform() const { return p_; }
+    SgmConfig sgm_config() const { return p_.sgm; }
+    Clock pl_clock;
+    Provenance provenance;
+
+    std::unique_ptr<ZynqPs> ps;
+    // (the PS's parts, by their usual names)
+    Ddr* ddr = nullptr;
+    Gic* gic = nullptr;
+    ArmCpu* cpu = nullptr;
+    Camera* camera = nullptr;
+    std::unique_ptr<Interconnect> gp_periph[2];             // AXI-Lite decoders on M_AXI_GP0/1
+    std::vector<std::unique_ptr<Interconnect>> interconnects;  // PL masters -> PS7 slave ports
+    std::vector<std::unique_ptr<RemapHls>> remaps;
+    std::vector<std::unique_ptr<SgmBlock>> sgms;
+    std::unique_ptr<VgaScanout> vga;
+    const std::vector<IpInstance>& instances() const { return instances_; }
+    const Interconnect* interconnect(const std::string& name) const;
+
+    const std::vector<DisparityFrame>& frames() const { return frames_; }
+    // Called with each disparity frame as it left DDR, in order, once every
+    // block has written its section (and, for frames still open when the
+    // simulation ends, by flush_frames()).
+    std::function<void(size_t index, const cv::Mat& image)> on_frame;
+    uint64_t vga_base() const { return vga_base_; }
+    XParameters xparameters() const { return xpar_; }
+    AppConfig app_config() const { return app_; }
+
+  private:
+    PlatformConfig cfg_;
+    Platform p_;
+    std::vector<IpInstance> instances_;
+    XParameters xpar_;
+    AppConfig app_;
+    uint64_t vga_base_ = 0;
+    sc_core::sc_signal<bool> irq_tie_low_;  // IRQ_F2P lines no IP drives
+    std::vector<DisparityFrame> frames_;
+    struct Pending {
+        cv::Mat image;
+        int blocks_done = 0;
+    };
+    std::map<uint64_t, Pending> pending_;  // frames some blocks have not finished yet
+    void complete(uint64_t run);
+    void flush_frames();
+};
+
+// The IP instances of a platform, checked (interconnects, ports, interrupt
+// lines, address map); throws svp::Error in one line naming the element.
+std::vector<IpInstance> instances_of(const Platform& p);
+
+// Checks that need no simulation (address map, device capacity); throws svp::Error.
+void check_platform(const PlatformConfig& cfg);
+
+}  // namespace svp
