@@ -124,15 +124,23 @@ void warm_builtin_inputs(const std::vector<Point>& points, const std::vector<siz
             const int w = std::stoi(get("image.width")), h = std::stoi(get("image.height")), d = std::stoi(get("sgm.disparities"));
             const Scene s = make_scene_shared(builtin_scene_options(w, h, d));
             if (get("camera.mode") == "raw") {
-                // its calibration file is not needed here: written into a memfd
-                const int fd = make_memfd("svp-calib");
-                const std::string path = "/proc/self/fd/" + std::to_string(fd);
-                try {
-                    make_raw_scene_shared(s, path);
-                    maps_from_calibration_shared(path);
-                } catch (...) {
+                // its calibration file is not needed here: a temporary file
+                // (written through the atomic writer's rename, so not a memfd:
+                // /proc/self/fd/N cannot be renamed onto, and the raw scene was
+                // then made again by every point)
+                std::string path = (fs::temp_directory_path() / "svp-sweep-calib-XXXXXX").string();
+                const int fd = ::mkstemp(path.data());
+                if (fd >= 0) {
+                    ::close(fd);
+                    try {
+                        make_raw_scene_shared(s, path + ".yml");
+                        maps_from_calibration_shared(path + ".yml");
+                    } catch (...) {
+                    }
+                    std::error_code ec;
+                    fs::remove(path, ec);
+                    fs::remove(path + ".yml", ec);
                 }
-                ::close(fd);
             }
         } catch (const std::exception&) {
             // the point itself will report it
