@@ -36,6 +36,11 @@ expect() {
     echo "ok   $1"
 }
 
+# 0. progress: each scenario's line says how many have ended, the elapsed time and (before the last) an ETA
+out=$("$SVP" regress "$SRC" 2>&1)
+if grep -Eq '^regress: .* ran in [0-9.]+ s \[1/1, [0-9]+ s\]$' <<< "$out"; then echo "ok   progress line"
+else echo "FAIL progress: no 'ran in X s [1/1, N s]' line:"; echo "$out"; fails=$((fails + 1)); fi
+
 # 1. one frame changed: its stored SHA-256 no longer matches (first hex digit flipped)
 D=$(fresh hash)
 awk 'done != 1 && /^  - .*sha256: / { i = index($0, "sha256: ") + 8; c = substr($0, i, 1); c = (c == "0") ? "1" : "0";

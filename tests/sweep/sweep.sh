@@ -29,6 +29,9 @@ col "$CSV" fps | awk 'NR > 1 && !($1 > prev * 1.2) { bad = 1 } { if ($1 <= 0) ba
     fail "fps does not rise with sgm.blocks: $(col "$CSV" fps | tr '\n' ' ')"
 [ "$(col "$CSV" feasible | sort -u)" = true ] || fail "320x240 points should all fit: $(col "$CSV" feasible)"
 grep -Eq '^\[3/3\] sgm\.blocks=[0-9]+: [0-9.]+ fps' "$T/blocks.log" || fail "no progress line [3/3] ...: N fps on stderr: $(cat "$T/blocks.log")"
+# progress: elapsed time on every line, an ETA on all but the last (issue 12)
+grep -Eq '^\[1/3\] .* fps \([0-9]+ s, ETA [0-9]+ s\)$' "$T/blocks.log" || fail "no elapsed/ETA on [1/3]: $(cat "$T/blocks.log")"
+grep -Eq '^\[3/3\] .* fps \([0-9]+ s\)$' "$T/blocks.log" || fail "[3/3] must show the elapsed time and no ETA: $(cat "$T/blocks.log")"
 for p in fps_vs_sgm_blocks.png power_vs_fps.png bram36_vs_sgm_blocks.png; do
     if command -v gnuplot > /dev/null; then
         [ -s "$T/blocks/$p" ] || fail "plot $p not written"

@@ -555,6 +555,8 @@ int run_regress(const RegressOptions& opt) {
     pool.set_on_eintr([&] {
         if (stop_signal()) stop_all();
     });
+    size_t ended = 0, to_run = 0;  // progress
+    for (const Scenario& sc : scenarios) to_run += sc.skip.empty();
     auto wait_one = [&] {
         const std::optional<ChildResult> c = pool.wait_one();
         if (stop_signal()) stop_all();
@@ -564,8 +566,12 @@ int run_regress(const RegressOptions& opt) {
         std::error_code ec;
         fs::remove_all(work.at(i), ec);
         work.erase(i);
-        std::fprintf(opt.json ? stderr : stdout, "regress: %-12s %s in %.1f s\n", scenarios[i].name.c_str(),
-                     results[i].ok ? "ran" : "FAILED", results[i].wall_s);
+        ++ended;
+        const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        char eta[64] = "";
+        if (ended < to_run) std::snprintf(eta, sizeof eta, ", ETA %.0f s", el / double(ended) * double(to_run - ended));
+        std::fprintf(opt.json ? stderr : stdout, "regress: %-12s %s in %.1f s [%zu/%zu, %.0f s%s]\n", scenarios[i].name.c_str(),
+                     results[i].ok ? "ran" : "FAILED", results[i].wall_s, ended, to_run, el, eta);
         std::fflush(nullptr);
     };
     try {

@@ -304,7 +304,12 @@ void run_points(const SweepRequest& req) {
         }
         if (!error.empty()) what += (what.empty() ? "" : " ") + std::string("failed: ") + error;
         else if (!row.at("feasible").get<bool>()) what += " (infeasible: " + row.at("reason").get<std::string>() + ")";
-        std::fprintf(stderr, "[%zu/%zu] %s: %s\n", finished, mine, p.label.c_str(), what.c_str());
+        // progress: elapsed and an ETA from this run's rate (skipped points excluded)
+        const double el = std::chrono::duration<double>(Clock::now() - t_start).count();
+        const size_t ran = finished - skipped, left_n = mine - finished;
+        char eta[64] = "";
+        if (ran > 0 && left_n > 0) std::snprintf(eta, sizeof eta, ", ETA %.0f s", el / double(ran) * double(left_n));
+        std::fprintf(stderr, "[%zu/%zu] %s: %s (%.0f s%s)\n", finished, mine, p.label.c_str(), what.c_str(), el, eta);
     }
     records.close();
     if (created && !recorded) left.release(out);
