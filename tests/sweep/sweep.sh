@@ -32,11 +32,23 @@ grep -Eq '^\[3/3\] sgm\.blocks=[0-9]+: [0-9.]+ fps' "$T/blocks.log" || fail "no 
 # progress: elapsed time on every line, an ETA on all but the last (issue 12)
 grep -Eq '^\[1/3\] .* fps \([0-9]+ s, ETA [0-9]+ s\)$' "$T/blocks.log" || fail "no elapsed/ETA on [1/3]: $(cat "$T/blocks.log")"
 grep -Eq '^\[3/3\] .* fps \([0-9]+ s\)$' "$T/blocks.log" || fail "[3/3] must show the elapsed time and no ETA: $(cat "$T/blocks.log")"
-for p in fps_vs_sgm_blocks.png power_vs_fps.png bram36_vs_sgm_blocks.png; do
+for p in fps_vs_sgm_blocks.png power_vs_fps.png bram36_vs_sgm_blocks.png summary_vs_sgm_blocks.png summary_vs_sgm_blocks.svg sweep-plots.gp; do
     if command -v gnuplot > /dev/null; then
         [ -s "$T/blocks/$p" ] || fail "plot $p not written"
     fi
 done
+if command -v gnuplot > /dev/null; then
+    # the summary: six panels, the camera's rate and the device capacity as reference lines
+    for w in throughput "total power" "energy per frame" "latency, capture to display" "BRAM used" "LUTs used" "camera rate" "device capacity"; do
+        grep -q "$w" "$T/blocks/summary_vs_sgm_blocks.svg" || fail "summary_vs_sgm_blocks.svg has no '$w'"
+    done
+    # the kept script reruns as it is, beside the data, and makes the same files
+    mkdir "$T/replot" && cp "$T/blocks/sweep-plots.gp" "$T/replot/"
+    (cd "$T/replot" && gnuplot sweep-plots.gp) 2> "$T/replot.log" || fail "gnuplot sweep-plots.gp failed: $(cat "$T/replot.log")"
+    for p in fps_vs_sgm_blocks.png summary_vs_sgm_blocks.png summary_vs_sgm_blocks.svg power_vs_fps.png; do
+        [ -s "$T/replot/$p" ] || fail "sweep-plots.gp did not make $p"
+    done
+fi
 ok "small sweep: $(col "$CSV" fps | tr '\n' ' ')fps"
 
 # --- 2. resume: a second run skips the done points and keeps the results

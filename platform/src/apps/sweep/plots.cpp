@@ -1,4 +1,6 @@
-// The gnuplot plots of a sweep (one PNG per swept key, the Pareto front, BRAM).
+// The gnuplot plots of a sweep: fps and a six-panel summary (fps with the camera
+// rate, power, energy per frame, latency, BRAM against capacity, LUTs) against
+// every swept key, PNG and SVG; the Pareto front; BRAM; the script kept beside them.
 #include "apps/sweep/internal.h"
 #include <fstream>
 #include <spawn.h>
@@ -89,9 +91,69 @@ struct Plotter {
         return out;
     }
 
+    // the terminal follows the output's name: PNG, or SVG for a file the user can restyle and scale
+    static std::string terminal(const std::string& out, int w, int h) {
+        const bool svg = out.size() > 4 && out.compare(out.size() - 4, 4, ".svg") == 0;
+        return std::string(svg ? "set terminal svg noenhanced size " : "set terminal pngcairo noenhanced size ") +
+               std::to_string(w) + "," + std::to_string(h) + " font \"sans,11\"" + (svg ? " background rgb \"white\"" : "") +
+               "\nset output " + gp_quote(out) + "\n";
+    }
     static std::string header(const std::string& png, const std::string& title) {
-        return "set terminal pngcairo noenhanced size 960,640 font \"sans,11\"\nset output " + gp_quote(png) +
-               "\nset title " + gp_quote(title) + "\nset grid\nset key outside bottom center horizontal\nset offsets graph 0.05, graph 0.05, graph 0.08, graph 0.08\n";
+        return terminal(png, 960, 640) + "set title " + gp_quote(title) +
+               "\nset grid\nset key outside bottom center horizontal\nset offsets graph 0.05, graph 0.05, graph 0.08, graph 0.08\n";
+    }
+
+    // One panel of a summary: `ycol` against axis k, a line per combination of
+    // the other keys (up to 8 with a legend; more are drawn as points, no
+    // legend, so labels never pile up), an optional dashed reference line.
+    std::string panel(size_t k, const std::string& ycol, const std::string& title, const std::string& ylabel,
+                      const std::vector<std::pair<double, std::string>>& refs) const {
+        std::string s = "set title " + gp_quote(title) + "\nset xlabel " + gp_quote(axis_label(axes[k].key)) + "\nset ylabel " +
+                        gp_quote(ylabel) + "\n" + xtics(k);
+        if (axis_numeric(k) && axes[k].key == "sgm.blocks") s += "set xtics 1\n";
+        const auto ser = series(k);
+        const bool legend = ser.size() <= 8;
+        s += legend ? "set key outside bottom center horizontal font \",9\"\nset bmargin 7\n" : "unset key\nset bmargin\n";
+        s += ycol == "power_w.total" ? "set yrange [*:*]\n" : "set yrange [0:*]\n";  // (power: its static part is most of it)
+        std::string plots;
+        int n = 0;
+        for (const auto& [name, rs] : ser) {
+            std::string data;
+            for (const json* r : rs) {
+                const double y = value(*r, ycol);
+                if (std::isfinite(y)) data += num(x_of(*r, k)) + " " + num(y) + "\n";
+            }
+            if (data.empty()) continue;
+            const std::string v = "$P" + std::to_string(n++);
+            s += v + " << EOD\n" + data + "EOD\n";
+            plots += std::string(plots.empty() ? "" : ", ") + v + (legend ? " using 1:2 with linespoints lw 2 pt 7 ps 1 title " +
+                                                                                 gp_quote(name.empty() ? ycol : name)
+                                                                           : " using 1:2 with points pt 7 ps 0.6 lc rgb \"#1f77b480\" notitle");
+        }
+        if (plots.empty()) return "";
+        for (const auto& [y, what] : refs)
+            plots += ", " + num(y) + " with lines dt 2 lw 2 lc rgb \"#d62728\" title " + gp_quote(what);
+        if (!legend) s += "set label 1 " + gp_quote(std::to_string(ser.size()) + " combinations of the other keys (points)") +
+                          " at graph 0.02, graph 0.95 font \",9\"\n";
+        return s + "plot " + plots + "\nunset label 1\nset xtics autofreq\n";
+    }
+
+    // fps, power, energy per frame, latency and resources against one swept key, one figure
+    std::string summary_plot(const std::string& out, size_t k, double camera_fps) const {
+        std::string s = terminal(out, 1500, 1000) + "set grid\nset offsets graph 0.05, graph 0.05, graph 0.1, graph 0.1\n" +
+                        "set multiplot layout 2,3 title " + gp_quote(axes[k].key + " swept (" + subtitle + ")") + "\n";
+        std::vector<std::pair<double, std::string>> cam;
+        if (camera_fps > 0) cam.push_back({camera_fps, "camera rate"});
+        const std::string p[] = {
+            panel(k, "fps", "throughput", "frames/s (fps)", cam),
+            panel(k, "power_w.total", "total power", "W (power_w.total)", {}),
+            panel(k, "power_w.energy_per_frame_mj", "energy per frame", "mJ (power_w.energy_per_frame_mj)", {}),
+            panel(k, "latency_ms.mean", "latency, capture to display (mean)", "ms (latency_ms.mean)", {}),
+            panel(k, "resources.bram_pct", "BRAM used", "% of the device (resources.bram_pct)", {{100, "device capacity"}}),
+            panel(k, "resources.lut", "LUTs used", "LUT (resources.lut)", {})};
+        std::string body;
+        for (const std::string& x : p) body += x.empty() ? "set multiplot next\n" : x;
+        return s + body + "unset multiplot\n";
     }
 
     // y against axis k; one line per combination of the other axes; infeasible points crossed
@@ -234,24 +296,34 @@ void write_plots(const fs::path& dir, const std::vector<Axis>& axes, const std::
     }
     const std::string tag = std::to_string(getpid());
     std::vector<std::pair<fs::path, fs::path>> outputs;  // temp -> final
-    std::string script;
+    std::string script, user_script;  // the one run now (temporary outputs), the one kept (final names)
     auto add = [&](const std::string& name, const std::function<std::string(const std::string&)>& make) {
-        const fs::path fin = dir / name, tmp = dir / ("." + name + ".tmp-" + tag);
+        // the temporary keeps the extension: the terminal (PNG or SVG) follows it
+        const fs::path fin = dir / name,
+                       tmp = dir / ("." + fs::path(name).stem().string() + ".tmp-" + tag + fs::path(name).extension().string());
         left.add(tmp);
         const std::string s = make(tmp.string());
         if (s.empty()) return;
-        script += s + "set output\nunset label\nset xtics autofreq\nset autoscale\n\n";
+        const std::string reset = "set output\nunset label\nset xtics autofreq\nset autoscale\n\n";
+        script += s + reset;
+        user_script += "# ---- " + name + "\n" + make(name) + reset;
         outputs.push_back({tmp, fin});
     };
+    // the camera's rate, a ceiling of the fps (unless swept)
+    double camera_fps = 0;
+    if (config.contains("camera.fps") && std::none_of(axes.begin(), axes.end(), [](const Axis& a) { return a.key == "camera.fps"; }))
+        try {
+            camera_fps = parse_number(config.at("camera.fps").get<std::string>(), "camera.fps");
+        } catch (const Error&) {
+        }
     for (size_t k = 0; k < axes.size(); ++k) {
-        if (axes[k].key == "sgm.blocks")
-            add("fps_vs_sgm_blocks.png", [&](const std::string& p) {
-                return pl.line_plot(p, k, "fps", "Throughput vs SGM blocks", "throughput (frames/s)", false);
-            });
-        if (axes[k].key == "pl.clock_mhz")
-            add("fps_vs_pl_clock_mhz.png", [&](const std::string& p) {
-                return pl.line_plot(p, k, "fps", "Throughput vs PL clock", "throughput (frames/s)", false);
-            });
+        std::string key = axes[k].key;
+        std::replace(key.begin(), key.end(), '.', '_');
+        add("fps_vs_" + key + ".png", [&](const std::string& p) {
+            return pl.line_plot(p, k, "fps", "Throughput vs " + axes[k].key, "throughput (frames/s)", false);
+        });
+        for (const char* ext : {".png", ".svg"})
+            add("summary_vs_" + key + ext, [&](const std::string& p) { return pl.summary_plot(p, k, camera_fps); });
     }
     add("power_vs_fps.png", [&](const std::string& p) { return pl.pareto_plot(p); });
     std::string first = axes[0].key;
@@ -310,6 +382,10 @@ void write_plots(const fs::path& dir, const std::vector<Axis>& axes, const std::
         for (const auto& o : outputs) fs::remove(o.first, ec), left.release(o.first);
         return;
     }
+    // the plotting script beside the data, to restyle and rerun: cd DIR && gnuplot sweep-plots.gp
+    write_atomic(dir / "sweep-plots.gp",
+                 "# The plots of this sweep (stereo-vp sweep); the data is inline. Restyle and rerun:\n"
+                 "#   gnuplot sweep-plots.gp     (in this folder)\n\n" + user_script, left);
     std::string names;
     for (const auto& [tmp, fin] : outputs) {
         fs::rename(tmp, fin, ec);
