@@ -110,4 +110,18 @@ grep -q BRAM <<< "$r" || fail "the infeasible reason should name BRAM: $r"
 [ -n "$fps" ] && [ -n "$bram" ] || fail "infeasible points still give resources and the predicted fps: $(cat "$T/zed.txt")"
 grep -q '^\[.*sgm.blocks=7: .*infeasible' "$T/zed.log" || fail "progress line should flag the infeasible point: $(cat "$T/zed.log")"
 ok "Zedboard: $(tr '\n' ';' < "$T/zed.txt")"
+
+# --- 6. --json: stdout holds exactly one JSON document (issue 12), a run and a merge
+"$VP" sweep "${SMALL[@]}" --grid sgm.blocks=1,2 --json --out "$T/json" > "$T/json.out" 2> "$T/json.log" || fail "sweep --json failed: $(cat "$T/json.log")"
+PY=/usr/bin/python3; [ -x "$PY" ] || PY=python3
+"$PY" - "$T/json.out" <<'PYEOF' || fail "sweep --json stdout: $(cat "$T/json.out")"
+import json, sys
+j = json.load(open(sys.argv[1]))  # one document, nothing else (json.load refuses trailing text)
+assert j["points"] == 2 and j["ok"] == 2 and j["ran"] == 2 and j["skipped"] == 0, j
+assert j["csv"].endswith("sweep.csv") and "summary_vs_sgm_blocks.png" in j["plots"] or not j["plots"], j
+PYEOF
+"$VP" sweep --merge "$T/json" --json --out "$T/json-merged" > "$T/merge.out" 2> "$T/merge.log" || fail "sweep --merge --json failed: $(cat "$T/merge.log")"
+"$PY" -c 'import json,sys; j=json.load(open(sys.argv[1])); assert j["points"] == 2 and j["merged_from"] == 1, j' "$T/merge.out" ||
+    fail "sweep --merge --json stdout: $(cat "$T/merge.out")"
+ok "--json: one document on stdout (run and merge)"
 echo "all sweep tests passed"

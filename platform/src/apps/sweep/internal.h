@@ -156,6 +156,9 @@ struct RecordFile {
 // sweep.cpp
 fs::path prepare_out(const std::string& out);
 void parse_shard(const std::string& s, size_t& k, size_t& n);
+// table.cpp: what `sweep --json` prints (the folder, the files, the points by status)
+json sweep_result_json(const fs::path& out, const std::vector<json>& rows, size_t ran, size_t skipped, size_t merged_from,
+                       double wall_s);
 // grid.cpp
 std::string flat_line(std::string s);
 std::vector<Axis> parse_grid(const std::vector<std::string>& grid);

@@ -62,6 +62,7 @@ void run_merge(const SweepRequest& req) {
     }
     std::fprintf(stderr, "sweep: merged %zu points from %zu folders into %s/sweep.csv\n", rows.size(), req.merge.size(),
                  req.out.c_str());
+    if (req.json) std::printf("%s\n", sweep_result_json(out, rows, 0, 0, req.merge.size(), 0.0).dump(1).c_str());
 }
 
 }  // namespace svp::sweep_impl

@@ -320,6 +320,7 @@ void run_points(const SweepRequest& req) {
     write_outputs(out, def, shard, axes, rows, first_config, sig, left);
     std::fprintf(stderr, "sweep: %zu point(s) in %.1f s (%zu run, %zu skipped); results in %s\n", mine, wall, todo.size(),
                  skipped, (out / "sweep.csv").string().c_str());
+    if (req.json) std::printf("%s\n", sweep_result_json(out, rows, todo.size(), skipped, 0, wall).dump(1).c_str());
     if (!todo.empty()) {
         rusage ru{};
         ::getrusage(RUSAGE_CHILDREN, &ru);
@@ -369,6 +370,7 @@ void add_sweep_command(CLI::App& app) {
     cmd->add_option("--shard", req->shard, "K/N: run every N-th point starting at point K (1-based)");
     cmd->add_option("--merge", req->merge, "join the records (sweep.jsonl) of these shard folders into --out");
     cmd->add_option("--out", req->out, "output folder (sweep.csv, sweep.jsonl, sweep.json, *.png)")->required();
+    cmd->add_flag("--json", req->json, "print one JSON object (the folder, its files, the points by status) on stdout");
     cmd->callback([=] {
         req->frames_set = frames->count() > 0;
         run_sweep(*req);

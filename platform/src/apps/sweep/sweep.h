@@ -42,6 +42,7 @@ struct SweepRequest {
     std::string shard;                    // "K/N" (1-based K), empty = all points
     std::vector<std::string> merge;       // shard folders to join instead of running
     std::string out;                      // output folder
+    bool json = false;                    // --json: stdout holds one JSON document (sweep_result_json)
 };
 
 // Runs (or merges) the sweep; throws svp::Error with a one-line message on bad input.

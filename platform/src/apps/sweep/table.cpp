@@ -159,4 +159,38 @@ void write_outputs(const fs::path& dir, const json& def, const std::string& shar
     write_plots(dir, axes, rows, first_config, sig, left);
 }
 
+json sweep_result_json(const fs::path& out, const std::vector<json>& rows, size_t ran, size_t skipped, size_t merged_from,
+                       double wall_s) {
+    size_t ok = 0, failed = 0, crashed = 0, infeasible = 0;
+    for (const json& r : rows) {
+        const std::string st = r.contains("status") && r.at("status").is_string() ? r.at("status").get<std::string>() : "ok";
+        ok += st == "ok";
+        failed += st == "failed";
+        crashed += st == "crashed";
+        infeasible += r.contains("feasible") && r.at("feasible").is_boolean() && !r.at("feasible").get<bool>();
+    }
+    json plots = json::array();
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(out, ec)) {
+        const std::string n = e.path().filename().string();
+        if (n[0] != '.' && (e.path().extension() == ".png" || e.path().extension() == ".svg")) plots.push_back(n);
+    }
+    std::sort(plots.begin(), plots.end());
+    json j = {{"out", out.string()},
+              {"csv", (out / "sweep.csv").string()},
+              {"records", (out / kRecords).string()},
+              {"summary", (out / "sweep.json").string()},
+              {"plots", plots},
+              {"points", rows.size()},
+              {"ok", ok},
+              {"failed", failed},
+              {"crashed", crashed},
+              {"infeasible", infeasible},
+              {"ran", ran},
+              {"skipped", skipped},
+              {"wall_s", wall_s}};
+    if (merged_from) j["merged_from"] = merged_from;
+    return j;
+}
+
 }  // namespace svp::sweep_impl
