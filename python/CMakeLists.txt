@@ -11,6 +11,13 @@ if(NOT SVP_PYTHON)
   message(STATUS "stereo_vp Python module: off (SVP_PYTHON=OFF)")
   return()
 endif()
+# Under a sanitizer the module's instrumented code would need the sanitizer's
+# run time in Debian's python3, which is not built with it: the module and its
+# tests are left to the plain build (make test runs them).
+if(NOT SVP_SANITIZE STREQUAL "")
+  message(STATUS "stereo_vp Python module: not built under SVP_SANITIZE=${SVP_SANITIZE} (python3 is not instrumented)")
+  return()
+endif()
 
 # Debian's interpreter by default: python3-numpy and pybind11-dev are built for
 # it, and a pyenv/conda python3 earlier on PATH usually has no numpy.

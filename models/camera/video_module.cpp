@@ -7,7 +7,11 @@ namespace {
 
 class CaptureReader : public svp::VideoReader {
   public:
-    bool open(const char* path) { return cap_.open(path); }
+    // A video file: FFmpeg (Debian's backend for files). With CAP_ANY, OpenCV
+    // also tries its camera backends on the name, and gphoto2's USB camera
+    // autodetection then leaks in libgphoto2_port (LeakSanitizer, make sanitize)
+    // and probes the machine's USB bus for a file that does not open.
+    bool open(const char* path) { return cap_.open(path, cv::CAP_FFMPEG); }
     bool read(cv::Mat& frame) override {
         try {
             return cap_.read(frame);
