@@ -87,6 +87,12 @@ static cv::FileStorage open_storage(const std::string& path, const std::string& 
         }
     } catch (const cv::Exception&) {
         throw Error(path + ": not a readable OpenCV FileStorage " + what);
+    } catch (const Error&) {
+        throw;
+    } catch (const std::exception&) {
+        // OpenCV 4.6's parsers also throw std::length_error on some malformed
+        // keys (fuzz/regressions/calibration/key-length-error.yml)
+        throw Error(path + ": not a readable OpenCV FileStorage " + what);
     }
     return fs;
 }
@@ -159,7 +165,7 @@ static cv::Mat read_matrix(const cv::FileStorage& fs, const char* key, const std
     cv::Mat m;
     try {
         n >> m;
-    } catch (const cv::Exception&) {
+    } catch (const std::exception&) {  // cv::Exception, and std::length_error on some malformed text
         throw Error(path + ": " + key + " is not a well-formed matrix");
     }
     return m;

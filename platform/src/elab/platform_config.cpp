@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <sstream>
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 #include "svp/golden/config.h"
 #include "svp/golden/error.h"
@@ -218,15 +220,34 @@ void flatten(const YAML::Node& n, const std::string& prefix, std::vector<std::pa
 YAML::Node load_yaml_file(const std::string& path, const std::string& what) {
     const std::string text = read_text_file(path, limits::kPlatformFileBytes, what);
     check_nesting(text, path);
-    std::vector<YAML::Node> docs;
+    // Documents are counted with yaml-cpp's event parser, at most two: on some
+    // malformed text (",a({b: c}" from `make fuzz`) its parser reports new
+    // documents forever without consuming input, and YAML::LoadAll then filled
+    // memory until std::bad_alloc (fuzz/regressions/platform_yaml/
+    // loadall-endless-documents.yml).
+    YAML::Node root;
     try {
-        docs = YAML::LoadAll(text);
+        struct Count : YAML::EventHandler {
+            int docs = 0;
+            void OnDocumentStart(const YAML::Mark&) override { ++docs; }
+            void OnDocumentEnd() override {}
+            void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+            void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+            void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+            void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+            void OnSequenceEnd() override {}
+            void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+            void OnMapEnd() override {}
+        } count;
+        std::istringstream in(text);
+        YAML::Parser parser(in);
+        while (count.docs < 2 && parser.HandleNextDocument(count)) {
+        }
+        if (count.docs > 1) throw Error(path + ": holds more than one YAML document (or text yaml-cpp reads as several); a " + what + " is one document");
+        root = YAML::Load(text);
     } catch (const YAML::Exception& e) {
         throw Error(path + ": not valid YAML (line " + std::to_string(e.mark.line + 1) + ": " + e.msg + ")");
     }
-    if (docs.size() > 1)
-        throw Error(path + ": holds " + std::to_string(docs.size()) + " YAML documents; a " + what + " is one document");
-    YAML::Node root = docs.empty() ? YAML::Node() : docs[0];
     size_t nodes = 0;
     check_tree(root, path, "", 0, nodes);
     return root;

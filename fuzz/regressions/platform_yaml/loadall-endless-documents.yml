@@ -1,0 +1,1 @@
+,dr.single_efficiency({wait: poll, frames: 2}
