@@ -12,6 +12,12 @@
 #   FUZZ_KEEP_GOING=1                don't stop a target at its first finding
 #                                    (libFuzzer -fork=1 -ignore_*: collects several)
 #   BUILD_ASAN=build-asan            build tree
+#   FUZZ_SEED=N                      reproducible run (CI): libFuzzer -seed=N and a fixed
+#                                    number of inputs per target (CI_RUNS below, ~20 s each
+#                                    on a 2-core AMD EPYC), FUZZ_SECONDS only as a cap. The
+#                                    same tree and seed explore the same inputs, so CI fails
+#                                    on a defect, not on the luck of a random seed; `make
+#                                    fuzz` without it explores (a new seed every run).
 #
 # A finding is left in BUILD/fuzz/findings/TARGET/ (crash-*, timeout-*,
 # leak-*, oom-*) and printed with the command that replays it. To keep it
@@ -24,6 +30,11 @@ SECONDS_PER=${FUZZ_SECONDS:-30}
 TIMEOUT=${FUZZ_TIMEOUT:-10}
 RSS=${FUZZ_RSS_MB:-2048}
 PAR=${FUZZ_PARALLEL:-1}
+SEED=${FUZZ_SEED:-}
+# inputs per target in a seeded run (FUZZ_SEED): ~20 s each at the rates measured here
+declare -A CI_RUNS=([calibration]=40000 [hwh]=15000 [image]=120000 [map]=20000 [map_words]=150000
+                    [platform_yaml]=5000 [scenario]=250 [sequence]=300000 [set]=8000 [sweep_merge]=7000
+                    [sweep_resume]=350)
 JOBS=${JOBS:-$(nproc)}
 SHARED=${SVP_SHARED_DIR:-../shared}
 
@@ -53,6 +64,11 @@ run_one() {
   local extra=()
   [ -f "$F/seeds/$t.dict" ] && extra+=(-dict="$F/seeds/$t.dict")
   [ "${FUZZ_KEEP_GOING:-0}" = 1 ] && extra+=(-fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1)
+  if [ -n "$SEED" ]; then
+    # reproducible: a fresh corpus (the seeds only), a fixed seed and number of inputs
+    rm -rf "$corpus" && mkdir -p "$corpus"
+    extra+=(-seed="$SEED" -runs="${CI_RUNS[$t]:-10000}")
+  fi
   local t0=$SECONDS rc=0
   # -close_fd_mask=3: the targets' own stdout/stderr (warnings of the code under
   # test) are silenced; libFuzzer's and the sanitizers' reports, and the
@@ -90,4 +106,5 @@ if [ $failed -ne 0 ]; then
   echo "fuzz: $failed of ${#TARGETS[@]} target(s) found something (see above; fuzz/regressions/README.md says how to keep a finding)"
   exit 1
 fi
-echo "fuzz: ${#TARGETS[@]} target(s), ${SECONDS_PER} s each: nothing found"
+if [ -n "$SEED" ]; then echo "fuzz: ${#TARGETS[@]} target(s), seed $SEED, a fixed number of inputs each (at most ${SECONDS_PER} s): nothing found"
+else echo "fuzz: ${#TARGETS[@]} target(s), ${SECONDS_PER} s each: nothing found"; fi
