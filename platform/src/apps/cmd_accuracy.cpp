@@ -26,6 +26,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/calib3d.hpp>
 #include "apps/commands.h"
+#include "util/progress.h"
 #include "elab/profile.h"
 #include "apps/reference_data.h"
 #include "svp/golden/disparity.h"
@@ -195,7 +196,11 @@ void add_accuracy_command(CLI::App& app) {
         const int band_d = spec.disparities;
 
         std::vector<SceneRun> runs;
+        // progress on stderr (a bar on a terminal, a line every ~10 s otherwise): each
+        // scene is matched three times (SPEC, board, SGBM), the longest part
+        Progress progress("accuracy", refdata::middlebury_scenes().size(), "scenes");
         for (const refdata::MiddleburyScene& s : refdata::middlebury_scenes()) {
+            progress.update(runs.size());
             SceneRun r;
             r.scene = &s;
             r.data = refdata::load_scene(mb / s.name, s, size);
@@ -216,6 +221,8 @@ void add_accuracy_command(CLI::App& app) {
             runs.push_back(std::move(r));
         }
 
+        progress.update(runs.size());
+        progress.finish();
         // The search.
         const std::vector<Protocol> space = protocol_space();
         struct Tried {
