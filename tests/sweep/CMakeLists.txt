@@ -4,3 +4,5 @@ set_tests_properties(cli_sweep PROPERTIES TIMEOUT 600)
 # hostile record files, merge validation, signals, crashed points retried, --frames range, write failures
 add_test(NAME cli_sweep_hardening COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hardening.sh $<TARGET_FILE:stereo-vp>)
 set_tests_properties(cli_sweep_hardening PROPERTIES TIMEOUT 600)
+add_test(NAME cli_sweep_parallel COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/parallel.sh $<TARGET_FILE:stereo-vp>)
+set_tests_properties(cli_sweep_parallel PROPERTIES TIMEOUT 300)
