@@ -146,7 +146,10 @@ ok "merge validates every field and writes nothing on failure"
 
 # --- 4. resume retries a point whose child crashed; an infeasible point is not retried
 rm -rf "$T/crash"
-"$VP" sweep "${SMALL[@]}" --grid sgm.blocks=1,2,3 --out "$T/crash" > /dev/null 2> "$T/crash.log" &
+# points long enough (~1-2 s each) that the child seen below is still running when it is
+# killed: with 1 frame a point ended in ~0.1 s and the kill could land after it (a flaky test)
+CRASH=(--set image.width=320 --set image.height=240 --frames 300 --jobs 2)
+"$VP" sweep "${CRASH[@]}" --grid sgm.blocks=1,2,3 --out "$T/crash" > /dev/null 2> "$T/crash.log" &
 SWEEP_PID=$!
 # kill the first child we see
 for _ in $(seq 1 200); do
@@ -159,7 +162,7 @@ kill -9 "$CH"
 wait "$SWEEP_PID"
 SWEEP_PID=
 grep -q 'crashed (signal 9)' "$T/crash.log" || fail "killed child not reported as crashed: $(cat "$T/crash.log")"
-"$VP" sweep "${SMALL[@]}" --grid sgm.blocks=1,2,3 --out "$T/crash" 2> "$T/crash2.log" || fail "resume after a crash failed"
+"$VP" sweep "${CRASH[@]}" --grid sgm.blocks=1,2,3 --out "$T/crash" 2> "$T/crash2.log" || fail "resume after a crash failed"
 grep -q 'skipped 2 of 3 points' "$T/crash2.log" || fail "resume should skip the 2 good points and rerun the crashed one: $(cat "$T/crash2.log")"
 [ "$(grep -c '^\[' "$T/crash2.log")" -eq 1 ] || fail "resume should run exactly the crashed point: $(cat "$T/crash2.log")"
 grep -q 'crashed' "$T/crash/sweep.csv" && fail "the retried point is still recorded as crashed: $(cat "$T/crash/sweep.csv")"
