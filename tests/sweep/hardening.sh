@@ -179,7 +179,7 @@ ok "an infeasible point is kept, not retried"
 # sweep; children stopped, no temporary files, folder as before or only
 # complete records added, exit 128+n; a rerun gives the uninterrupted CSV
 G6=(--grid sgm.blocks=1,2,3 --grid pl.clock_mhz=100,150)
-FULL=(--set image.width=320 --set image.height=240 --frames 3 --jobs 2)  # long enough a point to be interrupted
+FULL=(--set image.width=320 --set image.height=240 --frames 60 --jobs 2)  # long enough a point (~0.3 s) to be interrupted
 "$VP" sweep "${FULL[@]}" "${G6[@]}" --out "$T/whole6" 2> /dev/null || fail "6-point sweep failed"
 sig() {
     local s=$1 code=$2 d="$T/int_$1"
