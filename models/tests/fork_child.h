@@ -4,8 +4,6 @@
 // (platform/src/util/process_pool.h). `body` runs there; the text it returns
 // comes back to the parent (through the child's output memfd), or nothing
 // when the child crashed. The child's messages are copied to stderr.
-#include <unistd.h>
-
 #include <functional>
 #include <optional>
 #include <string>
@@ -14,16 +12,7 @@
 namespace svp::test {
 
 inline std::optional<std::string> in_fork(const std::function<std::string()>& body) {
-    const ChildResult r = ProcessPool::run([&](int out_fd) {
-        const std::string out = body();
-        size_t done = 0;
-        while (done < out.size()) {
-            const ssize_t n = ::write(out_fd, out.data() + done, out.size() - done);
-            if (n <= 0) return 3;
-            done += size_t(n);
-        }
-        return 0;
-    });
+    const ChildResult r = ProcessPool::run([&](int out_fd) { return ProcessPool::write_output(out_fd, body()) ? 0 : 3; });
     if (!r.exited_ok() || r.output.empty()) return std::nullopt;
     return r.output;
 }

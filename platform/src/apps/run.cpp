@@ -13,6 +13,7 @@
 #include "elab/report.h"
 #include "elab/resources.h"
 #include "util/progress.h"
+#include "util/temp_file.h"
 #include "util/signals.h"
 #include "elab/soc.h"
 #include "svp/golden/error.h"
@@ -113,25 +114,6 @@ class Staging {
     fs::path target_, dir_;
 };
 
-// A temporary file removed however the scope ends (error, stop signal).
-class TempFile {
-  public:
-    explicit TempFile(const std::string& stem) {
-        std::string t = (fs::temp_directory_path() / (stem + "XXXXXX")).string();
-        const int fd = mkstemp(t.data());
-        if (fd < 0) throw Error("cannot create a temporary file in " + fs::temp_directory_path().string());
-        close(fd);
-        path_ = t;
-    }
-    ~TempFile() {
-        std::error_code ec;
-        fs::remove(path_, ec);
-    }
-    const std::string& path() const { return path_; }
-
-  private:
-    std::string path_;
-};
 
 // Can a file be created at `p` (checked by creating and removing it)? The
 // message names the user's path, not the hidden name.

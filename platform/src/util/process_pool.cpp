@@ -37,16 +37,6 @@ std::string read_fd(int fd, size_t max) {
     return s;
 }
 
-void write_fd(int fd, const std::string& s) {
-    size_t done = 0;
-    while (done < s.size()) {
-        const ssize_t n = ::write(fd, s.data() + done, s.size() - done);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) return;
-        done += size_t(n);
-    }
-}
-
 }  // namespace
 
 bool ChildResult::exited_ok() const { return WIFEXITED(status) && WEXITSTATUS(status) == 0; }
@@ -64,6 +54,17 @@ std::string ChildResult::failure() const {
                                         : "exited with status " + std::to_string(WEXITSTATUS(status));
     const std::string tail = last_log_line();
     return tail.empty() ? s : s + ": " + tail;
+}
+
+bool ProcessPool::write_output(int out_fd, const std::string& s) {
+    size_t done = 0;
+    while (done < s.size()) {
+        const ssize_t n = ::write(out_fd, s.data() + done, s.size() - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) return false;
+        done += size_t(n);
+    }
+    return true;
 }
 
 ProcessPool::ProcessPool(int jobs, size_t max_output) : jobs_(jobs < 1 ? 1 : jobs), max_output_(max_output), parent_(::getpid()) {}
@@ -162,7 +163,7 @@ ChildResult ProcessPool::run(Body body) {
     ProcessPool pool(1);
     pool.start(0, std::move(body));
     ChildResult r = *pool.wait_one();
-    if (!r.log.empty()) write_fd(2, r.log);
+    if (!r.log.empty()) write_output(2, r.log);
     return r;
 }
 

@@ -64,6 +64,9 @@ class ProcessPool {
     // Sends `sig` to every child, reaps them all and forgets them.
     void stop_all(int sig = SIGKILL);
 
+    // Writes all of `s` to a child's out_fd (EINTR retried); false when it could not.
+    static bool write_output(int out_fd, const std::string& s);
+
     // One child, waited for: the tests' and the fuzz harness's simulation in a
     // process. Its log is copied to this process's stderr (a test's messages).
     static ChildResult run(Body body);

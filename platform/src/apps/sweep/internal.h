@@ -27,6 +27,7 @@
 #include "elab/platform_config.h"
 #include "elab/resources.h"
 #include "svp/golden/error.h"
+#include "svp/golden/image_io.h"  // write_text: the one atomic writer (durable for the sweep's files)
 
 namespace svp::sweep_impl {
 
@@ -184,7 +185,6 @@ void write_outputs(const fs::path& dir, const json& def, const std::string& shar
 // records.cpp
 [[noreturn]] void io_error(const fs::path& p, const std::string& what, int err);
 void write_all(int fd, const std::string& data, const fs::path& p);
-void write_atomic(const fs::path& path, const std::string& text, Leftovers& left);
 std::string read_fd(int fd, size_t max);
 void check_depth(const std::string& s, const std::string& where);
 json parse_json(const std::string& s, const std::string& where);

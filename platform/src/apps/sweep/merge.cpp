@@ -54,7 +54,7 @@ void run_merge(const SweepRequest& req) {
         if (!fs::create_directory(dir, ec)) throw Error(out.string() + ": cannot create (" + ec.message() + ")");
         left.add(dir);
     }
-    write_atomic(dir / kRecords, records, left);
+    write_text((dir / kRecords).string(), records, true);
     write_outputs(dir, def, "", axes, rows, first_config, sig, left);
     if (!existed) {
         if (::rename(dir.c_str(), out.c_str()) != 0) io_error(out, "cannot create", errno);

@@ -98,6 +98,15 @@ struct Plotter {
                std::to_string(w) + "," + std::to_string(h) + " font \"sans,11\"" + (svg ? " background rgb \"white\"" : "") +
                "\nset output " + gp_quote(out) + "\n";
     }
+    // "x y" lines of one series (its finite values of `ycol` against axis k), gnuplot inline data
+    std::string xy_data(const std::vector<const json*>& rs, size_t k, const std::string& ycol) const {
+        std::string data;
+        for (const json* r : rs) {
+            const double y = value(*r, ycol);
+            if (std::isfinite(y)) data += num(x_of(*r, k)) + " " + num(y) + "\n";
+        }
+        return data;
+    }
     static std::string header(const std::string& png, const std::string& title) {
         return terminal(png, 960, 640) + "set title " + gp_quote(title) +
                "\nset grid\nset key outside bottom center horizontal\nset offsets graph 0.05, graph 0.05, graph 0.08, graph 0.08\n";
@@ -118,11 +127,7 @@ struct Plotter {
         std::string plots;
         int n = 0;
         for (const auto& [name, rs] : ser) {
-            std::string data;
-            for (const json* r : rs) {
-                const double y = value(*r, ycol);
-                if (std::isfinite(y)) data += num(x_of(*r, k)) + " " + num(y) + "\n";
-            }
+            const std::string data = xy_data(rs, k, ycol);
             if (data.empty()) continue;
             const std::string v = "$P" + std::to_string(n++);
             s += v + " << EOD\n" + data + "EOD\n";
@@ -166,11 +171,7 @@ struct Plotter {
         const auto ser = series(k);
         int n = 0;
         for (const auto& [name, rs] : ser) {
-            std::string data;
-            for (const json* r : rs) {
-                const double y = value(*r, ycol);
-                if (std::isfinite(y)) data += num(x_of(*r, k)) + " " + num(y) + "\n";
-            }
+            const std::string data = xy_data(rs, k, ycol);
             if (data.empty()) continue;
             s += "$S" + std::to_string(n) + " << EOD\n" + data + "EOD\n";
             plots += std::string(plots.empty() ? "" : ", ") + "$S" + std::to_string(n) +
@@ -335,7 +336,7 @@ void write_plots(const fs::path& dir, const std::vector<Axis>& axes, const std::
 
     const fs::path gp = dir / (".sweep-plots.gp.tmp-" + tag), log = dir / (".sweep-plots.log.tmp-" + tag);
     left.add(log);
-    write_atomic(gp, script, left);
+    write_text(gp.string(), script, true);
     left.add(gp);
     posix_spawn_file_actions_t fa;
     posix_spawn_file_actions_init(&fa);
@@ -383,9 +384,9 @@ void write_plots(const fs::path& dir, const std::vector<Axis>& axes, const std::
         return;
     }
     // the plotting script beside the data, to restyle and rerun: cd DIR && gnuplot sweep-plots.gp
-    write_atomic(dir / "sweep-plots.gp",
+    write_text((dir / "sweep-plots.gp").string(),
                  "# The plots of this sweep (stereo-vp sweep); the data is inline. Restyle and rerun:\n"
-                 "#   gnuplot sweep-plots.gp     (in this folder)\n\n" + user_script, left);
+                 "#   gnuplot sweep-plots.gp     (in this folder)\n\n" + user_script, true);
     std::string names;
     for (const auto& [tmp, fin] : outputs) {
         fs::rename(tmp, fin, ec);

@@ -1,6 +1,5 @@
 // sweep.jsonl: the records, read back with every field checked (resume, merge), and the file I/O.
 #include "apps/sweep/internal.h"
-#include "svp/golden/image_io.h"
 
 namespace svp::sweep_impl {
 
@@ -18,10 +17,6 @@ void write_all(int fd, const std::string& data, const fs::path& p) {
     }
 }
 
-// `text` to `path` through the project's one atomic writer (svp::write_text:
-// a hidden temporary, fsynced, renamed into place, removed on failure).
-// `left` is kept in the signature: a sweep's files all go through here.
-void write_atomic(const fs::path& path, const std::string& text, Leftovers&) { write_text(path.string(), text, true); }
 
 
 

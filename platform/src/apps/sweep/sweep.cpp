@@ -34,6 +34,7 @@
 
 #include "apps/sweep/internal.h"
 #include "util/process_pool.h"
+#include "util/temp_file.h"
 
 namespace svp {
 namespace sweep_impl {
@@ -64,23 +65,10 @@ int point_main(const SweepRequest& req, const Point& p, int out_fd) {
     out["wall_s"] = std::chrono::duration<double>(Clock::now() - t0).count();
     std::fflush(nullptr);
     try {
-        const std::string s = out.dump();
-        size_t done = 0;
-        while (done < s.size()) {
-            const ssize_t n = ::write(out_fd, s.data() + done, s.size() - done);
-            if (n <= 0) return 3;
-            done += size_t(n);
-        }
+        return ProcessPool::write_output(out_fd, out.dump()) ? 0 : 3;
     } catch (...) {
         return 3;
     }
-    return 0;
-}
-
-int make_memfd(const char* name) {
-    const int fd = ::memfd_create(name, MFD_CLOEXEC);
-    if (fd < 0) throw Error(std::string("sweep: memfd_create failed: ") + std::strerror(errno));
-    return fd;
 }
 
 void parse_shard(const std::string& s, size_t& k, size_t& n) {
@@ -124,22 +112,15 @@ void warm_builtin_inputs(const std::vector<Point>& points, const std::vector<siz
             const int w = std::stoi(get("image.width")), h = std::stoi(get("image.height")), d = std::stoi(get("sgm.disparities"));
             const Scene s = make_scene_shared(builtin_scene_options(w, h, d));
             if (get("camera.mode") == "raw") {
-                // its calibration file is not needed here: a temporary file
-                // (written through the atomic writer's rename, so not a memfd:
-                // /proc/self/fd/N cannot be renamed onto, and the raw scene was
-                // then made again by every point)
-                std::string path = (fs::temp_directory_path() / "svp-sweep-calib-XXXXXX").string();
-                const int fd = ::mkstemp(path.data());
-                if (fd >= 0) {
-                    ::close(fd);
-                    try {
-                        make_raw_scene_shared(s, path + ".yml");
-                        maps_from_calibration_shared(path + ".yml");
-                    } catch (...) {
-                    }
-                    std::error_code ec;
-                    fs::remove(path, ec);
-                    fs::remove(path + ".yml", ec);
+                // its calibration file is not needed here: a temporary file, as
+                // `run` uses (not a memfd: the atomic writer renames onto the
+                // path, which /proc/self/fd/N refuses, and the raw scene was then
+                // made again by every point)
+                const TempFile calib("svp-sweep-calib-");
+                try {
+                    make_raw_scene_shared(s, calib.path());
+                    maps_from_calibration_shared(calib.path());
+                } catch (...) {
                 }
             }
         } catch (const std::exception&) {
@@ -230,7 +211,7 @@ void run_points(const SweepRequest& req) {
     } else {
         std::string text = header_line(def, shard).dump() + "\n";
         for (const auto& [i, l] : kept) text += l;
-        write_atomic(rec_path, text, left);
+        write_text(rec_path.string(), text, true);
         valid = text.size();
     }
     RecordAppender records(rec_path, valid);

@@ -150,11 +150,11 @@ void write_outputs(const fs::path& dir, const json& def, const std::string& shar
     std::sort(rows.begin(), rows.end(),
               [](const json& a, const json& b) { return a.at("index").get<size_t>() < b.at("index").get<size_t>(); });
     sig.check();
-    write_atomic(dir / "sweep.csv", make_csv(axes, rows), left);
+    write_text((dir / "sweep.csv").string(), make_csv(axes, rows), true);
     sig.check();
     const json summary = {{"sweep", def},  {"shard", shard}, {"records", kRecords},
                           {"columns", columns_of(axes, rows)}, {"rows", rows}};
-    write_atomic(dir / "sweep.json", summary.dump(1) + "\n", left);
+    write_text((dir / "sweep.json").string(), summary.dump(1) + "\n", true);
     sig.check();
     write_plots(dir, axes, rows, first_config, sig, left);
 }
