@@ -6,3 +6,6 @@ add_test(NAME cli_sweep_hardening COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/harde
 set_tests_properties(cli_sweep_hardening PROPERTIES TIMEOUT 600)
 add_test(NAME cli_sweep_parallel COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/parallel.sh $<TARGET_FILE:stereo-vp>)
 set_tests_properties(cli_sweep_parallel PROPERTIES TIMEOUT 300)
+# sweep --slurm against a one-node Slurm started by the test (munge, slurmctld, slurmd; stopped by PID)
+add_test(NAME cli_sweep_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm.sh $<TARGET_FILE:stereo-vp>)
+set_tests_properties(cli_sweep_slurm PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)

@@ -154,6 +154,8 @@ struct RecordFile {
     uint64_t valid_bytes = 0;          // up to the last complete line (a torn last line is dropped)
 };
 
+// slurm.cpp
+void run_slurm(const SweepRequest& req);
 // sweep.cpp
 fs::path prepare_out(const std::string& out);
 void parse_shard(const std::string& s, size_t& k, size_t& n);

@@ -321,7 +321,12 @@ using namespace sweep_impl;
 
 void run_sweep(const SweepRequest& req) {
     try {
+        const bool slurm = req.slurm || req.slurm_script;
+        if (!slurm && (!req.partition.empty() || req.tasks_set || !req.sbatch_args.empty()))
+            throw Error("sweep: --partition, --tasks and --sbatch-arg go with --slurm");
+        if (slurm && !req.merge.empty()) throw Error("sweep: --slurm runs the points; --merge joins finished shards: not both");
         if (!req.merge.empty()) return run_merge(req);
+        if (slurm) return run_slurm(req);
         run_points(req);
     } catch (const Stopped& s) {
         // children reaped, temporary files removed (by the unwinding); die of the same signal
@@ -352,8 +357,18 @@ void add_sweep_command(CLI::App& app) {
     cmd->add_option("--merge", req->merge, "join the records (sweep.jsonl) of these shard folders into --out");
     cmd->add_option("--out", req->out, "output folder (sweep.csv, sweep.jsonl, sweep.json, *.png)")->required();
     cmd->add_flag("--json", req->json, "print one JSON object (the folder, its files, the points by status) on stdout");
+    cmd->add_flag("--slurm", req->slurm,
+                  "run the points as a Slurm job array of shards (DIR/slurm/shard-K) and a dependent merge job into --out; "
+                  "follows them; a rerun submits only the shards not complete");
+    cmd->add_option("--partition", req->partition, "with --slurm: the partition (sbatch --partition)");
+    auto* tasks = cmd->add_option("--tasks", req->tasks, "with --slurm: shards = array tasks (default: points, at most 16)");
+    cmd->add_option("--sbatch-arg", req->sbatch_args,
+                    "with --slurm: one more sbatch option for both jobs, written as an #SBATCH line (e.g. --sbatch-arg=--time=30)");
+    cmd->add_flag("--slurm-script", req->slurm_script,
+                  "write DIR/slurm/{sweep.sbatch,merge.sbatch,submit.sh} and submit nothing (clusters with their own conventions)");
     cmd->callback([=] {
         req->frames_set = frames->count() > 0;
+        req->tasks_set = tasks->count() > 0;
         run_sweep(*req);
     });
 }

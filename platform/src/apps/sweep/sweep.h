@@ -4,6 +4,7 @@
 //     stereo-vp sweep [--platform FILE] [--set KEY=VALUE]... --grid KEY=V1,V2,... [--grid ...]
 //                     [--frames N] [--jobs N] [--shard K/N] --out DIR
 //     stereo-vp sweep --merge DIR1 DIR2 ... --out DIR
+//     stereo-vp sweep --slurm [--partition P] [--tasks N] [--sbatch-arg ARG]... [--slurm-script] --grid ... --out DIR
 //
 // The grid is the cartesian product of the --grid lists, the first --grid
 // varying slowest. Every point is validated before anything runs. Each point
@@ -43,6 +44,13 @@ struct SweepRequest {
     std::vector<std::string> merge;       // shard folders to join instead of running
     std::string out;                      // output folder
     bool json = false;                    // --json: stdout holds one JSON document (sweep_result_json)
+    // --slurm (slurm.cpp): the points as a Slurm job array of shards plus a dependent merge job
+    bool slurm = false;
+    bool slurm_script = false;            // --slurm-script: write the batch scripts, submit nothing
+    std::string partition;                // --partition P
+    int tasks = 0;                        // --tasks N: shards (array tasks); with tasks_set
+    bool tasks_set = false;
+    std::vector<std::string> sbatch_args; // --sbatch-arg ARG: one more #SBATCH line each
 };
 
 // Runs (or merges) the sweep; throws svp::Error with a one-line message on bad input.

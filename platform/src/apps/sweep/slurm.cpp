@@ -1,0 +1,593 @@
+// sweep --slurm: the sweep as a Slurm job array of shards and a dependent merge job (issue 12).
+//
+//   DIR/slurm/sweep.sbatch   the array job: task K runs `sweep --shard K/N --out DIR/slurm/shard-K`
+//   DIR/slurm/merge.sbatch   `sweep --merge DIR/slurm/shard-* --out DIR` (afterok on the array)
+//   DIR/slurm/submit.sh      both sbatch calls, for --slurm-script (nothing submitted)
+//   DIR/slurm/jobs.json      what was submitted: the sweep's definition, N, the job ids
+//   DIR/slurm/logs/          shard-K.log, merge.log (the jobs' stdout and stderr)
+//
+// The submitting process follows the jobs with `scontrol show job` (works
+// without slurmdbd; a finished job stays visible for MinJobAge, and a shard
+// whose job is gone is judged by its records). Every job's final state is
+// checked: a shard that did not end COMPLETED is named with its log's last
+// line and the merge is cancelled (`sbatch --wait` would return 0 even when a
+// dependency is never satisfied). A shard is complete when its folder holds an
+// "ok" record of every one of its points with the configuration this sweep
+// resolves it to; a rerun submits only the shards that are not, or follows
+// the jobs of an earlier submission that are still queued.
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <thread>
+#include <CLI/CLI.hpp>
+#include "apps/sweep/internal.h"
+#include "util/signals.h"
+
+extern char** environ;
+
+namespace svp::sweep_impl {
+
+namespace {
+
+constexpr int kMaxTasks = 1000;  // Slurm's default MaxArraySize is 1001 (indices 0..1000)
+
+struct Output {
+    int status = -1;  // exit status, or -1 when it did not run or died of a signal
+    std::string text; // stdout and stderr
+};
+
+// Runs argv (PATH searched) and collects its output; what a shell would do, without one.
+Output capture(const std::vector<std::string>& argv) {
+    Output o;
+    int p[2];
+    if (::pipe2(p, O_CLOEXEC) != 0) throw Error(std::string("pipe: ") + std::strerror(errno));
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_adddup2(&fa, p[1], 1);
+    posix_spawn_file_actions_adddup2(&fa, p[1], 2);
+    posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+    posix_spawnattr_t at;
+    posix_spawnattr_init(&at);
+    sigset_t none, dfl;
+    sigemptyset(&none);
+    sigemptyset(&dfl);
+    sigaddset(&dfl, SIGPIPE);
+    posix_spawnattr_setsigmask(&at, &none);
+    posix_spawnattr_setsigdefault(&at, &dfl);
+    posix_spawnattr_setflags(&at, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
+    std::vector<char*> args;
+    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    pid_t pid = -1;
+    const int rc = ::posix_spawnp(&pid, args[0], &fa, &at, args.data(), environ);
+    posix_spawn_file_actions_destroy(&fa);
+    posix_spawnattr_destroy(&at);
+    ::close(p[1]);
+    if (rc != 0) {
+        ::close(p[0]);
+        if (rc == ENOENT)
+            throw Error("sweep --slurm: " + argv[0] + " not found in PATH (install slurm-client, or write the scripts with --slurm-script)");
+        throw Error("sweep --slurm: cannot run " + argv[0] + ": " + std::strerror(rc));
+    }
+    char buf[4096];
+    while (true) {
+        const ssize_t n = ::read(p[0], buf, sizeof buf);
+        if (n > 0) {
+            if (o.text.size() < (1u << 24)) o.text.append(buf, size_t(n));
+            continue;
+        }
+        if (n < 0 && errno == EINTR) continue;
+        break;
+    }
+    ::close(p[0]);
+    int st = 0;
+    while (::waitpid(pid, &st, 0) < 0 && errno == EINTR) {
+    }
+    o.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+    return o;
+}
+
+std::string last_line(const std::string& text) {
+    size_t end = text.find_last_not_of(" \t\r\n");
+    if (end == std::string::npos) return "";
+    size_t start = text.rfind('\n', end);
+    return one_line(text.substr(start == std::string::npos ? 0 : start + 1, end + 1 - (start == std::string::npos ? 0 : start + 1)));
+}
+
+std::string file_text(const fs::path& p, size_t max_tail = 1 << 16) {
+    std::string s;
+    const int fd = ::open(p.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return s;
+    struct stat st {};
+    if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode)) {
+        const off_t from = st.st_size > off_t(max_tail) ? st.st_size - off_t(max_tail) : 0;
+        s.resize(size_t(st.st_size - from));
+        const ssize_t n = ::pread(fd, s.data(), s.size(), from);
+        s.resize(n > 0 ? size_t(n) : 0);
+    }
+    ::close(fd);
+    return s;
+}
+
+// A word for a POSIX shell: 'it'\''s'.
+std::string sh_quote(const std::string& s) {
+    std::string q = "'";
+    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
+// What a Slurm command said: its first "error:" line, else its last line.
+std::string said(const std::string& text) {
+    std::stringstream ss(text);
+    std::string line;
+    while (std::getline(ss, line))
+        if (line.find("error:") != std::string::npos) return one_line(line);
+    return last_line(text).empty() ? "no output" : last_line(text);
+}
+
+// The job id sbatch --parsable prints: "12" or "12;cluster".
+std::string parse_job_id(const Output& o, const std::string& what) {
+    std::string id = last_line(o.text);
+    id = id.substr(0, id.find(';'));
+    if (o.status != 0 || id.empty() || id.find_first_not_of("0123456789") != std::string::npos)
+        throw Error("sweep --slurm: sbatch refused the " + what + ": " + said(o.text));
+    return id;
+}
+
+struct JobState {
+    std::string state;   // PENDING, RUNNING, COMPLETED, FAILED, CANCELLED, ... or "" when unknown
+    std::string reason;  // Reason=
+    std::string exit;    // ExitCode=
+};
+
+bool final_state(const std::string& s) {
+    return s == "COMPLETED" || s == "FAILED" || s == "CANCELLED" || s == "TIMEOUT" || s == "NODE_FAIL" || s == "PREEMPTED" ||
+           s == "OUT_OF_MEMORY" || s == "BOOT_FAIL" || s == "DEADLINE" || s == "SPECIAL_EXIT" || s == "REVOKED";
+}
+
+std::string field_of(const std::string& line, const std::string& key) {
+    size_t at = 0;
+    while ((at = line.find(key + "=", at)) != std::string::npos) {
+        if (at == 0 || line[at - 1] == ' ') {
+            const size_t v = at + key.size() + 1;
+            return line.substr(v, line.find(' ', v) - v);
+        }
+        at += key.size();
+    }
+    return "";
+}
+
+// Indices of an ArrayTaskId field: "3", "2-4", "1,3,5-7", "2-4%2".
+std::vector<int> task_ids(std::string s) {
+    std::vector<int> ids;
+    s = s.substr(0, s.find('%'));
+    std::stringstream ss(s);
+    std::string part;
+    while (std::getline(ss, part, ',')) {
+        const size_t dash = part.find('-');
+        try {
+            const int a = std::stoi(part.substr(0, dash)), b = dash == std::string::npos ? a : std::stoi(part.substr(dash + 1));
+            for (int k = a; k <= b && k - a <= kMaxTasks; ++k) ids.push_back(k);
+        } catch (const std::logic_error&) {
+        }
+    }
+    return ids;
+}
+
+// `scontrol show job -o ID`: one line per job (an array: one per task, pending tasks as a range).
+// Returns false when Slurm does not know the job (any more).
+bool query(const std::string& id, std::map<int, JobState>& tasks, JobState& single, std::string& error) {
+    const Output o = capture({"scontrol", "show", "job", "-o", id});
+    error.clear();
+    if (o.status != 0) {
+        if (o.text.find("Invalid job id") != std::string::npos) return false;
+        error = said(o.text);
+        return true;
+    }
+    std::stringstream ss(o.text);
+    std::string line;
+    while (std::getline(ss, line)) {
+        if (field_of(line, "JobId").empty()) continue;
+        JobState js{field_of(line, "JobState"), field_of(line, "Reason"), field_of(line, "ExitCode")};
+        const std::string t = field_of(line, "ArrayTaskId");
+        if (t.empty()) single = js;
+        else
+            for (int k : task_ids(t)) tasks[k] = js;
+    }
+    return true;
+}
+
+void cancel(const std::string& id) { capture({"scancel", id}); }
+
+bool in_path(const std::string& prog) {
+    const char* path = std::getenv("PATH");
+    std::stringstream ss(path ? path : "");
+    std::string d;
+    while (std::getline(ss, d, ':'))
+        if (!d.empty() && ::access((fs::path(d) / prog).c_str(), X_OK) == 0) return true;
+    return false;
+}
+
+struct Plan {
+    fs::path out, dir, logs;
+    json def;
+    size_t points = 0;
+    int tasks = 0, jobs = 1;
+    std::vector<Point> pts;
+};
+
+fs::path shard_dir(const Plan& p, int k) { return p.dir / ("shard-" + std::to_string(k)); }
+
+// Points of shard k (1-based) that have an ok record with this sweep's configuration.
+size_t shard_done(const Plan& p, int k, size_t& mine) {
+    mine = 0;
+    for (const Point& pt : p.pts) mine += pt.index % size_t(p.tasks) == size_t(k - 1);
+    RecordFile f;
+    try {
+        if (!read_records(shard_dir(p, k), f, false) || f.legacy || f.def != p.def ||
+            f.shard != std::to_string(k) + "/" + std::to_string(p.tasks))
+            return 0;
+    } catch (const Error&) {
+        return 0;  // unreadable: the shard runs again (its own sweep then says what is wrong, if anything)
+    }
+    size_t n = 0;
+    for (const auto& [i, r] : f.records)
+        if (i < p.pts.size() && i % size_t(p.tasks) == size_t(k - 1) && r.status == "ok" && r.config == p.pts[i].config) ++n;
+    return n;
+}
+
+// Records (complete lines) a shard has written so far, for the progress lines.
+size_t shard_lines(const Plan& p, int k) {
+    const std::string t = file_text(shard_dir(p, k) / kRecords, 64u << 20);
+    const size_t n = size_t(std::count(t.begin(), t.end(), '\n'));
+    return n > 0 ? n - 1 : 0;
+}
+
+std::string self_exe() {
+    std::error_code ec;
+    const fs::path p = fs::read_symlink("/proc/self/exe", ec);
+    if (ec) throw Error("sweep --slurm: cannot find the stereo-vp executable (/proc/self/exe): " + ec.message());
+    return p.string();
+}
+
+void write_scripts(const Plan& p, const SweepRequest& req) {
+    const std::string exe = sh_quote(self_exe());
+    std::string head = "#!/bin/bash\n";
+    auto sbatch_lines = [&](const std::string& name, const std::string& log, int cpus) {
+        std::string s = "#SBATCH --job-name=" + name + "\n#SBATCH --output=" + log + "\n";
+        if (cpus > 1) s += "#SBATCH --cpus-per-task=" + std::to_string(cpus) + "\n";
+        if (!req.partition.empty()) s += "#SBATCH --partition=" + req.partition + "\n";
+        for (const std::string& a : req.sbatch_args) s += "#SBATCH " + a + "\n";
+        return s;
+    };
+    std::string args;
+    if (!req.platform.empty()) args += " --platform " + sh_quote(fs::absolute(req.platform).string());
+    for (const std::string& s : req.sets) args += " --set " + sh_quote(s);
+    for (const std::string& g : req.grid) args += " --grid " + sh_quote(g);
+    if (req.frames_set) args += " --frames " + std::to_string(req.frames);
+    const std::string n = std::to_string(p.tasks);
+    std::string shard = head +
+                        "# stereo-vp sweep through Slurm: array task K runs shard K of " + n +
+                        " (written by stereo-vp sweep --slurm;\n# submit with sbatch --array=1-" + n +
+                        ", or any subset of 1.." + n + ")\n" +
+                        sbatch_lines("svp-sweep", (p.logs / "shard-%a.log").string(), p.jobs) + "set -eu\n" +
+                        "K=${SLURM_ARRAY_TASK_ID:?submit this script with sbatch --array=1-" + n + "}\n" + "exec " + exe +
+                        " sweep" + args + " --jobs " + std::to_string(p.jobs) + " --shard \"$K/" + n + "\" --out " +
+                        sh_quote(p.dir.string()) + "/shard-\"$K\"\n";
+    std::string merge = head + "# stereo-vp sweep through Slurm: joins the " + n +
+                        " shards into the sweep's folder (after every shard ended COMPLETED)\n" +
+                        sbatch_lines("svp-merge", (p.logs / "merge.log").string(), 1) + "set -eu\n" + "exec " + exe +
+                        " sweep --merge";
+    for (int k = 1; k <= p.tasks; ++k) merge += " " + sh_quote(shard_dir(p, k).string());
+    merge += " --out " + sh_quote(p.out.string()) + "\n";
+    std::string submit = head +
+                         "# Submits the sweep as `stereo-vp sweep --slurm` would: the shards as a job array, then the\n"
+                         "# merge once every shard ended COMPLETED. Prints both job ids.\n"
+                         "set -eu\ncd \"$(dirname \"$0\")\"\n"
+                         "array=$(sbatch --parsable --array=1-" + n + " sweep.sbatch)\narray=${array%%;*}\n"
+                         "merge=$(sbatch --parsable --dependency=afterok:$array --kill-on-invalid-dep=yes merge.sbatch)\n"
+                         "echo \"shards: job $array, merge: job ${merge%%;*}\"\n";
+    std::error_code ec;
+    fs::create_directories(p.logs, ec);
+    if (!fs::is_directory(p.logs)) throw Error(p.logs.string() + ": cannot create (" + ec.message() + ")");
+    write_text((p.dir / "sweep.sbatch").string(), shard, true);
+    write_text((p.dir / "merge.sbatch").string(), merge, true);
+    write_text((p.dir / "submit.sh").string(), submit, true);
+    for (const char* f : {"sweep.sbatch", "merge.sbatch", "submit.sh"}) ::chmod((p.dir / f).c_str(), 0755);
+}
+
+std::string array_spec(const std::vector<int>& ks) {
+    std::string s;
+    for (size_t i = 0; i < ks.size();) {
+        size_t j = i;
+        while (j + 1 < ks.size() && ks[j + 1] == ks[j] + 1) ++j;
+        if (!s.empty()) s += ",";
+        s += std::to_string(ks[i]);
+        if (j > i) s += "-" + std::to_string(ks[j]);
+        i = j + 1;
+    }
+    return s;
+}
+
+// Sleeps `ms`, waking for a stop request.
+void nap(int ms) {
+    for (int t = 0; t < ms; t += 100) {
+        throw_if_stopped();
+        std::this_thread::sleep_for(std::chrono::milliseconds(std::min(100, ms - t)));
+    }
+    throw_if_stopped();
+}
+
+}  // namespace
+
+void run_slurm(const SweepRequest& req) {
+    if (!req.shard.empty()) throw Error("sweep --slurm makes its own shards: it takes no --shard");
+    if (req.grid.empty()) throw Error("sweep: give at least one --grid KEY=V1,V2,... (or --merge DIR...)");
+    if (req.jobs < 0) throw Error("--jobs " + std::to_string(req.jobs) + ": must be >= 1");
+    for (const std::string& a : req.sbatch_args)
+        if (a.size() < 2 || a[0] != '-' || a.find_first_of("\n\r") != std::string::npos)
+            throw Error("--sbatch-arg '" + one_line(a) + "': expected one sbatch option, e.g. --sbatch-arg=--time=10");
+    if (req.partition.find_first_of(" \t\n\r'\"") != std::string::npos || (!req.partition.empty() && req.partition[0] == '-'))
+        throw Error("--partition '" + one_line(req.partition) + "': not a partition name");
+    if (!req.slurm_script)
+        for (const char* prog : {"sbatch", "scontrol", "scancel"})
+            if (!in_path(prog))
+                throw Error(std::string("sweep --slurm: ") + prog +
+                            " not found in PATH (install slurm-client, or write the scripts with --slurm-script)");
+    Plan p;
+    p.out = prepare_out(req.out);
+    p.dir = p.out / "slurm";
+    p.logs = p.dir / "logs";
+    const std::vector<Axis> axes = parse_grid(req.grid);
+    p.pts = expand(req, axes);
+    p.points = p.pts.size();
+    p.def = sweep_definition(req, axes, p.points);
+    const size_t max_tasks = std::min<size_t>(p.points, kMaxTasks);
+    if (req.tasks_set && (req.tasks < 1 || size_t(req.tasks) > max_tasks))
+        throw Error("--tasks " + std::to_string(req.tasks) + ": must be 1.." + std::to_string(max_tasks) + " (the sweep has " +
+                    std::to_string(p.points) + " points)");
+    p.tasks = req.tasks_set ? req.tasks : int(std::min<size_t>(max_tasks, 16));
+    p.jobs = req.jobs > 0 ? req.jobs : 1;
+
+    // what is already in DIR: the same sweep, sharded the same way
+    const fs::path jobs_path = p.dir / "jobs.json";
+    json jobs = {{"definition", p.def}, {"tasks", p.tasks}, {"submissions", json::array()}};
+    if (fs::exists(jobs_path)) {
+        json old;
+        try {
+            old = parse_json(file_text(jobs_path, kMaxLine), jobs_path.string());
+        } catch (const Error& e) {
+            throw Error(jobs_path.string() + ": unreadable (" + e.what() + "); remove it or use another --out");
+        }
+        if (!old.is_object() || !old.contains("definition") || old["definition"] != p.def)
+            throw Error(req.out + " holds another sweep (grid, --set, --platform or --frames differ); use another --out");
+        if (!old.contains("tasks") || !old["tasks"].is_number_integer() || old["tasks"].get<int>() != p.tasks)
+            throw Error(req.out + " holds this sweep in " + (old.contains("tasks") ? old["tasks"].dump() : std::string("?")) +
+                        " shards: rerun with that --tasks, or use another --out");
+        if (old.contains("submissions") && old["submissions"].is_array()) jobs["submissions"] = old["submissions"];
+    }
+    {
+        RecordFile here;
+        bool have = false;
+        try {
+            have = read_records(p.out, here, false);
+        } catch (const Error&) {
+            have = true;
+            here.def = json();
+        }
+        if (have && here.def != p.def)
+            throw Error(req.out + " holds the records of another sweep (" + kRecords + "); use another --out");
+    }
+    // a folder made here is removed again if nothing gets submitted (bad partition, sbatch refusing an option...)
+    Leftovers left;
+    if (!fs::exists(p.out)) left.add(p.out);
+    else if (!fs::exists(p.dir)) left.add(p.dir);
+    write_scripts(p, req);
+    const std::string n = std::to_string(p.tasks);
+    if (req.slurm_script) {
+        left.release(p.out);
+        left.release(p.dir);
+        std::fprintf(stderr, "sweep: Slurm scripts for %zu point(s) in %d shard(s) written to %s (nothing submitted): "
+                             "submit with bash %s\n",
+                     p.points, p.tasks, p.dir.string().c_str(), (p.dir / "submit.sh").string().c_str());
+        if (req.json)
+            std::printf("%s\n", json{{"out", p.out.string()},
+                                     {"scripts", {(p.dir / "sweep.sbatch").string(), (p.dir / "merge.sbatch").string(),
+                                                  (p.dir / "submit.sh").string()}},
+                                     {"points", p.points},
+                                     {"tasks", p.tasks},
+                                     {"submitted", false}}
+                                    .dump(1)
+                                    .c_str());
+        return;
+    }
+
+    // an earlier submission still queued: follow it rather than submit again
+    std::string array_id, merge_id;
+    std::vector<int> submitted;
+    bool attached = false;
+    if (!jobs["submissions"].empty()) {
+        const json& last = jobs["submissions"].back();
+        std::map<int, JobState> t;
+        JobState m;
+        std::string err;
+        const std::string mid = last.value("merge", std::string());
+        if (!mid.empty() && query(mid, t, m, err) && err.empty() && !m.state.empty() && !final_state(m.state)) {
+            merge_id = mid;
+            array_id = last.value("array", std::string());
+            for (const json& k : last.value("shards", json::array())) submitted.push_back(k.get<int>());
+            attached = true;
+            std::fprintf(stderr, "sweep: following the jobs submitted earlier (shards: job %s, merge: job %s)\n",
+                         array_id.empty() ? "none" : array_id.c_str(), merge_id.c_str());
+        }
+    }
+    std::vector<size_t> mine(size_t(p.tasks) + 1, 0);
+    size_t already = 0;
+    if (!attached) {
+        std::vector<int> missing;
+        for (int k = 1; k <= p.tasks; ++k) {
+            const size_t d = shard_done(p, k, mine[size_t(k)]);
+            if (d < mine[size_t(k)]) missing.push_back(k);
+            else already += d;
+        }
+        const fs::path script = p.dir / "sweep.sbatch";
+        std::vector<std::string> base = {"sbatch", "--parsable"};
+        if (!missing.empty()) {
+            std::vector<std::string> a = base;
+            a.push_back("--array=" + array_spec(missing));
+            a.push_back(script.string());
+            array_id = parse_job_id(capture(a), "shards");
+        }
+        std::vector<std::string> b = base;
+        if (!array_id.empty()) {
+            b.push_back("--dependency=afterok:" + array_id);
+            b.push_back("--kill-on-invalid-dep=yes");
+        }
+        b.push_back((p.dir / "merge.sbatch").string());
+        try {
+            merge_id = parse_job_id(capture(b), "merge job");
+        } catch (...) {
+            if (!array_id.empty()) cancel(array_id);
+            throw;
+        }
+        submitted = missing;
+        jobs["submissions"].push_back({{"array", array_id}, {"shards", missing}, {"merge", merge_id}});
+        write_text(jobs_path.string(), jobs.dump(1) + "\n", true);
+        left.release(p.out);
+        left.release(p.dir);
+        if (missing.empty())
+            std::fprintf(stderr, "sweep: all %d shards of %s are complete; merge: job %s\n", p.tasks, req.out.c_str(), merge_id.c_str());
+        else
+            std::fprintf(stderr, "sweep: submitted %zu of %d shard(s) (%zu point(s) to run, %d at a time each): job %s; merge: job %s\n",
+                         missing.size(), p.tasks, p.points - already, p.jobs, array_id.c_str(), merge_id.c_str());
+    } else {
+        for (int k = 1; k <= p.tasks; ++k) {
+            const size_t d = shard_done(p, k, mine[size_t(k)]);
+            if (std::find(submitted.begin(), submitted.end(), k) == submitted.end()) already += d;
+        }
+    }
+
+    // follow: shard states as they change, points as the shards record them
+    const auto t0 = Clock::now();
+    std::map<int, std::string> seen;  // last state printed per shard
+    size_t last_points = size_t(-1), finished_shards = size_t(p.tasks) - submitted.size();
+    int failures_in_a_row = 0, poll = 250;
+    std::vector<std::string> failed;
+    JobState merge;
+    try {
+        while (true) {
+            std::map<int, JobState> tasks;
+            JobState single;
+            std::string err;
+            bool known = true;
+            if (!array_id.empty()) known = query(array_id, tasks, single, err);
+            std::map<int, JobState> none;
+            JobState m;
+            std::string merr;
+            const bool mknown = query(merge_id, none, m, merr);
+            if (!err.empty() || !merr.empty()) {
+                if (++failures_in_a_row >= 10)
+                    throw Error("sweep --slurm: cannot follow the jobs (" + (err.empty() ? merr : err) + "); they may still run: rerun the same command to follow them");
+                nap(1000);
+                continue;
+            }
+            failures_in_a_row = 0;
+            bool changed = false, all_final = true;
+            size_t points_now = already;
+            for (int k : submitted) {
+                JobState s = tasks.count(k) ? tasks[k] : JobState{};
+                size_t m_k = 0;
+                const size_t lines = std::min(shard_lines(p, k), mine[size_t(k)]);
+                points_now += lines;
+                if (s.state.empty() || !known) {
+                    // not (or no longer) known to slurmctld: its records say whether it finished
+                    s.state = shard_done(p, k, m_k) == mine[size_t(k)] ? "COMPLETED" : (known ? "" : "GONE");
+                }
+                if (!final_state(s.state) && s.state != "GONE") {
+                    all_final = false;
+                    continue;
+                }
+                if (seen[k] == s.state) continue;
+                seen[k] = s.state;
+                changed = true;
+                ++finished_shards;
+                const double el = std::chrono::duration<double>(Clock::now() - t0).count();
+                std::string what = s.state;
+                if (s.state != "COMPLETED") {
+                    const fs::path log = p.logs / ("shard-" + std::to_string(k) + ".log");
+                    std::string ll = last_line(file_text(log));
+                    failed.push_back("shard " + std::to_string(k) + "/" + n + " (job " + array_id + "_" + std::to_string(k) + ") " +
+                                     s.state + (s.exit.empty() || s.exit == "0:0" ? "" : " (exit " + s.exit + ")") + ": " +
+                                     (ll.empty() ? "its log " + log.string() + " is empty" : ll));
+                    what += s.exit.empty() || s.exit == "0:0" ? "" : " (exit " + s.exit + ")";
+                    if (!m.state.empty() && !final_state(m.state)) cancel(merge_id);
+                }
+                std::fprintf(stderr, "[%zu/%d shards] shard %d/%s: %s (%.0f s)\n", finished_shards, p.tasks, k, n.c_str(), what.c_str(), el);
+            }
+            if (points_now != last_points) {
+                const double el = std::chrono::duration<double>(Clock::now() - t0).count();
+                char eta[48] = "";
+                const size_t ran = points_now - already, left_n = p.points - points_now;
+                if (ran > 0 && left_n > 0) std::snprintf(eta, sizeof eta, ", ETA %.0f s", el / double(ran) * double(left_n));
+                if (last_points != size_t(-1) || points_now > already)
+                    std::fprintf(stderr, "[%zu/%zu points] %.0f s%s\n", points_now, p.points, el, eta);
+                last_points = points_now;
+                changed = true;
+            }
+            if (all_final) {
+                if (!failed.empty()) {
+                    if (mknown && !final_state(m.state)) cancel(merge_id);
+                    break;
+                }
+                if (!mknown) {
+                    m.state = fs::exists(p.out / "sweep.csv") ? "COMPLETED" : "GONE";
+                }
+                if (final_state(m.state) || m.state == "GONE") {
+                    merge = m;
+                    break;
+                }
+            }
+            // quick while things move, then at most every tenth of the time so far (1..30 s): a
+            // long sweep does not keep slurmctld busy
+            const double el_ms = 1e3 * std::chrono::duration<double>(Clock::now() - t0).count();
+            poll = changed ? 250 : std::min(poll * 2, int(std::clamp(el_ms / 10, 1000.0, 30000.0)));
+            nap(poll);
+        }
+    } catch (const Interrupted&) {
+        std::fprintf(stderr, "stereo-vp: stopped following; the jobs go on (shards: job %s, merge: job %s): rerun the same command to "
+                             "follow them, or scancel them\n",
+                     array_id.empty() ? "none" : array_id.c_str(), merge_id.c_str());
+        throw;
+    }
+    const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+    if (!failed.empty()) {
+        for (const std::string& f : failed) std::fprintf(stderr, "stereo-vp: error: %s\n", f.c_str());
+        std::fprintf(stderr, "stereo-vp: error: %zu of %d shard(s) failed; the merge (job %s) did not run; rerun the same command "
+                             "to submit the missing shards\n",
+                     failed.size(), p.tasks, merge_id.c_str());
+        std::fflush(stderr);
+        throw CLI::RuntimeError(1);
+    }
+    if (merge.state != "COMPLETED") {
+        const std::string ll = last_line(file_text(p.logs / "merge.log"));
+        std::fprintf(stderr, "stereo-vp: error: the merge (job %s) ended %s%s: %s\n", merge_id.c_str(), merge.state.c_str(),
+                     merge.exit.empty() || merge.exit == "0:0" ? "" : (" (exit " + merge.exit + ")").c_str(),
+                     ll.empty() ? ("its log " + (p.logs / "merge.log").string() + " is empty").c_str() : ll.c_str());
+        std::fflush(stderr);
+        throw CLI::RuntimeError(1);
+    }
+    RecordFile f;
+    read_records(p.out, f, true);
+    std::vector<json> rows;
+    for (const auto& [i, r] : f.records) rows.push_back(r.lean);
+    std::fprintf(stderr, "sweep: %zu point(s) through Slurm in %.1f s (%d shards, %zu submitted); results in %s\n", p.points, wall,
+                 p.tasks, submitted.size(), (p.out / "sweep.csv").string().c_str());
+    if (req.json) {
+        json j = sweep_result_json(p.out, rows, p.points - already, already, size_t(p.tasks), wall);
+        j["slurm"] = {{"shards", p.tasks}, {"submitted", submitted}, {"array_job", array_id}, {"merge_job", merge_id},
+                      {"folder", p.dir.string()}};
+        std::printf("%s\n", j.dump(1).c_str());
+    }
+}
+
+}  // namespace svp::sweep_impl
