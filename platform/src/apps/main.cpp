@@ -36,13 +36,7 @@ int main(int argc, char** argv) {
     svp::cli::add_agreement_command(app);
     try {
         app.parse(argc, argv);
-    } catch (const CLI::Success& e) {  // --help
-        return app.exit(e);
-    } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::CallForAllHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::CallForVersion& e) {
+    } catch (const CLI::Success& e) {  // --help, --help-all, --version: all Success in CLI11 2.x
         return app.exit(e);
     } catch (const CLI::RuntimeError& e) {  // a command's own exit code (regress: 1 = differences)
         return e.get_exit_code();
