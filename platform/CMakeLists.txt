@@ -13,7 +13,7 @@ target_link_libraries(svp_util PUBLIC svp_golden)
 add_library(svp_platform STATIC
   src/elab/platform_config.cpp src/elab/platform_params.cpp src/elab/topology.cpp src/elab/hwh.cpp src/elab/profile.cpp
   src/elab/soc.cpp src/elab/resources.cpp src/elab/power.cpp src/elab/report.cpp
-  src/apps/run.cpp src/apps/regress.cpp
+  src/apps/run.cpp src/apps/regress.cpp src/apps/quality.cpp src/apps/reference_data.cpp src/apps/match.cpp
   src/apps/sweep/sweep.cpp src/apps/sweep/grid.cpp src/apps/sweep/table.cpp src/apps/sweep/records.cpp
   src/apps/sweep/plots.cpp src/apps/sweep/merge.cpp src/apps/sweep/slurm.cpp)
 target_include_directories(svp_platform PUBLIC src)
@@ -26,10 +26,10 @@ target_link_libraries(svp_platform PRIVATE OpenSSL::Crypto CLI11::CLI11)
 # --platform design.hwh: the Vivado hardware handoff is XML (Debian libxml2-dev)
 find_package(LibXml2 REQUIRED)
 target_link_libraries(svp_platform PRIVATE LibXml2::LibXml2)
-set_source_files_properties(src/apps/regress.cpp PROPERTIES COMPILE_DEFINITIONS SVP_SHARED_DIR="${SVP_SHARED_DIR}")
+set_source_files_properties(src/apps/regress.cpp src/apps/quality.cpp PROPERTIES COMPILE_DEFINITIONS SVP_SHARED_DIR="${SVP_SHARED_DIR}")
 
 add_executable(stereo-vp src/apps/main.cpp src/apps/cmd_golden.cpp src/apps/cmd_platform.cpp src/apps/cmd_accuracy.cpp
-  src/apps/cmd_agreement.cpp src/apps/reference_data.cpp src/apps/match.cpp)
+  src/apps/cmd_agreement.cpp)
 # accuracy / agreement default --shared to the shared folder
 target_compile_definitions(stereo-vp PRIVATE SVP_SHARED_DIR="${SVP_SHARED_DIR}")
 # --version: the project version and the commit it was built from

@@ -34,13 +34,17 @@ EvalResult evaluate(const cv::Mat& disparity, const cv::Mat& gt, const EvalOptio
             if (!opt.mask.empty() && opt.mask.at<uint8_t>(y, x) == 0) continue;
             const double v = d.at<double>(y, x), e = std::abs(v - t);
             ++r.pixels;
-            if (v == 0) ++r.invalid;
+            if (v == 0) {
+                ++r.invalid;
+                if (opt.valid_only) continue;
+            }
             se += e * e;
             for (size_t i = 0; i < bad.size(); ++i) bad[i] += e > opt.thresholds[i];
         }
-    if (r.pixels) {
-        r.rmse = std::sqrt(se / r.pixels);
-        for (size_t i = 0; i < bad.size(); ++i) r.bad_pct[i] = 100.0 * bad[i] / r.pixels;
+    const long scored = opt.valid_only ? r.pixels - r.invalid : r.pixels;
+    if (scored > 0) {
+        r.rmse = std::sqrt(se / double(scored));
+        for (size_t i = 0; i < bad.size(); ++i) r.bad_pct[i] = 100.0 * double(bad[i]) / double(scored);
     }
     return r;
 }

@@ -82,6 +82,8 @@ void add_golden_commands(CLI::App& app) {
         cmd->add_option("--mask", *mask, "evaluate only where the mask is nonzero");
         cmd->add_option("--x-min", opt->x_min, "ignore columns left of this");
         cmd->add_option("--threshold", opt->thresholds, "bad-pixel thresholds in pixels (default 1 5)");
+        cmd->add_flag("--valid-only", opt->valid_only,
+                      "leave invalid (0) disparities out of RMSE and bad-T (still counted as invalid): the paper's protocol");
         cmd->add_flag("--json", *json, "print one JSON object");
         cmd->callback([=] {
             EvalOptions o = *opt;

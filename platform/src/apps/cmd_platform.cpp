@@ -73,6 +73,11 @@ void add_platform_commands(CLI::App& app) {
     cmd->add_option("--timeline", req->timeline, "write a Chrome/Perfetto trace-event JSON");
     cmd->add_flag("--json", *json_out, "print the report JSON instead of the table (stdout: that document only)");
     cmd->add_flag("--quiet,-q", req->quiet, "no progress on stderr");
+    cmd->add_option("--quality", req->quality,
+                    "score the arithmetic on an evaluation set: builtin, middlebury (SHARED/reference) or a folder of "
+                    "NAME_left.png/NAME_right.png/NAME_gt.png (report: quality.rmse, bad1, bad5, invalid_pct)");
+    cmd->add_option("--quality-gt-scale", req->quality_gt_scale, "a --quality folder's ground truth value per pixel of disparity (default 1)");
+    cmd->add_option("--shared", req->shared, "the shared/ folder with reference/ (--quality middlebury)");
     cmd->callback([=] {
         if (!profile->empty()) {
             std::vector<std::string> sets = profile_sets(*profile);

@@ -9,6 +9,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 #include <opencv2/imgcodecs.hpp>
+#include "apps/quality.h"
 #include "elab/hwh.h"
 #include "elab/report.h"
 #include "elab/resources.h"
@@ -285,6 +286,9 @@ class TraceOutputs {
 nlohmann::json run_platform(const RunRequest& req) {
     if (req.frames < 0 || req.frames > 100000)
         throw Error("--frames " + std::to_string(req.frames) + " is out of range [1, 100000]");
+    // the evaluation set checked before anything runs
+    std::unique_ptr<QualitySet> quality;
+    if (!req.quality.empty()) quality = std::make_unique<QualitySet>(load_quality_set(req.quality, req.shared, req.quality_gt_scale));
     std::vector<std::string> sets = req.sets;
     if (!req.vcd.empty()) sets.insert(sets.begin(), "vga.trace_lines=true");  // hsync in the VCD; an explicit --set wins
     if (req.frames > 0) sets.push_back("firmware.frames=" + std::to_string(req.frames));
@@ -416,6 +420,7 @@ nlohmann::json run_platform(const RunRequest& req) {
     progress.finish();
     traces.finish();
     nlohmann::json report = make_report(soc, res, stats);
+    if (quality) report["quality"] = compute_quality(*quality, report["config"], 0);
     if (is_hwh_path(req.platform)) report["config_source"] = req.platform;  // (PlatformConfig's source is YAML-only)
 
     if (stage.active()) {

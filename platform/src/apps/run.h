@@ -23,6 +23,11 @@ struct RunRequest {
     // sweep can show what the architecture would do on a bigger part; the
     // report still says resources.feasible = false and why.
     bool ignore_capacity = false;
+    // --quality SET (apps/quality.h): the point's arithmetic scored on an
+    // evaluation set, into the report's "quality"
+    std::string quality;
+    double quality_gt_scale = 1;       // a folder set's ground truth per pixel of disparity
+    std::string shared;                // the shared/ folder (middlebury); empty = the build's default
 };
 
 // Runs and returns the report; throws svp::Error (bad input, AXI errors).

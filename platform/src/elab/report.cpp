@@ -179,6 +179,13 @@ std::string summary_table(const json& r) {
     std::snprintf(b, sizeof b, "  power W        %8.2f PL  %.2f PS+camera  %.2f total\n", num(r["power_w"]["pl"]),
                   num(r["power_w"]["ps"]), num(r["power_w"]["total"]));
     s += b;
+    if (r.contains("quality") && r["quality"].is_object()) {
+        const json& q = r["quality"];
+        std::snprintf(b, sizeof b, "  quality        %8.3f RMSE  %.2f %% bad-1  %.2f %% bad-5  %.2f %% invalid  (%s, %zu pair(s), x >= D, valid only)\n",
+                      num(q["rmse"]), num(q["bad1"]), num(q["bad5"]), num(q["invalid_pct"]), q["set"].get<std::string>().c_str(),
+                      q["pairs"].size());
+        s += b;
+    }
     s += "  block              busy %     cycles/px    rows     runs\n";
     for (const auto& blk : r["blocks"]) {
         std::snprintf(b, sizeof b, "  %-18s %6.1f %12.1f %8llu %8llu\n", blk["name"].get<std::string>().c_str(), num(blk["busy_pct"]),

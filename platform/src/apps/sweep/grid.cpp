@@ -109,8 +109,13 @@ std::vector<Point> expand(const SweepRequest& req, const std::vector<Axis>& axes
 json sweep_definition(const SweepRequest& req, const std::vector<Axis>& axes, size_t points) {
     json g = json::array();
     for (const Axis& a : axes) g.push_back({{"key", a.key}, {"values", a.values}});
-    return {{"platform", req.platform}, {"sets", req.sets}, {"frames", req.frames_set ? req.frames : 0},
-            {"grid", g}, {"points", points}};
+    json d = {{"platform", req.platform}, {"sets", req.sets}, {"frames", req.frames_set ? req.frames : 0},
+              {"grid", g}, {"points", points}};
+    if (!req.quality.empty()) {
+        d["quality"] = req.quality;
+        if (req.quality_gt_scale != 1) d["quality_gt_scale"] = req.quality_gt_scale;
+    }
+    return d;
 }
 
 std::vector<Axis> axes_of(const json& def) {

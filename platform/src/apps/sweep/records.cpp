@@ -168,8 +168,10 @@ void only_keys(const json& j, std::initializer_list<const char*> keys, const std
 void validate_definition(const json& d, const std::string& where) {
     const std::string w = where + ": sweep definition";
     if (!d.is_object()) throw Error(w + " is not an object");
-    only_keys(d, {"platform", "sets", "frames", "grid", "points"}, w);
+    only_keys(d, {"platform", "sets", "frames", "grid", "points", "quality", "quality_gt_scale"}, w);
     text_field(d, "platform", w);
+    if (d.contains("quality")) text_field(d, "quality", w);
+    if (d.contains("quality_gt_scale")) number_field(d, "quality_gt_scale", w);
     const json& sets = field(d, "sets", w);
     if (!sets.is_array() || !std::all_of(sets.begin(), sets.end(), [](const json& s) { return s.is_string(); }))
         throw Error(w + ": 'sets' must be a list of KEY=VALUE texts");

@@ -20,6 +20,7 @@
 #include <sys/wait.h>
 #include <thread>
 #include <CLI/CLI.hpp>
+#include <opencv2/core.hpp>
 #include "apps/sweep/internal.h"
 #include "util/signals.h"
 
@@ -261,10 +262,15 @@ void write_scripts(const Plan& p, const SweepRequest& req) {
         return s;
     };
     std::string args;
-    if (!req.platform.empty()) args += " --platform " + sh_quote(fs::absolute(req.platform).string());
+    if (!req.platform.empty()) args += " --platform " + sh_quote(req.platform);
     for (const std::string& s : req.sets) args += " --set " + sh_quote(s);
     for (const std::string& g : req.grid) args += " --grid " + sh_quote(g);
     if (req.frames_set) args += " --frames " + std::to_string(req.frames);
+    if (!req.quality.empty()) {
+        args += " --quality " + sh_quote(req.quality);
+        if (req.quality_gt_scale != 1) args += " --quality-gt-scale " + cv::format("%.17g", req.quality_gt_scale);
+        if (!req.shared.empty()) args += " --shared " + sh_quote(req.shared);
+    }
     const std::string n = std::to_string(p.tasks);
     std::string shard = head +
                         "# stereo-vp sweep through Slurm: array task K runs shard K of " + n +
@@ -320,7 +326,14 @@ void nap(int ms) {
 
 }  // namespace
 
-void run_slurm(const SweepRequest& req) {
+void run_slurm(const SweepRequest& req_in) {
+    // the files it names as the shards see them (their scripts name them absolutely): the
+    // definition the shards record is then this one
+    SweepRequest req = req_in;
+    if (!req.platform.empty()) req.platform = fs::absolute(req.platform).string();
+    if (!req.quality.empty() && req.quality != "builtin" && req.quality != "middlebury")
+        req.quality = fs::absolute(req.quality).string();
+    if (!req.shared.empty()) req.shared = fs::absolute(req.shared).string();
     if (!req.shard.empty()) throw Error("sweep --slurm makes its own shards: it takes no --shard");
     if (req.grid.empty()) throw Error("sweep: give at least one --grid KEY=V1,V2,... (or --merge DIR...)");
     if (req.jobs < 0) throw Error("--jobs " + std::to_string(req.jobs) + ": must be >= 1");

@@ -28,6 +28,7 @@
 #include <opencv2/core/utility.hpp>
 #include "elab/platform_config.h"
 #include "elab/resources.h"
+#include "apps/quality.h"
 #include "apps/run.h"
 #include "svp/golden/error.h"
 #include "svp/golden/scene.h"
@@ -129,6 +130,67 @@ void warm_builtin_inputs(const std::vector<Point>& points, const std::vector<siz
     }
 }
 
+// Quality of every distinct arithmetic among `todo`, by arithmetic_key: from
+// DIR/quality.jsonl where it was scored before (same key: same sgm.* keys, same
+// set files), else computed now and added there.
+std::map<std::string, json> score_points(const QualitySet& set, const std::vector<Point>& points, const std::vector<size_t>& todo,
+                                         const fs::path& out, int jobs, const Signals& sig) {
+    const auto t0 = Clock::now();
+    const fs::path cache_path = out / "quality.jsonl";
+    std::map<std::string, json> cache, result;
+    std::string text;
+    if (fs::exists(cache_path)) {
+        const int fd = ::open(cache_path.c_str(), O_RDONLY | O_CLOEXEC);
+        if (fd < 0) io_error(cache_path, "cannot read", errno);
+        text = read_fd(fd, kMaxLine);
+        ::close(fd);
+        std::stringstream ss(text);
+        std::string line;
+        while (std::getline(ss, line)) {  // a torn or foreign line is not trusted: that arithmetic is scored again
+            try {
+                const json j = json::parse(line);
+                if (j.is_object() && j.contains("key") && j["key"].is_string() && j.contains("quality") && j["quality"].is_object())
+                    cache[j["key"].get<std::string>()] = j["quality"];
+            } catch (const std::exception&) {
+            }
+        }
+    }
+    size_t computed = 0, reused = 0;
+    std::string added;
+    for (size_t i : todo) {
+        const json config = json::parse(points[i].config);
+        const std::string key = arithmetic_key(set, config);
+        if (result.count(key)) continue;
+        sig.check();
+        auto it = cache.find(key);
+        if (it != cache.end()) {
+            result[key] = it->second;
+            ++reused;
+            continue;
+        }
+        json q;
+        try {
+            q = compute_quality(set, config, unsigned(jobs));
+        } catch (const Error& e) {
+            throw Error("--quality " + set.spec + ": point " + std::to_string(i + 1) + " (" + points[i].label + "): " + e.what());
+        }
+        result[key] = q;
+        cache[key] = q;
+        added += json{{"key", key}, {"quality", q}}.dump() + "\n";
+        ++computed;
+    }
+    if (!added.empty()) {
+        std::string keep;  // the complete lines already there, then the new ones
+        const size_t end = text.rfind('\n');
+        if (end != std::string::npos) keep = text.substr(0, end + 1);
+        write_text(cache_path.string(), keep + added, true);
+    }
+    std::fprintf(stderr, "sweep: quality on %s: %zu distinct arithmetic(s), %zu scored in %.2f s, %zu from %s\n", set.spec.c_str(),
+                 computed + reused, computed, std::chrono::duration<double>(Clock::now() - t0).count(), reused,
+                 cache_path.filename().c_str());
+    return result;
+}
+
 void run_points(const SweepRequest& req) {
     if (req.grid.empty()) throw Error("sweep: give at least one --grid KEY=V1,V2,... (or --merge DIR...)");
     if (req.jobs < 0) throw Error("--jobs " + std::to_string(req.jobs) + ": must be >= 1");
@@ -141,6 +203,8 @@ void run_points(const SweepRequest& req) {
     const std::vector<Point> points = expand(req, axes);
     const json def = sweep_definition(req, axes, points.size());
     const std::string shard = shard_n > 1 ? req.shard : "";
+    std::unique_ptr<QualitySet> qset;
+    if (!req.quality.empty()) qset = std::make_unique<QualitySet>(load_quality_set(req.quality, req.shared, req.quality_gt_scale));
 
     // resume: records of a previous run of this sweep, matched by resolved configuration
     std::map<std::string, size_t> by_config;
@@ -223,6 +287,10 @@ void run_points(const SweepRequest& req) {
                  shard_n > 1 ? (" (shard " + req.shard + " of " + std::to_string(points.size()) + ")").c_str() : "", jobs);
 
     const auto t_start = Clock::now();
+    // --quality: the golden model once per distinct arithmetic among the points to run,
+    // remembered in DIR/quality.jsonl for the points a later run adds
+    std::map<std::string, json> quality;
+    if (qset) quality = score_points(*qset, points, todo, out, jobs, sig);
     warm_builtin_inputs(points, todo);
     const double warm_s = std::chrono::duration<double>(Clock::now() - t_start).count();
     // the points' processes: at most --jobs at once; killed and reaped if the sweep stops or fails
@@ -261,6 +329,8 @@ void run_points(const SweepRequest& req) {
             st = "crashed";
         }
         if (result.contains("error") && result.at("error").is_string()) error = result.at("error").get<std::string>(), st = "failed";
+        if (qset && result.contains("report") && result.at("report").is_object())
+            result["report"]["quality"] = quality.at(arithmetic_key(*qset, json::parse(p.config)));
         const json* report = result.contains("report") && result.at("report").is_object() ? &result.at("report") : nullptr;
         if (!report && st == "ok") st = "failed", error = "simulation gave no report";
         json row = make_row(p, axes, report, error, st, wall);
@@ -357,6 +427,11 @@ void add_sweep_command(CLI::App& app) {
     cmd->add_option("--merge", req->merge, "join the records (sweep.jsonl) of these shard folders into --out");
     cmd->add_option("--out", req->out, "output folder (sweep.csv, sweep.jsonl, sweep.json, *.png)")->required();
     cmd->add_flag("--json", req->json, "print one JSON object (the folder, its files, the points by status) on stdout");
+    cmd->add_option("--quality", req->quality,
+                    "score every point's arithmetic on an evaluation set (builtin, middlebury or a folder of "
+                    "NAME_left/right/gt.png): columns quality.rmse, quality.bad1, quality.bad5, quality.invalid_pct");
+    cmd->add_option("--quality-gt-scale", req->quality_gt_scale, "a --quality folder's ground truth value per pixel of disparity");
+    cmd->add_option("--shared", req->shared, "the shared/ folder with reference/ (--quality middlebury)");
     cmd->add_flag("--slurm", req->slurm,
                   "run the points as a Slurm job array of shards (DIR/slurm/shard-K) and a dependent merge job into --out; "
                   "follows them; a rerun submits only the shards not complete");

@@ -44,6 +44,10 @@ struct SweepRequest {
     std::vector<std::string> merge;       // shard folders to join instead of running
     std::string out;                      // output folder
     bool json = false;                    // --json: stdout holds one JSON document (sweep_result_json)
+    // --quality SET (apps/quality.h): every point's arithmetic scored, once per distinct arithmetic
+    std::string quality;
+    double quality_gt_scale = 1;
+    std::string shared;
     // --slurm (slurm.cpp): the points as a Slurm job array of shards plus a dependent merge job
     bool slurm = false;
     bool slurm_script = false;            // --slurm-script: write the batch scripts, submit nothing

@@ -12,7 +12,8 @@ const std::vector<std::string> kReportColumns = {
 
 bool known_value_column(const std::string& k) {
     return std::find(kReportColumns.begin(), kReportColumns.end(), k) != kReportColumns.end() ||
-           k.rfind("power_w.", 0) == 0 || k.rfind("energy", 0) == 0;
+           k.rfind("power_w.", 0) == 0 || k.rfind("energy", 0) == 0 || k == "quality.rmse" || k == "quality.bad1" ||
+           k == "quality.bad5" || k == "quality.invalid_pct";
 }
 
 void flatten_numbers(const std::string& prefix, const json& j, json& out) {
@@ -54,6 +55,8 @@ json make_row(const Point& p, const std::vector<Axis>& axes, const json* report,
                 if (v.is_number() && k != "fps") values["power_w." + k] = v;
         for (const auto& [k, v] : r.items())  // energy per frame, wherever the report puts it
             if (k.rfind("energy", 0) == 0) flatten_numbers(k, v, values);
+        if (r.contains("quality") && r.at("quality").is_object())  // sweep --quality
+            for (const char* q : {"rmse", "bad1", "bad5", "invalid_pct"}) values[std::string("quality.") + q] = number_or_null(r, "quality", q);
     }
     json point = json::object();
     for (size_t k = 0; k < axes.size(); ++k) point[axes[k].key] = p.values[k];

@@ -11,16 +11,20 @@ struct EvalOptions {
     std::vector<double> thresholds{1.0, 5.0};  // "bad T": |d - gt| > T
     int x_min = 0;                    // ignore columns x < x_min
     cv::Mat mask;                     // optional: nonzero = evaluate
+    // Invalid disparities (0) left out of the RMSE and bad-T figures (still
+    // counted in `invalid`): the paper's protocol as `stereo-vp accuracy` finds it.
+    bool valid_only = false;
 };
 
 struct EvalResult {
     long pixels = 0;                  // pixels with known ground truth (and in the mask)
     double rmse = 0;
-    std::vector<double> bad_pct;      // per threshold, percent of `pixels`
+    std::vector<double> bad_pct;      // per threshold, percent of `pixels` (valid_only: of pixels - invalid)
     long invalid = 0;                 // of those, where the disparity is 0 (invalid)
 };
 
-// Ground truth 0 = unknown. Disparity 0 (invalid) counts as a prediction of 0.
+// Ground truth 0 = unknown. Disparity 0 (invalid) counts as a prediction of 0,
+// unless valid_only.
 EvalResult evaluate(const cv::Mat& disparity, const cv::Mat& gt, const EvalOptions& opt);
 
 }  // namespace svp
