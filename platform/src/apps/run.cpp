@@ -70,6 +70,13 @@ class Staging {
     }
     std::string path(const std::string& name) const { return (dir_ / name).string(); }
     bool active() const { return !dir_.empty(); }
+    // Is `file` (a --vcd or --timeline target) directly in the --out folder?
+    // Then it is written into the staging folder and moves with the run.
+    bool holds(const std::string& file) const {
+        if (dir_.empty()) return false;
+        const fs::path p = fs::absolute(file).lexically_normal();
+        return !p.filename().empty() && p.parent_path() == target_;
+    }
     // Writes into the staging folder; a failure names the file as the user
     // will see it (--out/name), not the hidden staging path.
     template <typename Write>
@@ -130,23 +137,28 @@ void check_writable(const std::string& p, const std::string& shown, const std::s
 class TraceOutputs {
   public:
     // Before anything is read or simulated: both targets can be written.
-    static void check_targets(const RunRequest& req) {
+    static void check_targets(const RunRequest& req, const Staging& stage) {
         if (!req.vcd.empty()) {
             const std::string v = vcd_name(req.vcd);
-            check_writable(hidden(v) + ".vcd", v, "VCD");
+            check_writable(temp_of(v, stage, true) + ".vcd", v, "VCD");
         }
-        if (!req.timeline.empty()) check_writable(hidden(req.timeline), req.timeline, "timeline");
+        if (!req.timeline.empty()) check_writable(temp_of(req.timeline, stage), req.timeline, "timeline");
+        if (!req.vcd.empty() && !req.timeline.empty() &&
+            fs::absolute(vcd_name(req.vcd)).lexically_normal() == fs::absolute(req.timeline).lexically_normal())
+            throw Error(req.timeline + ": --vcd and --timeline name the same file");
     }
-    TraceOutputs(const RunRequest& req, Soc& soc) : soc_(soc) {
+    TraceOutputs(const RunRequest& req, Soc& soc, const Staging& stage) : soc_(soc) {
         // both targets checked before anything is created
         std::string base;
         if (!req.vcd.empty()) {
             vcd_ = vcd_name(req.vcd);
-            base = hidden(vcd_);  // SystemC appends ".vcd"
+            base = temp_of(vcd_, stage, true);  // SystemC appends ".vcd"
+            vcd_staged_ = stage.holds(vcd_);
         }
         if (!req.timeline.empty()) {
             timeline_ = req.timeline;
-            timeline_tmp_ = hidden(timeline_);
+            timeline_tmp_ = temp_of(timeline_, stage);
+            timeline_staged_ = stage.holds(timeline_);
         }
         if (!req.vcd.empty()) check_writable(base + ".vcd", vcd_, "VCD");
         if (!req.timeline.empty()) check_writable(timeline_tmp_, timeline_, "timeline");
@@ -226,9 +238,10 @@ class TraceOutputs {
             throw Error(timeline_ + ": cannot write the timeline (disk full?)");
         }
     }
+    // After the run folder's commit: a trace inside it has moved with it.
     void commit() {
-        if (!vcd_tmp_.empty()) fs::rename(vcd_tmp_, vcd_);
-        if (!timeline_tmp_.empty()) fs::rename(timeline_tmp_, timeline_);
+        if (!vcd_tmp_.empty() && !vcd_staged_) fs::rename(vcd_tmp_, vcd_);
+        if (!timeline_tmp_.empty() && !timeline_staged_) fs::rename(timeline_tmp_, timeline_);
         vcd_tmp_.clear();
         timeline_tmp_.clear();
     }
@@ -236,6 +249,19 @@ class TraceOutputs {
   private:
     static std::string vcd_name(const std::string& v) {
         return v.size() >= 4 && v.compare(v.size() - 4, 4, ".vcd") == 0 ? v : v + ".vcd";
+    }
+    // Where a trace is written until commit(): inside the --out folder, the
+    // staging folder under its own name (it moves with the run; names the run
+    // writes itself are refused); elsewhere a hidden name next to its target.
+    // (The VCD's is given without its ".vcd", which SystemC appends.)
+    static std::string temp_of(const std::string& target, const Staging& stage, bool vcd = false) {
+        if (!stage.holds(target)) return hidden(target);
+        const std::string n = fs::path(target).filename().string();
+        const std::string stem = vcd ? n.substr(0, n.size() - 4) : n;  // (vcd_name: it ends with .vcd)
+        const std::string ext = fs::path(n).extension().string();
+        if (n == "report.json" || n == "register_trace.txt" || n == "report.html" || ext == ".png" || ext == ".yml")
+            throw Error(target + ": is a name the run writes in its --out folder; choose another");
+        return stage.path(stem);
     }
     static std::string hidden(const std::string& target) {
         const fs::path p = fs::absolute(target);
@@ -278,6 +304,7 @@ class TraceOutputs {
   private:
     std::unique_ptr<Timeline> tl_;
     std::string vcd_, vcd_tmp_, timeline_, timeline_tmp_;
+    bool vcd_staged_ = false, timeline_staged_ = false;
 };
 
 }  // namespace
@@ -323,7 +350,7 @@ nlohmann::json run_platform(const RunRequest& req) {
                         ": the built-in scene needs at least 64x64; give --left/--right for smaller frames");
     }
     Staging stage(req.out);
-    TraceOutputs::check_targets(req);
+    TraceOutputs::check_targets(req, stage);
     throw_if_stopped();
 
     RunInputs in;
@@ -399,7 +426,7 @@ nlohmann::json run_platform(const RunRequest& req) {
         }
         progress.update(i + 1);
     };
-    TraceOutputs traces(req, soc);
+    TraceOutputs traces(req, soc, stage);
     traced = &traces;
     try {
         soc.simulate(sc_core::sc_time(3600, sc_core::SC_SEC));
