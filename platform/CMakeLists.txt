@@ -15,7 +15,8 @@ add_library(svp_platform STATIC
   src/elab/soc.cpp src/elab/resources.cpp src/elab/power.cpp src/elab/report.cpp
   src/apps/run.cpp src/apps/regress.cpp
   src/apps/sweep/sweep.cpp src/apps/sweep/grid.cpp src/apps/sweep/table.cpp src/apps/sweep/records.cpp
-  src/apps/sweep/plots.cpp src/apps/sweep/merge.cpp)
+  src/apps/sweep/plots.cpp src/apps/sweep/merge.cpp
+  src/apps/report/report_page.cpp src/apps/report/html.cpp)
 target_include_directories(svp_platform PUBLIC src)
 target_link_libraries(svp_platform PUBLIC svp_util)
 target_link_libraries(svp_platform PUBLIC svp_models svp_firmware yaml-cpp nlohmann_json::nlohmann_json)

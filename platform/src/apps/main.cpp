@@ -4,6 +4,7 @@
 #include <exception>
 #include <systemc>
 #include "apps/commands.h"
+#include "apps/report/report_page.h"
 #include <opencv2/core/utils/logger.hpp>
 #include "util/signals.h"
 #include "svp/golden/error.h"
@@ -34,6 +35,7 @@ int main(int argc, char** argv) {
     svp::cli::add_platform_commands(app);
     svp::cli::add_accuracy_command(app);
     svp::cli::add_agreement_command(app);
+    svp::cli::add_report_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::Success& e) {  // --help

@@ -1,0 +1,1080 @@
+#include "apps/report/report_page.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <CLI/CLI.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include "apps/report/html.h"
+#include "apps/sweep/internal.h"  // parse_json (nesting-checked), csv_field
+#include "elab/resources.h"      // load_device: capacities of a sweep's device
+#include "svp/golden/error.h"
+#include "svp/golden/eval.h"
+#include "svp/golden/image_io.h"
+#include "svp/golden/input_limits.h"
+
+namespace svp {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using page::esc;
+using page::fmt;
+
+namespace {
+
+// Limits on what the page reads (each far above what a run or sweep writes).
+constexpr size_t kJsonBytes = 256u << 20;      // report.json (~25 kB), sweep.json (~1.5 kB a point)
+constexpr size_t kCsvBytes = 256u << 20;
+constexpr size_t kSvgBytes = 32u << 20;        // one plot (gnuplot's: ~120 kB)
+constexpr size_t kImageBytes = 64u << 20;      // one embedded image
+constexpr size_t kTimelineBytes = 512u << 20;  // the timeline holds at most 200,000 events (~25 MB)
+constexpr size_t kMaxFrameImages = 6;          // disparity frames shown (evenly spaced); the rest are linked
+
+// ---------------------------------------------------------------- reading
+
+json load_json(const fs::path& p) {
+    const std::string text = read_text_file(p.string(), kJsonBytes, "file");
+    if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw Error(p.string() + ": is empty");
+    json j = sweep_impl::parse_json(text, p.string());
+    if (!j.is_object()) throw Error(p.string() + ": not a JSON object");
+    return j;
+}
+
+// j[a][b]... as a number, NaN when absent or not a number
+double num(const json& j, std::initializer_list<const char*> path) {
+    const json* c = &j;
+    for (const char* k : path) {
+        if (!c->is_object() || !c->contains(k)) return NAN;
+        c = &c->at(k);
+    }
+    return c->is_number() ? c->get<double>() : NAN;
+}
+std::string str(const json& j, std::initializer_list<const char*> path) {
+    const json* c = &j;
+    for (const char* k : path) {
+        if (!c->is_object() || !c->contains(k)) return "";
+        c = &c->at(k);
+    }
+    if (c->is_string()) return c->get<std::string>();
+    if (c->is_null()) return "";
+    return c->dump();
+}
+std::string cell(double v, int digits = 4) { return std::isfinite(v) ? fmt(v, digits) : "&mdash;"; }
+
+bool ends_with(const std::string& s, const std::string& e) { return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0; }
+bool starts_with(const std::string& s, const std::string& p) { return s.rfind(p, 0) == 0; }
+
+std::vector<std::string> folder_files(const fs::path& dir) {
+    std::vector<std::string> out;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir, ec)) {
+        const std::string n = e.path().filename().string();
+        if (n.empty() || n[0] == '.' || !e.is_regular_file(ec)) continue;
+        out.push_back(n);
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+// A relative link to a file of the folder, from the page's folder.
+std::string rel_link(const fs::path& dir, const std::string& name, const fs::path& page_dir) {
+    std::error_code ec;
+    fs::path r = fs::relative(fs::absolute(dir) / name, fs::absolute(page_dir), ec);
+    if (ec || r.empty()) r = fs::absolute(dir) / name;
+    std::string s = r.generic_string(), o;
+    // percent-encode what a URL path cannot hold as is (the name is the user's)
+    for (unsigned char c : s) {
+        if (std::isalnum(c) || std::strchr("-._~/", c)) o += char(c);
+        else {
+            char b[4];
+            std::snprintf(b, sizeof b, "%%%02X", c);
+            o += b;
+        }
+    }
+    return o;
+}
+
+std::string human_bytes(uintmax_t b) {
+    char s[32];
+    if (b >= (1u << 20)) std::snprintf(s, sizeof s, "%.1f MB", b / 1048576.0);
+    else if (b >= 1024) std::snprintf(s, sizeof s, "%.1f kB", b / 1024.0);
+    else std::snprintf(s, sizeof s, "%ju B", b);
+    return s;
+}
+
+// ---------------------------------------------------------------- the page
+
+struct Page {
+    std::string kind, title, subtitle;
+    fs::path dir, page_dir;
+    std::vector<std::pair<std::string, std::string>> toc;  // id, heading
+    std::string body;
+    json images = json::array(), plots = json::array(), charts = json::array(), links = json::array(), notes = json::array();
+    int svg_count = 0;
+
+    void section(const std::string& id, const std::string& heading, const std::string& html) {
+        toc.push_back({id, heading});
+        body += "<section id=\"" + id + "\"><h2>" + esc(heading) + "</h2>\n" + html + "</section>\n";
+    }
+    // A note on the page (and in --json): what is missing and how to get it.
+    std::string note(const std::string& text) {
+        notes.push_back(text);
+        return "<p class=\"note\">" + esc(text) + "</p>\n";
+    }
+    std::string link(const std::string& name, const std::string& label = "") {
+        links.push_back(name);
+        return "<a href=\"" + esc(rel_link(dir, name, page_dir)) + "\">" + esc(label.empty() ? name : label) + "</a>";
+    }
+
+    // An image as a data: URI, after checking that it decodes (a broken file
+    // is named in a note instead of an image that would not load).
+    std::string image_file(const std::string& name, const std::string& alt, int show_width = 0) {
+        const fs::path p = dir / name;
+        std::string bytes;
+        try {
+            bytes = read_text_file(p.string(), kImageBytes, "image");
+        } catch (const Error& e) {
+            return note(e.what());
+        }
+        cv::Mat m;
+        {
+            CaughtStderr quiet;
+            try {
+                m = cv::imdecode(cv::Mat(1, int(bytes.size()), CV_8U, bytes.data()), cv::IMREAD_UNCHANGED);
+            } catch (const cv::Exception&) {
+            }
+        }
+        if (m.empty()) return note(name + ": not a readable image; left out");
+        const bool png = bytes.size() > 8 && bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0;
+        const bool jpeg = bytes.size() > 3 && (unsigned char)bytes[0] == 0xFF && (unsigned char)bytes[1] == 0xD8;
+        std::string mime = png ? "image/png" : "image/jpeg";
+        if (!png && !jpeg) {  // (PGM, BMP, TIFF: not every browser shows them) as PNG
+            std::vector<uchar> buf;
+            cv::imencode(".png", m, buf);
+            bytes.assign(buf.begin(), buf.end());
+            mime = "image/png";
+        }
+        images.push_back(name);
+        return img_tag(bytes, mime, m.cols, m.rows, alt, show_width);
+    }
+    std::string image_mat(const cv::Mat& m, const std::string& what, const std::string& alt, int show_width = 0) {
+        std::vector<uchar> buf;
+        if (m.empty() || !cv::imencode(".png", m, buf)) return note(what + ": could not be drawn");
+        images.push_back(what);
+        return img_tag(std::string(buf.begin(), buf.end()), "image/png", m.cols, m.rows, alt, show_width);
+    }
+    static std::string img_tag(const std::string& bytes, const std::string& mime, int w, int h, const std::string& alt, int show_width) {
+        const int sw = show_width > 0 && show_width < w ? show_width : w;
+        const int sh = int(std::lround(double(h) * sw / w));
+        return "<img src=\"data:" + mime + ";base64," + page::base64(bytes) + "\" width=\"" + std::to_string(sw) + "\" height=\"" +
+               std::to_string(sh) + "\" alt=\"" + esc(alt) + "\">";
+    }
+    // (the figure is as wide as its image, so a long caption wraps under it)
+    std::string figure(const std::string& img, const std::string& caption) {
+        std::string style;
+        const size_t w = img.rfind("<img ", 0) == 0 ? img.find(" width=\"") : std::string::npos;
+        if (w != std::string::npos) style = " style=\"max-width:" + img.substr(w + 8, img.find('"', w + 8) - (w + 8)) + "px\"";
+        return "<figure" + style + ">" + img + "<figcaption>" + caption + "</figcaption></figure>\n";
+    }
+    // Every plot of the folder: SVG inlined as markup, PNG as data: URI (a PNG
+    // with an SVG of the same name is the same plot: the SVG is shown).
+    std::string plots_html(const std::vector<std::string>& files) {
+        std::set<std::string> svg_stems;
+        for (const auto& f : files)
+            if (ends_with(f, ".svg")) svg_stems.insert(f.substr(0, f.size() - 4));
+        std::string h, pngs, svgs;
+        for (const auto& f : files) {
+            if (ends_with(f, ".svg")) {
+                std::string why, markup;
+                try {
+                    markup = page::inline_svg(read_text_file((dir / f).string(), kSvgBytes, "plot"), "s" + std::to_string(svg_count + 1) + "-",
+                                              why);
+                } catch (const Error& e) {
+                    why = e.what();
+                }
+                if (markup.empty()) {
+                    h += note(f + ": " + why + "; left out");
+                    continue;
+                }
+                plots.push_back(f);
+                ++svg_count;
+                svgs += figure("<div class=\"svgbox\">" + markup + "</div>", esc(f) + " (SVG, inline)");
+            } else if (ends_with(f, ".png") && !svg_stems.count(f.substr(0, f.size() - 4))) {
+                const std::string img = image_file(f, f, 640);
+                if (starts_with(img, "<p")) {
+                    h += img;
+                    continue;
+                }
+                plots.push_back(f);
+                pngs += figure(img, esc(f));
+            }
+        }
+        return h + "<div class=\"grid\">\n" + pngs + "</div>\n" + svgs;
+    }
+    std::string files_table(const std::vector<std::string>& files, const std::map<std::string, std::string>& what) {
+        std::string h = "<table class=\"files\"><tr><th>file</th><th>size</th><th>what</th></tr>\n";
+        for (const auto& f : files) {
+            std::error_code ec;
+            const uintmax_t sz = fs::file_size(dir / f, ec);
+            std::string w;
+            for (const auto& [pat, text] : what)
+                if (f == pat || (ends_with(pat, "*") && starts_with(f, pat.substr(0, pat.size() - 1))) ||
+                    (starts_with(pat, "*") && ends_with(f, pat.substr(1))))
+                    w = text;
+            h += "<tr><td>" + link(f) + "</td><td class=\"n\">" + (ec ? "" : human_bytes(sz)) + "</td><td>" + esc(w) + "</td></tr>\n";
+        }
+        return h + "</table>\n";
+    }
+
+    std::string html() const {
+        std::string nav;
+        for (const auto& [id, h] : toc) nav += "<a href=\"#" + id + "\">" + esc(h) + "</a>";
+        return "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
+               "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>" +
+               esc(title) + "</title>\n<style>\n" + css() + "</style>\n</head>\n<body>\n<header><h1>" + esc(title) + "</h1><p class=\"sub\">" +
+               subtitle + "</p><nav>" + nav + "</nav></header>\n<main>\n" + body +
+               "</main>\n<footer>Made by <code>stereo-vp report</code> from the files of this folder; nothing is loaded from the "
+               "network.</footer>\n</body></html>\n";
+    }
+    static std::string css() {
+        return "body{font:14px/1.45 system-ui,-apple-system,'Segoe UI',Roboto,'DejaVu Sans',sans-serif;margin:0;color:#1d2330;"
+               "background:#f4f5f7}\n"
+               "header{background:#1f3a5f;color:#fff;padding:14px 28px 10px}header h1{margin:0;font-size:22px;font-weight:600}"
+               ".sub{margin:4px 0 8px;color:#d6e2f0}nav a{color:#fff;margin-right:16px;font-size:13px;text-decoration:none;"
+               "border-bottom:1px dotted #9fb6d3}\n"
+               "main{padding:8px 28px 24px;max-width:1500px}section{background:#fff;border:1px solid #dde1e7;border-radius:6px;"
+               "padding:10px 18px 16px;margin:16px 0}h2{font-size:17px;margin:6px 0 10px;color:#1f3a5f}h3{font-size:14px;"
+               "margin:14px 0 6px}\n"
+               "table{border-collapse:collapse;font-size:13px;margin:4px 0 8px}th,td{border-bottom:1px solid #e3e6ea;"
+               "padding:3px 10px;text-align:left;vertical-align:middle}th{background:#f0f2f5;font-weight:600;position:sticky;top:0}"
+               "td.n,th.n{text-align:right;font-variant-numeric:tabular-nums;white-space:nowrap}\n"
+               "table.kv th{position:static;width:210px}.scroll{overflow:auto;max-height:640px;border:1px solid #e3e6ea}"
+               "tr.front td{background:#e6f4e6}tr.bad td{color:#a33}table.points{font-size:12px}td.pc{white-space:nowrap}"
+               "table.points .bar{width:56px}\n"
+               ".bar{display:inline-block;width:130px;height:10px;background:#e8ebef;border-radius:5px;overflow:hidden;"
+               "vertical-align:middle;margin-right:6px}.bar span{display:block;height:100%}.bar .ok{background:#3b82c4}"
+               ".bar .high{background:#e0a030}.bar .over{background:#d62728}\n"
+               ".grid{display:flex;flex-wrap:wrap;gap:14px;align-items:flex-start}figure{margin:0}"
+               "figure img{display:block;border:1px solid #ccd;image-rendering:auto;max-width:100%;height:auto}"
+               "figcaption{font-size:12px;color:#555;margin-top:3px;max-width:640px}\n"
+               ".svgbox svg{max-width:100%;height:auto;border:1px solid #dde}.charts{display:flex;flex-wrap:wrap;gap:18px}"
+               ".charts>div{flex:0 1 640px}\n"
+               "svg.chart{max-width:100%;height:auto;font:12px sans-serif}svg.chart .ct{font-size:14px;font-weight:600}"
+               "svg.chart .tk{fill:#444}svg.chart .al{fill:#222}svg.chart .grid{stroke:#e6e8eb}"
+               "svg.chart .box{fill:none;stroke:#888}svg.chart .p-ok{fill:#3b82c4;fill-opacity:.85;stroke:#fff}"
+               "svg.chart .p-front{fill:#2ca02c;stroke:#145214;stroke-width:1.5}svg.chart .p-bad{stroke:#d62728;stroke-width:2.5;"
+               "fill:none}svg.chart .front-line{fill:none;stroke:#2ca02c;stroke-width:2;stroke-dasharray:5 3}"
+               "svg.chart .hbar{fill:#3b82c4}svg.chart .mean{stroke:#d62728;stroke-width:2;stroke-dasharray:5 3}"
+               "svg.chart .legend text{font-size:12px;fill:#333}svg.chart .pt:hover{stroke:#000;stroke-width:2.5}\n"
+               ".note{color:#7a5b00;background:#fff8e1;border-left:3px solid #e0a030;padding:4px 10px;margin:6px 0}"
+               "code{background:#f0f2f5;padding:0 3px;border-radius:3px}details summary{cursor:pointer;margin:6px 0;color:#1f3a5f}"
+               "footer{color:#777;font-size:12px;padding:0 28px 20px}\n";
+    }
+};
+
+std::string kv_table(const std::vector<std::pair<std::string, std::string>>& rows) {
+    std::string h = "<table class=\"kv\">\n";
+    for (const auto& [k, v] : rows) h += "<tr><th>" + esc(k) + "</th><td>" + v + "</td></tr>\n";
+    return h + "</table>\n";
+}
+
+// ---------------------------------------------------------------- a run
+
+// Per-frame latencies (ms) from a timeline: "scanout of camera frame S" minus
+// "capture S-1" (the capture instant is the frame complete in DDR, as the
+// report's latency_ms). Empty when the file has none.
+struct Latencies {
+    std::vector<double> ms;
+    std::vector<std::pair<int, double>> frames;  // camera seq, latency
+    bool truncated = false;
+};
+
+Latencies timeline_latencies(const fs::path& p) {
+    const std::string text = read_text_file(p.string(), kTimelineBytes, "timeline");
+    sweep_impl::check_depth(text, p.string());
+    Latencies out;
+    std::map<long, double> capture, scanout;
+    // only the frame instants are kept while parsing (the rest is dropped as it is read)
+    json::parser_callback_t keep = [](int, json::parse_event_t ev, json& j) {
+        if (ev != json::parse_event_t::object_end || !j.is_object() || !j.contains("ph")) return true;
+        const json& n = j.contains("name") ? j.at("name") : json();
+        return j.at("ph") == "i" && n.is_string() &&
+               (starts_with(n.get<std::string>(), "capture ") || starts_with(n.get<std::string>(), "scanout of camera frame "));
+    };
+    json t;
+    try {
+        t = json::parse(text, keep);
+    } catch (const json::exception&) {
+        throw Error(p.string() + ": not valid JSON (a Chrome trace-event file was expected)");
+    }
+    if (!t.is_object() || !t.contains("traceEvents") || !t.at("traceEvents").is_array())
+        throw Error(p.string() + ": not a trace-event file (no traceEvents array)");
+    out.truncated = t.contains("otherData") && t.at("otherData").is_object() && t.at("otherData").value("truncated", false) == true;
+    for (const json& e : t.at("traceEvents")) {
+        if (!e.is_object() || !e.contains("ts") || !e.at("ts").is_number()) continue;
+        const std::string n = e.at("name").get<std::string>();
+        const double ts = e.at("ts").get<double>();
+        try {
+            if (starts_with(n, "capture ")) capture[std::stol(n.substr(8))] = ts;
+            else scanout.emplace(std::stol(n.substr(24)), ts);
+        } catch (const std::exception&) {
+        }
+    }
+    for (const auto& [seq, ts] : scanout) {
+        auto c = capture.find(seq - 1);
+        if (seq < 1 || c == capture.end()) continue;
+        const double ms = (ts - c->second) / 1e3;  // trace-event ts are microseconds
+        out.ms.push_back(ms);
+        out.frames.push_back({int(seq), ms});
+    }
+    return out;
+}
+
+std::string resources_table(const json& res, const Device* dev) {
+    struct R {
+        const char* name;
+        double used, cap;
+    };
+    auto cap_of = [&](const char* used, const char* pct, double device) {
+        if (device > 0) return device;
+        const double u = num(res, {used}), p = num(res, {pct});
+        return p > 0 ? u / p * 100 : NAN;
+    };
+    const std::vector<R> rows = {
+        {"BRAM36", num(res, {"bram36"}), dev ? dev->bram36 : num(res, {"bram36_capacity"})},
+        {"LUT", num(res, {"lut"}), cap_of("lut", "lut_pct", dev ? dev->lut : 0)},
+        {"FF", num(res, {"ff"}), cap_of("ff", "ff_pct", dev ? dev->ff : 0)},
+        {"DSP", num(res, {"dsp"}), cap_of("dsp", "dsp_pct", dev ? dev->dsp : 0)},
+    };
+    std::string h = "<table><tr><th>resource</th><th class=\"n\">used</th><th class=\"n\">capacity</th><th class=\"n\">%</th>"
+                    "<th>of the device (" + esc(str(res, {"device"})) + ")</th></tr>\n";
+    for (const R& r : rows) {
+        const double pct = r.cap > 0 ? 100 * r.used / r.cap : NAN;
+        h += std::string("<tr") + (pct > 100 ? " class=\"bad\"" : "") + "><td>" + r.name + "</td><td class=\"n\">" + cell(r.used, 6) +
+             "</td><td class=\"n\">" + cell(r.cap, 6) + "</td><td class=\"n\">" + cell(pct, 3) + "</td><td>" + page::pct_bar(pct) +
+             "</td></tr>\n";
+    }
+    return h + "</table>\n";
+}
+
+void run_page(Page& pg, const json& r) {
+    const std::vector<std::string> files = folder_files(pg.dir);
+    auto has = [&](const std::string& n) { return std::find(files.begin(), files.end(), n) != files.end(); };
+    const json& cfg = r.contains("config") && r.at("config").is_object() ? r.at("config") : json::object();
+    auto key = [&](const char* k) { return str(cfg, {k}); };
+    const int D = std::atoi(key("sgm.disparities").c_str());
+    pg.kind = "run";
+    pg.title = "stereo-vp run: " + pg.dir.filename().string();
+    pg.subtitle = esc(key("platform.name").empty() ? "platform" : key("platform.name")) + ", " + esc(str(r, {"resources", "device"})) +
+                  ", " + esc(key("sgm.blocks")) + " SGM blocks, D=" + esc(key("sgm.disparities")) + ", " + esc(key("image.width")) + "x" +
+                  esc(key("image.height")) + ", " + esc(key("pl.clock_mhz")) + " MHz PL, " + esc(str(r, {"frames"})) + " frames";
+
+    // -- summary
+    {
+        const bool feasible = !(r.contains("resources") && r.at("resources").is_object() && r.at("resources").value("feasible", true) == false);
+        std::vector<std::pair<std::string, std::string>> rows = {
+            {"throughput", "<b>" + cell(num(r, {"fps"})) + " fps</b> (frame period " + cell(num(r, {"frame_period_ms"})) + " ms)"},
+            {"latency (capture in DDR \u2192 scanout)",
+             cell(num(r, {"latency_ms", "min"})) + " min, <b>" + cell(num(r, {"latency_ms", "mean"})) + " mean</b>, " +
+                 cell(num(r, {"latency_ms", "max"})) + " max ms (" + esc(str(r, {"latency_ms", "samples"})) + " frames)"},
+            {"power", "<b>" + cell(num(r, {"power_w", "total"}), 3) + " W</b> total: PL " + cell(num(r, {"power_w", "pl"}), 3) +
+                          " W, PS + camera " + cell(num(r, {"power_w", "ps"}), 3) + " W; " +
+                          cell(num(r, {"power_w", "energy_per_frame_mj"})) + " mJ per frame"},
+            {"resources", cell(num(r, {"resources", "bram36"})) + " BRAM36 (" + cell(num(r, {"resources", "bram_pct"}), 3) + " %), " +
+                              cell(num(r, {"resources", "lut"}), 6) + " LUT, " + cell(num(r, {"resources", "ff"}), 6) + " FF, " +
+                              cell(num(r, {"resources", "dsp"}), 6) + " DSP" +
+                              (feasible ? std::string(": fits") : "<b class=\"bad\">: does not fit: " + esc(str(r, {"resources", "reason"})) + "</b>")},
+            {"DDR", cell(num(r, {"ddr", "mb_s"})) + " MB/s of " + cell(num(r, {"ddr", "peak_mb_s"})) + " peak (" +
+                        cell(num(r, {"ddr", "utilisation_pct"}), 3) + " % busy)"},
+            {"camera / VGA", esc(str(r, {"camera", "frames"})) + " camera frames (" + esc(str(r, {"camera", "dropped"})) + " dropped, " +
+                                 cell(num(r, {"camera", "fps"})) + " fps camera); " + esc(str(r, {"vga", "frames_shown"})) +
+                                 " VGA frames shown, " + esc(str(r, {"vga", "underflows"})) + " underflows"},
+            {"simulation", cell(num(r, {"sim", "simulated_s"})) + " s simulated in " + cell(num(r, {"sim", "wall_s"}), 3) + " s wall"},
+            {"platform file", esc(str(r, {"config_source"}))},
+        };
+        pg.section("summary", "Summary", kv_table(rows));
+    }
+    // -- resources against capacity
+    {
+        const json& res = r.contains("resources") && r.at("resources").is_object() ? r.at("resources") : json::object();
+        Device dev;
+        bool known = false;
+        try {
+            dev = load_device(str(res, {"device"}));
+            known = true;
+        } catch (const Error&) {
+        }
+        std::string h = resources_table(res, known ? &dev : nullptr);
+        if (res.contains("modules") && res.at("modules").is_array()) {
+            h += "<details><summary>per module</summary><table><tr><th>module</th><th class=\"n\">BRAM18</th><th class=\"n\">LUT</th>"
+                 "<th class=\"n\">FF</th><th class=\"n\">DSP</th></tr>\n";
+            for (const json& m : res.at("modules"))
+                h += "<tr><td>" + esc(str(m, {"name"})) + "</td><td class=\"n\">" + cell(num(m, {"bram18"}), 6) + "</td><td class=\"n\">" +
+                     cell(num(m, {"lut"}), 6) + "</td><td class=\"n\">" + cell(num(m, {"ff"}), 6) + "</td><td class=\"n\">" +
+                     cell(num(m, {"dsp"}), 6) + "</td></tr>\n";
+            h += "</table></details>\n";
+        }
+        pg.section("resources", "Resources against the device's capacity", h);
+    }
+    // -- frames: input, ground truth, disparity, VGA
+    {
+        std::vector<std::string> disp;  // disparity_NNNN.png (values)
+        for (const auto& f : files)
+            if (starts_with(f, "disparity_") && ends_with(f, ".png") && !ends_with(f, "_colour.png")) disp.push_back(f);
+        constexpr int kShow = 420;  // px: two inputs in a row, ground truth | disparity | VGA in the next
+        std::string h = "<h3>input</h3><div class=\"grid\">\n";
+        const std::string mode = key("camera.mode");
+        for (const char* side : {"left", "right"}) {
+            const std::string n = std::string("camera_") + side + "_0000.png";
+            if (has(n))
+                h += pg.figure(pg.image_file(n, n, kShow), std::string(side) + " camera, first frame (" + esc(n) + ")" +
+                                                               (mode == "raw" ? ": raw, distorted; the remap IPs rectify it" : ""));
+        }
+        if (!has("camera_left_0000.png")) h += pg.note("no input frames in this folder (camera_left_0000.png)");
+        h += "</div>\n<h3>ground truth, disparity, VGA</h3><div class=\"grid\">\n";
+        cv::Mat gt;
+        if (has("builtin_gt_x256.png")) {
+            try {
+                gt = read_unchanged((pg.dir / "builtin_gt_x256.png").string());
+            } catch (const Error& e) {
+                h += pg.note(e.what());
+            }
+            if (!gt.empty()) {
+                cv::Mat g8;
+                gt.convertTo(g8, CV_8U, gt.depth() == CV_16U ? 1.0 / 256 : 1.0);
+                h += pg.figure(pg.image_mat(colour_disparity(g8, std::max(1, D - 1)), "builtin_gt_x256.png", "ground truth", kShow),
+                               "ground truth, exact (builtin_gt_x256.png = disparity &times; 256), in the disparity's colours");
+            }
+        } else {
+            h += pg.note("no ground truth in this folder: the built-in scene writes builtin_gt_x256.png; for --left/--right inputs "
+                         "compare with stereo-vp eval --gt");
+        }
+        if (!disp.empty()) {
+            const std::string last = disp.back();
+            const std::string colour = last.substr(0, last.size() - 4) + "_colour.png";
+            h += pg.figure(has(colour) ? pg.image_file(colour, colour, kShow) : pg.image_file(last, last, kShow),
+                           "disparity, last frame (" + esc(has(colour) ? colour : last) + "; jet colours, near = red, 0 = invalid)");
+        } else {
+            h += pg.note("no disparity frames in this folder (disparity_NNNN.png)");
+        }
+        if (has("vga.png")) h += pg.figure(pg.image_file("vga.png", "vga.png", kShow), "what the VGA monitor shows at the end (vga.png, RGB444)");
+        else h += pg.note("no vga.png in this folder");
+        h += "</div>\n";
+        if (!disp.empty() && !gt.empty()) {
+            try {
+                const cv::Mat d = read_unchanged((pg.dir / disp.back()).string());
+                EvalOptions o;
+                o.gt_scale = gt.depth() == CV_16U ? 256 : 1;
+                o.x_min = std::clamp(D, 0, gt.cols - 1);
+                const EvalResult e = evaluate(d, gt, o);
+                h += "<p>" + esc(disp.back()) + " against the ground truth (columns x &ge; " + std::to_string(o.x_min) +
+                     ", occluded pixels included): RMSE <b>" + fmt(e.rmse, 3) + "</b> px, " + fmt(e.bad_pct[0], 3) + " % off by more than 1 px, " +
+                     fmt(e.bad_pct[1], 3) + " % by more than 5 px, " + fmt(e.pixels ? 100.0 * e.invalid / e.pixels : 0, 3) +
+                     " % invalid.</p>\n";
+            } catch (const Error& e) {
+                h += pg.note(std::string("accuracy not computed: ") + e.what());
+            }
+        }
+        if (disp.size() > 1) {
+            h += "<h3>every disparity frame</h3><div class=\"grid\">\n";
+            std::vector<size_t> pick;
+            for (size_t i = 0; i < std::min(disp.size(), kMaxFrameImages); ++i)
+                pick.push_back(disp.size() <= kMaxFrameImages ? i : i * (disp.size() - 1) / (kMaxFrameImages - 1));
+            for (size_t i : pick) {
+                const std::string n = disp[i], colour = n.substr(0, n.size() - 4) + "_colour.png";
+                h += pg.figure(pg.image_file(has(colour) ? colour : n, n, 240), pg.link(n));
+            }
+            h += "</div>\n";
+            if (disp.size() > kMaxFrameImages)
+                h += "<p>" + std::to_string(kMaxFrameImages) + " of " + std::to_string(disp.size()) +
+                     " frames shown, evenly spaced; every frame is in the folder.</p>\n";
+        }
+        pg.section("frames", "Frames: input, ground truth, disparity, VGA", h);
+    }
+    // -- latency histogram (per frame, from the timeline)
+    std::string timeline;
+    for (const auto& f : files) {
+        if (!ends_with(f, ".json") || f == "report.json") continue;
+        std::string head(4096, '\0');
+        std::ifstream in(pg.dir / f, std::ios::binary);
+        in.read(head.data(), std::streamsize(head.size()));
+        head.resize(size_t(std::max<std::streamsize>(0, in.gcount())));
+        if (head.find("\"traceEvents\"") != std::string::npos) {
+            timeline = f;
+            break;
+        }
+    }
+    std::string vcd;
+    for (const auto& f : files)
+        if (ends_with(f, ".vcd")) {
+            vcd = f;
+            break;
+        }
+    {
+        std::string h;
+        if (timeline.empty()) {
+            h += pg.note("report.json has only the latency's min / mean / max (" + fmt(num(r, {"latency_ms", "min"})) + " / " +
+                         fmt(num(r, {"latency_ms", "mean"})) + " / " + fmt(num(r, {"latency_ms", "max"})) +
+                         " ms); the per-frame latencies are in a timeline: stereo-vp run --out DIR --timeline DIR/timeline.json");
+        } else {
+            Latencies lat;
+            std::string bad;
+            try {
+                lat = timeline_latencies(pg.dir / timeline);
+            } catch (const Error& e) {
+                bad = e.what();
+            }
+            if (!bad.empty()) {
+                h += pg.note(bad + "; no latency histogram");
+            } else if (lat.ms.empty()) {
+                h += pg.note(timeline + ": no frame was both captured and shown in it");
+            } else {
+                h += "<div class=\"charts\"><div>" +
+                     page::histogram_svg(lat.ms, "Latency per frame (capture in DDR \u2192 first scanout)", "latency (ms)") + "</div><div>";
+                pg.charts.push_back("latency histogram");
+                h += "<table><tr><th class=\"n\">camera frame</th><th class=\"n\">latency ms</th></tr>\n";
+                for (const auto& [seq, ms] : lat.frames)
+                    h += "<tr><td class=\"n\">" + std::to_string(seq) + "</td><td class=\"n\">" + fmt(ms, 5) + "</td></tr>\n";
+                h += "</table></div></div>\n<p>From the frame instants of " + pg.link(timeline) + ".</p>\n";
+                double mean = 0;
+                for (double v : lat.ms) mean += v;
+                mean /= double(lat.ms.size());
+                const double rep = num(r, {"latency_ms", "mean"});
+                if (std::isfinite(rep) && std::fabs(mean - rep) > 1e-3 * std::max(1.0, std::fabs(rep)))
+                    h += pg.note(timeline + ": its latencies (mean " + fmt(mean) + " ms) differ from report.json's (" + fmt(rep) +
+                                 " ms): the timeline may be of another run");
+                if (lat.truncated) h += pg.note(timeline + ": the timeline was truncated (max_events); frames may be missing");
+            }
+        }
+        pg.section("latency", "Latency", h);
+    }
+    // -- activity: blocks and ports
+    {
+        std::string h = "<table><tr><th>block</th><th class=\"n\">busy %</th><th class=\"n\">cycles/pixel</th><th class=\"n\">rows</th>"
+                        "<th class=\"n\">runs</th><th></th></tr>\n";
+        if (r.contains("blocks") && r.at("blocks").is_array())
+            for (const json& b : r.at("blocks"))
+                h += "<tr><td>" + esc(str(b, {"name"})) + "</td><td class=\"n\">" + cell(num(b, {"busy_pct"}), 3) + "</td><td class=\"n\">" +
+                     cell(num(b, {"cycles_per_pixel"})) + "</td><td class=\"n\">" + cell(num(b, {"rows"}), 8) + "</td><td class=\"n\">" +
+                     cell(num(b, {"runs"}), 8) + "</td><td>" + page::pct_bar(num(b, {"busy_pct"})) + "</td></tr>\n";
+        h += "</table>\n<table><tr><th>port</th><th class=\"n\">MB/s</th><th class=\"n\">capacity MB/s</th><th class=\"n\">busy %</th>"
+             "<th></th></tr>\n";
+        if (r.contains("ports") && r.at("ports").is_array())
+            for (const json& p : r.at("ports"))
+                h += "<tr><td>" + esc(str(p, {"name"})) + "</td><td class=\"n\">" + cell(num(p, {"mb_s"})) + "</td><td class=\"n\">" +
+                     cell(num(p, {"capacity_mb_s"})) + "</td><td class=\"n\">" + cell(num(p, {"utilisation_pct"}), 3) + "</td><td>" +
+                     page::pct_bar(num(p, {"utilisation_pct"})) + "</td></tr>\n";
+        h += "</table>\n";
+        pg.section("activity", "Blocks and ports", h);
+    }
+    // -- power
+    {
+        const json pw = r.contains("power_w") && r.at("power_w").is_object() ? r.at("power_w") : json::object();
+        std::vector<std::pair<std::string, std::string>> rows;
+        for (const char* k : {"pl_static", "pl_dynamic", "pl", "ps_static", "ps_cpu", "ddr", "camera", "ps", "total"})
+            if (pw.contains(k)) rows.push_back({k, cell(num(pw, {k}), 3) + " W"});
+        std::string h = kv_table(rows);
+        if (pw.contains("modules") && pw.at("modules").is_array()) {
+            h += "<details><summary>PL dynamic power per module</summary><table><tr><th>module</th><th class=\"n\">W</th>"
+                 "<th class=\"n\">activity</th><th>from</th></tr>\n";
+            for (const json& m : pw.at("modules"))
+                h += "<tr><td>" + esc(str(m, {"name"})) + "</td><td class=\"n\">" + cell(num(m, {"dynamic_w"}), 3) + "</td><td class=\"n\">" +
+                     cell(num(m, {"activity"}), 3) + "</td><td>" + esc(str(m, {"activity_from"})) + "</td></tr>\n";
+            h += "</table></details>\n";
+        }
+        if (pw.contains("model")) h += "<p>" + esc(str(pw, {"model"})) + "</p>\n";
+        pg.section("power", "Power", h);
+    }
+    // -- files: the VCD, the timeline and the rest
+    {
+        std::string h = "<p>";
+        h += vcd.empty() ? pg.note("no VCD in this folder: stereo-vp run --out DIR --vcd DIR/waves.vcd")
+                         : "Waveforms: " + pg.link(vcd) + " (GTKWave). ";
+        h += timeline.empty() ? pg.note("no timeline in this folder: stereo-vp run --out DIR --timeline DIR/timeline.json")
+                              : "Timeline: " + pg.link(timeline) + " (Chrome trace events: open it in ui.perfetto.dev or chrome://tracing).";
+        h += "</p>\n";
+        std::map<std::string, std::string> what = {
+            {"report.json", "the run's report"},
+            {"register_trace.txt", "firmware register accesses: time ns, R/W, address, value"},
+            {"vga.png", "the VGA monitor's last frame"},
+            {"builtin_gt_x256.png", "ground truth of the built-in scene, disparity x 256"},
+            {"builtin_calibration.yml", "the built-in scene's stereo calibration"},
+            {"camera_*", "the camera's first frame"},
+            {"disparity_*", "disparity frame (values, SPEC 1)"},
+            {"*_colour.png", "disparity frame, colour-mapped"},
+            {"remap_*", "the rectification map the remap IP decoded"},
+            {"*.vcd", "waveforms (VCD)"},
+            {"report.html", "this page"}};
+        if (!timeline.empty()) what[timeline] = "timeline (trace events)";
+        h += "<details><summary>every file (" + std::to_string(files.size()) + ")</summary>" + pg.files_table(files, what) + "</details>\n";
+        pg.section("files", "Files", h);
+    }
+    // -- configuration
+    {
+        std::set<std::string> defaulted;
+        if (r.contains("defaults_used") && r.at("defaults_used").is_array())
+            for (const json& k : r.at("defaults_used"))
+                if (k.is_string()) defaulted.insert(k.get<std::string>());
+        std::string h = "<details><summary>" + std::to_string(cfg.size()) +
+                        " platform keys (italic: not set by the platform file, the key's default)</summary><table><tr><th>key</th>"
+                        "<th>value</th></tr>\n";
+        for (const auto& [k, v] : cfg.items()) {
+            const std::string val = esc(v.is_string() ? v.get<std::string>() : v.dump());
+            h += "<tr><td>" + esc(k) + "</td><td>" + (defaulted.count(k) ? "<i>" + val + "</i>" : val) + "</td></tr>\n";
+        }
+        pg.section("config", "Configuration", h + "</table></details>\n");
+    }
+}
+
+// ---------------------------------------------------------------- a sweep (or an explore)
+
+struct Row {
+    std::map<std::string, std::string> point;  // swept key -> value
+    std::map<std::string, json> values;        // column -> number (or other scalar)
+    bool feasible = true, front_marked = false;
+    std::string status = "ok", reason, device;
+    double bram36_capacity = NAN;
+};
+
+struct Sweep {
+    std::vector<std::string> keys;     // the swept keys, in order
+    std::vector<std::string> columns;  // value columns, in the file's order
+    std::vector<Row> rows;
+    json def;                          // the sweep's definition (sweep.json), or null
+    std::string source;                // the file read
+    bool has_front_column = false;
+};
+
+bool truthy(const json& v) {
+    if (v.is_boolean()) return v.get<bool>();
+    if (v.is_number()) return v.get<double>() != 0;
+    if (v.is_string()) {
+        const std::string s = v.get<std::string>();
+        return s == "true" || s == "1" || s == "yes" || s == "*" || s == "front";
+    }
+    return false;
+}
+
+// The columns that are not values shown as numbers.
+bool is_meta_column(const std::string& c) { return c == "feasible" || c == "reason" || c == "status" || c == "front"; }
+
+Sweep read_sweep_json(const fs::path& p) {
+    const json j = load_json(p);
+    Sweep s;
+    s.source = p.filename().string();
+    if (!j.contains("rows") || !j.at("rows").is_array()) throw Error(p.string() + ": has no \"rows\" array (not a sweep summary)");
+    if (j.contains("sweep") && j.at("sweep").is_object()) {
+        s.def = j.at("sweep");
+        if (s.def.contains("grid") && s.def.at("grid").is_array())
+            for (const json& a : s.def.at("grid"))
+                if (a.is_object() && a.contains("key") && a.at("key").is_string()) s.keys.push_back(a.at("key").get<std::string>());
+    }
+    size_t i = 0;
+    for (const json& r : j.at("rows")) {
+        const std::string where = p.string() + ": row " + std::to_string(i++);
+        if (!r.is_object() || !r.contains("point") || !r.at("point").is_object() || !r.contains("values") || !r.at("values").is_object())
+            throw Error(where + " has no \"point\" and \"values\" objects");
+        Row row;
+        for (const auto& [k, v] : r.at("point").items()) {
+            row.point[k] = v.is_string() ? v.get<std::string>() : v.dump();
+            if (std::find(s.keys.begin(), s.keys.end(), k) == s.keys.end()) s.keys.push_back(k);
+        }
+        for (const auto& [k, v] : r.at("values").items()) {
+            if (k == "front") {
+                row.front_marked = truthy(v), s.has_front_column = true;
+                continue;
+            }
+            if (v.is_structured()) continue;
+            row.values[k] = v;
+            if (std::find(s.columns.begin(), s.columns.end(), k) == s.columns.end()) s.columns.push_back(k);
+        }
+        if (r.contains("feasible") && r.at("feasible").is_boolean()) row.feasible = r.at("feasible").get<bool>();
+        row.status = str(r, {"status"}).empty() ? "ok" : str(r, {"status"});
+        row.reason = str(r, {"reason"});
+        row.device = str(r, {"device"});
+        row.bram36_capacity = num(r, {"bram36_capacity"});
+        if (r.contains("front")) row.front_marked = truthy(r.at("front")), s.has_front_column = true;
+        // other scalar fields an explore may add (quality, ranks): shown as columns
+        for (const auto& [k, v] : r.items()) {
+            static const std::set<std::string> known = {"index", "point", "status", "values", "feasible", "reason", "simulated",
+                                                        "device", "bram36_capacity", "wall_s", "config", "report", "front"};
+            if (known.count(k) || v.is_structured() || v.is_null()) continue;
+            row.values[k] = v;
+            if (std::find(s.columns.begin(), s.columns.end(), k) == s.columns.end()) s.columns.push_back(k);
+        }
+        s.rows.push_back(std::move(row));
+    }
+    // the file's own column order when it gives one (sweep.json "columns")
+    if (j.contains("columns") && j.at("columns").is_array()) {
+        std::vector<std::string> ordered;
+        for (const json& c : j.at("columns"))
+            if (c.is_string() && std::find(s.columns.begin(), s.columns.end(), c.get<std::string>()) != s.columns.end())
+                ordered.push_back(c.get<std::string>());
+        for (const auto& c : s.columns)
+            if (std::find(ordered.begin(), ordered.end(), c) == ordered.end()) ordered.push_back(c);
+        s.columns = ordered;
+    }
+    return s;
+}
+
+// RFC 4180 records of a CSV text (quoted fields may hold commas, quotes, newlines).
+std::vector<std::vector<std::string>> parse_csv(const std::string& t, const std::string& where) {
+    std::vector<std::vector<std::string>> out;
+    std::vector<std::string> rec;
+    std::string f;
+    bool q = false, any = false;
+    for (size_t i = 0; i < t.size(); ++i) {
+        const char c = t[i];
+        if (q) {
+            if (c == '"' && i + 1 < t.size() && t[i + 1] == '"') f += '"', ++i;
+            else if (c == '"') q = false;
+            else f += c;
+        } else if (c == '"') {
+            q = true, any = true;
+        } else if (c == ',') {
+            rec.push_back(f), f.clear(), any = true;
+        } else if (c == '\n' || c == '\r') {
+            if (c == '\r' && i + 1 < t.size() && t[i + 1] == '\n') ++i;
+            if (any || !f.empty()) rec.push_back(f), out.push_back(rec);
+            rec.clear(), f.clear(), any = false;
+        } else {
+            f += c, any = true;
+        }
+    }
+    if (q) throw Error(where + ": a quoted field is not closed (the file is cut short?)");
+    if (any || !f.empty()) rec.push_back(f), out.push_back(rec);
+    return out;
+}
+
+Sweep read_sweep_csv(const fs::path& p) {
+    const std::string text = read_text_file(p.string(), kCsvBytes, "file");
+    const auto recs = parse_csv(text, p.string());
+    if (recs.empty()) throw Error(p.string() + ": is empty");
+    const auto& head = recs[0];
+    Sweep s;
+    s.source = p.filename().string();
+    // the swept keys come first, up to the first value column
+    size_t nkeys = 0;
+    auto is_value = [](const std::string& c) {
+        return c == "fps" || starts_with(c, "latency_ms.") || starts_with(c, "resources.") || starts_with(c, "power_w.") ||
+               starts_with(c, "quality.") || is_meta_column(c);
+    };
+    while (nkeys < head.size() && !is_value(head[nkeys])) ++nkeys;
+    if (nkeys == head.size() || std::find(head.begin(), head.end(), "fps") == head.end())
+        throw Error(p.string() + ": not a sweep table (no fps column after the swept keys)");
+    s.keys.assign(head.begin(), head.begin() + long(nkeys));
+    for (size_t c = nkeys; c < head.size(); ++c)
+        if (!is_meta_column(head[c])) s.columns.push_back(head[c]);
+        else if (head[c] == "front") s.has_front_column = true;
+    for (size_t i = 1; i < recs.size(); ++i) {
+        if (recs[i].size() != head.size())
+            throw Error(p.string() + ": line " + std::to_string(i + 1) + " has " + std::to_string(recs[i].size()) + " fields, the header " +
+                        std::to_string(head.size()));
+        Row row;
+        for (size_t c = 0; c < head.size(); ++c) {
+            const std::string& v = recs[i][c];
+            if (c < nkeys) row.point[head[c]] = v;
+            else if (head[c] == "feasible") row.feasible = v != "false";
+            else if (head[c] == "reason") row.reason = v;
+            else if (head[c] == "status") row.status = v.empty() ? "ok" : v;
+            else if (head[c] == "front") row.front_marked = truthy(json(v));
+            else if (v.empty()) row.values[head[c]] = nullptr;
+            else {
+                char* end = nullptr;
+                const double d = std::strtod(v.c_str(), &end);
+                row.values[head[c]] = end && *end == 0 ? json(d) : json(v);
+            }
+        }
+        s.rows.push_back(std::move(row));
+    }
+    return s;
+}
+
+double rv(const Row& r, const std::string& c) {
+    auto it = r.values.find(c);
+    return it != r.values.end() && it->second.is_number() ? it->second.get<double>() : NAN;
+}
+
+std::string label_of(const Sweep& s, const Row& r) {
+    std::string l;
+    for (const auto& k : s.keys) {
+        auto it = r.point.find(k);
+        l += (l.empty() ? "" : " ") + k + "=" + (it != r.point.end() ? it->second : "?");
+    }
+    return l;
+}
+
+void sweep_page(Page& pg, const Sweep& s, bool explore) {
+    const std::vector<std::string> files = folder_files(pg.dir);
+    pg.kind = explore ? "explore" : "sweep";
+    pg.title = std::string(explore ? "stereo-vp explore: " : "stereo-vp sweep: ") + pg.dir.filename().string();
+    size_t ok = 0, infeasible = 0;
+    std::map<std::string, size_t> status;
+    for (const Row& r : s.rows) {
+        status[r.status]++;
+        ok += r.status == "ok";
+        infeasible += !r.feasible;
+    }
+    std::string keys;
+    for (const auto& k : s.keys) keys += (keys.empty() ? "" : ", ") + k;
+    pg.subtitle = std::to_string(s.rows.size()) + " points over " + esc(keys.empty() ? "no swept key" : keys) + " (from " + esc(s.source) + ")";
+
+    // capacities of each device named by the rows (for LUT/FF/DSP %)
+    std::map<std::string, Device> devices;
+    for (const Row& r : s.rows)
+        if (!r.device.empty() && !devices.count(r.device)) {
+            try {
+                devices[r.device] = load_device(r.device);
+            } catch (const Error&) {
+                devices[r.device] = Device{};
+            }
+        }
+    auto pct_of = [&](const Row& r, const std::string& col) {
+        if (col == "resources.bram36") {
+            const double p = rv(r, "resources.bram_pct");
+            if (std::isfinite(p)) return p;
+            const double cap = std::isfinite(r.bram36_capacity) ? r.bram36_capacity : devices.count(r.device) ? devices[r.device].bram36 : 0;
+            return cap > 0 ? 100 * rv(r, col) / cap : NAN;
+        }
+        auto it = devices.find(r.device);
+        if (it == devices.end()) return double(NAN);
+        const double cap = col == "resources.lut" ? it->second.lut : col == "resources.ff" ? it->second.ff : it->second.dsp;
+        return cap > 0 ? 100 * rv(r, col) / cap : NAN;
+    };
+
+    // the fronts: fps against each cost, among the feasible simulated points
+    struct FrontSpec {
+        std::string col, title, xlabel;
+    };
+    std::vector<FrontSpec> specs = {{"power_w.total", "fps vs total power", "total power (W, power_w.total)"},
+                                    {"resources.bram36", "fps vs BRAM", "BRAM36 tiles (resources.bram36)"}};
+    if (std::find(s.columns.begin(), s.columns.end(), "quality.bad5") != s.columns.end())
+        specs.push_back({"quality.bad5", "fps vs quality (bad 5)", "pixels off by more than 5 px (%, quality.bad5)"});
+    std::vector<std::set<size_t>> fronts;  // row indices on each front
+    std::string charts;
+    for (const auto& sp : specs) {
+        std::vector<page::ChartPoint> pts;
+        std::vector<size_t> idx;
+        for (size_t i = 0; i < s.rows.size(); ++i) {
+            const Row& r = s.rows[i];
+            page::ChartPoint p;
+            p.x = rv(r, sp.col);
+            p.y = rv(r, "fps");
+            p.feasible = r.feasible && r.status == "ok";
+            p.tip = label_of(s, r) + "\nfps " + fmt(p.y) + "\n" + sp.col + " " + fmt(p.x) + (r.feasible ? "" : "\ndoes not fit: " + r.reason) +
+                    (r.status == "ok" ? "" : "\nstatus " + r.status);
+            pts.push_back(p);
+            idx.push_back(i);
+        }
+        page::pareto_front(pts);
+        std::set<size_t> on;
+        for (size_t k = 0; k < pts.size(); ++k)
+            if (pts[k].front) on.insert(idx[k]), pts[k].tip += "\non the Pareto front";
+        fronts.push_back(on);
+        size_t plotted = 0;
+        for (const auto& p : pts) plotted += std::isfinite(p.x) && std::isfinite(p.y);
+        charts += "<div>";
+        if (plotted == 0) {
+            charts += pg.note(sp.title + ": no point has both values");
+        } else {
+            charts += page::scatter_svg(pts, sp.title, sp.xlabel, "throughput (fps)");
+            pg.charts.push_back(sp.title);
+            // the front's points, readable without hovering
+            std::vector<size_t> on_sorted(on.begin(), on.end());
+            std::sort(on_sorted.begin(), on_sorted.end(), [&](size_t a, size_t b) { return rv(s.rows[a], sp.col) < rv(s.rows[b], sp.col); });
+            charts += "<table><tr><th>on the front (" + std::to_string(on.size()) + ")</th><th class=\"n\">fps</th><th class=\"n\">" + esc(sp.col) +
+                      "</th></tr>\n";
+            for (size_t i : on_sorted)
+                charts += "<tr><td>" + esc(label_of(s, s.rows[i])) + "</td><td class=\"n\">" + cell(rv(s.rows[i], "fps")) +
+                          "</td><td class=\"n\">" + cell(rv(s.rows[i], sp.col)) + "</td></tr>\n";
+            charts += "</table>";
+        }
+        charts += "</div>\n";
+    }
+
+    // -- summary
+    {
+        std::vector<std::pair<std::string, std::string>> rows;
+        if (s.def.is_object() && s.def.contains("grid") && s.def.at("grid").is_array())
+            for (const json& a : s.def.at("grid")) {
+                std::string vals;
+                if (a.contains("values") && a.at("values").is_array())
+                    for (const json& v : a.at("values")) vals += (vals.empty() ? "" : ", ") + (v.is_string() ? v.get<std::string>() : v.dump());
+                rows.push_back({"grid " + str(a, {"key"}), esc(vals)});
+            }
+        else
+            for (const auto& k : s.keys) {
+                std::vector<std::string> vals;
+                for (const Row& r : s.rows)
+                    if (std::find(vals.begin(), vals.end(), r.point.at(k)) == vals.end()) vals.push_back(r.point.at(k));
+                std::string v;
+                for (const auto& x : vals) v += (v.empty() ? "" : ", ") + x;
+                rows.push_back({"key " + k, esc(v)});
+            }
+        if (s.def.is_object()) {
+            std::string sets;
+            if (s.def.contains("sets") && s.def.at("sets").is_array())
+                for (const json& v : s.def.at("sets")) sets += (sets.empty() ? "" : " ") + (v.is_string() ? v.get<std::string>() : v.dump());
+            rows.push_back({"fixed --set", sets.empty() ? "none" : esc(sets)});
+            rows.push_back({"platform", esc(str(s.def, {"platform"}).empty() ? "built-in Zedboard (platform/zedboard.yml)" : str(s.def, {"platform"}))});
+            rows.push_back({"frames per point", esc(str(s.def, {"frames"}).empty() ? "the platform's firmware.frames" : str(s.def, {"frames"}))});
+        }
+        std::string st;
+        for (const auto& [k, n] : status) st += (st.empty() ? "" : ", ") + std::to_string(n) + " " + k;
+        rows.push_back({"points", std::to_string(s.rows.size()) + " (" + esc(st) + "), " + std::to_string(infeasible) + " do not fit the device"});
+        size_t best = s.rows.size();
+        for (size_t i = 0; i < s.rows.size(); ++i)
+            if (s.rows[i].feasible && std::isfinite(rv(s.rows[i], "fps")) && (best == s.rows.size() || rv(s.rows[i], "fps") > rv(s.rows[best], "fps")))
+                best = i;
+        if (best < s.rows.size())
+            rows.push_back({"fastest that fits", "<b>" + cell(rv(s.rows[best], "fps")) + " fps</b> at " + esc(label_of(s, s.rows[best])) + " (" +
+                                                     cell(rv(s.rows[best], "power_w.total"), 3) + " W, " + cell(rv(s.rows[best], "resources.bram36")) +
+                                                     " BRAM36)"});
+        pg.section("summary", "Summary", kv_table(rows));
+    }
+    // -- the points, with resources against capacity
+    {
+        // shown: keys, the headline values, resources with their % bars, then
+        // every column that is not one of the report's own (quality, ranks...)
+        std::vector<std::pair<std::string, std::string>> cols = {{"fps", "fps"},
+                                                                 {"latency_ms.mean", "latency ms (mean)"},
+                                                                 {"power_w.total", "power W"},
+                                                                 {"power_w.energy_per_frame_mj", "mJ / frame"}};
+        std::vector<std::string> extra;
+        for (const auto& c : s.columns)
+            if (!(c == "fps" || starts_with(c, "latency_ms.") || starts_with(c, "power_w.") || starts_with(c, "resources.") || c == "index" ||
+                  c == "wall_s" || starts_with(c, "energy")))
+                extra.push_back(c);
+        std::string h = "<div class=\"scroll\"><table class=\"points\"><tr>";
+        for (const auto& k : s.keys) h += "<th>" + esc(k) + "</th>";
+        for (const auto& [c, name] : cols) h += "<th class=\"n\" title=\"" + esc(c) + "\">" + esc(name) + "</th>";
+        for (const char* r : {"BRAM36", "LUT", "FF", "DSP"}) h += std::string("<th class=\"n\">") + r + "</th><th>% of device</th>";
+
+        for (const auto& c : extra) h += "<th class=\"n\">" + esc(c) + "</th>";
+        if (s.has_front_column) h += "<th>front (file)</th>";
+        h += "<th>fits</th><th>status / reason</th></tr>\n";
+        for (size_t i = 0; i < s.rows.size(); ++i) {
+            const Row& r = s.rows[i];
+            const bool front = s.has_front_column ? r.front_marked : fronts[0].count(i) > 0;
+            h += std::string("<tr") + (!r.feasible ? " class=\"bad\"" : front ? " class=\"front\"" : "") + ">";
+            for (const auto& k : s.keys) h += "<td>" + esc(r.point.count(k) ? r.point.at(k) : "") + "</td>";
+            for (const auto& [c, name] : cols) h += "<td class=\"n\">" + cell(rv(r, c)) + "</td>";
+            for (const char* c : {"resources.bram36", "resources.lut", "resources.ff", "resources.dsp"}) {
+                const double p = pct_of(r, c);
+                h += "<td class=\"n\">" + cell(rv(r, c), 6) + "</td><td class=\"pc\">" + page::pct_bar(p) + (std::isfinite(p) ? fmt(p, 3) + " %" : "") +
+                     "</td>";
+            }
+            for (const auto& c : extra) {
+                auto it = r.values.find(c);
+                const std::string v = it == r.values.end() || it->second.is_null() ? "" : it->second.is_number() ? fmt(it->second.get<double>())
+                                                                        : it->second.is_string() ? it->second.get<std::string>() : it->second.dump();
+                h += "<td class=\"n\">" + esc(v) + "</td>";
+            }
+            if (s.has_front_column) h += std::string("<td>") + (r.front_marked ? "front" : "") + "</td>";
+            h += std::string("<td>") + (r.feasible ? "yes" : "<b>no</b>") + "</td><td>" + esc(r.status) + (r.reason.empty() ? "" : ": " + esc(r.reason)) +
+                 "</td></tr>\n";
+        }
+        h += "</table></div>\n<p>" +
+             std::string(s.has_front_column ? "Green rows: the points the folder marks as its front (its <code>front</code> column). "
+                                            : "Green rows: the fps-vs-power Pareto front. ") +
+             "Red rows do not fit the device. Every column: " + pg.link(s.source) + ".</p>\n";
+        pg.section("points", "Points, and their resources against the device's capacity", h);
+    }
+    pg.section("pareto", "Pareto fronts",
+               "<p>Each dot is a point (hover for its keys); green: not beaten by any other feasible point on both throughput and "
+               "the cost; crosses do not fit the device.</p>\n<div class=\"charts\">\n" + charts + "</div>\n");
+    // -- the folder's plots
+    {
+        std::string h = pg.plots_html(files);
+        if (pg.plots.empty()) h += pg.note("no plots in this folder (the sweep writes them with gnuplot)");
+        pg.section("plots", "Plots", h);
+    }
+    // -- files
+    {
+        const std::map<std::string, std::string> what = {{"sweep.csv", "the points table (SPEC 12)"},
+                                                         {"sweep.json", "summary: definition, columns, rows"},
+                                                         {"sweep.jsonl", "the records: every point's configuration and report"},
+                                                         {"sweep-plots.gp", "the plots' gnuplot script (data inline)"},
+                                                         {"*.png", "plot (PNG)"},
+                                                         {"*.svg", "plot (SVG)"},
+                                                         {"report.html", "this page"}};
+        pg.section("files", "Files", pg.files_table(files, what));
+    }
+}
+
+}  // namespace
+
+json write_report_page(const PageRequest& req) {
+    if (req.dir.empty()) throw Error("report: a folder is required (stereo-vp report DIR)");
+    const fs::path dir = req.dir;
+    std::error_code ec;
+    if (!fs::exists(dir, ec)) throw Error(req.dir + ": no such folder");
+    if (!fs::is_directory(dir, ec)) throw Error(req.dir + ": not a folder");
+    const bool run = fs::is_regular_file(dir / "report.json", ec);
+    const bool sweep_json = fs::is_regular_file(dir / "sweep.json", ec), sweep_csv = fs::is_regular_file(dir / "sweep.csv", ec);
+    if (run && (sweep_json || sweep_csv))
+        throw Error(req.dir + ": holds both a run's report.json and a sweep's " + (sweep_json ? "sweep.json" : "sweep.csv") +
+                    "; which is it?");
+    if (!run && !sweep_json && !sweep_csv)
+        throw Error(req.dir + ": neither a run folder (report.json) nor a sweep folder (sweep.json, sweep.csv)");
+    const fs::path out = req.out.empty() ? dir / "report.html" : fs::path(req.out);
+    if (fs::is_directory(out, ec)) throw Error(out.string() + ": is a folder; --out names the page's file");
+
+    Page pg;
+    pg.dir = dir;
+    pg.page_dir = fs::absolute(out).parent_path();
+    if (run) {
+        const json r = load_json(dir / "report.json");
+        if (!r.contains("fps") || !r.contains("resources"))
+            throw Error((dir / "report.json").string() + ": not a run's report (no fps or resources)");
+        run_page(pg, r);
+    } else {
+        const Sweep s = sweep_json ? read_sweep_json(dir / "sweep.json") : read_sweep_csv(dir / "sweep.csv");
+        if (s.rows.empty()) throw Error((dir / s.source).string() + ": has no points");
+        const bool explore = fs::exists(dir / "explore.json", ec) || fs::exists(dir / "explore.jsonl", ec);
+        sweep_page(pg, s, explore);
+    }
+    const std::string html = pg.html();
+    write_text(out.string(), html);  // atomic: a failure leaves no half page
+    json sections = json::array();
+    for (const auto& [id, h] : pg.toc) sections.push_back(id);
+    return {{"out", out.string()}, {"folder", req.dir},    {"kind", pg.kind},   {"bytes", html.size()}, {"sections", sections},
+            {"plots", pg.plots},   {"images", pg.images}, {"charts", pg.charts}, {"links", pg.links},   {"notes", pg.notes}};
+}
+
+namespace cli {
+void add_report_command(CLI::App& app) {
+    auto* cmd = app.add_subcommand(
+        "report",
+        "one self-contained HTML page of a run or sweep folder: summary, resources against capacity, frames, latency, plots, "
+        "Pareto fronts");
+    cmd->footer(
+        "A run folder (stereo-vp run --out DIR; add --vcd DIR/waves.vcd --timeline DIR/timeline.json for the links and the latency\n"
+        "histogram): summary (fps, latency, power, resources), resources against the device, input / ground truth / disparity /\n"
+        "VGA frames, per-frame latency histogram (from the timeline), blocks and ports, power, files, configuration.\n"
+        "A sweep folder (stereo-vp sweep --out DIR; or any folder with the same sweep.json or sweep.csv): the points table with\n"
+        "resources against capacity, Pareto fronts (fps vs power, vs BRAM, vs quality.bad5 when present; hover for a point's keys),\n"
+        "every plot (SVG inline), files. Images are data: URIs and nothing is loaded from the network.");
+    auto req = std::make_shared<PageRequest>();
+    auto json_out = std::make_shared<bool>(false);
+    cmd->add_option("DIR", req->dir, "the run or sweep folder")->required();
+    cmd->add_option("--out", req->out, "the page to write (default DIR/report.html)");
+    cmd->add_flag("--json", *json_out, "print one JSON document of what was written (file, kind, sections, plots, images, notes)");
+    cmd->callback([=] {
+        const json j = write_report_page(*req);
+        if (*json_out) std::printf("%s\n", j.dump(2).c_str());
+        else {
+            std::printf("report: %s (%s, %zu kB)\n", j.at("out").get<std::string>().c_str(), j.at("kind").get<std::string>().c_str(),
+                        size_t(j.at("bytes").get<size_t>() / 1024));
+            for (const auto& n : j.at("notes")) std::printf("  note: %s\n", n.get<std::string>().c_str());
+        }
+    });
+}
+}  // namespace cli
+
+}  // namespace svp
