@@ -8,7 +8,8 @@ set -euo pipefail
 PKGS=(build-essential cmake pkg-config libsystemc-dev libopencv-dev libyaml-cpp-dev
       nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev gnuplot-nox libssl-dev libxml2-dev
       libhwy-dev g++-aarch64-linux-gnu parallel
-      python3-dev pybind11-dev python3-numpy python3-opencv)  # the stereo_vp Python module and its tests
+      python3-dev pybind11-dev python3-numpy python3-opencv  # the stereo_vp Python module and its tests
+      chromium)  # tests/report/browser.sh: the report page in a real browser (headless)
 if [ "${1:-}" = "--sanitizers" ]; then
   PKGS+=(clang-14 libclang-rt-14-dev libfuzzer-14-dev)
 fi

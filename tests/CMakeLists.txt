@@ -11,6 +11,7 @@ add_subdirectory(platform)
 add_subdirectory(sweep)
 add_subdirectory(hwh)
 add_subdirectory(reference)
+add_subdirectory(report)
 # output folders: missing parents created, stale files never kept
 add_test(NAME cli_out_folders COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/out_folders.sh $<TARGET_FILE:stereo-vp>)
 # issue 11 reproducers: every input refused in one line, exit 2, nothing left, bounded time/memory
