@@ -255,7 +255,7 @@ struct Page {
                "td.n,th.n{text-align:right;font-variant-numeric:tabular-nums;white-space:nowrap}\n"
                "table.kv th{position:static;width:210px}.scroll{overflow:auto;max-height:640px;border:1px solid #e3e6ea}"
                "tr.front td{background:#e6f4e6}tr.bad td{color:#a33}table.points{font-size:12px}td.pc{white-space:nowrap}"
-               "table.points .bar{width:56px}\n"
+               "table.points .bar{width:56px}table.points td:last-child{min-width:220px}\n"
                ".bar{display:inline-block;width:130px;height:10px;background:#e8ebef;border-radius:5px;overflow:hidden;"
                "vertical-align:middle;margin-right:6px}.bar span{display:block;height:100%}.bar .ok{background:#3b82c4}"
                ".bar .high{background:#e0a030}.bar .over{background:#d62728}\n"
