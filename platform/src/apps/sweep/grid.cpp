@@ -63,12 +63,40 @@ std::string label_of(const std::vector<Axis>& axes, const std::vector<std::strin
     return l;
 }
 
-// Every point of the grid, validated: throws before anything runs.
-std::vector<Point> expand(const SweepRequest& req, const std::vector<Axis>& axes) {
-    std::vector<std::string> base_sets = req.sets;
-    PlatformConfig base = load_platform(req.platform, base_sets);  // validates --platform and --set
+// The configuration every point starts from (--platform, --set, --frames), validated.
+PlatformConfig base_config(const SweepRequest& req) {
+    PlatformConfig base = load_platform(req.platform, req.sets);  // validates --platform and --set
     // --frames in the range of the key it sets (firmware.frames, 1..100000)
     if (req.frames_set) base.set("firmware.frames", std::to_string(req.frames), "--frames");
+    return base;
+}
+
+// Point `index` of the grid: its values set on `base` (already checked one by
+// one), its resolved configuration and its resources.
+Point make_point(const SweepRequest& req, const PlatformConfig& base, const std::vector<Axis>& axes, size_t index) {
+    Point p;
+    p.index = index;
+    p.values = values_at(axes, index);
+    p.sets = req.sets;
+    PlatformConfig c = base;
+    for (size_t k = 0; k < axes.size(); ++k) {
+        p.sets.push_back(axes[k].key + "=" + p.values[k]);
+        c.set(axes[k].key, p.values[k], "--grid");
+    }
+    p.label = label_of(axes, p.values);
+    p.config = config_json(c).dump();  // (as text: a few kB a point, not a tree of strings)
+    try {
+        p.res = estimate_resources(c);
+    } catch (const Error& e) {
+        p.res.feasible = false;
+        p.res.reason = flat_line(e.what());
+    }
+    return p;
+}
+
+// Every point of the grid, validated: throws before anything runs.
+std::vector<Point> expand(const SweepRequest& req, const std::vector<Axis>& axes) {
+    const PlatformConfig base = base_config(req);
     // each value alone first, so the message names the grid entry
     for (const Axis& a : axes)
         for (const std::string& v : a.values) {
@@ -83,24 +111,8 @@ std::vector<Point> expand(const SweepRequest& req, const std::vector<Axis>& axes
     std::vector<Point> pts;
     std::set<std::string> seen;
     for (size_t i = 0; i < total; ++i) {
-        Point p;
-        p.index = i;
-        p.values = values_at(axes, i);
-        p.sets = base_sets;
-        PlatformConfig c = base;
-        for (size_t k = 0; k < axes.size(); ++k) {
-            p.sets.push_back(axes[k].key + "=" + p.values[k]);
-            c.set(axes[k].key, p.values[k], "--grid");
-        }
-        p.label = label_of(axes, p.values);
-        p.config = config_json(c).dump();  // (as text: a few kB a point, not a tree of strings)
+        Point p = make_point(req, base, axes, i);
         if (!seen.insert(p.config).second) throw Error("--grid: point " + p.label + " repeats an earlier point");
-        try {
-            p.res = estimate_resources(c);
-        } catch (const Error& e) {
-            p.res.feasible = false;
-            p.res.reason = flat_line(e.what());
-        }
         pts.push_back(std::move(p));
     }
     return pts;

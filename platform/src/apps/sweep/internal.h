@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <set>
 #include <sstream>
@@ -157,6 +158,9 @@ struct RecordFile {
 // sweep.cpp
 fs::path prepare_out(const std::string& out);
 void parse_shard(const std::string& s, size_t& k, size_t& n);
+void warm_builtin_inputs(const std::vector<Point>& points, const std::vector<size_t>& todo);
+void run_in_pool(const SweepRequest& req, const std::vector<Axis>& axes, const std::vector<const Point*>& todo, int jobs,
+                 const Signals& sig, const std::function<void(const Point&, const json& row, const json& result)>& done);
 // table.cpp: what `sweep --json` prints (the folder, the files, the points by status)
 json sweep_result_json(const fs::path& out, const std::vector<json>& rows, size_t ran, size_t skipped, size_t merged_from,
                        double wall_s);
@@ -166,6 +170,8 @@ std::vector<Axis> parse_grid(const std::vector<std::string>& grid);
 json config_json(const PlatformConfig& c);
 std::vector<std::string> values_at(const std::vector<Axis>& axes, size_t index);
 std::string label_of(const std::vector<Axis>& axes, const std::vector<std::string>& v);
+PlatformConfig base_config(const SweepRequest& req);
+Point make_point(const SweepRequest& req, const PlatformConfig& base, const std::vector<Axis>& axes, size_t index);
 std::vector<Point> expand(const SweepRequest& req, const std::vector<Axis>& axes);
 json sweep_definition(const SweepRequest& req, const std::vector<Axis>& axes, size_t points);
 std::vector<Axis> axes_of(const json& def);

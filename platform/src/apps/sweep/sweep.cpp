@@ -129,6 +129,53 @@ void warm_builtin_inputs(const std::vector<Point>& points, const std::vector<siz
     }
 }
 
+// Runs `todo` in forked processes (point_main), --jobs at a time, and calls
+// `done` with each point's record (make_row: status ok / failed / crashed) and
+// its result ({report} or {error}) as it finishes, in the order they finish.
+// A stop request (SIGINT/SIGTERM through `sig`) throws Stopped: the children
+// are killed and reaped, and what ended meanwhile is not handed to `done`.
+void run_in_pool(const SweepRequest& req, const std::vector<Axis>& axes, const std::vector<const Point*>& todo, int jobs,
+                 const Signals& sig, const std::function<void(const Point&, const json& row, const json& result)>& done) {
+    // the points' processes: at most --jobs at once; killed and reaped if the sweep stops or fails
+    ProcessPool pool(jobs, kMaxLine);
+    pool.set_waiter([&](int ms) { sig.wait_child(ms); });  // SIGCHLD or a stop request (Stopped)
+    pool.set_child_setup([&] {
+        sig.restore_in_child();  // the caller's signal mask and dispositions
+        ::mallopt(M_MXFAST, 64 * sizeof(size_t) / 4);  // glibc's default again
+    });
+    size_t next = 0;
+    while (next < todo.size() || pool.running() > 0) {
+        sig.check();
+        while (next < todo.size() && !pool.full()) {
+            const Point& p = *todo[next];
+            pool.start(next++, [&req, &p](int out_fd) { return point_main(req, p, out_fd); });
+        }
+        // a child that ended, or a stop request
+        const ChildResult r = *pool.wait_one();
+        sig.check();  // stopped: what ended now is not recorded
+        const Point& p = *todo[r.tag];
+        const double wall = r.wall_s;
+
+        json result;
+        std::string error, st = "ok";
+        if (r.exited_ok() && !r.output.empty()) {
+            try {
+                result = parse_json(r.output, "result");
+            } catch (const Error&) {
+                error = "simulation wrote an unreadable result";
+                st = "crashed";
+            }
+        } else {
+            error = "simulation " + r.failure();
+            st = "crashed";
+        }
+        if (result.contains("error") && result.at("error").is_string()) error = result.at("error").get<std::string>(), st = "failed";
+        const json* report = result.contains("report") && result.at("report").is_object() ? &result.at("report") : nullptr;
+        if (!report && st == "ok") st = "failed", error = "simulation gave no report";
+        done(p, make_row(p, axes, report, error, st, wall), result);
+    }
+}
+
 void run_points(const SweepRequest& req) {
     if (req.grid.empty()) throw Error("sweep: give at least one --grid KEY=V1,V2,... (or --merge DIR...)");
     if (req.jobs < 0) throw Error("--jobs " + std::to_string(req.jobs) + ": must be >= 1");
@@ -225,45 +272,15 @@ void run_points(const SweepRequest& req) {
     const auto t_start = Clock::now();
     warm_builtin_inputs(points, todo);
     const double warm_s = std::chrono::duration<double>(Clock::now() - t_start).count();
-    // the points' processes: at most --jobs at once; killed and reaped if the sweep stops or fails
-    ProcessPool pool(jobs, kMaxLine);
-    pool.set_waiter([&](int ms) { sig.wait_child(ms); });  // SIGCHLD or a stop request (Stopped)
-    pool.set_child_setup([&] {
-        sig.restore_in_child();  // the caller's signal mask and dispositions
-        ::mallopt(M_MXFAST, 64 * sizeof(size_t) / 4);  // glibc's default again
-    });
-    size_t next = 0, finished = skipped;
+    size_t finished = skipped;
     double child_wall = 0, child_run = 0, child_sim = 0, record_s = 0;
-    while (next < todo.size() || pool.running() > 0) {
-        sig.check();
-        while (next < todo.size() && !pool.full()) {
-            const Point& p = points[todo[next++]];
-            pool.start(p.index, [&req, &p](int out_fd) { return point_main(req, p, out_fd); });
-        }
-        // a child that ended, or a stop request
-        const ChildResult r = *pool.wait_one();
-        sig.check();  // stopped: what ended now is not recorded
+    std::vector<const Point*> batch;
+    for (size_t i : todo) batch.push_back(&points[i]);
+    run_in_pool(req, axes, batch, jobs, sig, [&](const Point& p, const json& row, const json& result) {
         const auto t_rec = Clock::now();
-        const Point& p = points[r.tag];
-        const double wall = r.wall_s;
-
-        json result;
-        std::string error, st = "ok";
-        if (r.exited_ok() && !r.output.empty()) {
-            try {
-                result = parse_json(r.output, "result");
-            } catch (const Error&) {
-                error = "simulation wrote an unreadable result";
-                st = "crashed";
-            }
-        } else {
-            error = "simulation " + r.failure();
-            st = "crashed";
-        }
-        if (result.contains("error") && result.at("error").is_string()) error = result.at("error").get<std::string>(), st = "failed";
-        const json* report = result.contains("report") && result.at("report").is_object() ? &result.at("report") : nullptr;
-        if (!report && st == "ok") st = "failed", error = "simulation gave no report";
-        json row = make_row(p, axes, report, error, st, wall);
+        const double wall = row.at("wall_s").get<double>();
+        const std::string error = row.at("status") == "ok" ? "" : row.at("reason").get<std::string>();
+        const json* report = row.contains("report") ? &result.at("report") : nullptr;
         records.append(row.dump() + "\n");
         if (created && !recorded) left.release(out);
         recorded = true;
@@ -291,7 +308,7 @@ void run_points(const SweepRequest& req) {
         char eta[64] = "";
         if (ran > 0 && left_n > 0) std::snprintf(eta, sizeof eta, ", ETA %.0f s", el / double(ran) * double(left_n));
         std::fprintf(stderr, "[%zu/%zu] %s: %s (%.0f s%s)\n", finished, mine, p.label.c_str(), what.c_str(), el, eta);
-    }
+    });
     records.close();
     if (created && !recorded) left.release(out);
     const double wall = std::chrono::duration<double>(Clock::now() - t_start).count();
