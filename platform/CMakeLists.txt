@@ -28,6 +28,13 @@ find_package(LibXml2 REQUIRED)
 target_link_libraries(svp_platform PRIVATE LibXml2::LibXml2)
 set_source_files_properties(src/apps/regress.cpp PROPERTIES COMPILE_DEFINITIONS SVP_SHARED_DIR="${SVP_SHARED_DIR}")
 
+# stereo-vp explore: the Pareto search, pagmo2's NSGA-II (Debian libpagmo-dev; its CMake
+# config in /usr/lib/x86_64-linux-gnu/cmake/pagmo finds Boost and Eigen3 itself)
+find_package(pagmo REQUIRED)
+add_library(svp_explore STATIC src/apps/explore/explore.cpp src/apps/explore/space.cpp src/apps/explore/search.cpp
+  src/apps/explore/output.cpp)
+target_link_libraries(svp_explore PUBLIC svp_platform PRIVATE Pagmo::pagmo CLI11::CLI11)
+
 add_executable(stereo-vp src/apps/main.cpp src/apps/cmd_golden.cpp src/apps/cmd_platform.cpp src/apps/cmd_accuracy.cpp
   src/apps/cmd_agreement.cpp src/apps/reference_data.cpp src/apps/match.cpp)
 # accuracy / agreement default --shared to the shared folder
@@ -40,6 +47,6 @@ if(GIT_FOUND)
                   OUTPUT_VARIABLE SVP_GIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 endif()
 set_source_files_properties(src/apps/main.cpp PROPERTIES COMPILE_DEFINITIONS "SVP_VERSION=\"${PROJECT_VERSION} ${SVP_GIT}\"")
-target_link_libraries(stereo-vp PRIVATE svp_platform svp_golden CLI11::CLI11)
+target_link_libraries(stereo-vp PRIVATE svp_explore svp_platform svp_golden CLI11::CLI11)
 # build/stereo-vp, where SPEC section 12 says it is
 set_target_properties(stereo-vp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -7,7 +7,7 @@
 set -euo pipefail
 PKGS=(build-essential cmake pkg-config libsystemc-dev libopencv-dev libyaml-cpp-dev
       nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev gnuplot-nox libssl-dev libxml2-dev
-      libhwy-dev g++-aarch64-linux-gnu parallel
+      libhwy-dev g++-aarch64-linux-gnu parallel libpagmo-dev
       python3-dev pybind11-dev python3-numpy python3-opencv)  # the stereo_vp Python module and its tests
 if [ "${1:-}" = "--sanitizers" ]; then
   PKGS+=(clang-14 libclang-rt-14-dev libfuzzer-14-dev)

@@ -4,6 +4,7 @@
 #include "apps/regress.h"
 #include "elab/report.h"
 #include "apps/run.h"
+#include "apps/explore/explore.h"
 #include "apps/sweep/sweep.h"
 #include "elab/platform_config.h"
 #include "elab/profile.h"
@@ -88,6 +89,7 @@ void add_platform_commands(CLI::App& app) {
         }
     });
     add_sweep_command(app);
+    add_explore_command(app);
     add_regress_command(app);
 }
 

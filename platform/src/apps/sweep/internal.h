@@ -213,6 +213,8 @@ std::string gp_quote(const std::string& s);
 std::string num(double d);
 std::string axis_label(const std::string& key);
 std::string find_in_path(const std::string& name);
+std::string run_gnuplot(const std::string& gnuplot, const fs::path& dir, const std::string& script, const Signals& sig,
+                        Leftovers& left);
 void write_plots(const fs::path& dir, const std::vector<Axis>& axes, const std::vector<json>& rows_in, const json& config,
                  const Signals& sig, Leftovers& left);
 // merge.cpp

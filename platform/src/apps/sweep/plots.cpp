@@ -270,6 +270,59 @@ std::string find_in_path(const std::string& name) {
     return "";
 }
 
+// Runs `gnuplot` on `script` (a temporary file in `dir`); "" when it
+// succeeded, else why not (its first error line). A stop request kills it.
+std::string run_gnuplot(const std::string& gnuplot, const fs::path& dir, const std::string& script, const Signals& sig,
+                        Leftovers& left) {
+    const std::string tag = std::to_string(getpid());
+    const fs::path gp = dir / (".sweep-plots.gp.tmp-" + tag), log = dir / (".sweep-plots.log.tmp-" + tag);
+    left.add(log);
+    write_text(gp.string(), script, true);
+    left.add(gp);
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&fa, 1, 2);
+    std::string gps = gp.string();
+    char* argv[] = {const_cast<char*>(gnuplot.c_str()), const_cast<char*>(gps.c_str()), nullptr};
+    // gnuplot starts with the caller's signal mask; a stop request kills it
+    posix_spawnattr_t attr;
+    posix_spawnattr_init(&attr);
+    posix_spawnattr_setsigmask(&attr, &sig.caller_mask());
+    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK);
+    pid_t pid = 0;
+    int status = 0;
+    const int rc = posix_spawn(&pid, gnuplot.c_str(), &fa, &attr, argv, environ);
+    posix_spawn_file_actions_destroy(&fa);
+    posix_spawnattr_destroy(&attr);
+    if (rc == 0) {
+        try {
+            while (::waitpid(pid, &status, WNOHANG) == 0) sig.wait_child(200);
+        } catch (const Stopped&) {
+            ::kill(pid, SIGKILL);
+            while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+            }
+            throw;
+        }
+    }
+    std::string first_err;
+    {
+        std::ifstream f(log);
+        std::string l;
+        while (std::getline(f, l))
+            if (first_err.empty() && l.find_first_not_of(" \t") != std::string::npos && l.find("arning") == std::string::npos)
+                first_err = l;
+    }
+    std::error_code ec;
+    fs::remove(gp, ec);
+    fs::remove(log, ec);
+    left.release(gp);
+    left.release(log);
+    if (rc != 0) return std::strerror(rc);
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return first_err.empty() ? "no message" : flat_line(first_err);
+    return "";
+}
+
 void write_plots(const fs::path& dir, const std::vector<Axis>& axes, const std::vector<json>& rows_in, const json& config,
                  const Signals& sig, Leftovers& left) {
     if (rows_in.empty() || axes.empty()) return;
@@ -334,52 +387,10 @@ void write_plots(const fs::path& dir, const std::vector<Axis>& axes, const std::
     });
     if (outputs.empty()) return;
 
-    const fs::path gp = dir / (".sweep-plots.gp.tmp-" + tag), log = dir / (".sweep-plots.log.tmp-" + tag);
-    left.add(log);
-    write_text(gp.string(), script, true);
-    left.add(gp);
-    posix_spawn_file_actions_t fa;
-    posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&fa, 1, 2);
-    std::string gps = gp.string();
-    char* argv[] = {const_cast<char*>(gnuplot.c_str()), const_cast<char*>(gps.c_str()), nullptr};
-    // gnuplot starts with the caller's signal mask; a stop request kills it
-    posix_spawnattr_t attr;
-    posix_spawnattr_init(&attr);
-    posix_spawnattr_setsigmask(&attr, &sig.caller_mask());
-    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK);
-    pid_t pid = 0;
-    int status = 0;
-    const int rc = posix_spawn(&pid, gnuplot.c_str(), &fa, &attr, argv, environ);
-    posix_spawn_file_actions_destroy(&fa);
-    posix_spawnattr_destroy(&attr);
-    if (rc == 0) {
-        try {
-            while (::waitpid(pid, &status, WNOHANG) == 0) sig.wait_child(200);
-        } catch (const Stopped&) {
-            ::kill(pid, SIGKILL);
-            while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-            }
-            throw;
-        }
-    }
-    std::string first_err;
-    {
-        std::ifstream f(log);
-        std::string l;
-        while (std::getline(f, l))
-            if (first_err.empty() && l.find_first_not_of(" \t") != std::string::npos && l.find("arning") == std::string::npos)
-                first_err = l;
-    }
+    const std::string err = run_gnuplot(gnuplot, dir, script, sig, left);
     std::error_code ec;
-    fs::remove(gp, ec);
-    fs::remove(log, ec);
-    left.release(gp);
-    left.release(log);
-    if (rc != 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-        std::fprintf(stderr, "stereo-vp: warning: gnuplot failed (%s): no plots\n",
-                     rc ? std::strerror(rc) : flat_line(first_err).c_str());
+    if (!err.empty()) {
+        std::fprintf(stderr, "stereo-vp: warning: gnuplot failed (%s): no plots\n", err.c_str());
         for (const auto& o : outputs) fs::remove(o.first, ec), left.release(o.first);
         return;
     }
