@@ -9,6 +9,7 @@ add_subdirectory(regress)
 add_subdirectory(traces)
 add_subdirectory(platform)
 add_subdirectory(sweep)
+add_subdirectory(explore)
 add_subdirectory(hwh)
 add_subdirectory(reference)
 # output folders: missing parents created, stale files never kept

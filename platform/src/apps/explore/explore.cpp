@@ -282,7 +282,7 @@ void Explorer::run() {
         recorded = true;
     };
 
-    std::fprintf(stderr, "explore: %zu designs in the space (%zu keys), budget %zu, %s, %d at a time%s\n", space_, axes_.size(),
+    std::fprintf(stderr, "explore: %zu designs in the space (%zu key(s)), budget %zu, %s, %d at a time%s\n", space_, axes_.size(),
                  budget_, whole ? "every design (the budget covers the space)" : ("NSGA-II population " + std::to_string(population) +
                                                                                      ", seed " + std::to_string(req_.seed)).c_str(),
                  jobs_, cache_.empty() ? "" : (", " + std::to_string(cache_.size()) + " in the records").c_str());

@@ -38,7 +38,8 @@ std::vector<std::string> registry_values(const KeySpec& k, const std::string& g)
             return v;
         }
         case KeySpec::Real:
-            throw Error("--grid '" + g + "': " + g + " is a real number: give its values or a step" + hint);
+            throw Error("--grid '" + g + "': " + g + " is a real number; give its values: --grid " + g + "=V1,V2,... or " + g +
+                        "=LO:HI:STEP");
     }
     return {};
 }

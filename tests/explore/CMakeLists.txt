@@ -1,0 +1,4 @@
+# stereo-vp explore: its front against a full grid's (computed by front.py), budget, no design
+# twice, SIGINT + resume, deterministic replay, the folder read by sweep, infeasible designs, refusals
+add_test(NAME cli_explore COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/explore.sh $<TARGET_FILE:stereo-vp> /usr/bin/python3)
+set_tests_properties(cli_explore PROPERTIES TIMEOUT 600)
