@@ -45,7 +45,8 @@ bad "unknown objective" "speed" --objectives fps,speed --budget 10 "${XSPACE[@]}
 bad "budget 0" "budget 0" --budget 0 "${XSPACE[@]}"
 bad "negative budget" "budget -4" --budget -4 "${XSPACE[@]}"
 bad "unknown key" "sgm.nosuch" --budget 10 --grid sgm.blocks=1:3 --grid sgm.nosuch=1,2
-bad "quality objective without quality columns" "needs the quality.bad5 column.*--quality" --objectives fps,bad5 --budget 10 "${XSPACE[@]}"
+bad "quality objective without --quality" "bad5 is a depth-quality objective: give --quality SET" --objectives fps,bad5 --budget 10 "${XSPACE[@]}"
+bad "quality set without ground truth" "no NAME_left.png" --objectives fps,bad5 --quality "$T" --budget 10 "${XSPACE[@]}"
 bad "one objective" "two or more" --objectives fps --budget 10 "${XSPACE[@]}"
 bad "population not a multiple of 4" "multiple of 4" --budget 10 --population 10 "${XSPACE[@]}"
 bad "value out of range" "sgm.blocks = 0 is out of range" --budget 10 --grid sgm.blocks=0:3
@@ -163,5 +164,32 @@ bad = [k for k in a if a[k] != b[k]]
 assert not bad, "values differ at %s" % (bad[:2],)' "$T/grid/sweep.jsonl" "$T/ex/sweep.jsonl" ||
     fail "explore's records + the completing sweep differ from the grid sweep's records"
 ok "sweep completes the explore folder to the grid, values identical to the grid sweep's"
+
+# --- 9. depth quality as an objective: fps against bad-5 % on the built-in scene; every design's
+# quality.* columns are those `sweep --quality` gives the same design (tests/sweep/quality.sh ties
+# those to `stereo-vp eval`), and explore's front is non-dominated in (fps, bad5)
+Q=(--set image.width=320 --set image.height=240 --frames 1 --jobs 2 --quality builtin)
+"$VP" explore --objectives fps,bad5 --budget 12 --grid sgm.blocks=1:4 --grid sgm.p2=32,64,96,128 "${Q[@]}" --out "$T/q" 2> "$T/q.log" ||
+    { cat "$T/q.log"; fail "explore with --quality failed"; }
+"$VP" sweep --grid sgm.blocks=1,2,3,4 --grid sgm.p2=32,64,96,128 "${Q[@]}" --out "$T/qgrid" 2> "$T/qgrid.log" || fail "quality grid sweep failed"
+"$PY" - "$T/q/explore.csv" "$T/qgrid/sweep.csv" << 'PYEOF' || fail "explore's quality columns or front"
+import csv, sys
+ex = list(csv.DictReader(open(sys.argv[1])))
+grid = {(r["sgm.blocks"], r["sgm.p2"]): r for r in csv.DictReader(open(sys.argv[2]))}
+assert len(ex) == 12, len(ex)
+for r in ex:
+    g = grid[(r["sgm.blocks"], r["sgm.p2"])]
+    for c in ("quality.bad5", "quality.rmse", "quality.bad1", "quality.invalid_pct"):
+        assert r[c] == g[c], (c, r[c], g[c])
+front = [r for r in ex if r["pareto"] == "1"]
+assert front
+for a in front:
+    for b in ex:
+        if b["feasible"] != "true":
+            continue
+        fa, qa, fb, qb = float(a["fps"]), float(a["quality.bad5"]), float(b["fps"]), float(b["quality.bad5"])
+        assert not (fb >= fa and qb <= qa and (fb > fa or qb < qa)), ("dominated", a, b)
+PYEOF
+ok "explore --objectives fps,bad5 --quality builtin: quality columns = sweep --quality's, front non-dominated"
 
 echo "PASS"

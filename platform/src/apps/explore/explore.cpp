@@ -70,6 +70,8 @@ class Explorer {
   private:
     const ExploreRequest& req_;
     SweepRequest sreq_;
+    std::unique_ptr<QualitySet> qset_;        // --quality
+    std::map<std::string, json> quality_;     // the scores of the generation being run, by arithmetic_key
     PlatformConfig base_;
     std::vector<Axis> axes_;
     std::vector<Objective> objs_;
@@ -164,6 +166,7 @@ std::vector<size_t> Explorer::evaluate(const std::vector<size_t>& indices) {
             std::vector<size_t> all(to_run.size());
             for (size_t k = 0; k < all.size(); ++k) all[k] = k;
             sweep_impl::warm_builtin_inputs(to_run, all);
+            if (qset_) quality_ = sweep_impl::score_points(*qset_, to_run, all, fs::absolute(req_.out), jobs_, *sig_);
         }
         sweep_impl::run_in_pool(sreq_, axes_, todo, jobs_, *sig_, [&](const sweep_impl::Point& p, const json& row, const json&) {
             records_->append(row.dump() + "\n");
@@ -178,6 +181,9 @@ std::vector<size_t> Explorer::evaluate(const std::vector<size_t>& indices) {
                 std::snprintf(eta, sizeof eta, ", ETA <= %.0f s", el / double(ran_) * double(budget_ - complete_));
             std::fprintf(stderr, "[%zu/%zu] gen %u: %s: %s (%.0f s%s)\n", complete_, budget_, e.generation, p.label.c_str(),
                          progress(e).c_str(), el, eta);
+        }, [&](const sweep_impl::Point& p, json& result) {
+            if (qset_ && result.contains("report") && result.at("report").is_object())
+                result["report"]["quality"] = quality_.at(arithmetic_key(*qset_, json::parse(p.config)));
         });
     }
     for (size_t i = 0; i < indices.size(); ++i)
@@ -199,7 +205,15 @@ void Explorer::run() {
     if (req_.population != 0 && (req_.population < 8 || req_.population % 4 != 0 || req_.population > 1000))
         throw Error("--population " + std::to_string(req_.population) + ": NSGA-II needs a multiple of 4 of 8..1000");
     objs_ = parse_objectives(req_.objectives);
+    for (const Objective& o : objs_)
+        if (o.column.rfind("quality.", 0) == 0 && req_.quality.empty())
+            throw Error("--objectives: " + o.name + " is a depth-quality objective: give --quality SET (builtin, middlebury or a folder)");
     const fs::path out = sweep_impl::prepare_out(req_.out);
+    if (!req_.quality.empty())
+        qset_ = std::make_unique<QualitySet>(load_quality_set(req_.quality, req_.shared, req_.quality_gt_scale));
+    sreq_.quality = req_.quality;
+    sreq_.quality_gt_scale = req_.quality_gt_scale;
+    sreq_.shared = req_.shared;
     sreq_.platform = req_.platform;
     sreq_.sets = req_.sets;
     sreq_.frames = req_.frames;
@@ -424,6 +438,11 @@ void add_explore_command(CLI::App& app) {
     cmd->add_option("--seed", req->seed, "seed of the search: the same seed replays the same search")->capture_default_str();
     cmd->add_option("--population", req->population, "NSGA-II population, a multiple of 4 >= 8 (default: from the budget)");
     cmd->add_option("--out", req->out, "output folder (explore.csv, front.csv, front.png/.svg, sweep.jsonl, sweep.csv)")->required();
+    cmd->add_option("--quality", req->quality,
+                    "score every design's arithmetic on an evaluation set (builtin, middlebury or a folder): the objectives "
+                    "bad5, bad1, rmse, invalid_pct");
+    cmd->add_option("--quality-gt-scale", req->quality_gt_scale, "a --quality folder's ground truth value per pixel of disparity");
+    cmd->add_option("--shared", req->shared, "the shared/ folder with reference/ (--quality middlebury)");
     cmd->add_flag("--json", req->json, "print one JSON document (explore.json: the search, its files, the front) on stdout");
     cmd->callback([=] {
         req->frames_set = frames->count() > 0;

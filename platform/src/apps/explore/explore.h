@@ -44,6 +44,9 @@ struct ExploreRequest {
     int population = 0;                 // 0 = from the budget (a multiple of 4, >= 8)
     std::string out;
     bool json = false;                  // stdout holds one JSON document (explore.json's content)
+    std::string quality;                // --quality SET: quality.* columns (objectives bad5, bad1, rmse, invalid_pct)
+    double quality_gt_scale = 1;
+    std::string shared;
 };
 
 // Runs the search; throws svp::Error with a one-line message on bad input.

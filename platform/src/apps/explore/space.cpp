@@ -163,9 +163,6 @@ std::vector<Objective> parse_objectives(const std::string& list) {
         for (const Objective& o : objs)
             if (o.name == n) throw Error("--objectives '" + list + "': '" + n + "' is given twice");
         const std::string column = k->column;
-        if (column.rfind("quality.", 0) == 0 && !sweep_impl::known_value_column(column))
-            throw Error("--objectives: " + n + " needs the " + column +
-                        " column, which sweep records hold only with --quality SET; this build's records have no quality columns");
         objs.push_back({n, column, k->maximise, k->unit});
         if (c == std::string::npos) break;
         start = c + 1;

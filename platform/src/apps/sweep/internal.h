@@ -24,6 +24,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 #include <nlohmann/json.hpp>
+#include "apps/quality.h"
 #include "apps/sweep/sweep.h"
 #include "elab/platform_config.h"
 #include "elab/resources.h"
@@ -161,6 +162,9 @@ void run_slurm(const SweepRequest& req);
 fs::path prepare_out(const std::string& out);
 void parse_shard(const std::string& s, size_t& k, size_t& n);
 void warm_builtin_inputs(const std::vector<Point>& points, const std::vector<size_t>& todo);
+// --quality: the scores of the distinct arithmetics among points[todo], by arithmetic_key (DIR/quality.jsonl as a cache)
+std::map<std::string, json> score_points(const QualitySet& set, const std::vector<Point>& points, const std::vector<size_t>& todo,
+                                         const fs::path& out, int jobs, const Signals& sig);
 void run_in_pool(const SweepRequest& req, const std::vector<Axis>& axes, const std::vector<const Point*>& todo, int jobs,
                  const Signals& sig, const std::function<void(const Point&, const json& row, const json& result)>& done,
                  const std::function<void(const Point&, json& result)>& amend = {});
