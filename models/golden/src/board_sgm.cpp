@@ -68,11 +68,15 @@ void board_block(const cv::Mat& left, const cv::Mat& right, const SgmConfig& cfg
     const bool le = cfg.census_compare == SgmConfig::CensusCompare::Le;
     const bool total = cfg.shift_scope == SgmConfig::ShiftScope::Total;
     const BlockRows rows = block_rows(cfg, k);
+    // sgm.cost_bits: L saturates at lmax (SPEC: 255); sgm.paths: the neighbours summed.
+    const int lmax = cfg.cost_max();
+    const bool path_l = cfg.paths & SgmConfig::PathL, path_tl = cfg.paths & SgmConfig::PathTL;
+    const bool path_t = cfg.paths & SgmConfig::PathT, path_tr = cfg.paths & SgmConfig::PathTR;
 
     // L(q, .) of the row above and of the current row, one vector per column;
-    // entries outside [d0, d1] stay 255 (never computed, like SPEC 4's pads).
-    std::vector<int> prev(size_t(w) * nd, 255), cur(size_t(w) * nd, 255);
-    std::vector<int> prev_min(w, 255), cur_min(w, 255);
+    // entries outside [d0, d1] stay lmax (never computed, like SPEC 4's pads).
+    std::vector<int> prev(size_t(w) * nd, lmax), cur(size_t(w) * nd, lmax);
+    std::vector<int> prev_min(w, lmax), cur_min(w, lmax);
     std::vector<Code> lcode(w), rcode(w);
     // A window entirely outside the image (a right centre never streamed in this row) reads
     // all 0: its census code is all ones with <=, all zeros with <.
@@ -117,18 +121,18 @@ void board_block(const cv::Mat& left, const cv::Mat& right, const SgmConfig& cfg
                     sum[d] += t - mq;
                 }
             };
-            if (c > 0) add(&cur[size_t(c - 1) * nd], cur_min[c - 1]);  // left
+            if (path_l && c > 0) add(&cur[size_t(c - 1) * nd], cur_min[c - 1]);  // left
             if (has_above) {
-                if (c > 0) add(&prev[size_t(c - 1) * nd], prev_min[c - 1]);  // top-left
-                add(&prev[size_t(c) * nd], prev_min[c]);                      // top
-                if (c + 1 < w) add(&prev[size_t(c + 1) * nd], prev_min[c + 1]);  // top-right
+                if (path_tl && c > 0) add(&prev[size_t(c - 1) * nd], prev_min[c - 1]);  // top-left
+                if (path_t) add(&prev[size_t(c) * nd], prev_min[c]);                      // top
+                if (path_tr && c + 1 < w) add(&prev[size_t(c + 1) * nd], prev_min[c + 1]);  // top-right
             }
             int* lp = &cur[size_t(c) * nd];
             int best = d0, m = 256;
             for (int d = d0; d <= d1; ++d) {
                 // sgm.shift_scope: smooth = SPEC 4, total = (C + S) >> 2
                 const int v = total ? (cost[d] + sum[d]) >> 2 : cost[d] + (sum[d] >> 2);
-                lp[d] = std::min(v, 255);
+                lp[d] = std::min(v, lmax);
                 if (lp[d] < m) {  // SPEC 5: the smallest d wins a tie
                     m = lp[d];
                     best = d;

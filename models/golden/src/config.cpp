@@ -42,8 +42,44 @@ const ParamTable<SgmConfig>& SgmConfig::params() {
         param::integer("sgm.filter_size", &T::filter_size, 3, 15,
                        "the driver's FILTER_SIZE: sections of (H - 2*(F/2))/N rows (sgm.sections=driver)"),
         param::flag("sgm.drop_last_rows", &T::drop_last_rows, "rows y >= H - 2r are never written (0), as on the board"),
+        param::integer("sgm.cost_bits", &T::cost_bits, 5, 8,
+                       "bits of the stored cost vector (cost_row): L and the pads saturate at 2^bits-1 (SPEC: 8)"),
+        param::canonical<T, unsigned>("sgm.paths", &T::paths, parse_paths, paths_text,
+                                      "causal paths aggregated: l, tl, t, tr joined by + (SPEC 4: all four; S>>2 kept)"),
     }};
     return t;
+}
+
+namespace {
+// SPEC 4's causal neighbours in its order: (x-1,y), (x-1,y-1), (x,y-1), (x+1,y-1).
+constexpr const char* kPathNames[4] = {"l", "tl", "t", "tr"};
+}  // namespace
+
+unsigned parse_paths(const std::string& text) {
+    const std::string what = "sgm.paths = '" + text + "'";
+    if (text.empty()) throw Error(what + ": no path (give one or more of l, tl, t, tr joined by +)");
+    unsigned set = 0;
+    size_t begin = 0;
+    while (true) {
+        const size_t end = text.find('+', begin);
+        const std::string name = text.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+        int i = 0;
+        while (i < 4 && name != kPathNames[i]) ++i;
+        if (name.empty()) throw Error(what + ": an empty path name (l, tl, t, tr joined by +)");
+        if (i == 4) throw Error(what + ": '" + name + "' is not a path (l, tl, t, tr)");
+        if (set & (1u << i)) throw Error(what + ": path '" + name + "' is given twice");
+        set |= 1u << i;
+        if (end == std::string::npos) break;
+        begin = end + 1;
+    }
+    return set;
+}
+
+std::string paths_text(unsigned paths) {
+    std::string out;
+    for (int i = 0; i < 4; ++i)
+        if (paths & (1u << i)) out += (out.empty() ? "" : "+") + std::string(kPathNames[i]);
+    return out;
 }
 
 int parse_int(const std::string& text, const std::string& what) {
@@ -107,6 +143,9 @@ void SgmConfig::validate() const {
     if (board_path() && section_overlap != 0)
         throw Error("sgm.section_overlap cannot be combined with the board options (sgm.edges, sgm.shift_scope, "
                     "sgm.d_first, sgm.d_skip_top, sgm.sections, sgm.drop_last_rows)");
+    check_range("sgm.cost_bits", cost_bits, 5, 8);
+    if ((paths & kAllPaths) == 0 || (paths & ~kAllPaths) != 0)
+        throw Error("sgm.paths: the set of paths must be a non-empty subset of l, tl, t, tr");
     if (disparities > width)
         throw Error("sgm.disparities = " + std::to_string(disparities) +
                     " is larger than the image width " + std::to_string(width));
@@ -136,6 +175,7 @@ bool SgmConfig::set(const std::string& key, const std::string& value) {
         else throw Error(key + ": '" + value + "' is not true or false");
         return true;
     }
+    if (key == "sgm.paths") { paths = parse_paths(value); return true; }
     int* field = nullptr;
     if (key == "sgm.disparities") field = &disparities;
     else if (key == "sgm.window") field = &window;
@@ -147,6 +187,7 @@ bool SgmConfig::set(const std::string& key, const std::string& value) {
     else if (key == "sgm.d_first") field = &d_first;
     else if (key == "sgm.d_skip_top") field = &d_skip_top;
     else if (key == "sgm.filter_size") field = &filter_size;
+    else if (key == "sgm.cost_bits") field = &cost_bits;
     else return false;
     *field = parse_int(value, key);
     return true;

@@ -74,6 +74,13 @@ std::string check_value(const KeySpec& k, const std::string& value, const std::s
             if (value == "false" || value == "0" || value == "no" || value == "off") return "false";
             throw Error(what + " = " + value + " must be true or false");
         case KeySpec::Text:
+            if (k.normalise) {
+                try {
+                    return k.normalise(value);
+                } catch (const Error& e) {
+                    throw Error(origin + ": " + e.what());
+                }
+            }
             if (!k.choices.empty()) {
                 std::string all;
                 for (const auto& c : k.choices) {

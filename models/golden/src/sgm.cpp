@@ -48,6 +48,8 @@ kernel::AggregationParams params_of(const SgmConfig& cfg) {
     p.disparities = cfg.disparities;
     p.p1 = cfg.p1;
     p.p2 = cfg.p2;
+    p.cost_bits = cfg.cost_bits;
+    p.paths = cfg.paths;
     return p;
 }
 

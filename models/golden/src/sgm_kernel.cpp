@@ -273,7 +273,11 @@ void QuarterSumLanes(const uint8_t* a, const uint8_t* b, const uint8_t* c, const
 // One section's rows with vectors of tag DT. NC = the number of chunks of kN disparities when it is
 // known at compile time (the chunk vectors then live in registers), 0 for
 // the general case (nc from the arguments, vectors in stack arrays).
-template <class DT, int NC>
+// kSpec: the SPEC arithmetic (sgm.cost_bits = 8, all four paths), compiled
+// without the two knobs' extra operations; otherwise (README "Arithmetic
+// knobs") L is clamped at Lmax = 2^cost_bits - 1 and the T of an unselected
+// path is masked to 0 before the sum.
+template <class DT, int NC, bool kSpec>
 void AggregateRowsT(const CensusPlanes& left, const CensusPlanes& right, const AggregationParams& p, int nc_run,
                     int row_begin, int row_end, uint8_t* out, uint8_t* tbuf) {
     using V8 = hn::Vec<DT>;
@@ -295,6 +299,11 @@ void AggregateRowsT(const CensusPlanes& left, const CensusPlanes& right, const A
     const V8 zero = hn::Zero(d), k255 = hn::Set(d, 255), one = hn::Set(d, 1);
     const V8 vp1 = hn::Set(d, uint8_t(p.p1)), vp2 = hn::Set(d, uint8_t(p.p2));
     const V8 vcmax = hn::Set(d, uint8_t(left.window * left.window - 1));
+    // sgm.cost_bits: Lmax; sgm.paths: all-ones (selected) or zero masks of the
+    // left, top-left, top and top-right T (SPEC 4's order, bits 0..3).
+    const V8 vlmax = hn::Set(d, uint8_t((1u << p.cost_bits) - 1));
+    const V8 mask_l = (p.paths & 1) ? k255 : zero, mask_tl = (p.paths & 2) ? k255 : zero;
+    const V8 mask_t = (p.paths & 4) ? k255 : zero, mask_tr = (p.paths & 8) ? k255 : zero;
     // Lanes d >= D get cost 255, so L = 255 there: never below the min of
     // the real lanes, never the first argmin, and as the d+1 term of lane
     // D-1 it never wins (255 + P1 saturates to 255 >= L(D-1)).
@@ -341,13 +350,25 @@ void AggregateRowsT(const CensusPlanes& left, const CensusPlanes& right, const A
 
             // SPEC 4: L = min(C + (S >> 2), 255), S = T_left + T_top-left + T_top + T_top-right.
             // C + (S >> 2) <= 80 + 255: SaturatedAdd is that min exactly.
+            // Knobs: S sums the selected paths' T only (the others masked to 0,
+            // the >> 2 unchanged), and L = min(min(C + (S >> 2), 255), Lmax) =
+            // min(C + (S >> 2), Lmax) since Lmax <= 255. Lanes d >= D then hold
+            // Lmax: still never below a real lane, nor the first argmin.
             const uint8_t* ta = told + size_t(x + 1) * stride;
             V8 lv[kArr];
             V8 m = k255;
             for (int c = 0; c < nc; ++c) {
-                const V8 tq = QuarterSum(tl[c], hn::Load(d, ta - stride + c * kN), hn::Load(d, ta + c * kN),
-                                         hn::Load(d, ta + stride + c * kN), one);
-                lv[c] = hn::SaturatedAdd(cost[c], tq);
+                V8 tq;
+                if constexpr (kSpec) {
+                    tq = QuarterSum(tl[c], hn::Load(d, ta - stride + c * kN), hn::Load(d, ta + c * kN),
+                                    hn::Load(d, ta + stride + c * kN), one);
+                    lv[c] = hn::SaturatedAdd(cost[c], tq);
+                } else {
+                    tq = QuarterSum(hn::And(tl[c], mask_l), hn::And(hn::Load(d, ta - stride + c * kN), mask_tl),
+                                    hn::And(hn::Load(d, ta + c * kN), mask_t),
+                                    hn::And(hn::Load(d, ta + stride + c * kN), mask_tr), one);
+                    lv[c] = hn::Min(hn::SaturatedAdd(cost[c], tq), vlmax);
+                }
                 m = hn::Min(m, lv[c]);
             }
             const V8 mv = MinOfLanesU8(d, m);  // M(p) in every lane
@@ -366,6 +387,8 @@ void AggregateRowsT(const CensusPlanes& left, const CensusPlanes& right, const A
             // the pixel right of p and the three below it. Saturating adds are
             // exact here: a sum clipped to 255 is still >= L(d) <= 255, so it
             // loses the min to L(d) as the true sum would. T is in [0, P2].
+            // (With Lmax < 255 the same holds: L(d) <= Lmax <= 255, so T is
+            // SPEC 4's T of the stored, saturated vector, in [0, min(P2, Lmax)].)
             const V8 mp2 = hn::SaturatedAdd(mv, vp2);
             uint8_t* tn = tnew + size_t(x + 1) * stride;
             for (int c = 0; c < nc; ++c) {
@@ -381,18 +404,27 @@ void AggregateRowsT(const CensusPlanes& left, const CensusPlanes& right, const A
     }
 }
 
-template <class DT>
-void AggregateRowsWidth(const CensusPlanes* left, const CensusPlanes* right, const AggregationParams* p,
-                        int row_begin, int row_end, uint8_t* out, uint8_t* tbuf) {
+template <class DT, bool kSpec>
+void AggregateRowsChunks(const CensusPlanes* left, const CensusPlanes* right, const AggregationParams* p,
+                         int row_begin, int row_end, uint8_t* out, uint8_t* tbuf) {
     constexpr size_t N = hn::MaxLanes(DT());
     const int nc = int((size_t(p->disparities) + N - 1) / N);
     switch (nc) {
-        case 1: return AggregateRowsT<DT, 1>(*left, *right, *p, nc, row_begin, row_end, out, tbuf);
-        case 2: return AggregateRowsT<DT, 2>(*left, *right, *p, nc, row_begin, row_end, out, tbuf);
-        case 3: return AggregateRowsT<DT, 3>(*left, *right, *p, nc, row_begin, row_end, out, tbuf);
-        case 4: return AggregateRowsT<DT, 4>(*left, *right, *p, nc, row_begin, row_end, out, tbuf);
-        default: return AggregateRowsT<DT, 0>(*left, *right, *p, nc, row_begin, row_end, out, tbuf);
+        case 1: return AggregateRowsT<DT, 1, kSpec>(*left, *right, *p, nc, row_begin, row_end, out, tbuf);
+        case 2: return AggregateRowsT<DT, 2, kSpec>(*left, *right, *p, nc, row_begin, row_end, out, tbuf);
+        case 3: return AggregateRowsT<DT, 3, kSpec>(*left, *right, *p, nc, row_begin, row_end, out, tbuf);
+        case 4: return AggregateRowsT<DT, 4, kSpec>(*left, *right, *p, nc, row_begin, row_end, out, tbuf);
+        default: return AggregateRowsT<DT, 0, kSpec>(*left, *right, *p, nc, row_begin, row_end, out, tbuf);
     }
+}
+
+// The SPEC arithmetic in its own instantiations (its speed unchanged), the
+// knobs (sgm.cost_bits < 8, fewer paths) in others.
+template <class DT>
+void AggregateRowsWidth(const CensusPlanes* left, const CensusPlanes* right, const AggregationParams* p,
+                        int row_begin, int row_end, uint8_t* out, uint8_t* tbuf) {
+    if (p->spec()) return AggregateRowsChunks<DT, true>(left, right, p, row_begin, row_end, out, tbuf);
+    AggregateRowsChunks<DT, false>(left, right, p, row_begin, row_end, out, tbuf);
 }
 
 void AggregateRows(const CensusPlanes* left, const CensusPlanes* right, const AggregationParams* p, int row_begin,

@@ -31,6 +31,8 @@ struct Options {
     int filter_size = 9;
     bool drop_last_rows = false;
     int out_col_shift = 0;
+    int cost_bits = 8;          // sgm.cost_bits: L <= 2^cost_bits - 1 where the README says 255
+    unsigned paths = 0xF;       // sgm.paths: bit n = the n-th neighbour (left, top-left, top, top-right) is summed
 };
 
 using Image = std::vector<int>;  // row-major, width*height
@@ -116,8 +118,9 @@ std::vector<int> block(const Options& o, const Image& left, const Image& right, 
     const int w = o.width, nd = o.disparities, r = o.window / 2;
     const int lo = o.d_first, hi = nd - 1 - o.d_skip_top;
     const int rows = b.centre_end - b.centre_begin;
-    // L for every pixel of the block; disparities outside [lo, hi] are 255
-    std::vector<int> L(size_t(rows) * w * nd, 255);
+    const int cap = (1 << o.cost_bits) - 1;  // 255 at the SPEC's 8 bits
+    // L for every pixel of the block; disparities outside [lo, hi] are 255 (the cap)
+    std::vector<int> L(size_t(rows) * w * nd, cap);
     auto at = [&](int c, int y, int d) -> int& { return L[(size_t(y - b.centre_begin) * w + c) * nd + d]; };
     std::vector<int> out(size_t(std::max(0, b.write_end - b.write_begin)) * w, 0);
     for (int y = b.centre_begin; y < b.centre_end; ++y)
@@ -125,8 +128,9 @@ std::vector<int> block(const Options& o, const Image& left, const Image& right, 
             std::vector<int> S(nd, 0);
             const int qc[4] = {c - 1, c - 1, c, c + 1}, qy[4] = {y, y - 1, y - 1, y - 1};
             for (int n = 0; n < 4; ++n) {
+                if (!((o.paths >> n) & 1)) continue;  // not a selected path
                 if (qc[n] < 0 || qc[n] >= w || qy[n] < b.centre_begin) continue;  // T = 0
-                int M = 255;
+                int M = cap;
                 for (int d = lo; d <= hi; ++d) M = std::min(M, at(qc[n], qy[n], d));
                 for (int d = lo; d <= hi; ++d) {
                     int t = at(qc[n], qy[n], d);
@@ -139,7 +143,7 @@ std::vector<int> block(const Options& o, const Image& left, const Image& right, 
             int best = lo, bestL = 1 << 30;
             for (int d = lo; d <= hi; ++d) {
                 const int C = cost(o, left, right, b, c, y, d);
-                const int v = std::min(o.total ? (C + S[d]) / 4 : C + S[d] / 4, 255);  // all terms >= 0
+                const int v = std::min(o.total ? (C + S[d]) / 4 : C + S[d] / 4, cap);  // all terms >= 0
                 at(c, y, d) = v;
                 if (v < bestL) {
                     bestL = v;
@@ -215,6 +219,8 @@ svp::SgmConfig to_config(const bref::Options& o) {
     c.filter_size = o.filter_size;
     c.drop_last_rows = o.drop_last_rows;
     c.out_col_shift = o.out_col_shift;
+    c.cost_bits = o.cost_bits;
+    c.paths = o.paths;
     return c;
 }
 
@@ -223,7 +229,8 @@ std::string describe(const bref::Options& o) {
     s << o.width << "x" << o.height << " D=" << o.disparities << " w=" << o.window << " P1=" << o.p1 << " P2=" << o.p2
       << " N=" << o.blocks << (o.le ? " le" : "") << (o.stream ? " stream" : "") << (o.total ? " total" : "")
       << " d=[" << o.d_first << ", D-1-" << o.d_skip_top << "]" << (o.driver ? " driver F=" + std::to_string(o.filter_size) : "")
-      << (o.drop_last_rows ? " drop" : "") << " shift=" << o.out_col_shift;
+      << (o.drop_last_rows ? " drop" : "") << " shift=" << o.out_col_shift << " bits=" << o.cost_bits
+      << " paths=" << svp::paths_text(o.paths);
     return s.str();
 }
 
@@ -269,6 +276,44 @@ TEST(BoardReference, RandomCasesBitExact) {
         ASSERT_TRUE(cfg.board_path() || (!o.stream && !o.total && !o.d_first && !o.d_skip_top && !o.driver && !o.drop_last_rows));
         const cv::Mat got = svp::disparity(to_mat(l, o.width, o.height), to_mat(r, o.width, o.height), cfg, unsigned(i % 3));
         EXPECT_EQ(differing(got, bref::frame(o, l, r), o.width, o.height), 0);
+    }
+}
+
+// The arithmetic knobs (sgm.cost_bits, sgm.paths) in the board implementation,
+// with and without the board options, against the plain reference.
+TEST(BoardReference, ArithmeticKnobsBitExact) {
+    std::mt19937 rng(2626);
+    for (int i = 0; i < 30; ++i) {
+        bref::Options o;
+        o.width = uniform(rng, 16, 56);
+        o.height = uniform(rng, 10, 40);
+        o.window = 3 + 2 * uniform(rng, 0, 3);
+        o.disparities = uniform(rng, 5, std::min(o.width, 40));
+        o.p1 = uniform(rng, 0, 24);
+        o.p2 = uniform(rng, o.p1, 200);
+        o.cost_bits = 5 + i % 4;
+        o.paths = 1 + unsigned(i % 15);
+        const bool board = i % 3 != 0;  // a third with the SPEC arithmetic otherwise (then the SPEC kernel runs)
+        o.le = board && (rng() & 1);
+        o.stream = board && i % 2 == 0;
+        o.total = board && i % 5 < 3;
+        o.d_first = board ? uniform(rng, 0, 2) : 0;
+        o.d_skip_top = board ? uniform(rng, 0, 2) : 0;
+        o.driver = board && i % 4 == 1;
+        o.filter_size = 3 + 2 * uniform(rng, 0, 3);
+        o.blocks = uniform(rng, 1, 4);
+        if (o.driver && o.height - 2 * (o.filter_size / 2) < o.blocks) o.filter_size = 3;
+        o.drop_last_rows = board && i % 7 == 2;
+        SCOPED_TRACE("case " + std::to_string(i) + ": " + describe(o));
+        bref::Image l, r;
+        make_pair(rng, o.width, o.height, uniform(rng, 0, o.disparities - 1), l, r);
+        const svp::SgmConfig cfg = to_config(o);
+        ASSERT_NO_THROW(cfg.validate());
+        const cv::Mat lm = to_mat(l, o.width, o.height), rm = to_mat(r, o.width, o.height);
+        const std::vector<int> want = bref::frame(o, l, r);
+        EXPECT_EQ(differing(svp::disparity(lm, rm, cfg, unsigned(i % 3)), want, o.width, o.height), 0);
+        // the board implementation itself, also where disparity() runs the SPEC kernel
+        EXPECT_EQ(differing(svp::board_disparity(lm, rm, cfg, 1), want, o.width, o.height), 0);
     }
 }
 

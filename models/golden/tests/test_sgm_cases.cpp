@@ -10,6 +10,7 @@
 
 #include "svp/golden/census.h"
 #include "svp/golden/config.h"
+#include "svp/golden/error.h"
 #include "svp/golden/sgm.h"
 #include "kernel_targets.h"
 
@@ -235,4 +236,86 @@ TEST(SgmSections, Rows) {
     EXPECT_EQ(svp::section_input_rows(10, 3, 0, 3).end, 6);
     EXPECT_EQ(svp::section_input_rows(10, 3, 2, 3).begin, 3);
     EXPECT_EQ(svp::section_input_rows(10, 3, 2, 3).end, 10);
+}
+
+// sgm.cost_bits by hand, one path (sgm.paths = l). Census codes set directly:
+// W = 10, H = 9, w = 9 (r = 4, CMAX = 80), D = 2, N = 1, P1 = P2 = 255 (so
+// T_q = L(q) - M(q)). The only census-valid pixels are (4,4) and (5,4);
+// every code is 0 except cR(5,4), which has its c0 low bits set. So
+// C(4,4) = [0, 80] (d = 1 needs x - 1 >= r) and C(5,4) = [c0, 0]; the other
+// pixels are flat (all CMAX, T = 0) and the rows do not interact.
+// With Lmax = 2^B - 1:
+//   L(4,4) = [0, min(80, Lmax)]: B = 8, 7: [0, 80]; B = 6: [0, 63]; B = 5: [0, 31].
+//   T of (4,4) for (5,4) = that vector (M = 0), S(1) >> 2 = 20, 20, 15, 7.
+//   L(5,4) = [c0, S(1) >> 2]: disparity 1 when S(1) >> 2 < c0, else 0 (tie: d = 0).
+// Forgetting the clamp (L(4,4) = [0, 80] at B = 5 or 6) gives 20 instead of 7 or
+// 15, so the B = 5/6 rows below fail.
+TEST_P(SgmCases, HandWorkedCostBitsOnePath) {
+    const int W = 10, H = 9;
+    struct Case { int bits, c0, expected; };
+    for (Case k : {Case{8, 10, 0}, Case{8, 20, 0}, Case{8, 21, 1}, Case{7, 20, 0}, Case{7, 21, 1},
+                   Case{6, 15, 0}, Case{6, 16, 1}, Case{5, 7, 0}, Case{5, 8, 1}, Case{5, 10, 1}}) {
+        SCOPED_TRACE("cost_bits " + std::to_string(k.bits) + ", c0 = " + std::to_string(k.c0));
+        auto make = [&](bool right) {
+            svp::CensusImage c;
+            c.width = W;
+            c.height = H;
+            c.window = 9;
+            c.code.assign(size_t(W) * H, svp::CensusCode{});
+            if (right) c.code[size_t(4) * W + 5].lo = (uint64_t(1) << k.c0) - 1;
+            return c;
+        };
+        svp::SgmConfig cfg = config(W, H, 2, 9, 1, 255, 255);
+        cfg.cost_bits = k.bits;
+        cfg.paths = svp::SgmConfig::PathL;
+        ASSERT_NO_THROW(cfg.validate());
+        std::vector<uint8_t> out(size_t(W) * H, 0xEE);
+        svp::sgm_section(make(false), make(true), cfg, svp::RowRange{0, H}, out.data());
+        for (int y = 0; y < H; ++y)
+            for (int x = 0; x < W; ++x)
+                EXPECT_EQ(out[size_t(y) * W + x], (x == 5 && y == 4) ? k.expected : 0) << "(" << x << ", " << y << ")";
+        // Without the left path (only top paths, whose neighbours are flat) S = 0:
+        // L(5,4) = [c0, 0] -> 1 at every width.
+        cfg.paths = svp::SgmConfig::PathTL | svp::SgmConfig::PathT | svp::SgmConfig::PathTR;
+        svp::sgm_section(make(false), make(true), cfg, svp::RowRange{0, H}, out.data());
+        EXPECT_EQ(out[size_t(4) * W + 5], 1);
+    }
+}
+
+// The knobs' keys: syntax, canonical spelling, refusals (one line, naming the key).
+TEST(SgmKnobKeys, ParseAndRefuse) {
+    EXPECT_EQ(svp::parse_paths("l+tl+t+tr"), svp::SgmConfig::kAllPaths);
+    EXPECT_EQ(svp::parse_paths("tr+t+l+tl"), svp::SgmConfig::kAllPaths);
+    EXPECT_EQ(svp::paths_text(svp::parse_paths("t+l")), "l+t");
+    EXPECT_EQ(svp::paths_text(svp::parse_paths("tr")), "tr");
+    EXPECT_EQ(svp::paths_text(svp::SgmConfig{}.paths), "l+tl+t+tr");
+    for (const char* bad : {"", "+", "l+", "+l", "l++t", "x", "L", "l+l", "t,l", "all", "l t"}) {
+        try {
+            svp::parse_paths(bad);
+            ADD_FAILURE() << "'" << bad << "' accepted";
+        } catch (const svp::Error& e) {
+            EXPECT_EQ(std::string(e.what()).rfind("sgm.paths = '", 0), 0u) << e.what();
+        }
+    }
+    svp::SgmConfig c;
+    EXPECT_TRUE(c.set("sgm.cost_bits", "6"));
+    EXPECT_TRUE(c.set("sgm.paths", "t+l"));
+    EXPECT_EQ(c.cost_bits, 6);
+    EXPECT_EQ(c.cost_max(), 63);
+    EXPECT_EQ(c.paths, unsigned(svp::SgmConfig::PathL | svp::SgmConfig::PathT));
+    EXPECT_NO_THROW(c.validate());
+    EXPECT_FALSE(c.board_path());  // the knobs run in the SPEC kernel
+    for (int bits : {4, 9, 0, -1}) {
+        svp::SgmConfig b;
+        b.cost_bits = bits;
+        try {
+            b.validate();
+            ADD_FAILURE() << bits << " accepted";
+        } catch (const svp::Error& e) {
+            EXPECT_EQ(std::string(e.what()), "sgm.cost_bits = " + std::to_string(bits) + " is out of range [5, 8]");
+        }
+    }
+    svp::SgmConfig none;
+    none.paths = 0;
+    EXPECT_THROW(none.validate(), svp::Error);
 }

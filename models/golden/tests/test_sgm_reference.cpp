@@ -14,6 +14,7 @@
 
 #include "svp/golden/census.h"
 #include "svp/golden/config.h"
+#include "svp/golden/scene.h"
 #include "svp/golden/sgm.h"
 #include "kernel_targets.h"
 
@@ -84,6 +85,9 @@ struct Params {
     bool census_le = false;   // census bit I(q) <= I(p)
     int out_col_shift = 0;    // disparity of column x written at column x + shift, 0 where no source
     int section_overlap = 0;  // each block aggregates this many rows above its section first
+    // The arithmetic knobs (config.h, README "Arithmetic knobs"), read as written there:
+    int cost_bits = 8;        // L <= 2^cost_bits - 1 everywhere SPEC 4 says 255
+    bool path[4] = {true, true, true, true};  // the neighbours of SPEC 4, in its order, that S sums
 };
 
 // SPEC 6: output rows of block k.
@@ -92,10 +96,12 @@ inline int section_first_row(int height, int blocks, int k) {
 }
 
 // SPEC 4-6. Returns the disparity image, row-major.
-// `saturated`, when given, counts the entries that hit the 255 cap.
+// `saturated`, when given, counts the entries that hit the cap (255, or
+// 2^cost_bits - 1 with that knob).
 inline std::vector<int> sgm(const Image& left_img, const Image& right_img, const Params& p,
                             long* saturated = nullptr) {
     const int W = left_img.width, H = left_img.height, D = p.disparities;
+    const int cap = (1 << p.cost_bits) - 1;  // 255 in SPEC 4
     const Census left = census(left_img, p.window, p.census_le);
     const Census right = census(right_img, p.window, p.census_le);
     std::vector<int> disparity(size_t(W) * H, 0);
@@ -117,9 +123,10 @@ inline std::vector<int> sgm(const Image& left_img, const Image& right_img, const
                 const int qx_list[4] = {x - 1, x - 1, x, x + 1};
                 const int qy_list[4] = {y, y - 1, y - 1, y - 1};
                 for (int n = 0; n < 4; ++n) {
+                    if (!p.path[n]) continue;  // not a selected path: no term in S
                     const int qx = qx_list[n], qy = qy_list[n];
                     const bool inside = qx >= 0 && qx < W && qy >= first && qy < last;
-                    std::vector<int> Lq(D, 255);  // outside: as if all 255
+                    std::vector<int> Lq(D, cap);  // outside: as if all 255 (the cap)
                     if (inside)
                         for (int d = 0; d < D; ++d) Lq[d] = L_at(qx, qy, d);
                     int M = Lq[0];
@@ -135,8 +142,8 @@ inline std::vector<int> sgm(const Image& left_img, const Image& right_img, const
                 int best_d = 0, best_L = 1 << 30;
                 for (int d = 0; d < D; ++d) {
                     int value = cost(left, right, x, y, d) + (S[d] >> 2);
-                    if (value > 255) {
-                        value = 255;
+                    if (value > cap) {
+                        value = cap;
                         if (saturated) *saturated += 1;
                     }
                     L_at(x, y, d) = value;
@@ -230,13 +237,27 @@ svp::SgmConfig to_config(const ref::Params& p, int w, int h) {
     c.p1 = p.p1;
     c.p2 = p.p2;
     c.blocks = p.blocks;
+    c.cost_bits = p.cost_bits;
+    c.paths = 0;
+    for (int n = 0; n < 4; ++n)
+        if (p.path[n]) c.paths |= 1u << n;
     return c;
+}
+
+std::string path_names(const ref::Params& p) {
+    const char* names[4] = {"l", "tl", "t", "tr"};
+    std::string s;
+    for (int n = 0; n < 4; ++n)
+        if (p.path[n]) s += (s.empty() ? "" : "+") + std::string(names[n]);
+    return s;
 }
 
 std::string describe(const ref::Params& p, int w, int h, const std::string& kind) {
     std::ostringstream s;
     s << w << "x" << h << " " << kind << " D=" << p.disparities << " w=" << p.window << " P1=" << p.p1
       << " P2=" << p.p2 << " N=" << p.blocks;
+    if (p.cost_bits != 8) s << " bits=" << p.cost_bits;
+    if (path_names(p) != "l+tl+t+tr") s << " paths=" << path_names(p);
     return s.str();
 }
 
@@ -604,4 +625,99 @@ TEST_P(SgmReference, QuarterSumExact) {
                           << ", want " << want;
     }
     EXPECT_EQ(bad, 0);
+}
+
+// The arithmetic knobs (sgm.cost_bits, sgm.paths) against the plain reference
+// with the knobs read as config.h / the README define them: every non-empty
+// set of paths, every width 5..8, on random small images of every kind.
+TEST_P(SgmReference, ArithmeticKnobsBitExact) {
+    std::mt19937 rng(1313);
+    long saturated_total = 0, low_bits_cases = 0;
+    for (int i = 0; i < 45; ++i) {
+        const int w = ref::uniform(rng, 20, 70), h = ref::uniform(rng, 6, 40);
+        ref::Params p;
+        p.window = 3 + 2 * ref::uniform(rng, 0, 3);
+        p.disparities = ref::uniform(rng, 1, std::min(w, i % 3 == 0 ? 80 : 40));
+        p.p1 = ref::uniform(rng, 0, 30);
+        p.p2 = ref::uniform(rng, p.p1, i % 4 == 0 ? 255 : 100);
+        p.blocks = ref::uniform(rng, 1, std::min(5, h));
+        p.cost_bits = 5 + i % 4;
+        const unsigned set = 1 + unsigned(i % 15);  // every non-empty subset, three times
+        for (int n = 0; n < 4; ++n) p.path[n] = (set >> n) & 1;
+        ref::Image left, right;
+        if (i % 3 == 0) {
+            left = ref::noise(rng, w, h);
+            right = ref::noise(rng, w, h);
+        } else {
+            left = ref::smooth(ref::noise(rng, w, h), 1 + i % 2);
+            right = ref::shifted(rng, left, ref::uniform(rng, 0, std::min(p.disparities - 1, 12)),
+                                 ref::uniform(rng, 0, std::min(p.disparities - 1, 12)), ref::uniform(rng, 0, w), i % 3);
+        }
+        SCOPED_TRACE("case " + std::to_string(i) + ": " + describe(p, w, h, "knobs"));
+        const svp::SgmConfig cfg = to_config(p, w, h);
+        ASSERT_NO_THROW(cfg.validate());
+        long saturated = 0;
+        const std::vector<int> want = ref::sgm(left, right, p, &saturated);
+        saturated_total += saturated;
+        low_bits_cases += p.cost_bits < 8 && saturated > 0;
+        EXPECT_EQ(compare(svp::sgm_disparity(to_mat(left), to_mat(right), cfg, unsigned(i % 3)), want, w, h), 0);
+        // one SGM block alone gives its rows too
+        if (i % 7 == 0) {
+            const int k = p.blocks - 1;
+            const svp::RowRange rows = svp::section_rows(h, p.blocks, k);
+            std::vector<uint8_t> buf(size_t(rows.size()) * w, 0xAB);
+            svp::sgm_block(to_mat(left), to_mat(right), cfg, k, buf.data());
+            long bad = 0;
+            for (int y = rows.begin; y < rows.end; ++y)
+                for (int x = 0; x < w; ++x) bad += buf[size_t(y - rows.begin) * w + x] != want[size_t(y) * w + x];
+            EXPECT_EQ(bad, 0) << "block " << k;
+        }
+    }
+    // the narrow caps are really reached (a kernel that forgot to clamp fails)
+    std::printf("%ld of 34 cases below 8 bits reach their cap, %ld entries in all\n", low_bits_cases, saturated_total);
+    EXPECT_GE(low_bits_cases, 12);
+    EXPECT_GT(saturated_total, 10000);
+    // and the knobs change the output on these inputs: each alone
+    std::mt19937 rng2(8);
+    const int w = 60, h = 30;
+    const ref::Image left = ref::smooth(ref::noise(rng2, w, h), 1), right = ref::shifted(rng2, left, 4, 9, 30, 2);
+    ref::Params base;
+    base.disparities = 24;
+    base.blocks = 2;
+    const std::vector<int> plain = ref::sgm(left, right, base);
+    ref::Params bits = base, paths = base;
+    bits.cost_bits = 5;
+    paths.path[0] = false;
+    EXPECT_NE(ref::sgm(left, right, bits), plain);
+    EXPECT_NE(ref::sgm(left, right, paths), plain);
+}
+
+// The knobs on the built-in scene at 640x480 (SPEC defaults otherwise), every
+// target forced in turn for each configuration; the reference takes ~2 s each.
+TEST(SgmReferenceEveryTarget, ArithmeticKnobsBuiltinScene) {
+    const svp::Scene scene = svp::make_scene(svp::builtin_scene_options(640, 480, 92));
+    ref::Image left(640, 480), right(640, 480);
+    for (int y = 0; y < 480; ++y)
+        for (int x = 0; x < 640; ++x) {
+            left.at(x, y) = scene.left.at<uint8_t>(y, x);
+            right.at(x, y) = scene.right.at<uint8_t>(y, x);
+        }
+    struct Knobs {
+        int bits;
+        unsigned paths;
+    };
+    for (Knobs k : {Knobs{6, 0xF}, Knobs{5, 0x5}, Knobs{8, 0x1}, Knobs{7, 0xE}}) {
+        ref::Params p;  // SPEC defaults
+        p.cost_bits = k.bits;
+        for (int n = 0; n < 4; ++n) p.path[n] = (k.paths >> n) & 1;
+        const std::vector<int> want = ref::sgm(left, right, p);
+        for (int64_t target : svp::test::runnable_kernel_targets()) {
+            hwy::SetSupportedTargetsForTest(target);
+            ASSERT_EQ(svp::kernel::dispatched_target(), target);
+            SCOPED_TRACE(describe(p, 640, 480, "built-in scene") + std::string(", target ") +
+                         svp::kernel::target_name(target));
+            EXPECT_EQ(compare(svp::sgm_disparity(scene.left, scene.right, to_config(p, 640, 480)), want, 640, 480), 0);
+        }
+        hwy::SetSupportedTargetsForTest(0);
+    }
 }

@@ -74,6 +74,32 @@ struct SgmConfig {
     // Rows y >= H - 2r are never written (0), as on the board. Key sgm.drop_last_rows.
     bool drop_last_rows = false;
 
+    // --- Arithmetic knobs that trade quality for resources (README "Arithmetic
+    // knobs"). The defaults are the SPEC; both the SPEC kernel and the board
+    // implementation honour them.
+
+    // Width B of the stored cost vector (cost_row, the single storage, and
+    // min_row): every place SPEC 4 clamps L or pads with 255 uses
+    // Lmax = 2^B - 1 instead: L(p,d) = min(C(p,d) + (S(d) >> 2), Lmax), a
+    // neighbour outside the section acts as all Lmax (T = 0), unsearched and
+    // pad disparities hold Lmax. T_q, S and the +P1/+P2 terms are computed
+    // wide as in SPEC 4 (their result is <= L(q,d) <= Lmax anyway), C is not
+    // clamped on its own (only through L). Key sgm.cost_bits, 5..8.
+    int cost_bits = 8;
+    int cost_max() const { return (1 << cost_bits) - 1; }
+
+    // The causal paths aggregated: a set of SPEC 4's neighbours q of p = (x, y),
+    // bit i for the i-th of them in SPEC order: l = (x-1, y), tl = (x-1, y-1),
+    // t = (x, y-1), tr = (x+1, y-1). S(d) sums T_q(d) over the selected q only;
+    // the >> 2 of SPEC 4 stays (no renormalisation). Key sgm.paths: the names
+    // joined by '+' (any order, each once, at least one), printed in SPEC order.
+    enum Path : unsigned { PathL = 1, PathTL = 2, PathT = 4, PathTR = 8 };
+    static constexpr unsigned kAllPaths = PathL | PathTL | PathT | PathTR;
+    unsigned paths = kAllPaths;
+    // Any of tl, t, tr: the row above is read (cost_row and min_row exist).
+    bool uses_row_above() const { return (paths & (PathTL | PathT | PathTR)) != 0; }
+    int path_count() const { return __builtin_popcount(paths & kAllPaths); }
+
     // True when any board-faithful option above differs from the SPEC.
     bool board_path() const {
         return edges != Edges::Spec || shift_scope != ShiftScope::Smooth || d_first != 0 || d_skip_top != 0 ||
@@ -93,6 +119,12 @@ struct SgmConfig {
     // each default is the field's initializer (config.cpp).
     static const ParamTable<SgmConfig>& params();
 };
+
+// sgm.paths: "l+t" (any order) -> the bit set; throws svp::Error naming the
+// problem (empty, an unknown name, a name twice). paths_text is the canonical
+// spelling: the names in SPEC order (l, tl, t, tr) joined by '+'.
+unsigned parse_paths(const std::string& text);
+std::string paths_text(unsigned paths);
 
 // Parses a whole decimal integer or throws svp::Error naming `what`.
 int parse_int(const std::string& text, const std::string& what);

@@ -28,6 +28,10 @@ struct KeySpec {
     double min = 0, max = 0;           // Int / Real
     std::vector<std::string> choices;  // Text: allowed values; Int: allowed values (empty = the range)
     std::string help;
+    // Text values that have more than one spelling (a set written in any
+    // order): returns the canonical text, or throws svp::Error with a message
+    // that starts with the key. check_value stores what it returns.
+    std::function<std::string(const std::string&)> normalise;
 };
 
 // Checks `value` against the spec; returns it normalised (flags true/false).
@@ -74,34 +78,45 @@ double to_number(const std::string& text);  // decimal, 0x hex, exponent (checke
 
 template <typename S, typename T>
 ParamField<S> integer(const char* key, T S::*m, double min, double max, const char* help, std::vector<std::string> choices = {}) {
-    return {{key, KeySpec::Int, std::to_string(int64_t(S{}.*m)), min, max, std::move(choices), help},
+    return {{key, KeySpec::Int, std::to_string(int64_t(S{}.*m)), min, max, std::move(choices), help, {}},
             [m](S& s, const std::string& t) { s.*m = T(to_number(t)); }};
 }
 // An address or a stride: an integer shown in hex.
 template <typename S, typename T>
 ParamField<S> address(const char* key, T S::*m, double min, double max, const char* help) {
-    return {{key, KeySpec::Int, hex(uint64_t(S{}.*m)), min, max, {}, help},
+    return {{key, KeySpec::Int, hex(uint64_t(S{}.*m)), min, max, {}, help, {}},
             [m](S& s, const std::string& t) { s.*m = T(to_number(t)); }};
 }
 template <typename S>
 ParamField<S> real(const char* key, double S::*m, double min, double max, const char* help) {
-    return {{key, KeySpec::Real, fmt(S{}.*m), min, max, {}, help}, [m](S& s, const std::string& t) { s.*m = to_number(t); }};
+    return {{key, KeySpec::Real, fmt(S{}.*m), min, max, {}, help, {}}, [m](S& s, const std::string& t) { s.*m = to_number(t); }};
 }
 template <typename S>
 ParamField<S> flag(const char* key, bool S::*m, const char* help) {
-    return {{key, KeySpec::Flag, S{}.*m ? "true" : "false", 0, 0, {}, help}, [m](S& s, const std::string& t) { s.*m = t == "true"; }};
+    return {{key, KeySpec::Flag, S{}.*m ? "true" : "false", 0, 0, {}, help, {}}, [m](S& s, const std::string& t) { s.*m = t == "true"; }};
 }
 template <typename S>
 ParamField<S> text(const char* key, std::string S::*m, std::vector<std::string> choices, const char* help) {
-    return {{key, KeySpec::Text, S{}.*m, 0, 0, std::move(choices), help}, [m](S& s, const std::string& t) { s.*m = t; }};
+    return {{key, KeySpec::Text, S{}.*m, 0, 0, std::move(choices), help, {}}, [m](S& s, const std::string& t) { s.*m = t; }};
 }
 // A named choice kept as an enum or a bool: `names` lists the values in the
 // order of their meaning, `to`/`from` convert.
 template <typename S, typename T>
 ParamField<S> choice(const char* key, T S::*m, std::vector<std::string> names, std::function<T(const std::string&)> to,
                      std::function<std::string(T)> from, const char* help) {
-    return {{key, KeySpec::Text, from(S{}.*m), 0, 0, std::move(names), help},
+    return {{key, KeySpec::Text, from(S{}.*m), 0, 0, std::move(names), help, {}},
             [m, to](S& s, const std::string& t) { s.*m = to(t); }};
+}
+
+// A value kept in another form than its text (a bit set): `to` parses the
+// text (throwing svp::Error that names the key), `from` prints the canonical
+// text, which is what the registry stores and reports show.
+template <typename S, typename T>
+ParamField<S> canonical(const char* key, T S::*m, std::function<T(const std::string&)> to,
+                        std::function<std::string(T)> from, const char* help) {
+    KeySpec k{key, KeySpec::Text, from(S{}.*m), 0, 0, {}, help, {}};
+    k.normalise = [to, from](const std::string& t) { return from(to(t)); };
+    return {k, [m, to](S& s, const std::string& t) { s.*m = to(t); }};
 }
 
 // A field reached through an accessor (nested structs, arrays): `get(s)`
@@ -111,7 +126,7 @@ ParamField<S> via(const char* key, Get get, double min, double max, const char* 
                   bool hex_default = false) {
     S d{};
     using T = std::decay_t<decltype(get(d))>;
-    KeySpec k{key, KeySpec::Int, "", min, max, std::move(choices), help};
+    KeySpec k{key, KeySpec::Int, "", min, max, std::move(choices), help, {}};
     if constexpr (std::is_same_v<T, bool>) {
         k.kind = KeySpec::Flag;
         k.fallback = get(d) ? "true" : "false";

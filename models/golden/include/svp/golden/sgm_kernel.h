@@ -64,6 +64,12 @@ void census_planes(const uint8_t* image, size_t stride, int width, int height, i
 struct AggregationParams {
     int disparities = 92;  // D, 1..256
     int p1 = 8, p2 = 96;   // 0 <= P1 <= P2 <= 255
+    // sgm.cost_bits (config.h): L saturates at 2^cost_bits - 1, 5..8.
+    int cost_bits = 8;
+    // sgm.paths: bit 0 left, 1 top-left, 2 top, 3 top-right (SPEC 4's order); not 0.
+    unsigned paths = 0xF;
+    // The SPEC arithmetic (8 bits, four paths): the kernel's fastest form.
+    bool spec() const { return cost_bits == 8 && paths == 0xF; }
 };
 
 // SPEC 3-5 on rows [row_begin, row_end) of the image the planes came from
