@@ -3,6 +3,10 @@ add_test(NAME cli_smoke COMMAND $<TARGET_FILE:stereo-vp> --help)
 # bad input: non-zero exit, one line on stderr naming the problem, nothing written
 add_test(NAME cli_bad_input
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh $<TARGET_FILE:stereo-vp>)
+# sgm.cost_bits / sgm.paths: match = run, canonical spelling, sweep axes, refusals
+add_test(NAME cli_arith_knobs
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/arith_knobs.sh $<TARGET_FILE:stereo-vp>)
+set_tests_properties(cli_arith_knobs PROPERTIES TIMEOUT 300)
 add_subdirectory(vp)
 add_subdirectory(bench)
 add_subdirectory(regress)

@@ -11,6 +11,7 @@
 // (search range + pipeline depth)). The read round trip is not a constant
 // here: it is what the interconnect and DDR models return, so it grows with
 // DDR latency and contention.
+#include <string>
 #include <vector>
 #include "svp/golden/config.h"
 #include "svp/golden/params.h"
@@ -38,17 +39,37 @@ struct SgmTiming {
 };
 
 // Memories of the HLS design for a configuration (SPEC 11 mapping rules).
+//
+// sgm.cost_bits = B sets the width of every stored L entry and of the stored
+// minima: cost_row is W words of D x B bits, min_row W words of B bits,
+// cost_left D x B bits (SPEC 8-bit: D x 8).
+//
+// sgm.paths: the paper sizes the row array as "(Image Width)*(Disparity
+// Range)*(No of Path Groups)" and groups all its paths into ONE group (the
+// single storage: one L per pixel, whatever paths feed it), and notes that
+// "costs along the left path are not stored for the row above the pixel". So
+// with any of the top paths (tl, t, tr) the design still needs the whole row
+// above, one D x B word per column (as many top paths as are selected read
+// the same word: fewer top paths save no storage, only transition units, see
+// resource_scales); with the left path alone (a 1-D scanline aggregation) no
+// row above is read and cost_row and min_row disappear; cost_left (the left
+// neighbour's vector, which the paper also uses to stage the write-back into
+// cost_row) stays in every case.
 inline std::vector<OnChipMemory> sgm_memories(const SgmConfig& c) {
     const uint32_t code_bits = uint32_t(c.window * c.window - 1);
-    return {
-        {"cost_row", uint64_t(c.width), uint32_t(c.disparities) * 8, 1,
-         "L(q,.) of the row above, one D x 8-bit vector per column (single storage)"},
-        {"min_row", uint64_t(c.width), 8, 1, "min_d L(q,d) per column of the row above"},
-        {"line_buf_left", uint64_t(c.width), uint32_t(c.window - 1) * 8, 1, "w-1 image rows for the left census window"},
-        {"line_buf_right", uint64_t(c.width), uint32_t(c.window - 1) * 8, 1, "w-1 image rows for the right census window"},
-        {"census_right_ring", uint64_t(c.disparities), code_bits, 1, "right census codes x-d, d < D"},
-        {"cost_left", uint64_t(c.disparities), 8, 1, "L of the left neighbour (registers)"},
-    };
+    const uint32_t b = uint32_t(c.cost_bits);
+    std::vector<OnChipMemory> m;
+    if (c.uses_row_above()) {
+        m.push_back({"cost_row", uint64_t(c.width), uint32_t(c.disparities) * b, 1,
+                     "L(q,.) of the row above, one D x " + std::to_string(b) +
+                         "-bit vector per column (single storage)"});
+        m.push_back({"min_row", uint64_t(c.width), b, 1, "min_d L(q,d) per column of the row above"});
+    }
+    m.push_back({"line_buf_left", uint64_t(c.width), uint32_t(c.window - 1) * 8, 1, "w-1 image rows for the left census window"});
+    m.push_back({"line_buf_right", uint64_t(c.width), uint32_t(c.window - 1) * 8, 1, "w-1 image rows for the right census window"});
+    m.push_back({"census_right_ring", uint64_t(c.disparities), code_bits, 1, "right census codes x-d, d < D"});
+    m.push_back({"cost_left", uint64_t(c.disparities), b, 1, "L of the left neighbour (registers)"});
+    return m;
 }
 
 }  // namespace svp

@@ -11,7 +11,9 @@
 #   census_comparators  2 (left, right) x (w*w - 1)        8-bit compares
 #   census_bits         w*w - 1                             census code width
 #   window_bits         2 x w*w x 8                         census window registers
-#   cost_vector_bits    D x 8                               one cost_row word
+#   cost_vector_bits    D x B                               one cost_row word (B = sgm.cost_bits, SPEC 8)
+#   path_transition_bits  paths x B                         one transition unit per selected path (sgm.paths, SPEC 4)
+#   cost_bits           B                                   width of L, the sum/clamp/argmin datapath
 #   disp_bits           ceil(log2 D)                        d-loop counter / argmin index
 #   addr_bits           ceil(log2 image.width)              column/row/pointer counters
 #   masters             AXI masters into this SmartConnect (default design: remaps + blocks + VGA)
@@ -39,9 +41,13 @@ resources:
     - {term: hamming_popcount, per: census_bits, lut: 2, ff: 2, dsp: 0, basis: estimate,
        source: "XOR + pipelined popcount tree: ~1 LUT6 per bit for XOR/first adder level, ~1 for the tree; 2 pipeline FF per bit"}
     - {term: cost_vector, per: cost_vector_bits, lut: 2, ff: 1.5, dsp: 0, basis: estimate,
-       source: "D x 8-bit cost_row word: byte-select muxes for L(d-1), L(d), L(d+1) and the write-back merge (~2 LUT/bit); read/write word registers"}
-    - {term: aggregation_datapath, per: one, lut: 600, ff: 500, dsp: 0, basis: estimate,
-       source: "4 paths x (3 adds + 3-level min of 8-bit) + sum, clamp, running argmin: fixed per block since the d-loop reuses it"}
+       source: "D x B-bit cost_row word: entry-select muxes for L(d-1), L(d), L(d+1) and the write-back merge (~2 LUT/bit); read/write word registers"}
+    # The aggregation datapath (600 LUT / 500 FF at the default, 4 paths x 8 bits) split by what it scales
+    # with: one transition unit per selected path, the rest once. The d-loop reuses it (fixed per block in D).
+    - {term: path_transitions, per: path_transition_bits, lut: 12, ff: 10, dsp: 0, basis: estimate,
+       source: "per path: L(d+-1)+P1, M+P2 adds, 3-level min, - M(q), B bits wide (~12 LUT/bit incl. CARRY4; 10 pipeline FF/bit); default 4 x 8 bits: 384 LUT, 320 FF"}
+    - {term: sum_clamp_argmin, per: cost_bits, lut: 27, ff: 22.5, dsp: 0, basis: estimate,
+       source: "sum of the paths' T, >> 2, + C, clamp at 2^B-1, running min/argmin over d, B bits wide; default 8 bits: 216 LUT, 180 FF"}
     - {term: address_counters, per: addr_bits, lut: 12, ff: 12, dsp: 0, basis: estimate,
        source: "x, y and pointer-offset counters (~12 counters/adders bit-sliced over log2(width))"}
     - {term: disparity_counter, per: disp_bits, lut: 6, ff: 8, dsp: 0, basis: estimate,

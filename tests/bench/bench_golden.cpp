@@ -6,6 +6,7 @@
 // the size, with a note on stderr. SPEC defaults unless the name says
 // otherwise: D = 92, 7x7, P1 = 8, P2 = 96, 5 sections.
 //   BM_GoldenFrame/threads        sgm_disparity, 640x480, on 1 and 2 threads
+//   BM_GoldenFrameKnobs/knobs     the same, 1 thread, sgm.cost_bits=6 (0) and also sgm.paths=l+t (1)
 //   BM_GoldenFrameTwoThreadsCpu   the same two-thread split, reporting the busier thread's CPU time
 //   BM_GoldenCensus               census of both images (byte planes), 1 thread
 //   BM_GoldenAggregation/D        the 5 sections' aggregation from those planes, 1 thread, D = 92, 64, 128, 256
@@ -112,6 +113,19 @@ void BM_GoldenFrame(benchmark::State& state) {
     state.counters["frames_per_s"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_GoldenFrame)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The arithmetic knobs (README "Arithmetic knobs") run in the kernel's other
+// instantiations (clamp at 2^B-1, path masks): one thread, 640x480, D = 92.
+// Arg: 0 = sgm.cost_bits=6 (four paths), 1 = cost_bits=6 and paths l+t.
+void BM_GoldenFrameKnobs(benchmark::State& state) {
+    const Pair& im = images(640, 480);
+    svp::SgmConfig cfg = config(640, 480, 92);
+    cfg.cost_bits = 6;
+    if (state.range(0) == 1) cfg.paths = svp::SgmConfig::PathL | svp::SgmConfig::PathT;
+    for (auto _ : state) benchmark::DoNotOptimize(svp::sgm_disparity(im.first, im.second, cfg, 1));
+    state.counters["frames_per_s"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_GoldenFrameKnobs)->ArgName("knobs")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // sgm_disparity's two-thread split (each thread takes the next section
 // until none is left), with each thread's CPU time: the busier thread's is

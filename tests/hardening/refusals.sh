@@ -107,6 +107,17 @@ refuse set-hp0-bits-48 "ps7.s_axi_hp0.data_bits" 10 -- "$SVP" run --set ps7.s_ax
 refuse set-disparities-1 "sgm.disparities" 10 -- "$SVP" run --set sgm.disparities=1 --out "$T/o"
 refuse set-huge-image "does not fit" 5 -- "$SVP" run --set image.width=4096 --set image.height=4096 --out "$T/o"
 refuse set-nan "sgm.p1" 10 -- "$SVP" run --set sgm.p1=nan --out "$T/o"
+# the arithmetic knobs (issue 13): out of range, malformed sets, over capacity, in a platform file
+refuse set-cost-bits-4 "sgm.cost_bits = 4 is out of range [5, 8]" 10 -- "$SVP" run --set sgm.cost_bits=4 --out "$T/o"
+refuse set-cost-bits-9 "sgm.cost_bits = 9 is out of range [5, 8]" 10 -- "$SVP" run --set sgm.cost_bits=9 --out "$T/o"
+refuse match-cost-bits-4 "sgm.cost_bits = 4 is out of range [5, 8]" 10 -- "$SVP" match --left "$L" --right "$L" --set sgm.cost_bits=4 --out "$T/o.png"
+refuse set-paths-unknown "'left' is not a path" 10 -- "$SVP" run --set sgm.paths=left+t --out "$T/o"
+refuse set-paths-empty "sgm.paths = ''" 10 -- "$SVP" run --set sgm.paths= --out "$T/o"
+refuse set-paths-twice "given twice" 10 -- "$SVP" run --set sgm.paths=l+t+l --out "$T/o"
+refuse match-paths-sep "an empty path name" 10 -- "$SVP" match --left "$L" --right "$L" --set sgm.paths=l++t --out "$T/o.png"
+refuse set-cost-bits-6-blocks-7 "does not fit" 10 -- "$SVP" run --set sgm.cost_bits=6 --set sgm.blocks=7 --out "$T/o"
+printf 'sgm:\n  paths: t+tx\n' >in/paths.yml
+refuse yaml-paths-bad "sgm.paths" 10 -- "$SVP" run --platform in/paths.yml --out "$T/o"
 
 # ------------------------------------------------------------------ topology (issue 8)
 refuse topo-no-interconnect "no interconnect 'nope'" 10 -- "$SVP" run --set sgm.master=nope --out "$T/o"

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <map>
 #include <string>
 #include <vector>
 #include "elab/power.h"
@@ -113,6 +115,124 @@ TEST(Resources, LutOverCapacityIsReported) {
     EXPECT_EQ(r.lut > r.device.lut, r.reason.find("LUT") != std::string::npos) << r.reason;
     EXPECT_EQ(r.ff > r.device.ff, r.reason.find("FF") != std::string::npos) << r.reason;
     EXPECT_EQ(r.bram36 > r.device.bram36, r.reason.find("BRAM") != std::string::npos) << r.reason;
+}
+
+namespace {
+const ModuleResources& sgm0(const Resources& r) {
+    for (const auto& m : r.modules)
+        if (m.name == "SGM_GreyCost_0") return m;
+    throw Error("no SGM_GreyCost_0");
+}
+const OnChipMemory* memory(const ModuleResources& m, const std::string& name) {
+    for (const auto& x : m.memories)
+        if (x.name == name) return &x;
+    return nullptr;
+}
+}  // namespace
+
+// sgm.cost_bits: the stored vectors are D x B bits wide, so one SGM block's
+// BRAM18 falls with B; its cost_row takes what SPEC 11's estimate says for
+// W = 640 words of 92 x B bits: ceil(92 B / 18) x ceil(640 / 1024) RAMB18.
+TEST(Resources, CostBitsShrinkTheSgmBlock) {
+    uint64_t prev_bram = UINT64_MAX;
+    double prev_lut = 1e18, prev_ff = 1e18;
+    for (int b = 8; b >= 5; --b) {
+        SCOPED_TRACE("sgm.cost_bits=" + std::to_string(b));
+        const Resources r = estimate({"sgm.cost_bits=" + std::to_string(b)});
+        const ModuleResources& m = sgm0(r);
+        const OnChipMemory* row = memory(m, "cost_row");
+        ASSERT_NE(row, nullptr);
+        EXPECT_EQ(row->depth, 640u);
+        EXPECT_EQ(row->width, 92u * b);
+        EXPECT_EQ(memory(m, "min_row")->width, uint32_t(b));
+        EXPECT_EQ(memory(m, "cost_left")->depth, 92u);
+        EXPECT_EQ(memory(m, "cost_left")->width, uint32_t(b));
+        EXPECT_EQ(bram18_for(*row), uint64_t((92 * b + 17) / 18));
+        EXPECT_EQ(m.bram18, bram18_total(m.memories));  // from the geometry, nothing else
+        EXPECT_LT(m.bram18, prev_bram);
+        EXPECT_LT(m.lut, prev_lut);
+        EXPECT_LT(m.ff, prev_ff);
+        std::printf("cost_bits %d: SGM block %llu BRAM18 (cost_row %llu), LUT %.0f, FF %.0f; design %.1f BRAM36\n", b,
+                    (unsigned long long)m.bram18, (unsigned long long)bram18_for(*row), m.lut, m.ff, r.bram36);
+        prev_bram = m.bram18;
+        prev_lut = m.lut;
+        prev_ff = m.ff;
+    }
+    // the default is the SPEC's design, unchanged
+    EXPECT_EQ(sgm0(estimate({"sgm.cost_bits=8"})).bram18, sgm0(estimate({})).bram18);
+}
+
+// sgm.paths: one transition unit per selected path (LUT/FF fall with every
+// path dropped); the row above (cost_row, min_row) is needed while any of
+// tl, t, tr is selected, and only then (sgm_timing.h: the paper's single
+// storage is one row for all paths).
+TEST(Resources, PathsShrinkLogicAndRowStorage) {
+    const ModuleResources all = sgm0(estimate({}));
+    const uint64_t row_bram = bram18_for(*memory(all, "cost_row")) + bram18_for(*memory(all, "min_row"));
+    const char* names[4] = {"l", "tl", "t", "tr"};
+    std::map<unsigned, ModuleResources> by_set;
+    for (unsigned set = 1; set <= 15; ++set) {
+        std::string v;
+        for (int n = 0; n < 4; ++n)
+            if (set & (1u << n)) v += (v.empty() ? "" : "+") + std::string(names[n]);
+        SCOPED_TRACE("sgm.paths=" + v);
+        const ModuleResources m = sgm0(estimate({"sgm.paths=" + v}));
+        const bool top = set & 0xE;
+        EXPECT_EQ(memory(m, "cost_row") != nullptr, top);
+        EXPECT_EQ(m.bram18, top ? all.bram18 : all.bram18 - row_bram);
+        EXPECT_EQ(m.bram18, bram18_total(m.memories));
+        if (set != 15) {
+            EXPECT_LT(m.lut, all.lut);
+        }
+        by_set[set] = m;
+    }
+    EXPECT_EQ(by_set[15].lut, all.lut);
+    // a subset costs less logic than any of its supersets
+    for (unsigned a = 1; a <= 15; ++a)
+        for (unsigned b = 1; b <= 15; ++b)
+            if (a != b && (a & b) == a) {
+                EXPECT_LT(by_set[a].lut, by_set[b].lut) << a << " in " << b;
+            }
+    EXPECT_LT(by_set[1].bram18, all.bram18);  // left alone: no row above at all
+    std::printf("paths l: %llu BRAM18, l+t: %llu, all four: %llu; LUT %.0f / %.0f / %.0f\n",
+                (unsigned long long)by_set[1].bram18, (unsigned long long)by_set[5].bram18,
+                (unsigned long long)all.bram18, by_set[1].lut, by_set[5].lut, all.lut);
+}
+
+// The architect's question: how many SGM blocks fit the Zedboard with 6-bit
+// costs? Every point's verdict is the model's: feasible exactly when each
+// resource is within the device's capacity; the README's answer (6 fit, 7 do
+// not) is then checked, and `run` refuses the first block count that does not
+// fit, as it refuses any over-capacity design.
+TEST(Resources, SixBitCostsOnTheZedboard) {
+    int fit = 0;
+    for (int n = 5; n <= 8; ++n) {
+        const Resources r = estimate({"sgm.cost_bits=6", "sgm.blocks=" + std::to_string(n)});
+        const bool within = r.bram36 <= r.device.bram36 && r.lut <= r.device.lut && r.ff <= r.device.ff &&
+                            r.dsp <= r.device.dsp;
+        EXPECT_EQ(r.feasible, within) << n << " blocks: " << r.reason;
+        if (r.feasible) fit = n;
+        std::printf("6-bit costs, %d blocks: BRAM %.1f of %.0f BRAM36, LUT %.0f of %.0f: %s\n", n, r.bram36,
+                    r.device.bram36, r.lut, r.device.lut, r.feasible ? "fits" : r.reason.c_str());
+    }
+    // more blocks never fit where fewer do not: the largest that fits, then none
+    for (int n = fit + 1; n <= 8; ++n)
+        EXPECT_FALSE(estimate({"sgm.cost_bits=6", "sgm.blocks=" + std::to_string(n)}).feasible) << n;
+    EXPECT_EQ(fit, 6) << "the README's answer (6 blocks fit, 7 do not) no longer holds";
+    // at 8 bits (the SPEC) the sixth block does not fit: 6 bits buy one block
+    EXPECT_FALSE(estimate({"sgm.blocks=6"}).feasible);
+    RunRequest req;
+    req.sets = {"sgm.cost_bits=6", "sgm.blocks=" + std::to_string(fit + 1)};
+    req.frames = 1;
+    req.quiet = true;
+    try {
+        run_platform(req);
+        FAIL() << "an infeasible design ran";
+    } catch (const Error& e) {
+        const std::string msg = e.what();
+        EXPECT_NE(msg.find("does not fit"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("BRAM"), std::string::npos) << msg;
+    }
 }
 
 TEST(Power, DefaultRunMatchesPaper) {

@@ -146,6 +146,17 @@ TEST(BitExact, BuiltinSceneBoardArithmeticSpecSections) {
     expect_bit_exact_builtin(sets);
 }
 
+// The arithmetic knobs (README "Arithmetic knobs"): the simulated SGM blocks
+// compute what the golden model does with the same keys, alone, together and
+// with the board's arithmetic (the plain board implementation then honours them).
+TEST(BitExact, BuiltinSceneCostBits6) { expect_bit_exact_builtin({"sgm.cost_bits=6"}); }
+TEST(BitExact, BuiltinSceneCostBits5TwoPaths) { expect_bit_exact_builtin({"sgm.cost_bits=5", "sgm.paths=t+l"}); }
+TEST(BitExact, BuiltinSceneBoardProfileWithKnobs) {
+    std::vector<std::string> sets = svp::profile_sets("board");
+    sets.insert(sets.end(), {"sgm.cost_bits=7", "sgm.paths=tl+t+tr"});
+    expect_bit_exact_builtin(sets);
+}
+
 TEST(BitExact, MiddleburyTeddyRectified) {
     const std::string dir = std::string(SVP_SHARED_DIR) + "/reference/middlebury/Teddy";
     if (!fs::exists(dir + "/im2.png")) GTEST_SKIP() << "no " << dir << " (shared reference data absent)";

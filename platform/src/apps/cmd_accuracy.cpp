@@ -182,6 +182,10 @@ void add_accuracy_command(CLI::App& app) {
     auto out = std::make_shared<std::string>();
     auto json_out = std::make_shared<bool>(false);
     auto bs = std::make_shared<int>(5);
+    auto sets = std::make_shared<std::vector<std::string>>();
+    cmd->add_option("--set", *sets,
+                    "KEY=VALUE, an sgm.* key applied to both golden models (SPEC defaults and --profile board), "
+                    "e.g. sgm.cost_bits=6 (repeatable)");
     cmd->add_option("--shared", *shared, "the shared/ folder with reference/ (default " SVP_SHARED_DIR ")");
     cmd->add_option("--out", *out, "also write the Markdown to this file");
     cmd->add_option("--sgbm-block", *bs, "StereoSGBM blockSize (odd, 1..11; default 5)");
@@ -190,8 +194,11 @@ void add_accuracy_command(CLI::App& app) {
         if (*bs < 1 || *bs % 2 == 0 || *bs > 11) throw Error("--sgbm-block must be odd, 1..11");
         const fs::path mb = refdata::reference_dir(*shared, "middlebury");
         const fs::path dumps_dir = refdata::reference_dir(*shared, "fpga/outputs");
-        SgmConfig spec;  // SPEC defaults: 640x480, D=92, 7x7, P1=8, P2=96, 5 sections
-        const SgmConfig board = sgm_config_from_sets(profile_sets("board"), spec.width, spec.height);
+        // SPEC defaults: 640x480, D=92, 7x7, P1=8, P2=96, 5 sections; --set on top of both models
+        const SgmConfig spec = sgm_config_from_sets(*sets, 640, 480);
+        std::vector<std::string> board_sets = profile_sets("board");
+        board_sets.insert(board_sets.end(), sets->begin(), sets->end());
+        const SgmConfig board = sgm_config_from_sets(board_sets, spec.width, spec.height);
         const cv::Size size(spec.width, spec.height);
         const int band_d = spec.disparities;
 
@@ -245,6 +252,7 @@ void add_accuracy_command(CLI::App& app) {
         json j;
         j["paper"] = json::array();
         for (const PaperRow& p : kPaper) j["paper"].push_back({{"scene", p.scene}, {"rmse", p.rmse}, {"bad5_pct", p.bad5}});
+        j["sets"] = *sets;  // --set, on both models
         j["best"] = {{"protocol", best.p.to_json()}, {"name", best.p.name()}, {"model", kAlgoName[best_algo]},
                      {"distance_pct", best.dist[best_algo]}};
         j["readme_protocol"] = readme.to_json();
@@ -302,7 +310,13 @@ void add_accuracy_command(CLI::App& app) {
         }
         md << "\n\n"
            << "Models: golden SPEC = SPEC defaults (D=92, 7x7, P1=8, P2=96, 5 sections); --profile board = "
-              "platform/profiles/board.yml. Board's dumps: reference/fpga/outputs (Teddy: teddy_7sr_7ws, from the "
+              "platform/profiles/board.yml"
+           << (sets->empty() ? std::string() : [&] {
+                  std::string t = "; both with --set";
+                  for (const std::string& kv : *sets) t += " " + kv;
+                  return t;
+              }())
+           << ". Board's dumps: reference/fpga/outputs (Teddy: teddy_7sr_7ws, from the "
               "fpga/inputs ppm; Books: books_7sr; Dolls: Dolls; Art: art, an earlier D=64 build; Cones: cones, D=64). "
               "SGBM: OpenCV " CV_VERSION " MODE_SGBM, numDisparities 96, blockSize "
            << *bs << ", P1 " << 8 * *bs * *bs << ", P2 " << 32 * *bs * *bs

@@ -163,6 +163,13 @@ std::string summary_table(const json& r) {
                   r["resources"]["device"].get<std::string>().c_str(), r["config"]["sgm.blocks"].get<std::string>().c_str(),
                   r["config"]["sgm.disparities"].get<std::string>().c_str(), r["config"]["pl.clock_mhz"].get<std::string>().c_str());
     s += b;
+    // the arithmetic knobs, when they are not the SPEC's
+    const json& c = r["config"];
+    const std::string bits = c.value("sgm.cost_bits", "8"), paths = c.value("sgm.paths", "l+tl+t+tr");
+    if (bits != "8" || paths != "l+tl+t+tr") {
+        s.pop_back();
+        s += ", " + bits + "-bit costs, paths " + paths + "\n";
+    }
     std::snprintf(b, sizeof b, "  fps            %8.2f   (frame period %.2f ms, %d frames)\n", num(r["fps"]),
                   num(r["frame_period_ms"]), int(r["frames"].get<int>()));
     s += b;

@@ -49,8 +49,14 @@ std::map<std::string, double> resource_scales(const Platform& p, const std::stri
         s["census_comparators"] = 2 * (w * w - 1);
         s["census_bits"] = w * w - 1;
         s["window_bits"] = 2 * w * w * 8;
-        s["cost_vector_bits"] = d * 8;
+        const double b = p.sgm.cost_bits;
+        s["cost_vector_bits"] = d * b;
         s["disp_bits"] = clog2(d);
+        // The d-loop (II=1) computes one d per cycle: per selected path one
+        // transition unit (SPEC 4: L(q,d), L(q,d+-1)+P1, M(q)+P2, 3 mins, - M(q)),
+        // B bits wide; the sum, clamp and running argmin once, B bits wide.
+        s["path_transition_bits"] = double(p.sgm.path_count()) * b;
+        s["cost_bits"] = b;
     }
     s["masters"] = masters;
     s["slaves"] = slaves;

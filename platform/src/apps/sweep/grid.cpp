@@ -24,13 +24,17 @@ std::vector<Axis> parse_grid(const std::vector<std::string>& grid) {
             throw Error("--grid '" + g + "': expected KEY=V1,V2,...");
         Axis a;
         a.key = g.substr(0, eq);
-        if (!find_key(a.key)) throw Error("--grid '" + g + "': unknown key '" + a.key + "'");
+        const KeySpec* spec = find_key(a.key);
+        if (!spec) throw Error("--grid '" + g + "': unknown key '" + a.key + "'");
         for (const Axis& b : axes)
             if (b.key == a.key) throw Error("--grid: key '" + a.key + "' is given twice");
         std::stringstream ss(g.substr(eq + 1));
         std::string v;
         while (std::getline(ss, v, ',')) {
             if (v.empty()) throw Error("--grid '" + g + "': empty value");
+            // a value with several spellings (sgm.paths: a set) in its canonical one, so the
+            // sweep's columns and records print one set one way and "t+l,l+t" is a repeat
+            if (spec->normalise) v = check_value(*spec, v, "--grid");
             if (std::find(a.values.begin(), a.values.end(), v) != a.values.end())
                 throw Error("--grid '" + g + "': value '" + v + "' is given twice");
             a.values.push_back(v);
