@@ -188,6 +188,19 @@ class TestMatch(Folder):
         kw = {k[len("sgm."):]: v for k, v in keys.items()}
         np.testing.assert_array_equal(stereo_vp.match(left, right, **kw), got)
 
+    def test_arithmetic_knobs(self):
+        # sgm.cost_bits / sgm.paths (README "Arithmetic knobs"), keywords and set= alike
+        left, right = stereo_pair(100, 140, seed=6)
+        got = self.check(left, right, ["sgm.cost_bits=5", "sgm.paths=t+l", "sgm.disparities=48"],
+                         cost_bits=5, paths="t+l", disparities=48)
+        np.testing.assert_array_equal(stereo_vp.match(left, right, set={"sgm.cost_bits": 5, "sgm.paths": "l+t",
+                                                                        "sgm.disparities": 48}), got)
+        self.assertGreater(np.count_nonzero(got != stereo_vp.match(left, right, disparities=48)), 0)
+        with self.assertRaisesRegex(ValueError, r"sgm.cost_bits = 4 is out of range \[5, 8\]"):
+            stereo_vp.match(left, right, cost_bits=4)
+        with self.assertRaisesRegex(ValueError, "'x' is not a path"):
+            stereo_vp.match(left, right, paths="l+x")
+
     def test_d256_w3_one_section(self):
         left, right = stereo_pair(40, 300, seed=4)
         self.check(left, right, ["sgm.disparities=256", "sgm.window=3", "sgm.blocks=1"],

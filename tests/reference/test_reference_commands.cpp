@@ -109,6 +109,32 @@ TEST(ReferenceCommands, AccuracySearchJson) {
     for (const auto& s : j["scenes"]) EXPECT_GT(s["model"]["pixels"].get<long>(), 100000);
 }
 
+// `accuracy --set` (the arithmetic knobs): the models change, the protocol
+// (found with the models at their defaults) does not, so the figures compare.
+TEST(ReferenceCommands, AccuracySetKeepsTheProtocol) {
+    NEED_REFERENCE();
+    const Result d = cli("accuracy --json"), k = cli("accuracy --json --set sgm.cost_bits=5 --set sgm.paths=l+t");
+    ASSERT_EQ(d.rc, 0) << d.err;
+    ASSERT_EQ(k.rc, 0) << k.err;
+    const nlohmann::json jd = nlohmann::json::parse(d.out), jk = nlohmann::json::parse(k.out);
+    EXPECT_EQ(jk["sets"], nlohmann::json::array({"sgm.cost_bits=5", "sgm.paths=l+t"}));
+    EXPECT_EQ(jk["best"]["name"], jd["best"]["name"]);
+    EXPECT_EQ(jk["search"], jd["search"]);
+    ASSERT_EQ(jk["scenes"].size(), jd["scenes"].size());
+    int changed = 0;
+    for (size_t i = 0; i < jd["scenes"].size(); ++i) {
+        const auto &a = jd["scenes"][i], &b = jk["scenes"][i];
+        EXPECT_EQ(a["sgbm"], b["sgbm"]);  // not a golden model: untouched
+        changed += a["golden_spec"]["bad5_pct"] != b["golden_spec"]["bad5_pct"];
+        changed += a["golden_board"]["bad5_pct"] != b["golden_board"]["bad5_pct"];
+    }
+    EXPECT_EQ(changed, int(2 * jd["scenes"].size()));
+    const Result bad = cli("accuracy --json --set sgm.cost_bits=4");
+    EXPECT_EQ(bad.rc, 2);
+    EXPECT_EQ(lines(bad.err), 1) << bad.err;
+    EXPECT_NE(bad.err.find("sgm.cost_bits = 4 is out of range [5, 8]"), std::string::npos) << bad.err;
+}
+
 TEST(ReferenceCommands, BadInputIsOneLineExit2) {
     NEED_REFERENCE();
     for (const std::string& args :

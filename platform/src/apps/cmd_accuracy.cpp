@@ -157,6 +157,7 @@ struct SceneRun {
     refdata::SceneData data;
     cv::Mat disp[kAlgos];  // empty: no such map (no dump of the scene)
     std::string dump_file;
+    cv::Mat default_disp[2];  // with --set: the two golden models at their defaults (for the protocol search)
 };
 
 // Mean relative distance (%) to the paper over its scenes; < 0 when a scene lacks the map.
@@ -199,6 +200,7 @@ void add_accuracy_command(CLI::App& app) {
         std::vector<std::string> board_sets = profile_sets("board");
         board_sets.insert(board_sets.end(), sets->begin(), sets->end());
         const SgmConfig board = sgm_config_from_sets(board_sets, spec.width, spec.height);
+        const SgmConfig default_board = sgm_config_from_sets(profile_sets("board"), spec.width, spec.height);
         const cv::Size size(spec.width, spec.height);
         const int band_d = spec.disparities;
 
@@ -213,6 +215,10 @@ void add_accuracy_command(CLI::App& app) {
             r.data = refdata::load_scene(mb / s.name, s, size);
             r.disp[kSpec] = disparity(r.data.left, r.data.right, spec, 2);
             r.disp[kBoard] = disparity(r.data.left, r.data.right, board, 2);
+            if (!sets->empty()) {
+                r.default_disp[kSpec] = disparity(r.data.left, r.data.right, SgmConfig{}, 2);
+                r.default_disp[kBoard] = disparity(r.data.left, r.data.right, default_board, 2);
+            }
             r.disp[kSgbm] = run_sgbm(r.data.left, r.data.right, *bs);
             for (const refdata::Dump& d : refdata::dumps()) {  // the first dump of the scene (the D=92 build)
                 if (!d.scene || std::string(d.scene) != s.name) continue;
@@ -236,10 +242,17 @@ void add_accuracy_command(CLI::App& app) {
             Protocol p;
             double dist[kAlgos];
         };
+        // The protocol is the paper's, found with the models at their defaults: with --set
+        // the search runs on the default models' maps, and the --set models are scored
+        // under the protocol it finds (so figures with and without --set compare).
+        std::vector<SceneRun> search = runs;
+        if (!sets->empty())
+            for (SceneRun& r : search)
+                for (Algo a : {kSpec, kBoard}) r.disp[a] = r.default_disp[a];
         std::vector<Tried> tried;
         for (const Protocol& p : space) {
             Tried t{p, {}};
-            for (int a = 0; a < kAlgos; ++a) t.dist[a] = distance(runs, Algo(a), p, band_d);
+            for (int a = 0; a < kAlgos; ++a) t.dist[a] = distance(search, Algo(a), p, band_d);
             tried.push_back(t);
         }
         auto model_best = [](const Tried& t) { return std::min(t.dist[kSpec], t.dist[kBoard]); };
@@ -253,6 +266,7 @@ void add_accuracy_command(CLI::App& app) {
         j["paper"] = json::array();
         for (const PaperRow& p : kPaper) j["paper"].push_back({{"scene", p.scene}, {"rmse", p.rmse}, {"bad5_pct", p.bad5}});
         j["sets"] = *sets;  // --set, on both models
+        j["protocol_from"] = sets->empty() ? "these models" : "the models without --set";
         j["best"] = {{"protocol", best.p.to_json()}, {"name", best.p.name()}, {"model", kAlgoName[best_algo]},
                      {"distance_pct", best.dist[best_algo]}};
         j["readme_protocol"] = readme.to_json();
@@ -289,6 +303,11 @@ void add_accuracy_command(CLI::App& app) {
                        {"model", {{"rmse", m.rmse}, {"bad5_pct", m.bad5}, {"bad1_pct", m.bad1}, {"pixels", m.pixels}}},
                        {"sgbm", {{"rmse", sg.rmse}, {"bad5_pct", sg.bad5}}},
                        {"readme_protocol_spec", {{"rmse", old.rmse}, {"bad5_pct", old.bad5}, {"invalid_pct", old.invalid_pct}}}};
+            // both golden models under the best protocol (the table shows the closer one)
+            for (Algo a : {kSpec, kBoard}) {
+                const Score g = score(r.disp[a], r.data, best.p, band_d);
+                sj[a == kSpec ? "golden_spec" : "golden_board"] = {{"rmse", g.rmse}, {"bad5_pct", g.bad5}, {"bad1_pct", g.bad1}};
+            }
             if (pr) sj["paper"] = {{"rmse", pr->rmse}, {"bad5_pct", pr->bad5}};
             if (!r.disp[kDump].empty()) sj["dump"] = {{"file", r.dump_file}, {"rmse", du.rmse}, {"bad5_pct", du.bad5}};
             j["scenes"].push_back(sj);
@@ -314,7 +333,7 @@ void add_accuracy_command(CLI::App& app) {
            << (sets->empty() ? std::string() : [&] {
                   std::string t = "; both with --set";
                   for (const std::string& kv : *sets) t += " " + kv;
-                  return t;
+                  return t + " (the protocol and the search below: the models without --set)";
               }())
            << ". Board's dumps: reference/fpga/outputs (Teddy: teddy_7sr_7ws, from the "
               "fpga/inputs ppm; Books: books_7sr; Dolls: Dolls; Art: art, an earlier D=64 build; Cones: cones, D=64). "
