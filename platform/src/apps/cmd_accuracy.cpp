@@ -157,6 +157,7 @@ struct SceneRun {
     refdata::SceneData data;
     cv::Mat disp[kAlgos];  // empty: no such map (no dump of the scene)
     std::string dump_file;
+    cv::Mat default_disp[2];  // with --set: the two golden models at their defaults (for the protocol search)
 };
 
 // Mean relative distance (%) to the paper over its scenes; < 0 when a scene lacks the map.
@@ -182,6 +183,10 @@ void add_accuracy_command(CLI::App& app) {
     auto out = std::make_shared<std::string>();
     auto json_out = std::make_shared<bool>(false);
     auto bs = std::make_shared<int>(5);
+    auto sets = std::make_shared<std::vector<std::string>>();
+    cmd->add_option("--set", *sets,
+                    "KEY=VALUE, an sgm.* key applied to both golden models (SPEC defaults and --profile board), "
+                    "e.g. sgm.cost_bits=6 (repeatable)");
     cmd->add_option("--shared", *shared, "the shared/ folder with reference/ (default " SVP_SHARED_DIR ")");
     cmd->add_option("--out", *out, "also write the Markdown to this file");
     cmd->add_option("--sgbm-block", *bs, "StereoSGBM blockSize (odd, 1..11; default 5)");
@@ -190,8 +195,12 @@ void add_accuracy_command(CLI::App& app) {
         if (*bs < 1 || *bs % 2 == 0 || *bs > 11) throw Error("--sgbm-block must be odd, 1..11");
         const fs::path mb = refdata::reference_dir(*shared, "middlebury");
         const fs::path dumps_dir = refdata::reference_dir(*shared, "fpga/outputs");
-        SgmConfig spec;  // SPEC defaults: 640x480, D=92, 7x7, P1=8, P2=96, 5 sections
-        const SgmConfig board = sgm_config_from_sets(profile_sets("board"), spec.width, spec.height);
+        // SPEC defaults: 640x480, D=92, 7x7, P1=8, P2=96, 5 sections; --set on top of both models
+        const SgmConfig spec = sgm_config_from_sets(*sets, 640, 480);
+        std::vector<std::string> board_sets = profile_sets("board");
+        board_sets.insert(board_sets.end(), sets->begin(), sets->end());
+        const SgmConfig board = sgm_config_from_sets(board_sets, spec.width, spec.height);
+        const SgmConfig default_board = sgm_config_from_sets(profile_sets("board"), spec.width, spec.height);
         const cv::Size size(spec.width, spec.height);
         const int band_d = spec.disparities;
 
@@ -206,6 +215,10 @@ void add_accuracy_command(CLI::App& app) {
             r.data = refdata::load_scene(mb / s.name, s, size);
             r.disp[kSpec] = disparity(r.data.left, r.data.right, spec, 2);
             r.disp[kBoard] = disparity(r.data.left, r.data.right, board, 2);
+            if (!sets->empty()) {
+                r.default_disp[kSpec] = disparity(r.data.left, r.data.right, SgmConfig{}, 2);
+                r.default_disp[kBoard] = disparity(r.data.left, r.data.right, default_board, 2);
+            }
             r.disp[kSgbm] = run_sgbm(r.data.left, r.data.right, *bs);
             for (const refdata::Dump& d : refdata::dumps()) {  // the first dump of the scene (the D=92 build)
                 if (!d.scene || std::string(d.scene) != s.name) continue;
@@ -229,10 +242,17 @@ void add_accuracy_command(CLI::App& app) {
             Protocol p;
             double dist[kAlgos];
         };
+        // The protocol is the paper's, found with the models at their defaults: with --set
+        // the search runs on the default models' maps, and the --set models are scored
+        // under the protocol it finds (so figures with and without --set compare).
+        std::vector<SceneRun> search = runs;
+        if (!sets->empty())
+            for (SceneRun& r : search)
+                for (Algo a : {kSpec, kBoard}) r.disp[a] = r.default_disp[a];
         std::vector<Tried> tried;
         for (const Protocol& p : space) {
             Tried t{p, {}};
-            for (int a = 0; a < kAlgos; ++a) t.dist[a] = distance(runs, Algo(a), p, band_d);
+            for (int a = 0; a < kAlgos; ++a) t.dist[a] = distance(search, Algo(a), p, band_d);
             tried.push_back(t);
         }
         auto model_best = [](const Tried& t) { return std::min(t.dist[kSpec], t.dist[kBoard]); };
@@ -245,6 +265,8 @@ void add_accuracy_command(CLI::App& app) {
         json j;
         j["paper"] = json::array();
         for (const PaperRow& p : kPaper) j["paper"].push_back({{"scene", p.scene}, {"rmse", p.rmse}, {"bad5_pct", p.bad5}});
+        j["sets"] = *sets;  // --set, on both models
+        j["protocol_from"] = sets->empty() ? "these models" : "the models without --set";
         j["best"] = {{"protocol", best.p.to_json()}, {"name", best.p.name()}, {"model", kAlgoName[best_algo]},
                      {"distance_pct", best.dist[best_algo]}};
         j["readme_protocol"] = readme.to_json();
@@ -281,6 +303,11 @@ void add_accuracy_command(CLI::App& app) {
                        {"model", {{"rmse", m.rmse}, {"bad5_pct", m.bad5}, {"bad1_pct", m.bad1}, {"pixels", m.pixels}}},
                        {"sgbm", {{"rmse", sg.rmse}, {"bad5_pct", sg.bad5}}},
                        {"readme_protocol_spec", {{"rmse", old.rmse}, {"bad5_pct", old.bad5}, {"invalid_pct", old.invalid_pct}}}};
+            // both golden models under the best protocol (the table shows the closer one)
+            for (Algo a : {kSpec, kBoard}) {
+                const Score g = score(r.disp[a], r.data, best.p, band_d);
+                sj[a == kSpec ? "golden_spec" : "golden_board"] = {{"rmse", g.rmse}, {"bad5_pct", g.bad5}, {"bad1_pct", g.bad1}};
+            }
             if (pr) sj["paper"] = {{"rmse", pr->rmse}, {"bad5_pct", pr->bad5}};
             if (!r.disp[kDump].empty()) sj["dump"] = {{"file", r.dump_file}, {"rmse", du.rmse}, {"bad5_pct", du.bad5}};
             j["scenes"].push_back(sj);
@@ -302,7 +329,13 @@ void add_accuracy_command(CLI::App& app) {
         }
         md << "\n\n"
            << "Models: golden SPEC = SPEC defaults (D=92, 7x7, P1=8, P2=96, 5 sections); --profile board = "
-              "platform/profiles/board.yml. Board's dumps: reference/fpga/outputs (Teddy: teddy_7sr_7ws, from the "
+              "platform/profiles/board.yml"
+           << (sets->empty() ? std::string() : [&] {
+                  std::string t = "; both with --set";
+                  for (const std::string& kv : *sets) t += " " + kv;
+                  return t + " (the protocol and the search below: the models without --set)";
+              }())
+           << ". Board's dumps: reference/fpga/outputs (Teddy: teddy_7sr_7ws, from the "
               "fpga/inputs ppm; Books: books_7sr; Dolls: Dolls; Art: art, an earlier D=64 build; Cones: cones, D=64). "
               "SGBM: OpenCV " CV_VERSION " MODE_SGBM, numDisparities 96, blockSize "
            << *bs << ", P1 " << 8 * *bs * *bs << ", P2 " << 32 * *bs * *bs
