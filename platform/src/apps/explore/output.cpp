@@ -103,6 +103,21 @@ std::vector<std::string> write_front_plots(const fs::path& dir, const std::vecto
             const std::string stem = i == 0 && j == 1 ? "front" : "front_" + objs[i].name + "_" + objs[j].name;
             std::string feas, inf, front, labels;
             std::vector<std::pair<double, double>> fr;
+            // labels that would not overlap one drawn already (greedy, in the order of the
+            // evaluations); the text box estimated from the plot's size (~800 x 560 px of
+            // graph, 8-pt labels ~6.5 px a character, 14 px a line): every front design is in front.csv anyway
+            double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+            for (const Evaluated& e : evals) {
+                const double x = sweep_impl::value(e.row, objs[i].column), y = sweep_impl::value(e.row, objs[j].column);
+                if (!std::isfinite(x) || !std::isfinite(y)) continue;
+                x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+            }
+            const double xr = x1 > x0 ? (x1 - x0) * 1.1 : 1, yr = y1 > y0 ? (y1 - y0) * 1.16 : 1;
+            struct Box {
+                double x, y, w;
+            };
+            std::vector<Box> placed;
+            size_t unlabelled = 0;
             for (const Evaluated& e : evals) {
                 const double x = sweep_impl::value(e.row, objs[i].column), y = sweep_impl::value(e.row, objs[j].column);
                 if (!std::isfinite(x) || !std::isfinite(y)) continue;
@@ -111,7 +126,16 @@ std::vector<std::string> write_front_plots(const fs::path& dir, const std::vecto
                     fr.push_back({x, y});
                     std::string l;
                     for (const Axis& a : axes) l += (l.empty() ? "" : " ") + e.row.at("point").at(a.key).get<std::string>();
-                    labels += num(x) + " " + num(y) + " " + gp_quote(l) + "\n";
+                    const double w = double(l.size()) * 6.5 / 800.0 * xr, h = 14.0 / 560.0 * yr;
+                    bool clash = false;
+                    for (const Box& b : placed)
+                        clash |= std::abs(b.x - x) < (b.w + w) / 2 && std::abs(b.y - y) < h;
+                    if (clash) {
+                        ++unlabelled;
+                    } else {
+                        placed.push_back({x, y, w});
+                        labels += num(x) + " " + num(y) + " " + gp_quote(l) + "\n";
+                    }
                 } else if (e.row.at("feasible").get<bool>()) {
                     feas += xy;
                 } else {
@@ -144,9 +168,10 @@ std::vector<std::string> write_front_plots(const fs::path& dir, const std::vecto
                     std::string(objs.size() == 2 ? "with linespoints lw 2" : "with points") +
                         " pt 4 ps 2.2 lc rgb \"#2ca02c\" title " +
                         gp_quote(objs.size() == 2 ? "Pareto front" : "non-dominated in all " + std::to_string(objs.size()) + " objectives"));
-                if (!labels.empty() && front_n <= 25) {
+                if (!labels.empty()) {
                     std::string names;
                     for (const Axis& a : axes) names += (names.empty() ? "" : " ") + a.key;
+                    if (unlabelled) names += " (" + std::to_string(unlabelled) + " not labelled where labels would overlap: front.csv lists all)";
                     s += "$L << EOD\n" + labels + "EOD\nset label 1 " + gp_quote("front labels: " + names) +
                          " at graph 0.01, graph 0.97 font \"sans,9\"\n";
                     plots += ", $L using 1:2:3 with labels offset 0,1.2 font \"sans,8\" notitle";
