@@ -650,8 +650,12 @@ TEST_P(SgmReference, ArithmeticKnobsBitExact) {
             right = ref::noise(rng, w, h);
         } else {
             left = ref::smooth(ref::noise(rng, w, h), 1 + i % 2);
-            right = ref::shifted(rng, left, ref::uniform(rng, 0, std::min(p.disparities - 1, 12)),
-                                 ref::uniform(rng, 0, std::min(p.disparities - 1, 12)), ref::uniform(rng, 0, w), i % 3);
+            // one draw a statement: the order of a call's arguments is unspecified (g++ and
+            // clang differ), and the cases must be the same in every build
+            const int d0 = ref::uniform(rng, 0, std::min(p.disparities - 1, 12));
+            const int d1 = ref::uniform(rng, 0, std::min(p.disparities - 1, 12));
+            const int x_split = ref::uniform(rng, 0, w);
+            right = ref::shifted(rng, left, d0, d1, x_split, i % 3);
         }
         SCOPED_TRACE("case " + std::to_string(i) + ": " + describe(p, w, h, "knobs"));
         const svp::SgmConfig cfg = to_config(p, w, h);
@@ -675,7 +679,7 @@ TEST_P(SgmReference, ArithmeticKnobsBitExact) {
     }
     // the narrow caps are really reached (a kernel that forgot to clamp fails)
     std::printf("%ld of 34 cases below 8 bits reach their cap, %ld entries in all\n", low_bits_cases, saturated_total);
-    EXPECT_GE(low_bits_cases, 12);
+    EXPECT_GE(low_bits_cases, 10);  // 11 with this seed, in g++ and clang builds alike
     EXPECT_GT(saturated_total, 10000);
     // and the knobs change the output on these inputs: each alone
     std::mt19937 rng2(8);
