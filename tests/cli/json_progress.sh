@@ -45,15 +45,17 @@ echo "ok: --json gives one document on stdout (run, match, eval, keys, regress${
 # --- progress on a terminal: a bar redrawn in place, with the count, elapsed time and ETA
 command -v script > /dev/null || fail "util-linux script is missing"
 script -qfec "'$VP' run --frames 12 --out r2" /dev/null > run.tty 2>&1 || fail "run on a terminal: $(tail -c 300 run.tty)"
-tr '\r' '\n' < run.tty | grep -q 'run \[=*  *\] [0-9]*/12 frames, [0-9]* s, ETA [0-9]* s' ||
-    fail "run on a terminal drew no progress bar: $(tr '\r' '\n' < run.tty | head -3 | cat -v)"
+tr '\r' '\n' < run.tty > run.lines
+grep -q 'run \[=*  *\] [0-9]*/12 frames, [0-9]* s, ETA [0-9]* s' run.lines ||
+    fail "run on a terminal drew no progress bar: $(head -3 run.lines | cat -v)"
 grep -q $'\r\033\[K' run.tty || fail "run's bar is not redrawn in place"
 # ... and none when stderr is not a terminal and the run is short
 "$VP" run --frames 12 --out r3 2> run.err > /dev/null || fail "run: $(cat run.err)"
 ! grep -q 'frames,' run.err || fail "progress printed to a non-terminal for a short run: $(cat run.err)"
 if [ -n "$SHARED" ] && [ -d "$SHARED/reference/middlebury" ]; then
     script -qfec "'$VP' accuracy --shared '$SHARED' --out acc.md" /dev/null > acc.tty 2>&1 || fail "accuracy on a terminal: $(tail -c 300 acc.tty)"
-    tr '\r' '\n' < acc.tty | grep -q 'accuracy \[=*  *\] [0-9]/[0-9]* scenes, [0-9]* s, ETA' ||
-        fail "accuracy on a terminal drew no progress bar: $(tr '\r' '\n' < acc.tty | head -3 | cat -v)"
+    tr '\r' '\n' < acc.tty > acc.lines
+    grep -q 'accuracy \[=*  *\] [0-9]/[0-9]* scenes, [0-9]* s, ETA' acc.lines ||
+        fail "accuracy on a terminal drew no progress bar: $(head -3 acc.lines | cat -v)"
 fi
 echo "ok: progress bars on a terminal (run${SHARED:+, accuracy}), none on a pipe for short work"

@@ -46,7 +46,7 @@ for k in 1 2 3 4; do [ -s "s1/slurm/logs/shard-$k.log" ] || fail "no log of shar
 aj=$(python3 -c 'import json; print(json.load(open("s1/slurm/jobs.json"))["submissions"][-1]["array"])')
 mj=$(python3 -c 'import json; print(json.load(open("s1/slurm/jobs.json"))["submissions"][-1]["merge"])')
 [ "$(scontrol show job -o "$aj" | grep -c 'JobState=COMPLETED')" -eq 4 ] || fail "array job $aj: $(scontrol show job -o "$aj" | grep -o 'JobState=[A-Z]*')"
-scontrol show job -o "$mj" | grep -q 'JobState=COMPLETED' || fail "merge job $mj not COMPLETED"
+scontrol show job -o "$mj" | grep 'JobState=COMPLETED' > /dev/null || fail "merge job $mj not COMPLETED"
 echo "ok: 16 points in 4 shards through Slurm: sweep.csv identical to the local sweep [${SECONDS} s]"
 
 # rerun of a complete sweep: nothing but the merge is submitted
@@ -72,12 +72,12 @@ wait "$follower"
 lastline=$(grep -v '^\s*$' s2/slurm/logs/shard-2.log | tail -1)
 [ -n "$lastline" ] || fail "shard 2's log is empty"
 grep -qF "error: shard 2/4 (job " s2.log || fail "the failed shard is not named: $(tail -3 s2.log)"
-grep -F "error: shard 2/4 (job " s2.log | grep -qF "FAILED" || fail "shard 2's state not FAILED: $(grep 'shard 2/4' s2.log)"
-grep -F "error: shard 2/4 (job " s2.log | grep -qF -- "$lastline" || fail "the log's last line ($lastline) is not in: $(grep 'error: shard' s2.log)"
+grep -F "error: shard 2/4 (job " s2.log | grep -F "FAILED" > /dev/null || fail "shard 2's state not FAILED: $(grep 'shard 2/4' s2.log)"
+grep -F "error: shard 2/4 (job " s2.log | grep -F -- "$lastline" > /dev/null || fail "the log's last line ($lastline) is not in: $(grep 'error: shard' s2.log)"
 grep -q "the merge (job [0-9]*) did not run" s2.log || fail "no word on the merge: $(tail -2 s2.log)"
 [ ! -e s2/sweep.csv ] || fail "a merged sweep.csv exists although a shard failed"
 mj=$(python3 -c 'import json; print(json.load(open("s2/slurm/jobs.json"))["submissions"][-1]["merge"])')
-scontrol show job -o "$mj" | grep -q 'JobState=CANCELLED' || fail "merge job $mj: $(scontrol show job -o "$mj" | grep -o 'JobState=[A-Z]*')"
+scontrol show job -o "$mj" | grep 'JobState=CANCELLED' > /dev/null || fail "merge job $mj: $(scontrol show job -o "$mj" | grep -o 'JobState=[A-Z]*')"
 echo "ok: a killed shard is reported ($(grep -F 'error: shard 2/4' s2.log | cut -c1-120)...), the merge was cancelled [${SECONDS} s]"
 # the rerun submits only the missing shard and completes the sweep
 "$VP" sweep "${G[@]}" --slurm --tasks 4 --out s2 2> s2b.log || fail "rerun after the failure: $(tail -3 s2b.log)"
