@@ -33,7 +33,7 @@ set_source_files_properties(src/apps/regress.cpp src/apps/quality.cpp PROPERTIES
 # config in /usr/lib/x86_64-linux-gnu/cmake/pagmo finds Boost and Eigen3 itself)
 find_package(pagmo REQUIRED)
 add_library(svp_explore STATIC src/apps/explore/explore.cpp src/apps/explore/space.cpp src/apps/explore/search.cpp
-  src/apps/explore/output.cpp)
+  src/apps/explore/output.cpp src/apps/explore/slurm.cpp)
 target_link_libraries(svp_explore PUBLIC svp_platform PRIVATE Pagmo::pagmo CLI11::CLI11)
 
 add_executable(stereo-vp src/apps/main.cpp src/apps/cmd_golden.cpp src/apps/cmd_platform.cpp src/apps/cmd_accuracy.cpp

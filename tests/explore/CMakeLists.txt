@@ -2,3 +2,6 @@
 # twice, SIGINT + resume, deterministic replay, the folder read by sweep, infeasible designs, refusals
 add_test(NAME cli_explore COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/explore.sh $<TARGET_FILE:stereo-vp> /usr/bin/python3)
 set_tests_properties(cli_explore PROPERTIES TIMEOUT 600)
+# explore --slurm against a one-node Slurm started by the test (munge, slurmctld, slurmd; stopped by PID)
+add_test(NAME cli_explore_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm.sh $<TARGET_FILE:stereo-vp>)
+set_tests_properties(cli_explore_slurm PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)

@@ -11,6 +11,7 @@
 #include <thread>
 #include <CLI/CLI.hpp>
 #include "apps/explore/internal.h"
+#include "apps/sweep/slurm.h"
 #include "elab/platform_config.h"
 #include "svp/golden/error.h"
 #include "svp/golden/image_io.h"
@@ -87,9 +88,11 @@ class Explorer {
     Signals* sig_ = nullptr;
     sweep_impl::RecordAppender* records_ = nullptr;
     std::function<void()> on_record_;
+    std::unique_ptr<SlurmRunner> slurm_;  // --slurm
 
     std::vector<double> fitness(const Evaluated& e, double over) const;
     std::vector<size_t> evaluate(const std::vector<size_t>& indices);
+    void recorded(const sweep_impl::Point& p, const json& row);
     std::string progress(const Evaluated& e) const;
 };
 
@@ -122,6 +125,21 @@ std::string Explorer::progress(const Evaluated& e) const {
     if (e.row.at("status") != "ok") what += (what.empty() ? "" : " ") + std::string("failed: ") + e.row.at("reason").get<std::string>();
     else if (!e.row.at("feasible").get<bool>()) what += " (infeasible: " + e.row.at("reason").get<std::string>() + ")";
     return what;
+}
+
+// A design's record, appended to DIR/sweep.jsonl: its result, a progress line.
+void Explorer::recorded(const sweep_impl::Point& p, const json& row) {
+    on_record_();
+    Evaluated& e = evals_[visited_.at(p.index)];
+    e.row = sweep_impl::lean(row);
+    ++ran_;
+    ++complete_;
+    const double el = std::chrono::duration<double>(Clock::now() - t0_).count();
+    char eta[64] = "";
+    if (complete_ < budget_)  // for the whole budget: the search may stop sooner
+        std::snprintf(eta, sizeof eta, ", ETA <= %.0f s", el / double(ran_) * double(budget_ - complete_));
+    std::fprintf(stderr, "[%zu/%zu] gen %u: %s: %s (%.0f s%s)\n", complete_, budget_, e.generation, p.label.c_str(),
+                 progress(e).c_str(), el, eta);
 }
 
 // The designs `indices` (a generation, in pagmo's order): their positions in
@@ -158,10 +176,14 @@ std::vector<size_t> Explorer::evaluate(const std::vector<size_t>& indices) {
         evals_.push_back(std::move(e));
         ++fresh;
     }
-    if (!to_run.empty()) {
+    if (!to_run.empty() && slurm_) {
+        slurm_->run(ev_.generation, to_run, *sig_, [&](const sweep_impl::Point& p, const std::string& line) {
+            records_->append(line);
+            recorded(p, json::parse(line));
+        }, on_record_);
+    } else if (!to_run.empty()) {
         std::vector<const sweep_impl::Point*> todo;
-        std::vector<size_t> idx;
-        for (const sweep_impl::Point& p : to_run) todo.push_back(&p), idx.push_back(p.index);
+        for (const sweep_impl::Point& p : to_run) todo.push_back(&p);
         {
             std::vector<size_t> all(to_run.size());
             for (size_t k = 0; k < all.size(); ++k) all[k] = k;
@@ -170,17 +192,7 @@ std::vector<size_t> Explorer::evaluate(const std::vector<size_t>& indices) {
         }
         sweep_impl::run_in_pool(sreq_, axes_, todo, jobs_, *sig_, [&](const sweep_impl::Point& p, const json& row, const json&) {
             records_->append(row.dump() + "\n");
-            on_record_();
-            Evaluated& e = evals_[visited_.at(p.index)];
-            e.row = sweep_impl::lean(row);
-            ++ran_;
-            ++complete_;
-            const double el = std::chrono::duration<double>(Clock::now() - t0_).count();
-            char eta[64] = "";
-            if (complete_ < budget_)  // for the whole budget: the search may stop sooner
-                std::snprintf(eta, sizeof eta, ", ETA <= %.0f s", el / double(ran_) * double(budget_ - complete_));
-            std::fprintf(stderr, "[%zu/%zu] gen %u: %s: %s (%.0f s%s)\n", complete_, budget_, e.generation, p.label.c_str(),
-                         progress(e).c_str(), el, eta);
+            recorded(p, row);
         }, [&](const sweep_impl::Point& p, json& result) {
             if (qset_ && result.contains("report") && result.at("report").is_object())
                 result["report"]["quality"] = quality_.at(arithmetic_key(*qset_, json::parse(p.config)));
@@ -219,6 +231,19 @@ void Explorer::run() {
     sreq_.frames = req_.frames;
     sreq_.frames_set = req_.frames_set;
     sreq_.out = req_.out;
+    if (!req_.slurm && (!req_.partition.empty() || req_.tasks_set || !req_.sbatch_args.empty()))
+        throw Error("explore: --partition, --tasks and --sbatch-arg go with --slurm");
+    if (req_.slurm) {
+        // the files as the Slurm tasks see them (their script names them absolutely): the
+        // definition their records carry is then this one
+        if (!sreq_.platform.empty()) sreq_.platform = fs::absolute(sreq_.platform).string();
+        if (!sreq_.quality.empty() && sreq_.quality != "builtin" && sreq_.quality != "middlebury")
+            sreq_.quality = fs::absolute(sreq_.quality).string();
+        if (!sreq_.shared.empty()) sreq_.shared = fs::absolute(sreq_.shared).string();
+        if (req_.tasks_set && (req_.tasks < 1 || req_.tasks > sweep_impl::slurm::kMaxTasks))
+            throw Error("--tasks " + std::to_string(req_.tasks) + ": must be 1.." + std::to_string(sweep_impl::slurm::kMaxTasks) +
+                        " (array tasks per generation)");
+    }
     base_ = sweep_impl::base_config(sreq_);
     axes_ = parse_space(req_.grid, base_);
     for (const Axis& a : axes_) {
@@ -232,7 +257,8 @@ void Explorer::run() {
     // population: about a quarter of the budget, a multiple of 4 of 8..100
     const int population = req_.population ? req_.population : std::clamp(4 * int(std::lround(double(budget_) / 16)), 8, 100);
     const json def = sweep_impl::sweep_definition(sreq_, axes_, space_);
-    jobs_ = req_.jobs > 0 ? req_.jobs : std::max(1, int(std::thread::hardware_concurrency()));
+    jobs_ = req_.jobs > 0 ? req_.jobs : req_.slurm ? 1 : std::max(1, int(std::thread::hardware_concurrency()));
+    if (req_.slurm) slurm_ = std::make_unique<SlurmRunner>(req_, sreq_, def, out);
 
     // the records of earlier runs (explore or sweep over this space): the cache
     RecordFile old;
@@ -389,7 +415,7 @@ void Explorer::run() {
          {{"explore", (out / "explore.csv").string()}, {"front", (out / "front.csv").string()},
           {"records", (out / sweep_impl::kRecords).string()}, {"sweep_csv", (out / "sweep.csv").string()}, {"plots", plots}}},
         {"evaluated", evals_.size()}, {"ran", ran_}, {"from_records", from_records}, {"failed", ran_failed},
-        {"infeasible", infeasible}, {"generations", generations}, {"stopped", stopped}, {"front_size", front_n},
+        {"infeasible", infeasible}, {"generations", generations}, {"engine", req_.slurm ? "slurm" : "local"}, {"stopped", stopped}, {"front_size", front_n},
         {"front", front}, {"wall_s", wall}};
     write_text((out / "explore.json").string(), doc.dump(1) + "\n", true);
     std::fprintf(stderr,
@@ -444,8 +470,16 @@ void add_explore_command(CLI::App& app) {
     cmd->add_option("--quality-gt-scale", req->quality_gt_scale, "a --quality folder's ground truth value per pixel of disparity");
     cmd->add_option("--shared", req->shared, "the shared/ folder with reference/ (--quality middlebury)");
     cmd->add_flag("--json", req->json, "print one JSON document (explore.json: the search, its files, the front) on stdout");
+    cmd->add_flag("--slurm", req->slurm,
+                  "run each generation's new designs as a Slurm job array (DIR/slurm/sub-S), followed to the end; a rerun takes "
+                  "what finished and follows what is still queued");
+    cmd->add_option("--partition", req->partition, "with --slurm: the partition (sbatch --partition)");
+    auto* tasks = cmd->add_option("--tasks", req->tasks, "with --slurm: array tasks per generation at most (default 16)");
+    cmd->add_option("--sbatch-arg", req->sbatch_args,
+                    "with --slurm: one more sbatch option, written as an #SBATCH line (e.g. --sbatch-arg=--time=30)");
     cmd->callback([=] {
         req->frames_set = frames->count() > 0;
+        req->tasks_set = tasks->count() > 0;
         run_explore(*req);
     });
 }

@@ -3,7 +3,7 @@
 //
 //     stereo-vp explore [--objectives fps,power,...] --budget N [--grid KEY[=V1,V2,...|=LO:HI[:STEP]]]...
 //                       [--set KEY=VALUE]... [--platform P] [--frames F] [--jobs J] [--seed S]
-//                       [--population P] --out DIR [--json]
+//                       [--population P] [--slurm [--partition P] [--tasks N] [--sbatch-arg ARG]...] --out DIR [--json]
 //
 // The space is the cartesian product of the --grid keys' values (a bare KEY
 // takes its range or choices from the key registry); each key is one integer
@@ -17,6 +17,10 @@
 // configuration), and a rerun of the same command replays the search (same
 // --seed) with the recorded points taken from the records. --budget caps the
 // distinct designs evaluated.
+//
+// --slurm: the designs of each generation that are not in the records run as
+// one Slurm job array (a task runs some of them as `sweep --points`), followed
+// to the end; their records join DIR/sweep.jsonl as a local run's would.
 //
 // Outputs: DIR/explore.csv (every design evaluated, in order, with a pareto
 // 0/1 column over the feasible ones), DIR/front.csv, DIR/explore.json, the
@@ -47,6 +51,12 @@ struct ExploreRequest {
     std::string quality;                // --quality SET: quality.* columns (objectives bad5, bad1, rmse, invalid_pct)
     double quality_gt_scale = 1;
     std::string shared;
+    // --slurm (slurm.cpp): each generation's new designs as a Slurm job array
+    bool slurm = false;
+    std::string partition;
+    int tasks = 0;                      // array tasks per generation at most (default 16); with tasks_set
+    bool tasks_set = false;
+    std::vector<std::string> sbatch_args;
 };
 
 // Runs the search; throws svp::Error with a one-line message on bad input.

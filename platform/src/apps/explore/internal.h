@@ -4,6 +4,7 @@
 //   explore.cpp  the evaluator (points through the sweep's runner, the cache, the records), the command
 //   search.cpp   pagmo: the problem, the batch evaluator, NSGA-II generation by generation
 //   output.cpp   the Pareto filter, explore.csv, front.csv, the front plots
+//   slurm.cpp    --slurm: each generation's new designs as a Slurm job array
 #include <functional>
 #include <map>
 #include <string>
@@ -74,5 +75,28 @@ std::string explore_csv(const std::vector<Axis>& axes, const std::vector<Objecti
 std::vector<std::string> write_front_plots(const fs::path& dir, const std::vector<Axis>& axes, const std::vector<Objective>& objs,
                                            const std::vector<Evaluated>& evals, const std::string& subtitle,
                                            const sweep_impl::Signals& sig, sweep_impl::Leftovers& left);
+
+// slurm.cpp: explore --slurm. run() gives every design of `pts` to `got`
+// (its record line, from a task's sweep.jsonl) or throws: CLI::RuntimeError(1)
+// after naming the failed tasks, Stopped when asked to stop (the jobs go on).
+class SlurmRunner {
+  public:
+    using Got = std::function<void(const Point&, const std::string& record_line)>;
+    // `sreq`: the space as `sweep` takes it (absolute paths); `def`: its definition
+    SlurmRunner(const ExploreRequest& req, const SweepRequest& sreq, const json& def, const fs::path& out);
+    // `keep`: called once jobs were submitted (a new DIR is then not removed on a stop)
+    void run(unsigned generation, const std::vector<Point>& pts, const sweep_impl::Signals& sig, const Got& got,
+             const std::function<void()>& keep);
+
+  private:
+    void harvest(const fs::path& where, std::map<std::string, const Point*>& left, const Got& got) const;
+    const ExploreRequest& req_;
+    const SweepRequest& sreq_;
+    json def_;
+    fs::path dir_;
+    int jobs_ = 1;
+    json jobs_doc_;
+    const std::string who_ = "explore --slurm";
+};
 
 }  // namespace svp::explore_impl

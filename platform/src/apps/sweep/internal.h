@@ -198,7 +198,7 @@ void write_outputs(const fs::path& dir, const json& def, const std::string& shar
 // records.cpp
 [[noreturn]] void io_error(const fs::path& p, const std::string& what, int err);
 void write_all(int fd, const std::string& data, const fs::path& p);
-std::string read_fd(int fd, size_t max);
+std::string read_fd(int fd, size_t max, off_t from = 0);  // from `from` on, at most ~max bytes
 void check_depth(const std::string& s, const std::string& where);
 json parse_json(const std::string& s, const std::string& where);
 const json& field(const json& j, const char* k, const std::string& where);

@@ -20,10 +20,10 @@ void write_all(int fd, const std::string& data, const fs::path& p) {
 
 
 
-std::string read_fd(int fd, size_t max) {
+std::string read_fd(int fd, size_t max, off_t from) {
     std::string s;
     char buf[65536];
-    off_t off = 0;
+    off_t off = from;
     for (;;) {
         const ssize_t n = ::pread(fd, buf, sizeof buf, off);
         if (n < 0 && errno == EINTR) continue;

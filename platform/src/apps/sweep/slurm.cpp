@@ -19,18 +19,19 @@
 #include <spawn.h>
 #include <sys/wait.h>
 #include <thread>
+#include <algorithm>
 #include <CLI/CLI.hpp>
 #include <opencv2/core.hpp>
-#include "apps/sweep/internal.h"
+#include "apps/sweep/slurm.h"
 #include "util/signals.h"
 
 extern char** environ;
 
 namespace svp::sweep_impl {
 
-namespace {
+namespace slurm {
 
-constexpr int kMaxTasks = 1000;  // Slurm's default MaxArraySize is 1001 (indices 0..1000)
+namespace {
 
 struct Output {
     int status = -1;  // exit status, or -1 when it did not run or died of a signal
@@ -66,9 +67,7 @@ Output capture(const std::vector<std::string>& argv) {
     ::close(p[1]);
     if (rc != 0) {
         ::close(p[0]);
-        if (rc == ENOENT)
-            throw Error("sweep --slurm: " + argv[0] + " not found in PATH (install slurm-client, or write the scripts with --slurm-script)");
-        throw Error("sweep --slurm: cannot run " + argv[0] + ": " + std::strerror(rc));
+        throw Error("Slurm: cannot run " + argv[0] + ": " + std::strerror(rc));
     }
     char buf[4096];
     while (true) {
@@ -95,55 +94,16 @@ std::string last_line(const std::string& text) {
     return one_line(text.substr(start == std::string::npos ? 0 : start + 1, end + 1 - (start == std::string::npos ? 0 : start + 1)));
 }
 
-std::string file_text(const fs::path& p, size_t max_tail = 1 << 16) {
-    std::string s;
-    const int fd = ::open(p.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) return s;
-    struct stat st {};
-    if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode)) {
-        const off_t from = st.st_size > off_t(max_tail) ? st.st_size - off_t(max_tail) : 0;
-        s.resize(size_t(st.st_size - from));
-        const ssize_t n = ::pread(fd, s.data(), s.size(), from);
-        s.resize(n > 0 ? size_t(n) : 0);
-    }
-    ::close(fd);
-    return s;
-}
-
-// A word for a POSIX shell: 'it'\''s'.
-std::string sh_quote(const std::string& s) {
-    std::string q = "'";
-    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-}
-
-// What a Slurm command said: its first "error:" line, else its last line.
+// What a Slurm command said: its first "error:" line, else its first line
+// ("sbatch: unrecognized option '--x'", before "Try sbatch --help").
 std::string said(const std::string& text) {
     std::stringstream ss(text);
-    std::string line;
-    while (std::getline(ss, line))
+    std::string line, first;
+    while (std::getline(ss, line)) {
         if (line.find("error:") != std::string::npos) return one_line(line);
-    return last_line(text).empty() ? "no output" : last_line(text);
-}
-
-// The job id sbatch --parsable prints: "12" or "12;cluster".
-std::string parse_job_id(const Output& o, const std::string& what) {
-    std::string id = last_line(o.text);
-    id = id.substr(0, id.find(';'));
-    if (o.status != 0 || id.empty() || id.find_first_not_of("0123456789") != std::string::npos)
-        throw Error("sweep --slurm: sbatch refused the " + what + ": " + said(o.text));
-    return id;
-}
-
-struct JobState {
-    std::string state;   // PENDING, RUNNING, COMPLETED, FAILED, CANCELLED, ... or "" when unknown
-    std::string reason;  // Reason=
-    std::string exit;    // ExitCode=
-};
-
-bool final_state(const std::string& s) {
-    return s == "COMPLETED" || s == "FAILED" || s == "CANCELLED" || s == "TIMEOUT" || s == "NODE_FAIL" || s == "PREEMPTED" ||
-           s == "OUT_OF_MEMORY" || s == "BOOT_FAIL" || s == "DEADLINE" || s == "SPECIAL_EXIT" || s == "REVOKED";
+        if (first.empty() && line.find_first_not_of(" \t\r") != std::string::npos) first = one_line(line);
+    }
+    return first.empty() ? "no output" : first;
 }
 
 std::string field_of(const std::string& line, const std::string& key) {
@@ -175,8 +135,106 @@ std::vector<int> task_ids(std::string s) {
     return ids;
 }
 
-// `scontrol show job -o ID`: one line per job (an array: one per task, pending tasks as a range).
-// Returns false when Slurm does not know the job (any more).
+// Sleeps `ms`, waking for a stop request.
+void nap(int ms, const std::function<void()>& check) {
+    for (int t = 0; t < ms; t += 100) {
+        check();
+        std::this_thread::sleep_for(std::chrono::milliseconds(std::min(100, ms - t)));
+    }
+    check();
+}
+
+// quick while things move, then at most every tenth of the time so far (1..30 s): a
+// long run does not keep slurmctld busy
+int next_poll(int poll, bool changed, Clock::time_point t0) {
+    const double el_ms = 1e3 * std::chrono::duration<double>(Clock::now() - t0).count();
+    return changed ? 250 : std::min(poll * 2, int(std::clamp(el_ms / 10, 1000.0, 30000.0)));
+}
+
+}  // namespace
+
+bool final_state(const std::string& s) {
+    return s == "COMPLETED" || s == "FAILED" || s == "CANCELLED" || s == "TIMEOUT" || s == "NODE_FAIL" || s == "PREEMPTED" ||
+           s == "OUT_OF_MEMORY" || s == "BOOT_FAIL" || s == "DEADLINE" || s == "SPECIAL_EXIT" || s == "REVOKED";
+}
+
+void check_options(const std::string& who, const std::string& partition, const std::vector<std::string>& sbatch_args,
+                   bool submitting) {
+    for (const std::string& a : sbatch_args)
+        if (a.size() < 2 || a[0] != '-' || a.find_first_of("\n\r") != std::string::npos)
+            throw Error("--sbatch-arg '" + one_line(a) + "': expected one sbatch option, e.g. --sbatch-arg=--time=10");
+    if (partition.find_first_of(" \t\n\r'\"") != std::string::npos || (!partition.empty() && partition[0] == '-'))
+        throw Error("--partition '" + one_line(partition) + "': not a partition name");
+    if (submitting)
+        for (const char* prog : {"sbatch", "scontrol", "scancel"})
+            if (find_in_path(prog).empty())
+                throw Error(who + ": " + prog + " not found in PATH (install slurm-client" +
+                            (who.rfind("sweep", 0) == 0 ? ", or write the scripts with --slurm-script)" : ")"));
+}
+
+std::string sbatch_lines(const std::string& name, const fs::path& log, int cpus, const std::string& partition,
+                         const std::vector<std::string>& sbatch_args) {
+    std::string s = "#SBATCH --job-name=" + name + "\n#SBATCH --output=" + log.string() + "\n";
+    if (cpus > 1) s += "#SBATCH --cpus-per-task=" + std::to_string(cpus) + "\n";
+    if (!partition.empty()) s += "#SBATCH --partition=" + partition + "\n";
+    for (const std::string& a : sbatch_args) s += "#SBATCH " + a + "\n";
+    return s;
+}
+
+std::string sweep_args(const SweepRequest& req) {
+    std::string args;
+    if (!req.platform.empty()) args += " --platform " + sh_quote(req.platform);
+    for (const std::string& s : req.sets) args += " --set " + sh_quote(s);
+    for (const std::string& g : req.grid) args += " --grid " + sh_quote(g);
+    if (req.frames_set) args += " --frames " + std::to_string(req.frames);
+    if (!req.quality.empty()) {
+        args += " --quality " + sh_quote(req.quality);
+        if (req.quality_gt_scale != 1) args += " --quality-gt-scale " + cv::format("%.17g", req.quality_gt_scale);
+        if (!req.shared.empty()) args += " --shared " + sh_quote(req.shared);
+    }
+    return args;
+}
+
+// A word for a POSIX shell: 'it'\''s'.
+std::string sh_quote(const std::string& s) {
+    std::string q = "'";
+    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
+std::string self_exe(const std::string& who) {
+    std::error_code ec;
+    const fs::path p = fs::read_symlink("/proc/self/exe", ec);
+    if (ec) throw Error(who + ": cannot find the stereo-vp executable (/proc/self/exe): " + ec.message());
+    return p.string();
+}
+
+std::string array_spec(const std::vector<int>& ks) {
+    std::string s;
+    for (size_t i = 0; i < ks.size();) {
+        size_t j = i;
+        while (j + 1 < ks.size() && ks[j + 1] == ks[j] + 1) ++j;
+        if (!s.empty()) s += ",";
+        s += std::to_string(ks[i]);
+        if (j > i) s += "-" + std::to_string(ks[j]);
+        i = j + 1;
+    }
+    return s;
+}
+
+// The job id sbatch --parsable prints: "12" or "12;cluster".
+std::string submit(const std::vector<std::string>& args, const std::string& what, const std::string& who) {
+    std::vector<std::string> argv = {"sbatch", "--parsable"};
+    argv.insert(argv.end(), args.begin(), args.end());
+    const Output o = capture(argv);
+    std::string id = last_line(o.text);
+    id = id.substr(0, id.find(';'));
+    if (o.status != 0 || id.empty() || id.find_first_not_of("0123456789") != std::string::npos)
+        throw Error(who + ": sbatch refused the " + what + ": " + said(o.text));
+    return id;
+}
+
+// One line per job (an array: one per task, pending tasks as a range).
 bool query(const std::string& id, std::map<int, JobState>& tasks, JobState& single, std::string& error) {
     const Output o = capture({"scontrol", "show", "job", "-o", id});
     error.clear();
@@ -200,14 +258,128 @@ bool query(const std::string& id, std::map<int, JobState>& tasks, JobState& sing
 
 void cancel(const std::string& id) { capture({"scancel", id}); }
 
-bool in_path(const std::string& prog) {
-    const char* path = std::getenv("PATH");
-    std::stringstream ss(path ? path : "");
-    std::string d;
-    while (std::getline(ss, d, ':'))
-        if (!d.empty() && ::access((fs::path(d) / prog).c_str(), X_OK) == 0) return true;
-    return false;
+void test_submission(const std::string& who, const std::string& partition, const std::vector<std::string>& sbatch_args) {
+    std::vector<std::string> argv = {"sbatch", "--test-only"};
+    if (!partition.empty()) argv.push_back("--partition=" + partition);
+    argv.insert(argv.end(), sbatch_args.begin(), sbatch_args.end());
+    argv.push_back("--wrap=true");
+    const Output o = capture(argv);
+    if (o.status != 0) throw Error(who + ": sbatch refused the options: " + said(o.text));
 }
+
+std::string file_tail(const fs::path& p, size_t max_tail) {
+    std::string s;
+    const int fd = ::open(p.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return s;
+    struct stat st {};
+    if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode)) {
+        const off_t from = st.st_size > off_t(max_tail) ? st.st_size - off_t(max_tail) : 0;
+        s = read_fd(fd, max_tail, from);
+    }
+    ::close(fd);
+    return s;
+}
+
+std::string last_line_of(const fs::path& p) { return last_line(file_tail(p, 1 << 16)); }
+
+size_t records_written(const fs::path& dir) {
+    const std::string t = file_tail(dir / kRecords, 64u << 20);
+    const size_t n = size_t(std::count(t.begin(), t.end(), '\n'));
+    return n > 0 ? n - 1 : 0;
+}
+
+std::vector<std::string> follow_array(const Watch& w) {
+    const auto t0 = Clock::now();
+    std::map<int, std::string> seen;  // final state printed per task
+    size_t last_points = size_t(-1), finished = w.finished_before;
+    int failures_in_a_row = 0, poll = 250;
+    std::vector<std::string> failed;
+    while (true) {
+        std::map<int, JobState> tasks;
+        JobState single;
+        std::string err;
+        const bool known = query(w.id, tasks, single, err);
+        if (!err.empty()) {
+            if (++failures_in_a_row >= 10)
+                throw Error(w.who + ": cannot follow the jobs (" + err + "); they may still run: rerun the same command to follow them");
+            nap(1000, w.check);
+            continue;
+        }
+        failures_in_a_row = 0;
+        bool changed = false, all_final = true;
+        size_t points_now = w.points_before;
+        for (int k : w.tasks) {
+            JobState s = tasks.count(k) ? tasks[k] : JobState{};
+            points_now += w.recorded(k);
+            // not (or no longer) known to slurmctld: its records say whether it finished
+            if (s.state.empty() || !known) s.state = w.complete(k) ? "COMPLETED" : (known ? "" : "GONE");
+            if (!final_state(s.state) && s.state != "GONE") {
+                all_final = false;
+                continue;
+            }
+            if (seen.count(k)) continue;
+            seen[k] = s.state;
+            changed = true;
+            ++finished;
+            const double el = std::chrono::duration<double>(Clock::now() - t0).count();
+            std::string what = s.state;
+            if (s.state != "COMPLETED") {
+                const fs::path log = w.log(k);
+                const std::string ll = last_line_of(log);
+                const std::string code = s.exit.empty() || s.exit == "0:0" ? "" : " (exit " + s.exit + ")";
+                failed.push_back(w.name(k) + " (job " + w.id + "_" + std::to_string(k) + ") " + s.state + code + ": " +
+                                 (ll.empty() ? "its log " + log.string() + " is empty" : ll));
+                what += code;
+                if (failed.size() == 1 && w.on_failure) w.on_failure();
+            }
+            std::fprintf(stderr, "[%zu/%zu %s] %s: %s (%.0f s)\n", finished, w.total_tasks, w.unit.c_str(), w.name(k).c_str(),
+                         what.c_str(), el);
+        }
+        points_now = std::min(points_now, w.points);
+        if (points_now != last_points) {
+            const double el = std::chrono::duration<double>(Clock::now() - t0).count();
+            char eta[48] = "";
+            const size_t ran = points_now - w.points_before, left_n = w.points - points_now;
+            if (ran > 0 && left_n > 0) std::snprintf(eta, sizeof eta, ", ETA %.0f s", el / double(ran) * double(left_n));
+            if (last_points != size_t(-1) || points_now > w.points_before)
+                std::fprintf(stderr, "[%zu/%zu points] %.0f s%s\n", points_now, w.points, el, eta);
+            last_points = points_now;
+            changed = true;
+        }
+        if (all_final) return failed;
+        poll = next_poll(poll, changed, t0);
+        nap(poll, w.check);
+    }
+}
+
+JobState follow_job(const std::string& who, const std::string& id, const std::function<void()>& check,
+                    const std::function<std::string()>& gone) {
+    const auto t0 = Clock::now();
+    int failures_in_a_row = 0, poll = 250;
+    while (true) {
+        std::map<int, JobState> none;
+        JobState m;
+        std::string err;
+        const bool known = query(id, none, m, err);
+        if (!err.empty()) {
+            if (++failures_in_a_row >= 10)
+                throw Error(who + ": cannot follow job " + id + " (" + err + "); it may still run: rerun the same command to follow it");
+            nap(1000, check);
+            continue;
+        }
+        failures_in_a_row = 0;
+        if (!known || m.state.empty()) m.state = gone();
+        if (final_state(m.state) || m.state == "GONE") return m;
+        poll = next_poll(poll, false, t0);
+        nap(poll, check);
+    }
+}
+
+}  // namespace slurm
+
+using namespace slurm;
+
+namespace {
 
 struct Plan {
     fs::path out, dir, logs;
@@ -237,53 +409,23 @@ size_t shard_done(const Plan& p, int k, size_t& mine) {
     return n;
 }
 
-// Records (complete lines) a shard has written so far, for the progress lines.
-size_t shard_lines(const Plan& p, int k) {
-    const std::string t = file_text(shard_dir(p, k) / kRecords, 64u << 20);
-    const size_t n = size_t(std::count(t.begin(), t.end(), '\n'));
-    return n > 0 ? n - 1 : 0;
-}
-
-std::string self_exe() {
-    std::error_code ec;
-    const fs::path p = fs::read_symlink("/proc/self/exe", ec);
-    if (ec) throw Error("sweep --slurm: cannot find the stereo-vp executable (/proc/self/exe): " + ec.message());
-    return p.string();
-}
-
 void write_scripts(const Plan& p, const SweepRequest& req) {
-    const std::string exe = sh_quote(self_exe());
-    std::string head = "#!/bin/bash\n";
-    auto sbatch_lines = [&](const std::string& name, const std::string& log, int cpus) {
-        std::string s = "#SBATCH --job-name=" + name + "\n#SBATCH --output=" + log + "\n";
-        if (cpus > 1) s += "#SBATCH --cpus-per-task=" + std::to_string(cpus) + "\n";
-        if (!req.partition.empty()) s += "#SBATCH --partition=" + req.partition + "\n";
-        for (const std::string& a : req.sbatch_args) s += "#SBATCH " + a + "\n";
-        return s;
-    };
-    std::string args;
-    if (!req.platform.empty()) args += " --platform " + sh_quote(req.platform);
-    for (const std::string& s : req.sets) args += " --set " + sh_quote(s);
-    for (const std::string& g : req.grid) args += " --grid " + sh_quote(g);
-    if (req.frames_set) args += " --frames " + std::to_string(req.frames);
-    if (!req.quality.empty()) {
-        args += " --quality " + sh_quote(req.quality);
-        if (req.quality_gt_scale != 1) args += " --quality-gt-scale " + cv::format("%.17g", req.quality_gt_scale);
-        if (!req.shared.empty()) args += " --shared " + sh_quote(req.shared);
-    }
+    const std::string exe = sh_quote(self_exe("sweep --slurm"));
+    const std::string head = "#!/bin/bash\n";
+    const std::string args = sweep_args(req);
     const std::string n = std::to_string(p.tasks);
     std::string shard = head +
                         "# stereo-vp sweep through Slurm: array task K runs shard K of " + n +
                         " (written by stereo-vp sweep --slurm;\n# submit with sbatch --array=1-" + n +
                         ", or any subset of 1.." + n + ")\n" +
-                        sbatch_lines("svp-sweep", (p.logs / "shard-%a.log").string(), p.jobs) + "set -eu\n" +
+                        sbatch_lines("svp-sweep", p.logs / "shard-%a.log", p.jobs, req.partition, req.sbatch_args) + "set -eu\n" +
                         "K=${SLURM_ARRAY_TASK_ID:?submit this script with sbatch --array=1-" + n + "}\n" + "exec " + exe +
                         " sweep" + args + " --jobs " + std::to_string(p.jobs) + " --shard \"$K/" + n + "\" --out " +
                         sh_quote(p.dir.string()) + "/shard-\"$K\"\n";
     std::string merge = head + "# stereo-vp sweep through Slurm: joins the " + n +
                         " shards into the sweep's folder (after every shard ended COMPLETED)\n" +
-                        sbatch_lines("svp-merge", (p.logs / "merge.log").string(), 1) + "set -eu\n" + "exec " + exe +
-                        " sweep --merge";
+                        sbatch_lines("svp-merge", p.logs / "merge.log", 1, req.partition, req.sbatch_args) + "set -eu\n" +
+                        "exec " + exe + " sweep --merge";
     for (int k = 1; k <= p.tasks; ++k) merge += " " + sh_quote(shard_dir(p, k).string());
     merge += " --out " + sh_quote(p.out.string()) + "\n";
     std::string submit = head +
@@ -302,31 +444,10 @@ void write_scripts(const Plan& p, const SweepRequest& req) {
     for (const char* f : {"sweep.sbatch", "merge.sbatch", "submit.sh"}) ::chmod((p.dir / f).c_str(), 0755);
 }
 
-std::string array_spec(const std::vector<int>& ks) {
-    std::string s;
-    for (size_t i = 0; i < ks.size();) {
-        size_t j = i;
-        while (j + 1 < ks.size() && ks[j + 1] == ks[j] + 1) ++j;
-        if (!s.empty()) s += ",";
-        s += std::to_string(ks[i]);
-        if (j > i) s += "-" + std::to_string(ks[j]);
-        i = j + 1;
-    }
-    return s;
-}
-
-// Sleeps `ms`, waking for a stop request.
-void nap(int ms) {
-    for (int t = 0; t < ms; t += 100) {
-        throw_if_stopped();
-        std::this_thread::sleep_for(std::chrono::milliseconds(std::min(100, ms - t)));
-    }
-    throw_if_stopped();
-}
-
 }  // namespace
 
 void run_slurm(const SweepRequest& req_in) {
+    const std::string who = "sweep --slurm";
     // the files it names as the shards see them (their scripts name them absolutely): the
     // definition the shards record is then this one
     SweepRequest req = req_in;
@@ -335,18 +456,10 @@ void run_slurm(const SweepRequest& req_in) {
         req.quality = fs::absolute(req.quality).string();
     if (!req.shared.empty()) req.shared = fs::absolute(req.shared).string();
     if (!req.shard.empty()) throw Error("sweep --slurm makes its own shards: it takes no --shard");
+    if (!req.points.empty()) throw Error("sweep --slurm runs every point: it takes no --points");
     if (req.grid.empty()) throw Error("sweep: give at least one --grid KEY=V1,V2,... (or --merge DIR...)");
     if (req.jobs < 0) throw Error("--jobs " + std::to_string(req.jobs) + ": must be >= 1");
-    for (const std::string& a : req.sbatch_args)
-        if (a.size() < 2 || a[0] != '-' || a.find_first_of("\n\r") != std::string::npos)
-            throw Error("--sbatch-arg '" + one_line(a) + "': expected one sbatch option, e.g. --sbatch-arg=--time=10");
-    if (req.partition.find_first_of(" \t\n\r'\"") != std::string::npos || (!req.partition.empty() && req.partition[0] == '-'))
-        throw Error("--partition '" + one_line(req.partition) + "': not a partition name");
-    if (!req.slurm_script)
-        for (const char* prog : {"sbatch", "scontrol", "scancel"})
-            if (!in_path(prog))
-                throw Error(std::string("sweep --slurm: ") + prog +
-                            " not found in PATH (install slurm-client, or write the scripts with --slurm-script)");
+    check_options(who, req.partition, req.sbatch_args, !req.slurm_script);
     Plan p;
     p.out = prepare_out(req.out);
     p.dir = p.out / "slurm";
@@ -368,7 +481,7 @@ void run_slurm(const SweepRequest& req_in) {
     if (fs::exists(jobs_path)) {
         json old;
         try {
-            old = parse_json(file_text(jobs_path, kMaxLine), jobs_path.string());
+            old = parse_json(file_tail(jobs_path, kMaxLine), jobs_path.string());
         } catch (const Error& e) {
             throw Error(jobs_path.string() + ": unreadable (" + e.what() + "); remove it or use another --out");
         }
@@ -443,22 +556,15 @@ void run_slurm(const SweepRequest& req_in) {
             if (d < mine[size_t(k)]) missing.push_back(k);
             else already += d;
         }
-        const fs::path script = p.dir / "sweep.sbatch";
-        std::vector<std::string> base = {"sbatch", "--parsable"};
-        if (!missing.empty()) {
-            std::vector<std::string> a = base;
-            a.push_back("--array=" + array_spec(missing));
-            a.push_back(script.string());
-            array_id = parse_job_id(capture(a), "shards");
-        }
-        std::vector<std::string> b = base;
+        if (!missing.empty()) array_id = submit({"--array=" + array_spec(missing), (p.dir / "sweep.sbatch").string()}, "shards", who);
+        std::vector<std::string> b;
         if (!array_id.empty()) {
             b.push_back("--dependency=afterok:" + array_id);
             b.push_back("--kill-on-invalid-dep=yes");
         }
         b.push_back((p.dir / "merge.sbatch").string());
         try {
-            merge_id = parse_job_id(capture(b), "merge job");
+            merge_id = submit(b, "merge job", who);
         } catch (...) {
             if (!array_id.empty()) cancel(array_id);
             throw;
@@ -480,92 +586,34 @@ void run_slurm(const SweepRequest& req_in) {
         }
     }
 
-    // follow: shard states as they change, points as the shards record them
+    // follow: shard states as they change, points as the shards record them, then the merge
     const auto t0 = Clock::now();
-    std::map<int, std::string> seen;  // last state printed per shard
-    size_t last_points = size_t(-1), finished_shards = size_t(p.tasks) - submitted.size();
-    int failures_in_a_row = 0, poll = 250;
     std::vector<std::string> failed;
     JobState merge;
     try {
-        while (true) {
-            std::map<int, JobState> tasks;
-            JobState single;
-            std::string err;
-            bool known = true;
-            if (!array_id.empty()) known = query(array_id, tasks, single, err);
-            std::map<int, JobState> none;
-            JobState m;
-            std::string merr;
-            const bool mknown = query(merge_id, none, m, merr);
-            if (!err.empty() || !merr.empty()) {
-                if (++failures_in_a_row >= 10)
-                    throw Error("sweep --slurm: cannot follow the jobs (" + (err.empty() ? merr : err) + "); they may still run: rerun the same command to follow them");
-                nap(1000);
-                continue;
-            }
-            failures_in_a_row = 0;
-            bool changed = false, all_final = true;
-            size_t points_now = already;
-            for (int k : submitted) {
-                JobState s = tasks.count(k) ? tasks[k] : JobState{};
-                size_t m_k = 0;
-                const size_t lines = std::min(shard_lines(p, k), mine[size_t(k)]);
-                points_now += lines;
-                if (s.state.empty() || !known) {
-                    // not (or no longer) known to slurmctld: its records say whether it finished
-                    s.state = shard_done(p, k, m_k) == mine[size_t(k)] ? "COMPLETED" : (known ? "" : "GONE");
-                }
-                if (!final_state(s.state) && s.state != "GONE") {
-                    all_final = false;
-                    continue;
-                }
-                if (seen[k] == s.state) continue;
-                seen[k] = s.state;
-                changed = true;
-                ++finished_shards;
-                const double el = std::chrono::duration<double>(Clock::now() - t0).count();
-                std::string what = s.state;
-                if (s.state != "COMPLETED") {
-                    const fs::path log = p.logs / ("shard-" + std::to_string(k) + ".log");
-                    std::string ll = last_line(file_text(log));
-                    failed.push_back("shard " + std::to_string(k) + "/" + n + " (job " + array_id + "_" + std::to_string(k) + ") " +
-                                     s.state + (s.exit.empty() || s.exit == "0:0" ? "" : " (exit " + s.exit + ")") + ": " +
-                                     (ll.empty() ? "its log " + log.string() + " is empty" : ll));
-                    what += s.exit.empty() || s.exit == "0:0" ? "" : " (exit " + s.exit + ")";
-                    if (!m.state.empty() && !final_state(m.state)) cancel(merge_id);
-                }
-                std::fprintf(stderr, "[%zu/%d shards] shard %d/%s: %s (%.0f s)\n", finished_shards, p.tasks, k, n.c_str(), what.c_str(), el);
-            }
-            if (points_now != last_points) {
-                const double el = std::chrono::duration<double>(Clock::now() - t0).count();
-                char eta[48] = "";
-                const size_t ran = points_now - already, left_n = p.points - points_now;
-                if (ran > 0 && left_n > 0) std::snprintf(eta, sizeof eta, ", ETA %.0f s", el / double(ran) * double(left_n));
-                if (last_points != size_t(-1) || points_now > already)
-                    std::fprintf(stderr, "[%zu/%zu points] %.0f s%s\n", points_now, p.points, el, eta);
-                last_points = points_now;
-                changed = true;
-            }
-            if (all_final) {
-                if (!failed.empty()) {
-                    if (mknown && !final_state(m.state)) cancel(merge_id);
-                    break;
-                }
-                if (!mknown) {
-                    m.state = fs::exists(p.out / "sweep.csv") ? "COMPLETED" : "GONE";
-                }
-                if (final_state(m.state) || m.state == "GONE") {
-                    merge = m;
-                    break;
-                }
-            }
-            // quick while things move, then at most every tenth of the time so far (1..30 s): a
-            // long sweep does not keep slurmctld busy
-            const double el_ms = 1e3 * std::chrono::duration<double>(Clock::now() - t0).count();
-            poll = changed ? 250 : std::min(poll * 2, int(std::clamp(el_ms / 10, 1000.0, 30000.0)));
-            nap(poll);
+        if (!array_id.empty()) {
+            Watch w;
+            w.who = who;
+            w.id = array_id;
+            w.tasks = submitted;
+            w.total_tasks = size_t(p.tasks);
+            w.finished_before = size_t(p.tasks) - submitted.size();
+            w.name = [&](int k) { return "shard " + std::to_string(k) + "/" + n; };
+            w.complete = [&](int k) {
+                size_t m = 0;
+                return shard_done(p, k, m) == mine[size_t(k)];
+            };
+            w.recorded = [&](int k) { return std::min(records_written(shard_dir(p, k)), mine[size_t(k)]); };
+            w.log = [&](int k) { return p.logs / ("shard-" + std::to_string(k) + ".log"); };
+            w.points = p.points;
+            w.points_before = already;
+            w.on_failure = [&] { cancel(merge_id); };
+            w.check = throw_if_stopped;
+            failed = follow_array(w);
         }
+        if (failed.empty())
+            merge = follow_job(who, merge_id, throw_if_stopped,
+                               [&] { return fs::exists(p.out / "sweep.csv") ? std::string("COMPLETED") : std::string("GONE"); });
     } catch (const Interrupted&) {
         std::fprintf(stderr, "stereo-vp: stopped following; the jobs go on (shards: job %s, merge: job %s): rerun the same command to "
                              "follow them, or scancel them\n",
@@ -582,7 +630,7 @@ void run_slurm(const SweepRequest& req_in) {
         throw CLI::RuntimeError(1);
     }
     if (merge.state != "COMPLETED") {
-        const std::string ll = last_line(file_text(p.logs / "merge.log"));
+        const std::string ll = last_line_of(p.logs / "merge.log");
         std::fprintf(stderr, "stereo-vp: error: the merge (job %s) ended %s%s: %s\n", merge_id.c_str(), merge.state.c_str(),
                      merge.exit.empty() || merge.exit == "0:0" ? "" : (" (exit " + merge.exit + ")").c_str(),
                      ll.empty() ? ("its log " + (p.logs / "merge.log").string() + " is empty").c_str() : ll.c_str());

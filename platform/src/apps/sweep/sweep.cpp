@@ -240,11 +240,33 @@ void run_in_pool(const SweepRequest& req, const std::vector<Axis>& axes, const s
     }
 }
 
+// "3,17,5": grid indices, each < n, none twice.
+std::set<size_t> parse_points(const std::string& s, size_t n) {
+    std::set<size_t> out;
+    std::stringstream ss(s);
+    std::string part;
+    while (std::getline(ss, part, ',')) {
+        size_t used = 0;
+        unsigned long long v = 0;
+        try {
+            if (part.empty() || part.find_first_not_of("0123456789") != std::string::npos) throw std::invalid_argument("");
+            v = std::stoull(part, &used);
+        } catch (const std::logic_error&) {
+            throw Error("--points '" + one_line(s) + "': expected grid indices I,J,... (0-based, as sweep.csv's index column)");
+        }
+        if (v >= n) throw Error("--points: " + part + " is not a point of this sweep (indices 0.." + std::to_string(n - 1) + ")");
+        if (!out.insert(size_t(v)).second) throw Error("--points: " + part + " given twice");
+    }
+    if (out.empty() || s.back() == ',') throw Error("--points '" + one_line(s) + "': expected grid indices I,J,... (0-based, as sweep.csv's index column)");
+    return out;
+}
+
 void run_points(const SweepRequest& req) {
     if (req.grid.empty()) throw Error("sweep: give at least one --grid KEY=V1,V2,... (or --merge DIR...)");
     if (req.jobs < 0) throw Error("--jobs " + std::to_string(req.jobs) + ": must be >= 1");
     size_t shard_k = 1, shard_n = 1;
     if (!req.shard.empty()) parse_shard(req.shard, shard_k, shard_n);
+    if (!req.shard.empty() && !req.points.empty()) throw Error("sweep: --shard or --points, not both");
     const fs::path out = prepare_out(req.out);
 
     // everything validated before anything runs or is written
@@ -252,6 +274,9 @@ void run_points(const SweepRequest& req) {
     const std::vector<Point> points = expand(req, axes);
     const json def = sweep_definition(req, axes, points.size());
     const std::string shard = shard_n > 1 ? req.shard : "";
+    // --points: a subset of the same sweep (its records are the sweep's: a plain sweep completes them)
+    std::set<size_t> only;
+    if (!req.points.empty()) only = parse_points(req.points, points.size());
     std::unique_ptr<QualitySet> qset;
     if (!req.quality.empty()) qset = std::make_unique<QualitySet>(load_quality_set(req.quality, req.shared, req.quality_gt_scale));
 
@@ -297,6 +322,7 @@ void run_points(const SweepRequest& req) {
     size_t mine = 0, skipped = 0;
     for (const Point& p : points) {
         if (p.index % shard_n != shard_k - 1) continue;
+        if (!only.empty() && !only.count(p.index)) continue;
         ++mine;
         if (done.count(p.index)) ++skipped;
         else todo.push_back(p.index);
@@ -444,6 +470,7 @@ void add_sweep_command(CLI::App& app) {
     auto* frames = cmd->add_option("--frames", req->frames, "disparity frames per point (firmware.frames, 1..100000)");
     cmd->add_option("--jobs", req->jobs, "points run in parallel (default: number of cores)");
     cmd->add_option("--shard", req->shard, "K/N: run every N-th point starting at point K (1-based)");
+    cmd->add_option("--points", req->points, "I,J,...: run only these points (0-based grid indices, sweep.csv's index column)");
     cmd->add_option("--merge", req->merge, "join the records (sweep.jsonl) of these shard folders into --out");
     cmd->add_option("--out", req->out, "output folder (sweep.csv, sweep.jsonl, sweep.json, *.png)")->required();
     cmd->add_flag("--json", req->json, "print one JSON object (the folder, its files, the points by status) on stdout");

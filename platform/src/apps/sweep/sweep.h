@@ -2,7 +2,7 @@
 // `stereo-vp sweep`: design-space exploration over a grid of platform keys.
 //
 //     stereo-vp sweep [--platform FILE] [--set KEY=VALUE]... --grid KEY=V1,V2,... [--grid ...]
-//                     [--frames N] [--jobs N] [--shard K/N] --out DIR
+//                     [--frames N] [--jobs N] [--shard K/N | --points I,J,...] --out DIR
 //     stereo-vp sweep --merge DIR1 DIR2 ... --out DIR
 //     stereo-vp sweep --slurm [--partition P] [--tasks N] [--sbatch-arg ARG]... [--slurm-script] --grid ... --out DIR
 //
@@ -41,6 +41,7 @@ struct SweepRequest {
     bool frames_set = false;              // --frames given (else firmware.frames of the platform)
     int jobs = 0;                         // 0 = number of cores
     std::string shard;                    // "K/N" (1-based K), empty = all points
+    std::string points;                   // "I,J,...": only these points (0-based grid indices, sweep.csv's index); explore --slurm
     std::vector<std::string> merge;       // shard folders to join instead of running
     std::string out;                      // output folder
     bool json = false;                    // --json: stdout holds one JSON document (sweep_result_json)
