@@ -188,7 +188,7 @@ std::vector<size_t> Explorer::evaluate(const std::vector<size_t>& indices) {
             std::vector<size_t> all(to_run.size());
             for (size_t k = 0; k < all.size(); ++k) all[k] = k;
             sweep_impl::warm_builtin_inputs(to_run, all);
-            if (qset_) quality_ = sweep_impl::score_points(*qset_, to_run, all, fs::absolute(req_.out), jobs_, *sig_);
+            if (qset_) quality_ = sweep_impl::score_points(*qset_, to_run, all, fs::absolute(req_.out), jobs_, *sig_, "explore");
         }
         sweep_impl::run_in_pool(sreq_, axes_, todo, jobs_, *sig_, [&](const sweep_impl::Point& p, const json& row, const json&) {
             records_->append(row.dump() + "\n");
@@ -432,17 +432,7 @@ void run_explore(const ExploreRequest& req) {
     try {
         explore_impl::Explorer(req).run();
     } catch (const sweep_impl::Stopped& s) {
-        // children reaped, temporary files removed (by the unwinding); die of the same signal
-        std::fprintf(stderr, "stereo-vp: explore stopped by %s; complete records are in %s/%s: the same command resumes\n",
-                     s.signo == SIGINT ? "SIGINT" : "SIGTERM", req.out.c_str(), sweep_impl::kRecords);
-        std::fflush(nullptr);
-        std::signal(s.signo, SIG_DFL);
-        sigset_t u;
-        sigemptyset(&u);
-        sigaddset(&u, s.signo);
-        pthread_sigmask(SIG_UNBLOCK, &u, nullptr);
-        ::raise(s.signo);
-        _exit(128 + s.signo);
+        sweep_impl::die_of(s, "explore", req.out);
     }
 }
 

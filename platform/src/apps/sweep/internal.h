@@ -75,6 +75,8 @@ struct Point {
 struct Stopped {
     int signo;
 };
+// After a stop (sweep.cpp): says where the records are, then the process dies of the same signal.
+[[noreturn]] void die_of(const Stopped& s, const char* what, const std::string& out);
 
 class Signals {
   public:
@@ -164,7 +166,7 @@ void parse_shard(const std::string& s, size_t& k, size_t& n);
 void warm_builtin_inputs(const std::vector<Point>& points, const std::vector<size_t>& todo);
 // --quality: the scores of the distinct arithmetics among points[todo], by arithmetic_key (DIR/quality.jsonl as a cache)
 std::map<std::string, json> score_points(const QualitySet& set, const std::vector<Point>& points, const std::vector<size_t>& todo,
-                                         const fs::path& out, int jobs, const Signals& sig);
+                                         const fs::path& out, int jobs, const Signals& sig, const char* who = "sweep");
 void run_in_pool(const SweepRequest& req, const std::vector<Axis>& axes, const std::vector<const Point*>& todo, int jobs,
                  const Signals& sig, const std::function<void(const Point&, const json& row, const json& result)>& done,
                  const std::function<void(const Point&, json& result)>& amend = {});

@@ -134,7 +134,7 @@ void warm_builtin_inputs(const std::vector<Point>& points, const std::vector<siz
 // DIR/quality.jsonl where it was scored before (same key: same sgm.* keys, same
 // set files), else computed now and added there.
 std::map<std::string, json> score_points(const QualitySet& set, const std::vector<Point>& points, const std::vector<size_t>& todo,
-                                         const fs::path& out, int jobs, const Signals& sig) {
+                                         const fs::path& out, int jobs, const Signals& sig, const char* who) {
     const auto t0 = Clock::now();
     const fs::path cache_path = out / "quality.jsonl";
     std::map<std::string, json> cache, result;
@@ -185,7 +185,7 @@ std::map<std::string, json> score_points(const QualitySet& set, const std::vecto
         if (end != std::string::npos) keep = text.substr(0, end + 1);
         write_text(cache_path.string(), keep + added, true);
     }
-    std::fprintf(stderr, "sweep: quality on %s: %zu distinct arithmetic(s), %zu scored in %.2f s, %zu from %s\n", set.spec.c_str(),
+    std::fprintf(stderr, "%s: quality on %s: %zu distinct arithmetic(s), %zu scored in %.2f s, %zu from %s\n", who, set.spec.c_str(),
                  computed + reused, computed, std::chrono::duration<double>(Clock::now() - t0).count(), reused,
                  cache_path.filename().c_str());
     return result;
@@ -252,12 +252,12 @@ std::set<size_t> parse_points(const std::string& s, size_t n) {
             if (part.empty() || part.find_first_not_of("0123456789") != std::string::npos) throw std::invalid_argument("");
             v = std::stoull(part, &used);
         } catch (const std::logic_error&) {
-            throw Error("--points '" + one_line(s) + "': expected grid indices I,J,... (0-based, as sweep.csv's index column)");
+            throw Error("--points '" + one_line(s) + "': expected point indices I,J,... (0-based rows of the full grid, first --grid slowest)");
         }
         if (v >= n) throw Error("--points: " + part + " is not a point of this sweep (indices 0.." + std::to_string(n - 1) + ")");
         if (!out.insert(size_t(v)).second) throw Error("--points: " + part + " given twice");
     }
-    if (out.empty() || s.back() == ',') throw Error("--points '" + one_line(s) + "': expected grid indices I,J,... (0-based, as sweep.csv's index column)");
+    if (out.empty() || s.back() == ',') throw Error("--points '" + one_line(s) + "': expected point indices I,J,... (0-based rows of the full grid, first --grid slowest)");
     return out;
 }
 
@@ -431,6 +431,20 @@ void run_points(const SweepRequest& req) {
     }
 }
 
+void die_of(const Stopped& s, const char* what, const std::string& out) {
+    // children reaped, temporary files removed (by the unwinding); die of the same signal
+    std::fprintf(stderr, "stereo-vp: %s stopped by %s; complete records are in %s/%s: the same command resumes\n", what,
+                 s.signo == SIGINT ? "SIGINT" : "SIGTERM", out.c_str(), kRecords);
+    std::fflush(nullptr);
+    std::signal(s.signo, SIG_DFL);
+    sigset_t u;
+    sigemptyset(&u);
+    sigaddset(&u, s.signo);
+    pthread_sigmask(SIG_UNBLOCK, &u, nullptr);
+    ::raise(s.signo);
+    _exit(128 + s.signo);
+}
+
 }  // namespace sweep_impl
 
 using namespace sweep_impl;
@@ -445,17 +459,7 @@ void run_sweep(const SweepRequest& req) {
         if (slurm) return run_slurm(req);
         run_points(req);
     } catch (const Stopped& s) {
-        // children reaped, temporary files removed (by the unwinding); die of the same signal
-        std::fprintf(stderr, "stereo-vp: sweep stopped by %s; complete records are in %s/%s: the same command resumes\n",
-                     s.signo == SIGINT ? "SIGINT" : "SIGTERM", req.out.c_str(), kRecords);
-        std::fflush(nullptr);
-        std::signal(s.signo, SIG_DFL);
-        sigset_t u;
-        sigemptyset(&u);
-        sigaddset(&u, s.signo);
-        pthread_sigmask(SIG_UNBLOCK, &u, nullptr);
-        ::raise(s.signo);
-        _exit(128 + s.signo);
+        die_of(s, "sweep", req.out);
     }
 }
 
@@ -470,7 +474,7 @@ void add_sweep_command(CLI::App& app) {
     auto* frames = cmd->add_option("--frames", req->frames, "disparity frames per point (firmware.frames, 1..100000)");
     cmd->add_option("--jobs", req->jobs, "points run in parallel (default: number of cores)");
     cmd->add_option("--shard", req->shard, "K/N: run every N-th point starting at point K (1-based)");
-    cmd->add_option("--points", req->points, "I,J,...: run only these points (0-based grid indices, sweep.csv's index column)");
+    cmd->add_option("--points", req->points, "I,J,...: run only these points (0-based: the point's row in the full grid, first --grid slowest)");
     cmd->add_option("--merge", req->merge, "join the records (sweep.jsonl) of these shard folders into --out");
     cmd->add_option("--out", req->out, "output folder (sweep.csv, sweep.jsonl, sweep.json, *.png)")->required();
     cmd->add_flag("--json", req->json, "print one JSON object (the folder, its files, the points by status) on stdout");

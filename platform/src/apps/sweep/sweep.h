@@ -41,7 +41,7 @@ struct SweepRequest {
     bool frames_set = false;              // --frames given (else firmware.frames of the platform)
     int jobs = 0;                         // 0 = number of cores
     std::string shard;                    // "K/N" (1-based K), empty = all points
-    std::string points;                   // "I,J,...": only these points (0-based grid indices, sweep.csv's index); explore --slurm
+    std::string points;                   // "I,J,...": only these points (0-based row of the full grid, first --grid slowest); explore --slurm
     std::vector<std::string> merge;       // shard folders to join instead of running
     std::string out;                      // output folder
     bool json = false;                    // --json: stdout holds one JSON document (sweep_result_json)
