@@ -1,6 +1,7 @@
 // `stereo-vp run | sweep | regress`: the virtual platform.
 #include <cstdio>
 #include "apps/commands.h"
+#include "apps/quality.h"
 #include "apps/regress.h"
 #include "elab/report.h"
 #include "apps/run.h"
@@ -74,11 +75,7 @@ void add_platform_commands(CLI::App& app) {
     cmd->add_option("--timeline", req->timeline, "write a Chrome/Perfetto trace-event JSON");
     cmd->add_flag("--json", *json_out, "print the report JSON instead of the table (stdout: that document only)");
     cmd->add_flag("--quiet,-q", req->quiet, "no progress on stderr");
-    cmd->add_option("--quality", req->quality,
-                    "score the arithmetic on an evaluation set: builtin, middlebury (SHARED/reference) or a folder of "
-                    "NAME_left.png/NAME_right.png/NAME_gt.png (report: quality.rmse, bad1, bad5, invalid_pct)");
-    cmd->add_option("--quality-gt-scale", req->quality_gt_scale, "a --quality folder's ground truth value per pixel of disparity (default 1)");
-    cmd->add_option("--shared", req->shared, "the shared/ folder with reference/ (--quality middlebury)");
+    add_quality_options(cmd, req->quality, req->quality_gt_scale, req->shared, "the run");
     cmd->callback([=] {
         if (!profile->empty()) {
             std::vector<std::string> sets = profile_sets(*profile);

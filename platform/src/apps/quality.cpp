@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <mutex>
+#include <CLI/CLI.hpp>
 #include <opencv2/core.hpp>
 #include "apps/match.h"
 #include "apps/reference_data.h"
@@ -190,6 +191,14 @@ json compute_quality(const QualitySet& set, const json& config, unsigned threads
     const double n = double(pairs.size());
     return {{"rmse", rmse / n}, {"bad1", bad1 / n}, {"bad5", bad5 / n}, {"invalid_pct", inv / n}, {"set", set.spec},
             {"pairs", per}};
+}
+
+void add_quality_options(CLI::App* cmd, std::string& set, double& gt_scale, std::string& shared, const std::string& scored) {
+    cmd->add_option("--quality", set,
+                    "score " + scored + "'s arithmetic on an evaluation set: builtin, middlebury (SHARED/reference) or a folder "
+                    "of NAME_left.png/NAME_right.png/NAME_gt.png: quality.rmse, quality.bad1, quality.bad5, quality.invalid_pct");
+    cmd->add_option("--quality-gt-scale", gt_scale, "a --quality folder's ground truth value per pixel of disparity (default 1)");
+    cmd->add_option("--shared", shared, "the shared/ folder with reference/ (--quality middlebury)");
 }
 
 }  // namespace svp

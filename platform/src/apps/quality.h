@@ -25,6 +25,10 @@
 #include <vector>
 #include <nlohmann/json.hpp>
 
+namespace CLI {
+class App;
+}
+
 namespace svp {
 
 struct QualitySet {
@@ -51,5 +55,10 @@ std::string arithmetic_key(const QualitySet& set, const nlohmann::json& config);
 
 // {rmse, bad1, bad5, invalid_pct, set, pairs, per_pair: [...]} for that arithmetic.
 nlohmann::json compute_quality(const QualitySet& set, const nlohmann::json& config, unsigned threads);
+
+// --quality SET, --quality-gt-scale S and --shared DIR on a subcommand (run,
+// sweep, explore: the same options, the same meaning); `scored` says what gets
+// the quality.* figures there ("the report", "every point", "every design").
+void add_quality_options(CLI::App* cmd, std::string& set, double& gt_scale, std::string& shared, const std::string& scored);
 
 }  // namespace svp

@@ -454,11 +454,7 @@ void add_explore_command(CLI::App& app) {
     cmd->add_option("--seed", req->seed, "seed of the search: the same seed replays the same search")->capture_default_str();
     cmd->add_option("--population", req->population, "NSGA-II population, a multiple of 4 >= 8 (default: from the budget)");
     cmd->add_option("--out", req->out, "output folder (explore.csv, front.csv, front.png/.svg, sweep.jsonl, sweep.csv)")->required();
-    cmd->add_option("--quality", req->quality,
-                    "score every design's arithmetic on an evaluation set (builtin, middlebury or a folder): the objectives "
-                    "bad5, bad1, rmse, invalid_pct");
-    cmd->add_option("--quality-gt-scale", req->quality_gt_scale, "a --quality folder's ground truth value per pixel of disparity");
-    cmd->add_option("--shared", req->shared, "the shared/ folder with reference/ (--quality middlebury)");
+    add_quality_options(cmd, req->quality, req->quality_gt_scale, req->shared, "every design");
     cmd->add_flag("--json", req->json, "print one JSON document (explore.json: the search, its files, the front) on stdout");
     cmd->add_flag("--slurm", req->slurm,
                   "run each generation's new designs as a Slurm job array (DIR/slurm/sub-S), followed to the end; a rerun takes "

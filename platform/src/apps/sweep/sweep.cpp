@@ -478,11 +478,7 @@ void add_sweep_command(CLI::App& app) {
     cmd->add_option("--merge", req->merge, "join the records (sweep.jsonl) of these shard folders into --out");
     cmd->add_option("--out", req->out, "output folder (sweep.csv, sweep.jsonl, sweep.json, *.png)")->required();
     cmd->add_flag("--json", req->json, "print one JSON object (the folder, its files, the points by status) on stdout");
-    cmd->add_option("--quality", req->quality,
-                    "score every point's arithmetic on an evaluation set (builtin, middlebury or a folder of "
-                    "NAME_left/right/gt.png): columns quality.rmse, quality.bad1, quality.bad5, quality.invalid_pct");
-    cmd->add_option("--quality-gt-scale", req->quality_gt_scale, "a --quality folder's ground truth value per pixel of disparity");
-    cmd->add_option("--shared", req->shared, "the shared/ folder with reference/ (--quality middlebury)");
+    add_quality_options(cmd, req->quality, req->quality_gt_scale, req->shared, "every point");
     cmd->add_flag("--slurm", req->slurm,
                   "run the points as a Slurm job array of shards (DIR/slurm/shard-K) and a dependent merge job into --out; "
                   "follows them; a rerun submits only the shards not complete");
