@@ -4,4 +4,5 @@ add_test(NAME cli_explore COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/explore.sh $<
 set_tests_properties(cli_explore PROPERTIES TIMEOUT 600)
 # explore --slurm against a one-node Slurm started by the test (munge, slurmctld, slurmd; stopped by PID)
 add_test(NAME cli_explore_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm.sh $<TARGET_FILE:stereo-vp>)
-set_tests_properties(cli_explore_slurm PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+# under ASan it runs ~4 min, its sweep twin ~6 min (stop 17 dry run): room for a slower CI machine
+set_tests_properties(cli_explore_slurm PROPERTIES TIMEOUT 1200 RUN_SERIAL TRUE)

@@ -8,7 +8,8 @@ add_test(NAME cli_sweep_parallel COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/parall
 set_tests_properties(cli_sweep_parallel PROPERTIES TIMEOUT 300)
 # sweep --slurm against a one-node Slurm started by the test (munge, slurmctld, slurmd; stopped by PID)
 add_test(NAME cli_sweep_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm.sh $<TARGET_FILE:stereo-vp>)
-set_tests_properties(cli_sweep_slurm PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+# ~50 s, ~6 min under ASan (stop 17 dry run): room for a slower CI machine
+set_tests_properties(cli_sweep_slurm PROPERTIES TIMEOUT 1200 RUN_SERIAL TRUE)
 # --quality: columns equal to eval of the same disparity, scored once per arithmetic, cached; refusals
 add_test(NAME cli_sweep_quality COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/quality.sh $<TARGET_FILE:stereo-vp>)
 set_tests_properties(cli_sweep_quality PROPERTIES ENVIRONMENT "SVP_SHARED_DIR=${SVP_SHARED_DIR}" TIMEOUT 300)
