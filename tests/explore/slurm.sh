@@ -101,7 +101,9 @@ rc=$?
 [ $rc -eq 130 ] || fail "follower stopped by SIGINT: exit $rc, expected 130: $(tail -2 s3.log)"
 grep -q "the jobs go on" s3.log || fail "no word on the jobs: $(tail -2 s3.log)"
 "$VP" explore "${S[@]}" --slurm --tasks 3 --out s3 2> s3b.log || fail "following again: $(tail -3 s3b.log)"
-grep -q "following the jobs submitted earlier for generation 0" s3b.log || fail "rerun did not follow the queued jobs: $(head -3 s3b.log)"
+# (the array may have ended before the rerun looked: then its records are taken, nothing is submitted)
+grep -q "following the jobs submitted earlier for generation 0" s3b.log || ! grep -q "generation 0: .* submitted" s3b.log ||
+    fail "rerun submitted generation 0 again instead of following its jobs: $(head -3 s3b.log)"
 [ "$(jsonget s3/slurm/jobs.json 'sum(s["generation"] == 0 for s in d["submissions"])')" = 1 ] || fail "generation 0 submitted twice"
 same_as_local s3 "followed search"
 echo "ok: a stopped follower leaves the jobs running; the rerun follows them [${SECONDS} s]"
