@@ -168,7 +168,9 @@ TEST(Hwh, MasterConnectionsFromTheFile) {
     const svp::Platform pl = c.platform();
     const auto ips = svp::instances_of(pl);
     for (const auto& ip : ips)
-        if (ip.kind == "SGM_GreyCost") EXPECT_EQ(ip.master, ip.index % 2 ? "smc_1" : "smc_0") << ip.name;
+        if (ip.kind == "SGM_GreyCost") {
+            EXPECT_EQ(ip.master, ip.index % 2 ? "smc_1" : "smc_0") << ip.name;
+        }
     // a master net that ends nowhere is refused
     std::string broken = two_port_hwh();
     broken.replace(broken.find("smc_1_M00_AXI\" DATAWIDTH=\"64\" NAME=\"S_AXI_HP2"), 13, "dangling_net0");
@@ -189,6 +191,16 @@ TEST(Hwh, MalformedFilesAreRefusedInOneLine) {
         {"nops7.hwh", "<EDKSYSTEM><MODULES/></EDKSYSTEM>\n", "no processing_system7"},
         {"uneven.hwh", tiny_hwh({"0x43C20000", "0x43C30000", "0x43C50000"}), "not evenly spaced"},
         {"badaddr.hwh", tiny_hwh({"0x43C2zz00"}), "is not a number"},
+        // a double outside uint64_t used to convert with undefined behaviour (fuzz finding, CI of stop 17)
+        {"hugeaddr.hwh", tiny_hwh({"1e30"}), "BASEVALUE = '1e30' is not a whole number in [0, 4294967295]"},
+        {"negaddr.hwh", tiny_hwh({"-1"}), "is not a whole number"},
+        {"fracaddr.hwh", tiny_hwh({"1.5"}), "is not a whole number"},
+        {"highbelow.hwh", tiny_hwh({"0x80000000"}), "HIGHVALUE 0x7FFFFFFF is below its BASEVALUE 0x80000000"},
+        {"hugewidth.hwh", [] {
+             std::string t = two_port_hwh();
+             t.replace(t.find("DATAWIDTH=\"64\""), 14, "DATAWIDTH=\"1e30\"");
+             return t;
+         }(), "DATAWIDTH = '1e30' is not a whole number in [1, 1024]"},
     };
     for (const Case& k : cases) {
         const std::string p = write(k.name, k.text);

@@ -88,6 +88,22 @@ double number(const std::string& path, const std::string& what, const std::strin
     }
 }
 
+// A whole number in [lo, hi] from the file (addresses, data widths). A
+// double outside an integer type's range converts with undefined behaviour
+// (the fuzzer's hwh finding of stop 17: BASEVALUE="1e30" into uint64_t), so
+// the range is checked before any conversion.
+uint64_t whole(const std::string& path, const std::string& what, const std::string& text, uint64_t lo, uint64_t hi) {
+    const double v = number(path, what, text);
+    if (!(v >= double(lo) && v <= double(hi)) || v != std::floor(v))
+        throw Error(path + ": " + what + " = '" + text + "' is not a whole number in [" + std::to_string(lo) + ", " +
+                    std::to_string(hi) + "]");
+    return uint64_t(v);
+}
+
+// Zynq-7000 addresses are 32 bits; AXI data widths are 8..1024 bits.
+constexpr uint64_t kMaxAddress = 0xFFFFFFFFull;
+constexpr uint64_t kMaxDataBits = 1024;
+
 Doc parse(const std::string& path) {
     const std::string text = read_text_file(path, limits::kHwhFileBytes, "platform file");
     // A Vivado handoff has no DTD. One with entities could expand a few kB
@@ -166,8 +182,10 @@ std::vector<HwhIp> find_ips(const std::string& path, const std::vector<const xml
         bool mapped = false;
         for (const xmlNode* r : ranges) {
             if (attr(r, "INSTANCE") != ip.instance || attr(r, "MASTERBUSINTERFACE") != "M_AXI_GP0") continue;
-            const uint64_t b = uint64_t(number(path, ip.instance + " BASEVALUE", attr(r, "BASEVALUE")));
-            const uint64_t h = uint64_t(number(path, ip.instance + " HIGHVALUE", attr(r, "HIGHVALUE")));
+            const uint64_t b = whole(path, ip.instance + " BASEVALUE", attr(r, "BASEVALUE"), 0, kMaxAddress);
+            const uint64_t h = whole(path, ip.instance + " HIGHVALUE", attr(r, "HIGHVALUE"), 0, kMaxAddress);
+            if (h < b)
+                throw Error(path + ": " + ip.instance + " HIGHVALUE " + hex(h) + " is below its BASEVALUE " + hex(b));
             if (!mapped || b < ip.base) {
                 ip.base = b;
                 ip.high = h;
@@ -287,7 +305,7 @@ HwhDesign read_hwh(const std::string& path) {
         for (const xmlNode* bi : grand(m, "BUSINTERFACES", "BUSINTERFACE")) {
             if (attr(bi, "VLNV").find(":aximm:") == std::string::npos) continue;
             const std::string w = attr(bi, "DATAWIDTH");
-            nets[attr(bi, "BUSNAME")].push_back({m, attr(bi, "NAME"), attr(bi, "TYPE"), w.empty() ? 0 : int(number(path, "DATAWIDTH", w))});
+            nets[attr(bi, "BUSNAME")].push_back({m, attr(bi, "NAME"), attr(bi, "TYPE"), w.empty() ? 0 : int(whole(path, "DATAWIDTH", w, 1, kMaxDataBits))});
         }
     auto other_end = [&](const std::string& net, const xmlNode* self, const char* type) -> const End* {
         for (const End& e : nets[net])
@@ -318,7 +336,7 @@ HwhDesign read_hwh(const std::string& path) {
                     if (ps && ps->module == ps7) {
                         pth.ps7_port = ps->iface;
                         const std::string w = attr(bi, "DATAWIDTH");
-                        pth.data_bits = w.empty() ? 64 : int(number(path, "DATAWIDTH", w));
+                        pth.data_bits = w.empty() ? 64 : int(whole(path, "DATAWIDTH", w, 1, kMaxDataBits));
                     }
                 }
                 if (pth.ps7_port.empty())

@@ -278,7 +278,12 @@ const std::string& PlatformConfig::text(const std::string& key) const {
     return it->second;
 }
 double PlatformConfig::real(const std::string& key) const { return parse_number(text(key), key); }
-int64_t PlatformConfig::integer(const std::string& key) const { return int64_t(parse_number(text(key), key)); }
+int64_t PlatformConfig::integer(const std::string& key) const {
+    const double v = parse_number(text(key), key);
+    // a double outside int64_t converts with undefined behaviour: refused, never wrapped
+    if (!(v >= -9.2e18 && v <= 9.2e18)) throw Error(key + ": '" + text(key) + "' is out of range for an integer");
+    return int64_t(v);
+}
 SgmConfig sgm_config_of(const PlatformConfig& c) { return c.platform().sgm; }
 
 bool PlatformConfig::flag(const std::string& key) const { return text(key) == "true"; }
