@@ -68,7 +68,13 @@ const std::string& scratch() {
         if (const char* e = std::getenv("SVP_FUZZ_TMP"); e && *e) base = e;
         else if (access("/dev/shm", W_OK) == 0) base = "/dev/shm";  // tmpfs: no disk writes per input
         else base = fs::temp_directory_path().string();
-        g_scratch = base + "/svp-fuzz-" + std::to_string(getpid());
+        // SVP_FUZZ_FIXED_DIR=1 (a seeded `make fuzz`): the folder is `base` itself. The
+        // paths the code under test sees end up in its messages and string compares, and
+        // libFuzzer's compare feedback steers the mutations by them: a pid or a random
+        // folder name in the path made two seeded runs explore different inputs (CI of
+        // stop 17 found a defect that the same seed missed here).
+        const char* fixed = std::getenv("SVP_FUZZ_FIXED_DIR");
+        g_scratch = fixed && std::string(fixed) == "1" ? base : base + "/svp-fuzz-" + std::to_string(getpid());
         fs::create_directories(g_scratch);
         std::atexit(remove_scratch);
     }

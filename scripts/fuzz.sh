@@ -15,9 +15,11 @@
 #   FUZZ_SEED=N                      reproducible run (CI): libFuzzer -seed=N and a fixed
 #                                    number of inputs per target (CI_RUNS below, ~20 s each
 #                                    on a 2-core AMD EPYC), FUZZ_SECONDS only as a cap. The
-#                                    same tree and seed explore the same inputs, so CI fails
-#                                    on a defect, not on the luck of a random seed; `make
-#                                    fuzz` without it explores (a new seed every run).
+#                                    same tree and seed explore the same inputs (fixed scratch
+#                                    paths, -reload=0; the sweep targets' records still carry
+#                                    times), so CI fails on a defect, not on the luck of a
+#                                    random seed; `make fuzz` without it explores (a new seed
+#                                    every run).
 #
 # A finding is left in BUILD/fuzz/findings/TARGET/ (crash-*, timeout-*,
 # leak-*, oom-*) and printed with the command that replays it. To keep it
@@ -53,8 +55,23 @@ if [ ${#TARGETS[@]} -eq 0 ]; then
 fi
 
 "$F/svp-fuzz-seeds" "$F/seeds" "$SHARED" 2>"$F/seeds.log" || { cat "$F/seeds.log" >&2; exit 1; }
-# scratch files of the harnesses: one tmpfs folder per `make fuzz`, removed at the end
-SCRATCH=$(mktemp -d "${FUZZ_TMP:-/dev/shm}/svp-fuzz-run.XXXXXX" 2>/dev/null || mktemp -d)
+# scratch files of the harnesses: one tmpfs folder per `make fuzz`, removed at the end.
+# Seeded (FUZZ_SEED): one fixed folder per target, the same on every machine, since the
+# paths reach the code's messages and libFuzzer's compare feedback (fuzz_common.cpp
+# scratch); a lock makes a second seeded run on the same machine wait for the first.
+if [ -n "$SEED" ]; then
+  SCRATCH_ROOT=${FUZZ_TMP:-/dev/shm}
+  [ -d "$SCRATCH_ROOT" ] && [ -w "$SCRATCH_ROOT" ] || SCRATCH_ROOT=/tmp
+  SCRATCH=$SCRATCH_ROOT/svp-fuzz-seeded
+  exec 9>"$SCRATCH_ROOT/svp-fuzz-seeded.lock"
+  if ! flock -n 9; then
+    echo "fuzz: another seeded run holds $SCRATCH_ROOT/svp-fuzz-seeded.lock; waiting for it" >&2
+    flock 9
+  fi
+  rm -rf "$SCRATCH" && mkdir -p "$SCRATCH"
+else
+  SCRATCH=$(mktemp -d "${FUZZ_TMP:-/dev/shm}/svp-fuzz-run.XXXXXX" 2>/dev/null || mktemp -d)
+fi
 trap 'rm -rf "$SCRATCH"' EXIT
 
 run_one() {
@@ -67,13 +84,17 @@ run_one() {
   if [ -n "$SEED" ]; then
     # reproducible: a fresh corpus (the seeds only), a fixed seed and number of inputs
     rm -rf "$corpus" && mkdir -p "$corpus"
-    extra+=(-seed="$SEED" -runs="${CI_RUNS[$t]:-10000}")
+    # -reload=0: libFuzzer rereads the corpus folder every second by default, which makes
+    # the inputs it tries depend on the machine's speed (two runs with one seed differed)
+    extra+=(-seed="$SEED" -runs="${CI_RUNS[$t]:-10000}" -reload=0)
   fi
   local t0=$SECONDS rc=0
   # -close_fd_mask=3: the targets' own stdout/stderr (warnings of the code under
   # test) are silenced; libFuzzer's and the sanitizers' reports, and the
   # harness's broken-rule line, still reach the log.
-  SVP_FUZZ_TMP="$SCRATCH" "$F/svp-fuzz-$t" -max_total_time="$SECONDS_PER" -timeout="$TIMEOUT" -rss_limit_mb="$RSS" \
+  local tmp=$SCRATCH fixed=0
+  if [ -n "$SEED" ]; then tmp=$SCRATCH/$t fixed=1; mkdir -p "$tmp"; fi
+  SVP_FUZZ_TMP="$tmp" SVP_FUZZ_FIXED_DIR=$fixed "$F/svp-fuzz-$t" -max_total_time="$SECONDS_PER" -timeout="$TIMEOUT" -rss_limit_mb="$RSS" \
     -close_fd_mask=3 -print_final_stats=1 -artifact_prefix="$out/" "${extra[@]}" "$corpus" "$F/seeds/$t" >"$log" 2>&1 || rc=$?
   local found
   found=$(ls "$out" 2>/dev/null | grep -E '^(crash|timeout|leak|oom)-' || true)

@@ -42,10 +42,10 @@ SlurmRunner::SlurmRunner(const ExploreRequest& req, const SweepRequest& sreq, co
     }
 }
 
-// Records of `pts` in the task folders under `where` (ok ones, this space's definition), passed to `got`, removed from `left`.
-void SlurmRunner::harvest(const fs::path& where, std::map<std::string, const Point*>& left, const Got& got) const {
+// Every ok record of this space's definition in the task folders under `where`: take(config, record line).
+void SlurmRunner::scan(const fs::path& where, const std::function<void(const std::string&, std::string)>& take) const {
     std::error_code ec;
-    if (left.empty() || !fs::is_directory(where, ec)) return;
+    if (!fs::is_directory(where, ec)) return;
     std::vector<fs::path> dirs;
     for (const auto& d : fs::recursive_directory_iterator(where, ec))
         if (d.is_directory() && d.path().filename().string().rfind("task-", 0) == 0) dirs.push_back(d.path());
@@ -58,21 +58,45 @@ void SlurmRunner::harvest(const fs::path& where, std::map<std::string, const Poi
             continue;  // torn or foreign: its designs run again
         }
         for (const auto& [i, r] : f.records) {
-            const auto it = left.find(r.config);
-            if (it == left.end() || r.status != "ok") continue;
+            if (r.status != "ok") continue;
             std::string line = sweep_impl::record_line(f, r);
             if (line.empty() || line.back() != '\n') line += '\n';
-            got(*it->second, line);
-            left.erase(it);
+            take(r.config, std::move(line));
         }
     }
+}
+
+// Records of the designs in `left` under `where`, passed to `got`, removed from `left`.
+void SlurmRunner::harvest(const fs::path& where, std::map<std::string, const Point*>& left, const Got& got) const {
+    if (left.empty()) return;
+    scan(where, [&](const std::string& config, std::string line) {
+        const auto it = left.find(config);
+        if (it == left.end()) return;
+        got(*it->second, line);
+        left.erase(it);
+    });
 }
 
 void SlurmRunner::run(unsigned generation, const std::vector<Point>& pts, const sweep_impl::Signals& sig, const Got& got,
                       const std::function<void()>& keep) {
     std::map<std::string, const Point*> left;
     for (const Point& p : pts) left[p.config] = &p;
-    harvest(dir_, left, got);  // an earlier run's tasks that finished after it stopped, or before a task failed
+    // An earlier run's tasks that finished after it stopped, or before a task failed: their
+    // folders are read once, at the first generation (this run's own submissions are
+    // harvested as they end, so reading all of DIR/slurm every generation was O(G^2)).
+    if (!earlier_scanned_) {
+        earlier_scanned_ = true;
+        scan(dir_, [&](const std::string& config, std::string line) { earlier_.emplace(config, std::move(line)); });
+    }
+    for (auto it = left.begin(); it != left.end();) {
+        const auto e = earlier_.find(it->first);
+        if (e == earlier_.end()) {
+            ++it;
+            continue;
+        }
+        got(*it->second, e->second);
+        it = left.erase(it);
+    }
     if (left.empty()) return;
 
     // the last submission still queued or running with these designs: follow it
