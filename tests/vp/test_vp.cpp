@@ -92,7 +92,9 @@ TEST(Figures, BramOfTheDefaultDesign) {
     EXPECT_NEAR(r.bram36, 132, 0.05 * 132);
     EXPECT_TRUE(r.feasible);
     for (const auto& m : r.modules)
-        if (m.name == "SGM_GreyCost_0") EXPECT_NEAR(100.0 * m.bram18 / 2 / r.device.bram36, 17, 1.5);
+        if (m.name == "SGM_GreyCost_0") {
+            EXPECT_NEAR(100.0 * m.bram18 / 2 / r.device.bram36, 17, 1.5);
+        }
 }
 
 // The model's formula (sgm_timing.h): cycles/pixel = D + depth + overhead +
@@ -273,7 +275,9 @@ TEST(Topology, MastersOnThreeHpPorts) {
     // two HP ports per DDRC port: HP0/HP1 share port 1, HP2/HP3 port 2
     for (const auto& d : r["ddrc_ports"]) {
         const std::string n = d["name"].get<std::string>();
-        if (n.rfind("port1", 0) == 0 || n.rfind("port2", 0) == 0) EXPECT_TRUE(d["shared"].get<bool>()) << n;
+        if (n.rfind("port1", 0) == 0 || n.rfind("port2", 0) == 0) {
+            EXPECT_TRUE(d["shared"].get<bool>()) << n;
+        }
     }
     fs::remove_all(dir);
 }

@@ -385,7 +385,9 @@ TEST(BoardReference, OutputStructure) {
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
             const int v = d.at<uint8_t>(y, x);
-            if (y >= h - 2 * rr || x == 0 || x == w - 1) EXPECT_EQ(v, 0) << x << "," << y;
+            if (y >= h - 2 * rr || x == 0 || x == w - 1) {
+                EXPECT_EQ(v, 0) << x << "," << y;
+            }
             else EXPECT_TRUE(v >= 1 && v <= 29) << x << "," << y << ": " << v;  // [d_first, D-3]
         }
     // edge streaming: column c holds centre c - r, so the shift-9 region reads 9
