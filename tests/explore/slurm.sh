@@ -9,24 +9,10 @@
 set -uo pipefail
 VP=$1
 HERE=$(cd "$(dirname "$0")" && pwd)
-T=$(mktemp -d)
 # shellcheck source=../sweep/slurm-cluster.sh
 . "$HERE/../sweep/slurm-cluster.sh"
-cleanup() {
-    slurm_down
-    rm -rf "$T"
-}
-trap cleanup EXIT
-fail() {
-    echo "FAIL: $*"
-    [ -n "${SLURM_DIR:-}" ] && { echo "--- slurmctld.log"; tail -5 "$SLURM_DIR/log/slurmctld.log"; }
-    exit 1
-}
+slurm_test_begin
 jsonget() { python3 -c "import json,sys; d=json.load(open(sys.argv[1])); v=eval(sys.argv[2]); print(*v) if isinstance(v, tuple) else print(v)" "$@"; }
-cd "$T" || exit 1
-SECONDS=0
-slurm_up "$T/cluster" || fail "could not start a one-node Slurm"
-echo "one-node Slurm up in ${SECONDS} s"
 
 # 24 designs, budget 12 (seed 3: 4 generations with new designs); 40 frames make a design
 # last ~0.2 s, so a task (2 designs in generation 0) is alive long enough to be killed

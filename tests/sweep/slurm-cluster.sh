@@ -4,6 +4,9 @@
 #   slurm_up DIR      munged, slurmctld and slurmd with their configuration,
 #                     state, logs and sockets in DIR; exports SLURM_CONF
 #   slurm_down        stops the three daemons by PID (also on EXIT if you trap it)
+#   slurm_test_begin  for a test script: a temporary folder $T, made the current
+#                     folder, removed on exit after slurm_down; fail MSG (prints MSG
+#                     and slurmctld's last log lines, exit 1); the cluster up in $T/cluster
 # Debian 12 packages: munge, slurmctld, slurmd, slurm-client (scripts/install-deps.sh).
 # Settings that need no cgroups or accounting: ProctrackType=proctrack/linuxproc,
 # TaskPlugin=task/none, SelectType=select/cons_tres, no slurmdbd (job states come
@@ -104,4 +107,24 @@ slurm_down() {
     done
     for pid in "${pids[@]}"; do kill -9 "$pid" 2> /dev/null; done
     SLURM_DIR=
+}
+
+slurm_test_end() {
+    slurm_down
+    [ -n "${T:-}" ] && rm -rf "$T"
+}
+
+fail() {
+    echo "FAIL: $*"
+    [ -n "${SLURM_DIR:-}" ] && { echo "--- slurmctld.log"; tail -5 "$SLURM_DIR/log/slurmctld.log"; }
+    exit 1
+}
+
+slurm_test_begin() {
+    T=$(mktemp -d)
+    trap slurm_test_end EXIT
+    cd "$T" || exit 1
+    SECONDS=0
+    slurm_up "$T/cluster" || fail "could not start a one-node Slurm"
+    echo "one-node Slurm up in ${SECONDS} s"
 }

@@ -9,23 +9,9 @@
 set -uo pipefail
 VP=$1
 HERE=$(cd "$(dirname "$0")" && pwd)
-T=$(mktemp -d)
 # shellcheck source=slurm-cluster.sh
 . "$HERE/slurm-cluster.sh"
-cleanup() {
-    slurm_down
-    rm -rf "$T"
-}
-trap cleanup EXIT
-fail() {
-    echo "FAIL: $*"
-    [ -n "${SLURM_DIR:-}" ] && { echo "--- slurmctld.log"; tail -5 "$SLURM_DIR/log/slurmctld.log"; }
-    exit 1
-}
-cd "$T" || exit 1
-SECONDS=0
-slurm_up "$T/cluster" || fail "could not start a one-node Slurm"
-echo "one-node Slurm up in ${SECONDS} s"
+slurm_test_begin
 
 # 16 points; 60 frames make a point last ~0.3 s, so a shard is alive long enough to be killed
 G=(--set image.width=320 --set image.height=240 --frames 60 --grid sgm.blocks=1,2,3,4 --grid pl.clock_mhz=100,150
