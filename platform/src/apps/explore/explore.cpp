@@ -223,14 +223,7 @@ void Explorer::run() {
     const fs::path out = sweep_impl::prepare_out(req_.out);
     if (!req_.quality.empty())
         qset_ = std::make_unique<QualitySet>(load_quality_set(req_.quality, req_.shared, req_.quality_gt_scale));
-    sreq_.quality = req_.quality;
-    sreq_.quality_gt_scale = req_.quality_gt_scale;
-    sreq_.shared = req_.shared;
-    sreq_.platform = req_.platform;
-    sreq_.sets = req_.sets;
-    sreq_.frames = req_.frames;
-    sreq_.frames_set = req_.frames_set;
-    sreq_.out = req_.out;
+    static_cast<PointsRequest&>(sreq_) = req_;  // the space's fixed part, out, quality (jobs and json: unused by the point runner)
     if (!req_.slurm && (!req_.partition.empty() || req_.tasks_set || !req_.sbatch_args.empty()))
         throw Error("explore: --partition, --tasks and --sbatch-arg go with --slurm");
     if (req_.slurm) {

@@ -29,34 +29,22 @@
 #include <string>
 #include <vector>
 
+#include "apps/sweep/sweep.h"  // PointsRequest, SlurmRequest
+
 namespace CLI {
 class App;
 }
 
 namespace svp {
 
-struct ExploreRequest {
-    std::string platform;               // empty = built-in Zedboard defaults
-    std::vector<std::string> sets;      // fixed KEY=VALUE overrides
+// platform, sets, frames, jobs, out, json, quality: as sweep's (PointsRequest);
+// --slurm: each generation's new designs as a Slurm job array, --tasks of them at most (default 16)
+struct ExploreRequest : PointsRequest, SlurmRequest {
     std::vector<std::string> grid;      // "KEY", "KEY=V1,V2,..." or "KEY=LO:HI[:STEP]" each
-    std::string objectives = "fps,power";
+    std::string objectives = "fps,power";  // with --quality also bad5, bad1, rmse, invalid_pct
     long budget = 0;                    // distinct designs evaluated at most (>= 1)
-    int frames = 0;
-    bool frames_set = false;
-    int jobs = 0;                       // 0 = number of cores
     long seed = 1;                      // pagmo's seed: the same seed replays the same search
     int population = 0;                 // 0 = from the budget (a multiple of 4, >= 8)
-    std::string out;
-    bool json = false;                  // stdout holds one JSON document (explore.json's content)
-    std::string quality;                // --quality SET: quality.* columns (objectives bad5, bad1, rmse, invalid_pct)
-    double quality_gt_scale = 1;
-    std::string shared;
-    // --slurm (slurm.cpp): each generation's new designs as a Slurm job array
-    bool slurm = false;
-    std::string partition;
-    int tasks = 0;                      // array tasks per generation at most (default 16); with tasks_set
-    bool tasks_set = false;
-    std::vector<std::string> sbatch_args;
 };
 
 // Runs the search; throws svp::Error with a one-line message on bad input.

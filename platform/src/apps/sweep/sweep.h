@@ -33,29 +33,39 @@ class App;
 
 namespace svp {
 
-struct SweepRequest {
+// What sweep and explore both take: the fixed part of the space, where the
+// results go and how they are scored (explore hands its own to the sweep's
+// point runner as they are).
+struct PointsRequest {
     std::string platform;                 // empty = built-in Zedboard defaults
     std::vector<std::string> sets;        // fixed KEY=VALUE overrides
-    std::vector<std::string> grid;        // "KEY=V1,V2,..." each
     int frames = 0;                       // with frames_set: firmware.frames for every point (1..100000)
     bool frames_set = false;              // --frames given (else firmware.frames of the platform)
     int jobs = 0;                         // 0 = number of cores
-    std::string shard;                    // "K/N" (1-based K), empty = all points
-    std::string points;                   // "I,J,...": only these points (0-based row of the full grid, first --grid slowest); explore --slurm
-    std::vector<std::string> merge;       // shard folders to join instead of running
     std::string out;                      // output folder
-    bool json = false;                    // --json: stdout holds one JSON document (sweep_result_json)
+    bool json = false;                    // --json: stdout holds one JSON document
     // --quality SET (apps/quality.h): every point's arithmetic scored, once per distinct arithmetic
     std::string quality;
     double quality_gt_scale = 1;
     std::string shared;
-    // --slurm (slurm.cpp): the points as a Slurm job array of shards plus a dependent merge job
+};
+
+// --slurm and its options, the same for sweep and explore (sweep/slurm.h)
+struct SlurmRequest {
     bool slurm = false;
-    bool slurm_script = false;            // --slurm-script: write the batch scripts, submit nothing
     std::string partition;                // --partition P
-    int tasks = 0;                        // --tasks N: shards (array tasks); with tasks_set
+    int tasks = 0;                        // --tasks N: array tasks; with tasks_set
     bool tasks_set = false;
     std::vector<std::string> sbatch_args; // --sbatch-arg ARG: one more #SBATCH line each
+};
+
+struct SweepRequest : PointsRequest, SlurmRequest {
+    std::vector<std::string> grid;        // "KEY=V1,V2,..." each
+    std::string shard;                    // "K/N" (1-based K), empty = all points
+    std::string points;                   // "I,J,...": only these points (0-based row of the full grid, first --grid slowest); explore --slurm
+    std::vector<std::string> merge;       // shard folders to join instead of running
+    // --slurm (slurm.cpp): the points as a Slurm job array of shards (--tasks of them) plus a dependent merge job
+    bool slurm_script = false;            // --slurm-script: write the batch scripts, submit nothing
 };
 
 // Runs (or merges) the sweep; throws svp::Error with a one-line message on bad input.
