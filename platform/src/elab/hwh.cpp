@@ -90,7 +90,7 @@ double number(const std::string& path, const std::string& what, const std::strin
 
 // A whole number in [lo, hi] from the file (addresses, data widths). A
 // double outside an integer type's range converts with undefined behaviour
-// (the fuzzer's hwh finding of stop 17: BASEVALUE="1e30" into uint64_t), so
+// (CI of stop 17: the fuzzer reached uint64_t(BASEVALUE) with such a value), so
 // the range is checked before any conversion.
 uint64_t whole(const std::string& path, const std::string& what, const std::string& text, uint64_t lo, uint64_t hi) {
     const double v = number(path, what, text);
@@ -100,7 +100,7 @@ uint64_t whole(const std::string& path, const std::string& what, const std::stri
     return uint64_t(v);
 }
 
-// Zynq-7000 addresses are 32 bits; AXI data widths are 8..1024 bits.
+// Zynq-7000 addresses are 32 bits; an AXI data bus is at most 1024 bits wide.
 constexpr uint64_t kMaxAddress = 0xFFFFFFFFull;
 constexpr uint64_t kMaxDataBits = 1024;
 
