@@ -15,11 +15,11 @@
 #   FUZZ_SEED=N                      reproducible run (CI): libFuzzer -seed=N and a fixed
 #                                    number of inputs per target (CI_RUNS below, ~20 s each
 #                                    on a 2-core AMD EPYC), FUZZ_SECONDS only as a cap. The
-#                                    same tree and seed explore the same inputs (fixed scratch
-#                                    paths, -reload=0; the sweep targets' records still carry
-#                                    times), so CI fails on a defect, not on the luck of a
-#                                    random seed; `make fuzz` without it explores (a new seed
-#                                    every run).
+#                                    same tree and seed explore nearly the same inputs (fixed
+#                                    scratch paths, -reload=0; long runs still part, README
+#                                    "Fuzzing and sanitizers"), so CI fails on a defect, not on
+#                                    the luck of a random seed; `make fuzz` without it explores
+#                                    (a new seed every run).
 #
 # A finding is left in BUILD/fuzz/findings/TARGET/ (crash-*, timeout-*,
 # leak-*, oom-*) and printed with the command that replays it. To keep it
