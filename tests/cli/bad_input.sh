@@ -88,6 +88,18 @@ expect_bad "output folder missing"   "nodir/d.png"     ""        match --left le
 expect_bad "remap: map wrong size"   "map32.yml"       out/r.png remap --in left.pgm --map map32.yml --out out/r.png
 expect_bad "remap: missing map"      "nope.yml"        out/r.png remap --in left.pgm --map nope.yml --out out/r.png
 expect_bad "remap: map not YAML"     "junk.pgm"        out/r.png remap --in left.pgm --map junk.pgm --out out/r.png
+# OpenCV 4.6's YAML reader loops for ever on a line indented less than the
+# top-level keys (fuzz/regressions/map/yaml-line-dedented-loops.yml): refused
+# before OpenCV reads it, naming the line; the same map indented throughout loads.
+sed 's/^map/ map/; s/^   /    /' map64.yml > map64-indented.yml
+{ cat map64-indented.yml; printf 'abc-\nr\n'; } > map64-dedented.yml
+expect_bad "remap: line left of the keys" "line 13 is indented less" out/r.png remap --in left.pgm --map map64-dedented.yml --out out/r.png
+if timeout -s KILL 60 "$SVP" remap --in left.pgm --map map64-indented.yml --out out/r.png 2> stderr.txt; then
+    echo "ok   remap reads a map whose keys are all indented"
+else
+    fail "remap of an indented (valid) map failed: $(cat stderr.txt)"
+fi
+rm -rf out && mkdir out
 expect_bad "remap: missing image"    "nope.pgm"        out/r.png remap --in nope.pgm --map map64.yml --out out/r.png
 expect_bad "eval: sizes differ"      "40x48"           ""        eval --disparity left.pgm --gt narrow.pgm --gt-scale 1
 expect_bad "eval: missing gt"        "nope.pgm"        ""        eval --disparity left.pgm --gt nope.pgm --gt-scale 1

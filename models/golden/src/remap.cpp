@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <string_view>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 #include "svp/golden/error.h"
@@ -65,6 +66,41 @@ static void check_xml(const std::string& text, const std::string& path, const st
     xmlFreeDoc(doc);
 }
 
+// OpenCV 4.6's YAML reader never returns on some text where a line is
+// indented less than the document's top-level keys (` a: 1` then `abc-`
+// then any line: fuzz/regressions/map/yaml-line-dedented-loops.yml; found by
+// an unseeded `make fuzz`). Such a line is a YAML error anyway (nothing may
+// sit left of the root mapping), and OpenCV writes its keys at column 0, so
+// the line is refused here before OpenCV sees it. Block (not flow) documents
+// only; '#' comments, blank lines, `%` directives and `---`/`...` markers
+// (which start a new document with its own indentation) are skipped.
+static void check_yaml(const std::string& text, const std::string& path, const std::string& what) {
+    size_t i = text.find_first_not_of(" \t\r\n");
+    if (i == std::string::npos || text[i] == '<' || text[i] == '{') return;  // XML or JSON
+    long root = -1;  // column of the current document's first key
+    size_t line_no = 0;
+    for (size_t pos = 0; pos <= text.size();) {
+        size_t end = text.find('\n', pos);
+        if (end == std::string::npos) end = text.size();
+        ++line_no;
+        const std::string_view line(text.data() + pos, end - pos);
+        pos = end + 1;
+        const size_t col = line.find_first_not_of(" \t\r");
+        if (col == std::string_view::npos || line[col] == '#') continue;
+        if (col == 0 && (line[0] == '%' || line.substr(0, 3) == "---" || line.substr(0, 3) == "...")) {
+            root = -1;
+            continue;
+        }
+        if (root < 0) {
+            if (line[col] == '{' || line[col] == '[') return;  // a flow document: OpenCV's flow reader
+            root = long(col);
+        } else if (long(col) < root) {
+            throw Error(path + ": not a readable OpenCV FileStorage " + what + " (line " + std::to_string(line_no) +
+                        " is indented less than the top-level keys)");
+        }
+    }
+}
+
 // A FileStorage file (YAML, XML or JSON) opened from its text, after the
 // size and nesting checks (OpenCV's parsers recurse: 10^5 '[' overflowed the
 // stack, issue 11). Also avoids FileStorage::open's own stderr line for a
@@ -73,6 +109,7 @@ static cv::FileStorage open_storage(const std::string& path, const std::string& 
     const std::string text = read_text_file(path, limits::kFileStorageBytes, what);
     check_nesting(text, path);
     check_xml(text, path, what);
+    check_yaml(text, path, what);
     cv::FileStorage fs;
     try {
         if (!fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY))
