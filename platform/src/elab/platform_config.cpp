@@ -281,7 +281,9 @@ double PlatformConfig::real(const std::string& key) const { return parse_number(
 int64_t PlatformConfig::integer(const std::string& key) const {
     const double v = parse_number(text(key), key);
     // a double outside int64_t converts with undefined behaviour: refused, never wrapped
-    if (!(v >= -9.2e18 && v <= 9.2e18)) throw Error(key + ": '" + text(key) + "' is out of range for an integer");
+    // (-2^63 is an int64_t, 2^63 is not); a fraction is refused, not truncated
+    if (!(v >= -0x1p63 && v < 0x1p63)) throw Error(key + ": '" + text(key) + "' is out of range for an integer");
+    if (v != std::floor(v)) throw Error(key + ": '" + text(key) + "' is not a whole number");
     return int64_t(v);
 }
 SgmConfig sgm_config_of(const PlatformConfig& c) { return c.platform().sgm; }

@@ -91,7 +91,6 @@ class SlurmRunner {
   private:
     void scan(const fs::path& where, const std::function<void(const std::string&, std::string)>& take) const;
     void harvest(const fs::path& where, std::map<std::string, const Point*>& left, const Got& got) const;
-    bool earlier_scanned_ = false;
     std::map<std::string, std::string> earlier_;  // config -> record line, of the runs before this one
     const ExploreRequest& req_;
     const SweepRequest& sreq_;

@@ -40,6 +40,10 @@ SlurmRunner::SlurmRunner(const ExploreRequest& req, const SweepRequest& sreq, co
                                   "differ); use another --out");
         if (old.contains("submissions") && old["submissions"].is_array()) jobs_doc_["submissions"] = old["submissions"];
     }
+    // An earlier run's tasks that finished after it stopped, or before a task failed: their
+    // folders are read once, here (this run's own submissions are harvested as they end, so
+    // reading all of DIR/slurm every generation was O(G^2)).
+    scan(dir_, [&](const std::string& config, std::string line) { earlier_.emplace(config, std::move(line)); });
 }
 
 // Every ok record of this space's definition in the task folders under `where`: take(config, record line).
@@ -81,13 +85,6 @@ void SlurmRunner::run(unsigned generation, const std::vector<Point>& pts, const 
                       const std::function<void()>& keep) {
     std::map<std::string, const Point*> left;
     for (const Point& p : pts) left[p.config] = &p;
-    // An earlier run's tasks that finished after it stopped, or before a task failed: their
-    // folders are read once, at the first generation (this run's own submissions are
-    // harvested as they end, so reading all of DIR/slurm every generation was O(G^2)).
-    if (!earlier_scanned_) {
-        earlier_scanned_ = true;
-        scan(dir_, [&](const std::string& config, std::string line) { earlier_.emplace(config, std::move(line)); });
-    }
     for (auto it = left.begin(); it != left.end();) {
         const auto e = earlier_.find(it->first);
         if (e == earlier_.end()) {
