@@ -94,6 +94,16 @@ expect_bad "remap: map not YAML"     "junk.pgm"        out/r.png remap --in left
 sed 's/^map/ map/; s/^   /    /' map64.yml > map64-indented.yml
 { cat map64-indented.yml; printf 'abc-\nr\n'; } > map64-dedented.yml
 expect_bad "remap: line left of the keys" "line 13 is indented less" out/r.png remap --in left.pgm --map map64-dedented.yml --out out/r.png
+# ... and after a document's end (`...`) on a '-' that does not start `---`
+{ cat map64.yml; printf '...\n-x\nr\n'; } > map64-dash.yml
+expect_bad "remap: '-' after a document" "line 14 has '-' where a document's '---' must be" out/r.png remap --in left.pgm --map map64-dash.yml --out out/r.png
+{ cat map64.yml; printf '...\n---\nextra: 1\n'; } > map64-two-docs.yml
+if timeout -s KILL 60 "$SVP" remap --in left.pgm --map map64-two-docs.yml --out out/r.png 2> stderr.txt; then
+    echo "ok   remap reads a map followed by a second document"
+else
+    fail "remap of a two-document map failed: $(cat stderr.txt)"
+fi
+rm -rf out && mkdir out
 if timeout -s KILL 60 "$SVP" remap --in left.pgm --map map64-indented.yml --out out/r.png 2> stderr.txt; then
     echo "ok   remap reads a map whose keys are all indented"
 else

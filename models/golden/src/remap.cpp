@@ -4,10 +4,12 @@
 #include <libxml/xmlerror.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string_view>
+#include <vector>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 #include "svp/golden/error.h"
@@ -66,38 +68,91 @@ static void check_xml(const std::string& text, const std::string& path, const st
     xmlFreeDoc(doc);
 }
 
-// OpenCV 4.6's YAML reader never returns on some text where a line is
-// indented less than the document's top-level keys (` a: 1` then `abc-`
-// then any line: fuzz/regressions/map/yaml-line-dedented-loops.yml; found by
-// an unseeded `make fuzz`). Such a line is a YAML error anyway (nothing may
-// sit left of the root mapping), and OpenCV writes its keys at column 0, so
-// the line is refused here before OpenCV sees it. Block (not flow) documents
-// only; '#' comments, blank lines, `%` directives and `---`/`...` markers
-// (which start a new document with its own indentation) are skipped.
+// OpenCV 4.6's YAML reader (persistence_yml.cpp, YAMLParser::parse) never
+// returns on some malformed text. When a document's top-level collection ends
+// (at a line left of its keys, or at `...`), parse() steps over 3 characters
+// without looking at them, expecting `---` or `...`, and its loop between
+// documents then spins without moving on a '-' that does not start `---`:
+// ` a: 1` / `abc-` / `r` loops for ever (fuzz/regressions/map/
+// yaml-line-dedented-loops.yml; calibration/yaml-document-end-skips-3.yml).
+// So the text is walked here the way parse() walks it between documents, and
+// refused where it would loop, or where a line left of the keys is not `---`
+// or `...` (a YAML error that OpenCV would loop on or ignore). Inside a
+// document nothing loops; a document in flow style ({...} / [...]) must be
+// the file's last text. Where OpenCV itself would stop with an error the walk
+// ends and OpenCV's refusal follows.
 static void check_yaml(const std::string& text, const std::string& path, const std::string& what) {
-    size_t i = text.find_first_not_of(" \t\r\n");
-    if (i == std::string::npos || text[i] == '<' || text[i] == '{') return;  // XML or JSON
-    long root = -1;  // column of the current document's first key
-    size_t line_no = 0;
-    for (size_t pos = 0; pos <= text.size();) {
+    const size_t first_char = text.find_first_not_of(" \t\r\n");
+    if (first_char == std::string::npos || text[first_char] == '<' || text[first_char] == '{') return;  // XML or JSON
+    std::vector<std::string_view> lines;  // as FileStorage's gets() returns them
+    for (size_t pos = 0; pos < text.size();) {
         size_t end = text.find('\n', pos);
         if (end == std::string::npos) end = text.size();
-        ++line_no;
-        const std::string_view line(text.data() + pos, end - pos);
+        lines.emplace_back(text.data() + pos, end - pos);
         pos = end + 1;
-        const size_t col = line.find_first_not_of(" \t\r");
-        if (col == std::string_view::npos || line[col] == '#') continue;
-        if (col == 0 && (line[0] == '%' || line.substr(0, 3) == "---" || line.substr(0, 3) == "...")) {
-            root = -1;
+    }
+    const size_t n = lines.size();
+    auto refuse = [&](size_t line, const std::string& why) {
+        throw Error(path + ": not a readable OpenCV FileStorage " + what + " (line " + std::to_string(line + 1) + " " + why +
+                    ")");
+    };
+    struct Pos {
+        size_t line = 0, col = 0;
+    };
+    // skipSpaces: to the next character that is not a space, in a comment or
+    // after a line's end ('\r' and NUL end a line's text too); -1 at the end
+    // of the text, -2 on a character OpenCV refuses there (a tab, a control).
+    auto next = [&](Pos& p) -> int {
+        for (; p.line < n; ++p.line, p.col = 0) {
+            const std::string_view l = lines[p.line];
+            while (p.col < l.size() && l[p.col] == ' ') ++p.col;
+            if (p.col >= l.size() || l[p.col] == '#' || l[p.col] == '\r' || l[p.col] == '\0') continue;
+            const unsigned char c = static_cast<unsigned char>(l[p.col]);
+            return c < 0x20 || c == 0x7f ? -2 : c;
+        }
+        return -1;
+    };
+    auto at = [&](const Pos& p, const char* s3) { return lines[p.line].substr(p.col, 3) == s3; };
+    Pos p;
+    for (bool first = true;; first = false) {
+        // between documents: directives, `---`; the first document may start without it
+        for (;;) {
+            const int c = next(p);
+            if (c < 0) return;
+            if (c == '%') {
+                ++p.line, p.col = 0;
+                continue;
+            }
+            if (c == '-') {
+                if (at(p, "---")) p.col += 3;
+                else if (!first) refuse(p.line, "has '-' where a document's '---' must be");
+                break;
+            }
+            if (!(std::isalnum(c) || c == '_') && p.line + 1 != n) return;  // OpenCV: "Invalid or unsupported syntax"
+            if (!first && c != '{' && c != '[') return;  // OpenCV: "must start with '---'"
+            break;
+        }
+        const int c = next(p);
+        if (c < 0) return;
+        if (at(p, "...")) {  // an empty document
+            if (p.line + 1 == n) return;
+            p.col += 3;
             continue;
         }
-        if (root < 0) {
-            if (line[col] == '{' || line[col] == '[') return;  // a flow document: OpenCV's flow reader
-            root = long(col);
-        } else if (long(col) < root) {
-            throw Error(path + ": not a readable OpenCV FileStorage " + what + " (line " + std::to_string(line_no) +
-                        " is indented less than the top-level keys)");
+        const size_t root_line = p.line, indent = p.col;
+        Pos q{root_line + 1, 0};
+        if (c == '{' || c == '[') {
+            if (next(q) != -1) refuse(root_line, "starts a flow-style document ({...} or [...]) that is not the file's last text");
+            return;
         }
+        // the top-level collection ends at a line left of its keys, or at `...` in their column
+        int e;
+        while ((e = next(q)) >= 0 && !(q.col < indent || (q.col == indent && at(q, "...")))) ++q.line, q.col = 0;
+        if (e < 0) return;
+        if (!at(q, "---") && !at(q, "...")) refuse(q.line, "is indented less than the top-level keys");
+        if (q.line + 1 == n) return;  // OpenCV stops at the last line
+        p = q;
+        p.col += 3;
     }
 }
 
