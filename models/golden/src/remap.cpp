@@ -101,14 +101,14 @@ static void check_yaml(const std::string& text, const std::string& path, const s
     };
     // skipSpaces: to the next character that is not a space, in a comment or
     // after a line's end ('\r' and NUL end a line's text too); -1 at the end
-    // of the text, -2 on a character OpenCV refuses there (a tab, a control).
+    // of the text, -2 on a character OpenCV refuses there (a tab, a control character below 0x20).
     auto next = [&](Pos& p) -> int {
         for (; p.line < n; ++p.line, p.col = 0) {
             const std::string_view l = lines[p.line];
             while (p.col < l.size() && l[p.col] == ' ') ++p.col;
             if (p.col >= l.size() || l[p.col] == '#' || l[p.col] == '\r' || l[p.col] == '\0') continue;
             const unsigned char c = static_cast<unsigned char>(l[p.col]);
-            return c < 0x20 || c == 0x7f ? -2 : c;
+            return c < 0x20 ? -2 : c;  // OpenCV's cv_isprint: any byte >= ' '
         }
         return -1;
     };
