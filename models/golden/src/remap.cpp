@@ -56,8 +56,6 @@ FixedMap fixed_from_float(const cv::Mat& mapx, const cv::Mat& mapy) {
 // xml-declaration-cut.xml), so XML is first checked well-formed by libxml2
 // (no network, no entity substitution, no DTD), as the .hwh reader does.
 static void check_xml(const std::string& text, const std::string& path, const std::string& what) {
-    size_t i = text.find_first_not_of(" \t\r\n");
-    if (i == std::string::npos || text[i] != '<') return;  // YAML or JSON
     xmlDocPtr doc = xmlReadMemory(text.data(), int(text.size()), path.c_str(), nullptr, XML_PARSE_NONET | XML_PARSE_NOERROR |
                                                                                          XML_PARSE_NOWARNING);
     if (!doc) {
@@ -82,8 +80,6 @@ static void check_xml(const std::string& text, const std::string& path, const st
 // the file's last text. Where OpenCV itself would stop with an error the walk
 // ends and OpenCV's refusal follows.
 static void check_yaml(const std::string& text, const std::string& path, const std::string& what) {
-    const size_t first_char = text.find_first_not_of(" \t\r\n");
-    if (first_char == std::string::npos || text[first_char] == '<' || text[first_char] == '{') return;  // XML or JSON
     std::vector<std::string_view> lines;  // as FileStorage's gets() returns them
     for (size_t pos = 0; pos < text.size();) {
         size_t end = text.find('\n', pos);
@@ -128,8 +124,10 @@ static void check_yaml(const std::string& text, const std::string& path, const s
                 else if (!first) refuse(p.line, "has '-' where a document's '---' must be");
                 break;
             }
+            // a later document must start with `---` (OpenCV: "must start with '---'"; on the last
+            // line it parses what is there and stops)
+            if (!first) return;
             if (!(std::isalnum(c) || c == '_') && p.line + 1 != n) return;  // OpenCV: "Invalid or unsupported syntax"
-            if (!first && c != '{' && c != '[') return;  // OpenCV: "must start with '---'"
             break;
         }
         const int c = next(p);
@@ -163,8 +161,11 @@ static void check_yaml(const std::string& text, const std::string& path, const s
 static cv::FileStorage open_storage(const std::string& path, const std::string& what) {
     const std::string text = read_text_file(path, limits::kFileStorageBytes, what);
     check_nesting(text, path);
-    check_xml(text, path, what);
-    check_yaml(text, path, what);
+    // text starting with '<' is XML (checked by libxml2), with '{' JSON (OpenCV's JSON reader
+    // has not looped in any fuzz run); the rest is walked as YAML
+    const size_t first = text.find_first_not_of(" \t\r\n");
+    if (first != std::string::npos && text[first] == '<') check_xml(text, path, what);
+    else if (first != std::string::npos && text[first] != '{') check_yaml(text, path, what);
     cv::FileStorage fs;
     try {
         if (!fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY))
