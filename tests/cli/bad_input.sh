@@ -83,6 +83,18 @@ expect_bad "P1 > P2"                 "sgm.p1"          out/d.png $M --set sgm.di
 expect_bad "unknown key"             "foo.bar"         out/d.png $M --set sgm.disparities=16 --set foo.bar=1
 expect_bad "malformed value"         "sgm.p1"          out/d.png $M --set sgm.disparities=16 --set sgm.p1=abc
 expect_bad "blocks 0"                "sgm.blocks"      out/d.png $M --set sgm.disparities=16 --set sgm.blocks=0
+is_png() { [ "$(head -c 8 "$1" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ]; }
+
+# expect_remap_ok NAME MAP: remap of left.pgm with MAP (valid) writes a PNG, within 60 s
+expect_remap_ok() {
+    if timeout -s KILL 60 "$SVP" remap --in left.pgm --map "$2" --out out/r.png 2> stderr.txt && is_png out/r.png; then
+        echo "ok   remap reads $1"
+    else
+        fail "remap of $1 ($2) failed: $(cat stderr.txt)"
+    fi
+    rm -rf out && mkdir out
+}
+
 expect_bad "lossy output format"      "d.jpg"           out/d.jpg match --left left.pgm --right right.pgm --set sgm.disparities=16 --out out/d.jpg
 expect_bad "output folder missing"   "nodir/d.png"     ""        match --left left.pgm --right right.pgm --set sgm.disparities=16 --out nodir/d.png
 expect_bad "remap: map wrong size"   "map32.yml"       out/r.png remap --in left.pgm --map map32.yml --out out/r.png
@@ -98,24 +110,13 @@ expect_bad "remap: line left of the keys" "line 13 is indented less" out/r.png r
 { cat map64.yml; printf '...\n-x\nr\n'; } > map64-dash.yml
 expect_bad "remap: '-' after a document" "line 14 has '-' where a document's '---' must be" out/r.png remap --in left.pgm --map map64-dash.yml --out out/r.png
 { cat map64.yml; printf '...\n---\nextra: 1\n'; } > map64-two-docs.yml
-if timeout -s KILL 60 "$SVP" remap --in left.pgm --map map64-two-docs.yml --out out/r.png 2> stderr.txt; then
-    echo "ok   remap reads a map followed by a second document"
-else
-    fail "remap of a two-document map failed: $(cat stderr.txt)"
-fi
-rm -rf out && mkdir out
-if timeout -s KILL 60 "$SVP" remap --in left.pgm --map map64-indented.yml --out out/r.png 2> stderr.txt; then
-    echo "ok   remap reads a map whose keys are all indented"
-else
-    fail "remap of an indented (valid) map failed: $(cat stderr.txt)"
-fi
-rm -rf out && mkdir out
+expect_remap_ok "a map followed by a second document" map64-two-docs.yml
+expect_remap_ok "a map whose keys are all indented" map64-indented.yml
 expect_bad "remap: missing image"    "nope.pgm"        out/r.png remap --in nope.pgm --map map64.yml --out out/r.png
 expect_bad "eval: sizes differ"      "40x48"           ""        eval --disparity left.pgm --gt narrow.pgm --gt-scale 1
 expect_bad "eval: missing gt"        "nope.pgm"        ""        eval --disparity left.pgm --gt nope.pgm --gt-scale 1
 
 # positive: match on the generated pair writes a PNG of the input size
-is_png() { [ "$(head -c 8 "$1" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ]; }
 if "$SVP" match --left left.pgm --right right.pgm --set sgm.disparities=16 --out out/d.png 2> stderr.txt; then
     if [ -s out/d.png ] && is_png out/d.png; then
         echo "ok   match writes a PNG ($(wc -c < out/d.png) bytes)"
