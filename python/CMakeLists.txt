@@ -91,7 +91,7 @@ foreach(_case Match HandWorked Eval Remap Files Run Errors)
            COMMAND ${Python3_EXECUTABLE} -m unittest -v test_stereo_vp.Test${_case}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python_${_case} PROPERTIES TIMEOUT 120
-    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1;SVP_TEST_STEREO_VP=$<TARGET_FILE:stereo-vp>")
+    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1;SVP_TEST_STEREO_VP=$<TARGET_FILE:stereo-vp>;SVP_SHARED_DIR=${SVP_SHARED_DIR}")
 endforeach()
 # The README's notebook-style example runs end to end (into the build tree).
 add_test(NAME python_example

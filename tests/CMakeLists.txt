@@ -32,3 +32,7 @@ set_tests_properties(hardening_outputs PROPERTIES TIMEOUT 600)
 # --json: one document on stdout for every subcommand; progress bars on a terminal (issue 12)
 add_test(NAME cli_json_progress COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/json_progress.sh $<TARGET_FILE:stereo-vp> ${CMAKE_SOURCE_DIR}/traces)
 set_tests_properties(cli_json_progress PROPERTIES ENVIRONMENT "SVP_SHARED_DIR=${SVP_SHARED_DIR}" TIMEOUT 300)
+# the remap IP against the board's own captures (issue 19): remap --map .bin, both arithmetics, run --left-map
+add_test(NAME cli_remap_board
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/remap_board.sh $<TARGET_FILE:stereo-vp> ${SVP_SHARED_DIR})
+set_tests_properties(cli_remap_board PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)

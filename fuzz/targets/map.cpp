@@ -16,7 +16,7 @@ SVP_FUZZ_TARGET(map, nullptr) {
     for (int y = 0; y < src.rows; ++y)
         for (int x = 0; x < src.cols; ++x) src.at<uint8_t>(y, x) = uint8_t(x * 7 + y * 3);
     svp::fuzz::refusal_ok("map (remap)", [&] {
-        const cv::Mat out = svp::remap_fixed(src, m);
+        const cv::Mat out = svp::remap_fixed(src, m, svp::RemapArithmetic::board);
         if (out.size() != m.map1.size()) svp::fuzz::broken("map", "remap output size differs from the map's");
         const std::vector<uint32_t> words = svp::map_to_ddr(m);
         if (words.size() != m.map1.total()) svp::fuzz::broken("map", "map_to_ddr word count differs from the map's pixels");

@@ -36,10 +36,12 @@ SVP_FUZZ_TARGET(map_words, nullptr) {
     cv::Mat src(48, 64, CV_8UC1);
     for (int y = 0; y < src.rows; ++y)
         for (int x = 0; x < src.cols; ++x) src.at<uint8_t>(y, x) = uint8_t(x * 5 + y * 11);
-    const cv::Mat out = svp::remap_fixed(src, m);
-    std::vector<uint8_t> rows(size_t(w) * h);
-    svp::remap_rows(src, m, 0, h, rows.data());
-    if (std::memcmp(rows.data(), out.data, rows.size()) != 0)
-        svp::fuzz::broken("map_words", "remap_rows differs from remap_fixed");
+    for (const svp::RemapArithmetic a : {svp::RemapArithmetic::board, svp::RemapArithmetic::opencv}) {
+        const cv::Mat out = svp::remap_fixed(src, m, a);
+        std::vector<uint8_t> rows(size_t(w) * h);
+        svp::remap_rows(src, m, 0, h, rows.data(), a);
+        if (std::memcmp(rows.data(), out.data, rows.size()) != 0)
+            svp::fuzz::broken("map_words", "remap_rows differs from remap_fixed");
+    }
     return 0;
 }

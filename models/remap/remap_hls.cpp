@@ -18,12 +18,23 @@ const ParamTable<RemapTiming>& RemapTiming::params() {
     return t;
 }
 
+const ParamTable<RemapFunction>& RemapFunction::params() {
+    using T = RemapFunction;
+    static const ParamTable<T> t{{
+        param::choice<T, RemapArithmetic>(
+            "remap.arithmetic", &T::arithmetic, {"board", "opencv"}, remap_arithmetic_from, remap_arithmetic_name,
+            "bilinear arithmetic: board = the board's IP (separable, truncated per pass; equals its captures), "
+            "opencv = cv::remap's rounded sum (SPEC 7)"),
+    }};
+    return t;
+}
+
 using sc_core::sc_time;
 
-RemapHls::RemapHls(sc_core::sc_module_name name, int width, int height, const RemapTiming& timing,
-                   const Clock& clock, Provenance* provenance, int rows)
+RemapHls::RemapHls(sc_core::sc_module_name name, int width, int height, const RemapFunction& function,
+                   const RemapTiming& timing, const Clock& clock, Provenance* provenance, int rows)
     : HlsIp(name, {{"map_data", XREMAP_HLS_CONTROL_ADDR_MAP_DATA_DATA}, {"pin", XREMAP_HLS_CONTROL_ADDR_PIN_DATA}, {"pout", XREMAP_HLS_CONTROL_ADDR_POUT_DATA}}, clock, "remap"), width_(width),
-      height_(height), rows_out_(rows > 0 ? rows : height), timing_(timing), provenance_(provenance) {}
+      height_(height), rows_out_(rows > 0 ? rows : height), function_(function), timing_(timing), provenance_(provenance) {}
 
 void RemapHls::run() {
     const int w = width_, h = height_;
@@ -85,7 +96,7 @@ void RemapHls::run() {
             std::memcpy(out.data(), known_out, size_t(w));
         } else {
             const FixedMap m = map_from_ddr(words.data(), w, 1);
-            remap_rows(raw, m, 0, 1, out.data());  // this row of the map = output row y
+            remap_rows(raw, m, 0, 1, out.data(), function_.arithmetic);  // this row of the map = output row y
             std::memcpy(known_words, words.data(), size_t(w) * 4);
             std::memcpy(known_out, out.data(), size_t(w));
             row_known_[size_t(y)] = true;

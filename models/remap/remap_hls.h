@@ -13,6 +13,7 @@
 #include <tlm_utils/tlm_quantumkeeper.h>
 #include "hls_ctrl/hls_ip.h"
 #include "svp/golden/params.h"
+#include "svp/golden/remap.h"
 #include "svp/vp/bram.h"
 #include "svp/vp/clock.h"
 #include "svp/vp/provenance.h"
@@ -27,6 +28,13 @@ struct RemapTiming {
     double cycles_per_pixel = 8;
     double row_overhead = 8;
     static const ParamTable<RemapTiming>& params();  // key remap.cycles_per_pixel (remap_hls.cpp)
+};
+
+// What the IP computes (SPEC 7): the board's separable, truncating bilinear
+// by default; remap.arithmetic=opencv for cv::remap's rounded one.
+struct RemapFunction {
+    RemapArithmetic arithmetic = RemapArithmetic::board;
+    static const ParamTable<RemapFunction>& params();  // key remap.arithmetic (remap_hls.cpp)
 };
 
 inline std::vector<OnChipMemory> remap_memories(int width) {
@@ -44,8 +52,8 @@ class RemapHls : public HlsIp {
     // width x height: the raw frame it samples; rows: the output rows it is
     // built for (its band of the image: the whole frame, or 1/B of it when B
     // remap pairs share a frame; map_data and pout then point at the band).
-    RemapHls(sc_core::sc_module_name name, int width, int height, const RemapTiming& timing, const Clock& clock,
-             Provenance* provenance, int rows = 0);
+    RemapHls(sc_core::sc_module_name name, int width, int height, const RemapFunction& function, const RemapTiming& timing,
+             const Clock& clock, Provenance* provenance, int rows = 0);
 
     std::vector<OnChipMemory> memories() const { return remap_memories(width_); }
     uint64_t rows_processed() const { return rows_; }
@@ -54,6 +62,7 @@ class RemapHls : public HlsIp {
     void run() override;
 
     int width_, height_, rows_out_;
+    RemapFunction function_;
     RemapTiming timing_;
     Provenance* provenance_;
     tlm_utils::tlm_quantumkeeper qk_;

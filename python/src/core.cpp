@@ -100,7 +100,8 @@ py::array match(const py::object& left, const py::object& right, const std::vect
 }
 
 // SPEC 7: map1 = (xi, yi) per output pixel (CV_16SC2), map2 = fy*32 + fx.
-py::array remap(const py::object& image, const py::object& map1, const py::object& map2) {
+py::array remap(const py::object& image, const py::object& map1, const py::object& map2, const std::string& arithmetic) {
+    const svp::RemapArithmetic a = svp::remap_arithmetic_from(arithmetic);
     py::array_t<uint8_t, py::array::c_style> ki;
     const cv::Mat src = image_arg<uint8_t>(image, "image", "uint8", CV_8UC1, ki);
     const auto m1 = array_arg<int16_t>(map1, "map1", 3, "int16");
@@ -127,16 +128,16 @@ py::array remap(const py::object& image, const py::object& map1, const py::objec
     cv::Mat out;
     {
         py::gil_scoped_release nogil;
-        out = svp::remap_fixed(src, map);
+        out = svp::remap_fixed(src, map, a);
     }
     return to_numpy(std::move(out));
 }
 
-py::tuple load_map(const std::string& path) {
+py::tuple load_map(const std::string& path, int width, int height) {
     svp::FixedMap m;
     {
         py::gil_scoped_release nogil;
-        m = svp::load_map(path);
+        m = svp::load_map(path, width, height);
     }
     return py::make_tuple(to_numpy(m.map1), to_numpy(m.map2));
 }
@@ -222,8 +223,8 @@ PYBIND11_MODULE(_core, m) {
     });
     m.def("match", &match, py::arg("left"), py::arg("right"), py::arg("sets"), py::arg("threads"),
           "disparity of a rectified pair; sets = ['sgm.KEY=VALUE', ...] as `stereo-vp match --set`");
-    m.def("remap", &remap, py::arg("image"), py::arg("map1"), py::arg("map2"));
-    m.def("load_map", &load_map, py::arg("path"));
+    m.def("remap", &remap, py::arg("image"), py::arg("map1"), py::arg("map2"), py::arg("arithmetic"));
+    m.def("load_map", &load_map, py::arg("path"), py::arg("width"), py::arg("height"));
     m.def("eval", &eval, py::arg("disparity"), py::arg("gt"), py::arg("gt_scale"), py::arg("mask"),
           py::arg("x_min"), py::arg("thresholds"));
     m.def("read_image", &read_image, py::arg("path"), py::arg("unchanged"));

@@ -2,8 +2,8 @@
 
     import stereo_vp
     disp = stereo_vp.match(left, right, disparities=64, window=5)   # uint8 (H, W), bit-exact with `stereo-vp match`
-    rect = stereo_vp.remap(raw, map1, map2)                         # or stereo_vp.remap(raw, "map.yml")
-    map1, map2 = stereo_vp.load_map("map.yml")
+    rect = stereo_vp.remap(raw, map1, map2)                         # the board's arithmetic; or remap(raw, "map.yml"|"map.bin")
+    map1, map2 = stereo_vp.load_map("map.yml")                      # or load_map("rmap.bin", size=(640, 480))
     scores = stereo_vp.eval(disp, gt, gt_scale=256)                 # the dict of `stereo-vp eval --json`
     report = stereo_vp.run(set={"sgm.blocks": 3}, frames=2)         # the dict of `stereo-vp run --json`
     img = stereo_vp.read_image("left.png")                          # as the tool reads --left (8-bit grey)
@@ -111,29 +111,50 @@ def match(left, right, *, threads=0, set=None, **keys):
     return _core.match(left, right, sets, _whole("threads", threads, 0, _MAX_THREADS))
 
 
-def load_map(path):
-    """An OpenCV FileStorage map (map1/map2 or rmap0/rmap1, fixed or float) as
-    (map1 int16 (H, W, 2) of (x, y), map2 uint16 (H, W) of fy*32 + fx), as `stereo-vp remap` reads it."""
+def load_map(path, size=None):
+    """A map as (map1 int16 (H, W, 2) of (x, y), map2 uint16 (H, W) of fy*32 + fx), as
+    `stereo-vp remap` reads it: an OpenCV FileStorage map (map1/map2 or rmap0/rmap1, fixed or
+    float), or the board's DDR words (a path ending in .bin, 4 bytes per pixel, no header:
+    size=(width, height) is then required)."""
     path = _os.fspath(path)
     if not _os.path.exists(path):
         raise FileNotFoundError(2, "no such map file", path)
-    return _core.load_map(path)
+    width, height = 0, 0
+    if size is not None:
+        if len(size) != 2:
+            raise ValueError("load_map: size must be (width, height)")
+        width = _whole("size[0] (width)", size[0], 1, 8192)
+        height = _whole("size[1] (height)", size[1], 1, 8192)
+    if str(path).endswith(".bin") and size is None:
+        raise ValueError("load_map: " + str(path) + ": a .bin map (the board's DDR words) needs size=(width, height)")
+    return _core.load_map(path, width, height)
 
 
-def remap(image, map1, map2=None):
-    """Fixed-point bilinear remap (SPEC 7), bit-exact with cv2.remap(image, map1, map2,
-    cv2.INTER_LINEAR, borderValue=0) on OpenCV's CV_16SC2 + CV_16UC1 pair.
+def remap(image, map1, map2=None, arithmetic="board"):
+    """Fixed-point bilinear remap (SPEC 7), bit-exact with `stereo-vp remap`.
 
-    map1: int16 (H, W, 2) with map2 uint16 (H, W); or map1 = the path of a FileStorage map (map2 None).
+    arithmetic="board" (the default): the board's remap_hls IP, separable, truncated after each
+    pass (equals every pixel of the board's captures); "opencv": bit-exact with cv2.remap(image,
+    map1, map2, cv2.INTER_LINEAR, borderValue=0) on OpenCV's CV_16SC2 + CV_16UC1 pair.
+    map1: int16 (H, W, 2) with map2 uint16 (H, W); or map1 = the path of a map file (map2 None):
+    a FileStorage map, or the board's .bin DDR words for a frame of the image's size.
     The image must have the map's size (as `stereo-vp remap` requires). Returns uint8 (H, W).
     """
+    if arithmetic not in ("board", "opencv"):
+        raise ValueError("remap: arithmetic = %r is not one of 'board', 'opencv'" % (arithmetic,))
     if isinstance(map1, (str, bytes, _os.PathLike)):
         if map2 is not None:
             raise ValueError("remap: map2 must be None when map1 is a map file")
-        map1, map2 = load_map(map1)
+        path, size = _os.fsdecode(map1), None
+        if path.endswith(".bin"):  # the board's words: a map for a frame of the image's size
+            shape = getattr(image, "shape", None)
+            if shape is None or len(shape) != 2:
+                raise TypeError("remap: image must be a 2-D uint8 array")
+            size = (shape[1], shape[0])
+        map1, map2 = load_map(path, size)
     elif map2 is None:
         raise ValueError("remap: map2 (uint16 (H, W) interpolation indices) is missing")
-    return _core.remap(image, map1, map2)
+    return _core.remap(image, map1, map2, arithmetic)
 
 
 def eval(disparity, gt, gt_scale, mask=None, x_min=0, thresholds=(1, 5)):

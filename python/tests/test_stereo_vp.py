@@ -28,6 +28,9 @@ except ImportError:  # python3-opencv (scripts/install-deps.sh installs it)
     cv2 = None
 
 EXE = os.environ.get("SVP_TEST_STEREO_VP") or stereo_vp.executable()
+# the shared/ folder with reference/ (the board's maps and captures); tests that need it skip without it
+SHARED_DIR = os.environ.get("SVP_SHARED_DIR") or os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..",
+                                                              "shared")
 
 
 # --- files the command line reads and writes, without the module or OpenCV ---------------------
@@ -416,7 +419,7 @@ class TestRemap(Folder):
 
     @unittest.skipIf(cv2 is None, "python3-opencv not installed (the command-line comparison still runs)")
     def test_against_cv2_remap(self):
-        got = stereo_vp.remap(self.img, self.map1, self.map2)
+        got = stereo_vp.remap(self.img, self.map1, self.map2, arithmetic="opencv")
         want = cv2.remap(self.img, self.map1, self.map2, cv2.INTER_LINEAR, borderMode=cv2.BORDER_CONSTANT,
                          borderValue=0)
         self.assertEqual(np.count_nonzero(got != want), 0)
@@ -433,6 +436,51 @@ class TestRemap(Folder):
         want = png_read(self.path("o.png"))
         np.testing.assert_array_equal(stereo_vp.remap(self.img, self.map1, self.map2), want)
         np.testing.assert_array_equal(stereo_vp.remap(self.img, self.path("map.yml")), want)
+        cli_ok(self, "remap", "--in", self.path("raw.png"), "--map", self.path("map.yml"), "--out", self.path("c.png"),
+               "--set", "remap.arithmetic=opencv")
+        np.testing.assert_array_equal(stereo_vp.remap(self.img, self.map1, self.map2, arithmetic="opencv"),
+                                      png_read(self.path("c.png")))
+
+    def test_board_arithmetic_is_the_separable_truncating_formula(self):
+        """SPEC 7's board formula transcribed in numpy (0 outside the frame)."""
+        img, m1, m2 = self.img.astype(np.int64), self.map1.astype(np.int64), self.map2.astype(np.int64)
+        h, w = img.shape
+        xi, yi, fx, fy = m1[..., 0], m1[..., 1], m2 & 31, m2 >> 5
+
+        def p(x, y):
+            inside = (x >= 0) & (x < w) & (y >= 0) & (y < h)
+            return np.where(inside, img[np.clip(y, 0, h - 1), np.clip(x, 0, w - 1)], 0)
+
+        a = ((32 - fx) * p(xi, yi) + fx * p(xi + 1, yi)) >> 5
+        b = ((32 - fx) * p(xi, yi + 1) + fx * p(xi + 1, yi + 1)) >> 5
+        want = ((32 - fy) * a + fy * b) >> 5
+        np.testing.assert_array_equal(stereo_vp.remap(self.img, self.map1, self.map2), want.astype(np.uint8))
+        np.testing.assert_array_equal(stereo_vp.remap(self.img, self.map1, self.map2, arithmetic="board"),
+                                      want.astype(np.uint8))
+
+    def test_board_bin_map_and_capture(self):
+        """The board's .bin DDR words and its own remap capture (skipped without ../shared)."""
+        ref = os.path.join(SHARED_DIR, "reference")
+        binmap = os.path.join(ref, "board", "elp640_left_rmap.bin")
+        raw_png = os.path.join(ref, "fpga", "remap", "6c84c44_raw_iml.png")
+        if not (os.path.exists(binmap) and os.path.exists(raw_png)):
+            self.skipTest("shared reference folder absent: " + ref)
+        raw = stereo_vp.read_image(raw_png)
+        rec = stereo_vp.read_image(os.path.join(ref, "fpga", "remap", "6c84c44_rec_iml.png"))
+        self.assertEqual(np.count_nonzero(stereo_vp.remap(raw, binmap) != rec), 0)
+        m1, m2 = stereo_vp.load_map(binmap, size=(640, 480))
+        self.assertEqual((m1.shape, m2.shape), ((480, 640, 2), (480, 640)))
+        words = np.fromfile(binmap, dtype="<u4").reshape(480, 640)  # [31:21] y, [20:10] x, [9:0] fy*32+fx
+        np.testing.assert_array_equal(m1[..., 0], (words >> 10) & 0x7FF)
+        np.testing.assert_array_equal(m1[..., 1], words >> 21)
+        np.testing.assert_array_equal(m2, words & 0x3FF)
+        self.assertGreater(np.count_nonzero(stereo_vp.remap(raw, m1, m2, arithmetic="opencv") != rec), rec.size // 2)
+        with self.assertRaisesRegex(ValueError, "needs size=\\(width, height\\)"):
+            stereo_vp.load_map(binmap)
+        with self.assertRaisesRegex(ValueError, "1228800 bytes"):
+            stereo_vp.load_map(binmap, size=(320, 240))
+        with self.assertRaisesRegex(ValueError, "arithmetic = 'nearest' is not one of"):
+            stereo_vp.remap(raw, m1, m2, arithmetic="nearest")
 
     def test_refusals(self):
         img, m1, m2 = self.img, self.map1, self.map2

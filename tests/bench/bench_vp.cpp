@@ -105,7 +105,7 @@ static void BM_RemapFrame(benchmark::State& state) {
             my.at<float>(y, x) = y * 1.01f - 1.7f;
         }
     const svp::FixedMap m = svp::fixed_from_float(mx, my);
-    for (auto _ : state) benchmark::DoNotOptimize(svp::remap_fixed(s.left, m));
+    for (auto _ : state) benchmark::DoNotOptimize(svp::remap_fixed(s.left, m, svp::RemapArithmetic::board));
 }
 BENCHMARK(BM_RemapFrame)->Unit(benchmark::kMillisecond);
 

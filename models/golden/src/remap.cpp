@@ -18,12 +18,27 @@
 
 namespace svp {
 
-void remap_rows(const cv::Mat& src, const FixedMap& map, int row_begin, int row_end, uint8_t* out) {
+const char* remap_arithmetic_name(RemapArithmetic a) { return a == RemapArithmetic::board ? "board" : "opencv"; }
+
+RemapArithmetic remap_arithmetic_from(const std::string& name) {
+    if (name == "board") return RemapArithmetic::board;
+    if (name == "opencv") return RemapArithmetic::opencv;
+    throw Error("remap.arithmetic = " + name + " is not one of board, opencv");
+}
+
+// SPEC 7. Both arithmetics read the four taps the same way (0 outside the
+// frame) and differ only in how they combine them: the board's IP does the
+// horizontal pass on each of the two rows, truncates each to 8 bits, then
+// the vertical pass, truncated again (measured on both of the board's
+// captures: every pixel); OpenCV sums the 2-D weights once and rounds.
+void remap_rows(const cv::Mat& src, const FixedMap& map, int row_begin, int row_end, uint8_t* out,
+                RemapArithmetic arithmetic) {
     CV_Assert(src.type() == CV_8UC1 && map.map1.type() == CV_16SC2 && map.map2.type() == CV_16UC1);
     const int sw = src.cols, sh = src.rows, w = map.width();
     auto pix = [&](int x, int y) -> int {
         return (x >= 0 && x < sw && y >= 0 && y < sh) ? src.at<uint8_t>(y, x) : 0;
     };
+    const bool board = arithmetic == RemapArithmetic::board;
     for (int y = row_begin; y < row_end; ++y) {
         const cv::Vec2s* m1 = map.map1.ptr<cv::Vec2s>(y);
         const uint16_t* m2 = map.map2.ptr<uint16_t>(y);
@@ -32,16 +47,22 @@ void remap_rows(const cv::Mat& src, const FixedMap& map, int row_begin, int row_
             const int xi = m1[x][0], yi = m1[x][1];
             const int idx = m2[x] & 1023;
             const int fx = idx & 31, fy = idx >> 5;
-            const int v = (32 - fx) * (32 - fy) * pix(xi, yi) + fx * (32 - fy) * pix(xi + 1, yi) +
-                          (32 - fx) * fy * pix(xi, yi + 1) + fx * fy * pix(xi + 1, yi + 1);
-            o[x] = uint8_t((v + 512) >> 10);
+            const int p00 = pix(xi, yi), p01 = pix(xi + 1, yi), p10 = pix(xi, yi + 1), p11 = pix(xi + 1, yi + 1);
+            if (board) {
+                const int a = ((32 - fx) * p00 + fx * p01) >> 5;
+                const int b = ((32 - fx) * p10 + fx * p11) >> 5;
+                o[x] = uint8_t(((32 - fy) * a + fy * b) >> 5);
+            } else {
+                const int v = (32 - fx) * (32 - fy) * p00 + fx * (32 - fy) * p01 + (32 - fx) * fy * p10 + fx * fy * p11;
+                o[x] = uint8_t((v + 512) >> 10);
+            }
         }
     }
 }
 
-cv::Mat remap_fixed(const cv::Mat& src, const FixedMap& map) {
+cv::Mat remap_fixed(const cv::Mat& src, const FixedMap& map, RemapArithmetic arithmetic) {
     cv::Mat out(map.height(), map.width(), CV_8UC1);
-    remap_rows(src, map, 0, map.height(), out.data);
+    remap_rows(src, map, 0, map.height(), out.data, arithmetic);
     return out;
 }
 
@@ -264,7 +285,32 @@ static cv::Mat read_matrix(const cv::FileStorage& fs, const char* key, const std
     return m;
 }
 
-FixedMap load_map(const std::string& path) {
+bool is_ddr_map_path(const std::string& path) {
+    return path.size() >= 4 && path.compare(path.size() - 4, 4, ".bin") == 0;
+}
+
+std::vector<uint32_t> load_ddr_map_words(const std::string& path, int width, int height) {
+    if (width <= 0 || height <= 0 || width > limits::kImageSide || height > limits::kImageSide)
+        throw Error(path + ": a .bin map needs the frame size it is for (got " + std::to_string(width) + "x" +
+                    std::to_string(height) + ")");
+    const size_t want = size_t(width) * size_t(height) * 4;
+    const std::string bytes = read_text_file(path, limits::kFileStorageBytes, "map file");
+    if (bytes.size() != want)
+        throw Error(path + ": a board DDR map for " + std::to_string(width) + "x" + std::to_string(height) + " is " +
+                    std::to_string(want) + " bytes (4 per pixel); this file has " + std::to_string(bytes.size()) + " bytes");
+    std::vector<uint32_t> words(size_t(width) * size_t(height));
+    const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
+    for (size_t i = 0; i < words.size(); ++i)  // little-endian, as the ARM wrote them into DDR
+        words[i] = uint32_t(b[4 * i]) | uint32_t(b[4 * i + 1]) << 8 | uint32_t(b[4 * i + 2]) << 16 |
+                   uint32_t(b[4 * i + 3]) << 24;
+    return words;
+}
+
+FixedMap load_map(const std::string& path, int width, int height) {
+    if (is_ddr_map_path(path)) {
+        const std::vector<uint32_t> words = load_ddr_map_words(path, width, height);
+        return map_from_ddr(words.data(), width, height);
+    }
     cv::FileStorage fs = open_storage(path, "map file");
     cv::Mat a, b;
     if (!fs["map1"].empty()) {

@@ -1,5 +1,7 @@
-// SPEC 7: the fixed-point remap against cv::remap and a plain reading of the
-// formula, and the board's 32-bit DDR map word.
+// SPEC 7: the fixed-point remap in its two arithmetics: OpenCV's against
+// cv::remap and a plain reading of the formula; the board's against a plain
+// reading of its formula, hand-worked taps and the board's own captures
+// (reference/fpga/remap/); and the board's 32-bit DDR map word and .bin file.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,6 +14,7 @@
 #include <vector>
 
 #include <opencv2/calib3d.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "svp/golden/error.h"
@@ -45,6 +48,25 @@ cv::Mat plain_remap(const cv::Mat& src, const cv::Mat& map1, const cv::Mat& map2
             const int sum = (32 - fx) * (32 - fy) * p(xi, yi) + fx * (32 - fy) * p(xi + 1, yi) +
                             (32 - fx) * fy * p(xi, yi + 1) + fx * fy * p(xi + 1, yi + 1) + 512;
             out.at<uint8_t>(y, x) = uint8_t(sum >> 10);
+        }
+    return out;
+}
+
+// The board's separable formula of SPEC 7 read literally.
+cv::Mat plain_board_remap(const cv::Mat& src, const cv::Mat& map1, const cv::Mat& map2) {
+    cv::Mat out(map1.rows, map1.cols, CV_8UC1);
+    auto p = [&](int x, int y) -> int {
+        if (x < 0 || y < 0 || x >= src.cols || y >= src.rows) return 0;
+        return src.at<uint8_t>(y, x);
+    };
+    for (int y = 0; y < map1.rows; ++y)
+        for (int x = 0; x < map1.cols; ++x) {
+            const int xi = map1.at<cv::Vec2s>(y, x)[0], yi = map1.at<cv::Vec2s>(y, x)[1];
+            const int index = map2.at<uint16_t>(y, x);
+            const int fx = index % 32, fy = index / 32;
+            const int a = ((32 - fx) * p(xi, yi) + fx * p(xi + 1, yi)) / 32;  // non-negative: / is >> 5
+            const int b = ((32 - fx) * p(xi, yi + 1) + fx * p(xi + 1, yi + 1)) / 32;
+            out.at<uint8_t>(y, x) = uint8_t(((32 - fy) * a + fy * b) / 32);
         }
     return out;
 }
@@ -120,7 +142,7 @@ TEST(Remap, RandomMapsMatchOpenCV) {
         ASSERT_EQ(differing(fixed.map1.reshape(1), m1.reshape(1)), 0);
         ASSERT_EQ(differing(fixed.map2, m2), 0);
 
-        const cv::Mat got = svp::remap_fixed(src, fixed);
+        const cv::Mat got = svp::remap_fixed(src, fixed, svp::RemapArithmetic::opencv);
         EXPECT_EQ(differing(got, opencv_remap(src, fixed)), 0);
         EXPECT_EQ(differing(got, plain_remap(src, m1, m2)), 0);
     }
@@ -142,12 +164,12 @@ TEST(Remap, DistortionModel640x480MatchesOpenCV) {
         cv::initUndistortRectifyMap(K, dist, cv::Mat::eye(3, 3, CV_64F), newK, size, CV_16SC2, m.map1, m.map2);
         ASSERT_EQ(m.map1.type(), CV_16SC2);
         ASSERT_EQ(m.map2.type(), CV_16UC1);
-        const cv::Mat got = svp::remap_fixed(src, m);
+        const cv::Mat got = svp::remap_fixed(src, m, svp::RemapArithmetic::opencv);
         EXPECT_EQ(differing(got, opencv_remap(src, m)), 0) << "of " << size.area();
         EXPECT_EQ(differing(got, plain_remap(src, m.map1, m.map2)), 0);
         // rows of the output, as one remap block streams them
         std::vector<uint8_t> rows(size_t(100) * size.width);
-        svp::remap_rows(src, m, 200, 300, rows.data());
+        svp::remap_rows(src, m, 200, 300, rows.data(), svp::RemapArithmetic::opencv);
         EXPECT_EQ(differing(cv::Mat(100, size.width, CV_8UC1, rows.data()), got.rowRange(200, 300)), 0);
     }
     // the wide case does exercise the border
@@ -189,12 +211,130 @@ TEST(Remap, HandWorked2x2) {
         m.map1.at<cv::Vec2s>(0, i) = cv::Vec2s(int16_t(taps[i].xi), int16_t(taps[i].yi));
         m.map2.at<uint16_t>(0, i) = uint16_t(taps[i].fy * 32 + taps[i].fx);
     }
-    const cv::Mat got = svp::remap_fixed(src, m);
+    const cv::Mat got = svp::remap_fixed(src, m, svp::RemapArithmetic::opencv);
     const cv::Mat cvout = opencv_remap(src, m);
     for (int i = 0; i < n; ++i) {
         EXPECT_EQ(int(got.at<uint8_t>(0, i)), taps[i].expected) << "tap " << i;
         EXPECT_EQ(int(cvout.at<uint8_t>(0, i)), taps[i].expected) << "cv::remap, tap " << i;
     }
+}
+
+// The board's arithmetic by hand on the same 2x2 source [10 20; 30 40]:
+// a = ((32-fx) p00 + fx p01) >> 5 on row yi, b on row yi+1, out = ((32-fy) a + fy b) >> 5.
+TEST(RemapBoard, HandWorked2x2) {
+    const cv::Mat src = (cv::Mat_<uint8_t>(2, 2) << 10, 20, 30, 40);
+    struct Tap { int xi, yi, fx, fy, expected; };
+    const Tap taps[] = {
+        // a = (24*10 + 8*20) >> 5 = 400 >> 5 = 12, b = (24*30 + 8*40) >> 5 = 1040 >> 5 = 32,
+        // out = (16*12 + 16*32) >> 5 = 704 >> 5 = 22 (OpenCV: 23)
+        {0, 0, 8, 16, 22},
+        // integer position: a = 30, b = 0 (row 2 is outside), out = 32*30 >> 5 = 30
+        {0, 1, 0, 0, 30},
+        // (1.5, 1.5): a = 16*40 >> 5 = 20, b = 0, out = 16*20 >> 5 = 10
+        {1, 1, 16, 16, 10},
+        // x = -1 + 31/32: a = 31*10 >> 5 = 310 >> 5 = 9, out = 32*9 >> 5 = 9 (OpenCV: 10)
+        {-1, 0, 31, 0, 9},
+        // fully outside
+        {5, -7, 3, 9, 0},
+        // (0.5, 0.5): a = 480 >> 5 = 15, b = 1120 >> 5 = 35, out = (16*15 + 16*35) >> 5 = 25
+        {0, 0, 16, 16, 25},
+        // (1/32, 0): a = (31*10 + 20) >> 5 = 330 >> 5 = 10, out = 10
+        {0, 0, 1, 0, 10},
+        // (31/32, 31/32): a = (10 + 620) >> 5 = 19, b = (30 + 1240) >> 5 = 39,
+        // out = (1*19 + 31*39) >> 5 = 1228 >> 5 = 38 (OpenCV: 39)
+        {0, 0, 31, 31, 38},
+    };
+    const int n = int(sizeof(taps) / sizeof(taps[0]));
+    svp::FixedMap m;
+    m.map1.create(1, n, CV_16SC2);
+    m.map2.create(1, n, CV_16UC1);
+    for (int i = 0; i < n; ++i) {
+        m.map1.at<cv::Vec2s>(0, i) = cv::Vec2s(int16_t(taps[i].xi), int16_t(taps[i].yi));
+        m.map2.at<uint16_t>(0, i) = uint16_t(taps[i].fy * 32 + taps[i].fx);
+    }
+    const cv::Mat got = svp::remap_fixed(src, m, svp::RemapArithmetic::board);
+    for (int i = 0; i < n; ++i) EXPECT_EQ(int(got.at<uint8_t>(0, i)), taps[i].expected) << "tap " << i;
+}
+
+// Random maps, every kind of position (as RandomMapsMatchOpenCV), against the
+// literal formula; rows as one remap block streams them.
+TEST(RemapBoard, RandomMapsMatchPlainFormula) {
+    std::mt19937 rng(31);
+    for (const cv::Size s : {cv::Size(64, 48), cv::Size(17, 61), cv::Size(1, 1)}) {
+        const cv::Mat src = noise_image(rng, s.width, s.height);
+        const int mw = 53, mh = 29;
+        svp::FixedMap m;
+        m.map1.create(mh, mw, CV_16SC2);
+        m.map2.create(mh, mw, CV_16UC1);
+        for (int y = 0; y < mh; ++y)
+            for (int x = 0; x < mw; ++x) {
+                m.map1.at<cv::Vec2s>(y, x) =
+                    cv::Vec2s(int16_t(uniform(rng, -3, s.width + 2)), int16_t(uniform(rng, -3, s.height + 2)));
+                m.map2.at<uint16_t>(y, x) = uint16_t(uniform(rng, 0, 1023));
+            }
+        const cv::Mat got = svp::remap_fixed(src, m, svp::RemapArithmetic::board);
+        EXPECT_EQ(differing(got, plain_board_remap(src, m.map1, m.map2)), 0);
+        std::vector<uint8_t> rows(size_t(10) * mw);
+        svp::remap_rows(src, m, 7, 17, rows.data(), svp::RemapArithmetic::board);
+        EXPECT_EQ(differing(cv::Mat(10, mw, CV_8UC1, rows.data()), got.rowRange(7, 17)), 0);
+        // the two arithmetics do differ (the board truncates twice)
+        EXPECT_GT(differing(got, svp::remap_fixed(src, m, svp::RemapArithmetic::opencv)), 0);
+    }
+}
+
+TEST(RemapBoard, ArithmeticNames) {
+    EXPECT_EQ(svp::remap_arithmetic_from("board"), svp::RemapArithmetic::board);
+    EXPECT_EQ(svp::remap_arithmetic_from("opencv"), svp::RemapArithmetic::opencv);
+    EXPECT_STREQ(svp::remap_arithmetic_name(svp::RemapArithmetic::opencv), "opencv");
+    EXPECT_THROW(svp::remap_arithmetic_from("OpenCV"), svp::Error);
+}
+
+// The board's own records: what its two remap_hls IPs read (raw) and wrote
+// (rec) through the ELP maps' DDR words, two captures. The board arithmetic
+// must equal every pixel; OpenCV's equals about a quarter of them.
+TEST(RemapBoard, BoardCapturesBitExact) {
+    const std::string cap = std::string(SVP_SHARED_DIR) + "/reference/fpga/remap/";
+    if (!std::filesystem::exists(cap + "52fe7f8_raw_iml.png"))
+        GTEST_SKIP() << cap << " not found (shared reference folder absent)";
+    int checked = 0;
+    for (const char* commit : {"52fe7f8", "6c84c44"})
+        for (const auto& [side, tag] : {std::pair{"left", "iml"}, std::pair{"right", "imr"}}) {
+            SCOPED_TRACE(std::string(commit) + " " + side);
+            const cv::Mat raw = cv::imread(cap + commit + "_raw_" + tag + ".png", cv::IMREAD_UNCHANGED);
+            const cv::Mat rec = cv::imread(cap + commit + "_rec_" + tag + ".png", cv::IMREAD_UNCHANGED);
+            ASSERT_EQ(raw.type(), CV_8UC1);
+            ASSERT_EQ(rec.type(), CV_8UC1);
+            ASSERT_EQ(raw.size(), cv::Size(640, 480));
+            const svp::FixedMap m = svp::load_map(kBoard + "elp640_" + side + "_rmap.bin", 640, 480);
+            const cv::Mat board = svp::remap_fixed(raw, m, svp::RemapArithmetic::board);
+            const long off = differing(board, rec);
+            const long off_cv = differing(svp::remap_fixed(raw, m, svp::RemapArithmetic::opencv), rec);
+            std::printf("[ capture  ] %s %s: board arithmetic %ld, opencv %ld of %d pixels differ\n", commit, side, off,
+                        off_cv, 640 * 480);
+            EXPECT_EQ(off, 0);
+            EXPECT_GT(off_cv, 640 * 480 / 2);  // the measured 26 % equal: OpenCV's is not the board's
+            EXPECT_EQ(differing(board, plain_board_remap(raw, m.map1, m.map2)), 0);
+            ++checked;
+        }
+    EXPECT_EQ(checked, 4);
+}
+
+TEST(MapFile, BinNeedsItsSizeAndExactLength) {
+    const std::string path = kBoard + "elp640_left_rmap.bin";
+    if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not found (shared reference folder absent)";
+    EXPECT_EQ(svp::load_map(path, 640, 480).width(), 640);
+    for (const auto& [w, h] : {std::pair{0, 0}, std::pair{640, 479}, std::pair{320, 240}}) {
+        try {
+            svp::load_map(path, w, h);
+            ADD_FAILURE() << w << "x" << h << " accepted";
+        } catch (const svp::Error& e) {
+            const std::string msg = e.what();
+            EXPECT_NE(msg.find(path), std::string::npos) << msg;
+            EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+            if (w > 0) EXPECT_NE(msg.find("1228800 bytes"), std::string::npos) << msg;
+        }
+    }
+    EXPECT_THROW(svp::load_map("/nonexistent/map.bin", 640, 480), svp::Error);
 }
 
 // Board word: [31:21] y, [20:10] x (unsigned), [9:0] fy*32 + fx.

@@ -218,7 +218,7 @@ TEST(Scene, RawFramesRectifyBackToTheScene) {
         const char* name;
     } views[] = {{raw.left_raw, maps.left, s.left, "left"}, {raw.right_raw, maps.right, s.right, "right"}};
     for (const auto& v : views) {
-        const cv::Mat rect = svp::remap_fixed(v.raw, v.map);
+        const cv::Mat rect = svp::remap_fixed(v.raw, v.map, svp::RemapArithmetic::board);
         const double mad = cv::norm(rect(centre), v.ref(centre), cv::NORM_L1) / centre.area();
         const double mad_raw = cv::norm(v.raw(centre), v.ref(centre), cv::NORM_L1) / centre.area();
         RecordProperty(std::string("roundtrip_mad_") + v.name, std::to_string(mad));

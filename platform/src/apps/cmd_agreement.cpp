@@ -178,8 +178,15 @@ void add_agreement_command(CLI::App& app) {
         json j;
         j["dumps"] = json::array();
         std::ostringstream md, summary;
-        summary << "| dump | input | build | SPEC eq / +-1 % | board eq / +-1 % | board interior eq % | board x<100 eq % |\n"
-                   "|---|---|---|---:|---:|---:|---:|\n";
+        summary << "| dump | input | build | SPEC eq / +-1 % | board eq / +-1 % | board interior eq % | board x<100 eq % "
+                   "| board salt % (share of the unequal) |\n"
+                   "|---|---|---|---:|---:|---:|---:|---:|\n";
+        // the mean over the D = 92 dumps (the paper's build and its variants): the figure the
+        // fidelity goal is stated in
+        struct Mean {
+            int n = 0;
+            double eq = 0, w1 = 0, interior = 0, left = 0, salt = 0;
+        } mean;
         for (const refdata::Dump* d : todo) {
             const fs::path fpath = ref / "outputs" / d->file;
             if (!fs::is_regular_file(fpath)) throw Error("no FPGA dump: " + fpath.string() + " is missing");
@@ -238,15 +245,25 @@ void add_agreement_command(CLI::App& app) {
                 const Bias bs = bias(fpga, m, rg.mask[2], board.d_first, board.d_last());
                 rj["interior_bias"] = {{"board_1_lower_pct", bs.lower1}, {"board_1_higher_pct", bs.higher1},
                                        {"salt_pct", bs.salt}};
+                const double salt_all = bias(fpga, m, rg.mask[0], board.d_first, board.d_last()).salt;
+                rj["salt_pct"] = salt_all;  // of all pixels
+                rj["salt_share_of_unequal_pct"] = a[0].eq < 100 ? 100.0 * salt_all / (100.0 - a[0].eq) : 0.0;
                 md << " | " << fmt(bs.lower1, 1) << " / " << fmt(bs.higher1, 1) << " / " << fmt(bs.salt, 1) << " |\n";
                 dj[which ? "board" : "spec"] = rj;
             }
             md << "| pixels";
             for (int i = 0; i < kNumRegions; ++i) md << " | " << a_spec[i].pixels;
             md << " | |\n";
+            const double salt = dj["board"]["salt_pct"], share = dj["board"]["salt_share_of_unequal_pct"];
             summary << "| " << d->file << " | " << input << " | " << d->build << " | " << fmt(a_spec[0].eq) << " / "
                     << fmt(a_spec[0].w1) << " | " << fmt(a_board[0].eq) << " / " << fmt(a_board[0].w1) << " | "
-                    << fmt(a_board[2].eq) << " | " << fmt(a_board[1].eq) << " |\n";
+                    << fmt(a_board[2].eq) << " | " << fmt(a_board[1].eq) << " | " << fmt(salt) << " (" << fmt(share, 1)
+                    << ") |\n";
+            if (d->disparities == 92) {
+                ++mean.n;
+                mean.eq += a_board[0].eq, mean.w1 += a_board[0].w1, mean.interior += a_board[2].eq;
+                mean.left += a_board[1].eq, mean.salt += salt;
+            }
             if (!out->empty()) {
                 std::string stem = d->file;
                 stem = stem.substr(0, stem.size() - 4);
@@ -255,6 +272,15 @@ void add_agreement_command(CLI::App& app) {
                 dj["difference_image"] = png;
             }
             j["dumps"].push_back(dj);
+        }
+        if (mean.n > 0) {
+            const double k = 1.0 / mean.n;
+            summary << "| **mean of the " << mean.n << " D=92 dumps** | | | | " << fmt(mean.eq * k) << " / "
+                    << fmt(mean.w1 * k) << " | " << fmt(mean.interior * k) << " | " << fmt(mean.left * k) << " | "
+                    << fmt(mean.salt * k) << " |\n";
+            j["mean_d92"] = {{"dumps", mean.n},           {"eq_pct", mean.eq * k},      {"within1_pct", mean.w1 * k},
+                             {"interior_eq_pct", mean.interior * k}, {"x<100_eq_pct", mean.left * k},
+                             {"salt_pct", mean.salt * k}};
         }
         std::ostringstream doc;
         doc << "## Agreement with the board's own disparity maps\n\n% of pixels equal / within 1 of the dump. "

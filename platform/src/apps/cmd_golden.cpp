@@ -50,24 +50,38 @@ void add_golden_commands(CLI::App& app) {
         });
     }
     {
-        auto* cmd = app.add_subcommand("remap", "fixed-point remap of one image (bit-exact with cv::remap)");
+        auto* cmd = app.add_subcommand(
+            "remap", "fixed-point remap of one image, as the board's remap IP computes it (or cv::remap's, a key)");
         auto in = std::make_shared<std::string>(), map = std::make_shared<std::string>(),
              out = std::make_shared<std::string>();
+        auto sets = std::make_shared<std::vector<std::string>>();
         cmd->add_option("--in", *in, "raw image")->required();
-        cmd->add_option("--map", *map, "OpenCV FileStorage map (map1/map2 or rmap0/rmap1)")->required();
+        cmd->add_option("--map", *map,
+                        "OpenCV FileStorage map (map1/map2 or rmap0/rmap1), or the board's DDR words (.bin, 4 bytes a pixel)")
+            ->required();
+        cmd->add_option("--set", *sets, "remap.arithmetic=board (default: the board's IP) or opencv (bit-exact with cv::remap)");
         cmd->add_option("--out", *out, "rectified PNG/PGM")->required();
         auto json = std::make_shared<bool>(false);
-        cmd->add_flag("--json", *json, "print one JSON object (size, output file)");
+        cmd->add_flag("--json", *json, "print one JSON object (size, arithmetic, output file)");
         cmd->callback([=] {
+            RemapArithmetic arithmetic = RemapArithmetic::board;
+            for (const std::string& kv : *sets) {  // checked before any file is read
+                const auto eq = kv.find('=');
+                if (eq == std::string::npos || eq == 0) throw Error("--set '" + kv + "': expected KEY=VALUE");
+                if (kv.compare(0, eq, "remap.arithmetic") != 0)
+                    throw Error("unknown key '" + kv.substr(0, eq) + "' (remap takes remap.arithmetic)");
+                arithmetic = remap_arithmetic_from(kv.substr(eq + 1));
+            }
             const cv::Mat src = read_grey(*in);
-            const FixedMap m = load_map(*map);
+            // a .bin has no header: it is the map of a frame of the raw image's size
+            const FixedMap m = load_map(*map, src.cols, src.rows);
             if (m.width() != src.cols || m.height() != src.rows)
                 throw Error(*map + ": map is " + std::to_string(m.width()) + "x" + std::to_string(m.height()) +
                             " but " + *in + " is " + std::to_string(src.cols) + "x" + std::to_string(src.rows));
-            write_image(*out, remap_fixed(src, m));
+            write_image(*out, remap_fixed(src, m, arithmetic));
             if (*json)
-                std::printf("{\"out\": %s, \"width\": %d, \"height\": %d}\n", nlohmann::json(*out).dump().c_str(), m.width(),
-                            m.height());
+                std::printf("{\"out\": %s, \"width\": %d, \"height\": %d, \"arithmetic\": \"%s\"}\n",
+                            nlohmann::json(*out).dump().c_str(), m.width(), m.height(), remap_arithmetic_name(arithmetic));
         });
     }
     {

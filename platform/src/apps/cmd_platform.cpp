@@ -68,6 +68,9 @@ void add_platform_commands(CLI::App& app) {
     cmd->add_option("--right", req->right, "right input image (or pattern)");
     cmd->add_option("--video", req->video, "side-by-side stereo video (left half | right half)");
     cmd->add_option("--calib", req->calib, "OpenCV stereo calibration: the inputs are raw, the remaps rectify");
+    cmd->add_option("--left-map", req->left_map,
+                    "the left remap's map (FileStorage, or the board's .bin DDR words): the inputs are raw; with --right-map");
+    cmd->add_option("--right-map", req->right_map, "the right remap's map (as --left-map)");
     cmd->add_option("--frames", req->frames, "disparity frames to produce (firmware.frames, 1..100000)")
         ->check(CLI::Range(1, 100000));
     cmd->add_option("--out", req->out, "output folder (report.json, disparity_NNNN.png, vga.png)");

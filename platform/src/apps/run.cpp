@@ -325,7 +325,12 @@ nlohmann::json run_platform(const RunRequest& req) {
     if (req.video.empty() && have_inputs && (req.left.empty() || req.right.empty()))
         throw Error("--left and --right go together");
     const bool sequence = have_inputs && req.video.empty() && (is_sequence_pattern(req.left) || is_sequence_pattern(req.right));
-    if (have_inputs && req.calib.empty()) {
+    const bool given_maps = !req.left_map.empty() || !req.right_map.empty();
+    if (given_maps && (req.left_map.empty() || req.right_map.empty())) throw Error("--left-map and --right-map go together");
+    if (given_maps && !req.calib.empty()) throw Error("--calib and --left-map/--right-map are alternatives");
+    if (given_maps && !have_inputs)
+        throw Error("--left-map/--right-map rectify raw inputs: give --left/--right or --video (the built-in scene has its own calibration)");
+    if (have_inputs && req.calib.empty() && !given_maps) {
         // a rectified pair: the camera delivers rectified frames, no remap
         sets.insert(sets.begin(), "camera.mode=rectified");
         sets.insert(sets.begin(), "remap.count=0");
@@ -391,6 +396,11 @@ nlohmann::json run_platform(const RunRequest& req) {
         const StereoMaps maps = maps_from_calibration(req.calib);
         in.left_map = maps.left;
         in.right_map = maps.right;
+        in.have_maps = true;
+    }
+    if (given_maps) {  // (a .bin is the map of a frame of the platform's size)
+        in.left_map = load_map(req.left_map, w, h);
+        in.right_map = load_map(req.right_map, w, h);
         in.have_maps = true;
     }
     if (in.source->size() != cv::Size(w, h))

@@ -14,6 +14,8 @@ struct RunRequest {
     std::string left, right, calib;    // inputs; empty = built-in scene. With a printf
                                        // pattern (left_%04d.png) an image sequence
     std::string video;                 // side-by-side stereo video (instead of left/right)
+    std::string left_map, right_map;   // raw inputs rectified through these maps (FileStorage or the
+                                       // board's .bin DDR words) instead of a --calib's
     int frames = 0;                    // 0 = firmware.frames from the platform
     std::string out;                   // output folder (empty: no files)
     std::string vcd, timeline;         // optional traces

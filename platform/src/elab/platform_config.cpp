@@ -65,6 +65,7 @@ const std::vector<KeySpec>& key_registry() {
         add(DdrTiming::params().specs());
         add(Topology::params().specs());
         add(InterconnectSpec::params().specs());  // the family, as interconnects.<name>.*
+        add(RemapFunction::params().specs());
         add(RemapTiming::params().specs());
         add(SgmTiming::params().specs());
         add(VgaTiming::params().specs());
@@ -145,6 +146,7 @@ Platform PlatformConfig::platform() const {
     CpuTiming::params().apply(p.cpu, value_of);
     DdrTiming::params().apply(p.ddr, value_of);
     Topology::params().apply(p.topo, value_of);
+    RemapFunction::params().apply(p.remap, value_of);
     RemapTiming::params().apply(p.remap_timing, value_of);
     SgmTiming::params().apply(p.sgm_timing, value_of);
     VgaTiming::params().apply(p.vga, value_of);

@@ -41,6 +41,7 @@ struct Platform {
     BoardParams board;
     SgmConfig sgm;
     SgmTiming sgm_timing;
+    RemapFunction remap;
     RemapTiming remap_timing;
     DdrTiming ddr;
     CpuTiming cpu;

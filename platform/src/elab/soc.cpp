@@ -118,7 +118,7 @@ Soc::Soc(sc_core::sc_module_name name, const PlatformConfig& cfg, RunInputs in)
             // a pair per image band: each instance rectifies its band's rows
             const int bands = p_.topo.remap.count / 2, band = ip.local / 2;
             const int rows = int((int64_t(band + 1) * h) / bands) - int((int64_t(band) * h) / bands);
-            remaps.push_back(std::make_unique<RemapHls>(ip.name.c_str(), w, h, p_.remap_timing, pl_clock, &provenance, rows));
+            remaps.push_back(std::make_unique<RemapHls>(ip.name.c_str(), w, h, p_.remap, p_.remap_timing, pl_clock, &provenance, rows));
             attach(ip, remaps.back()->ctrl.s_axi_control, remaps.back()->m_axi, &remaps.back()->ctrl.interrupt);
             xpar_.remap_base.push_back(ip.base);
             xpar_.remap_irq.push_back(irqs ? irq_id(ip) : -1);

@@ -19,17 +19,36 @@ struct FixedMap {
 
 constexpr int kRemapBits = 5;  // fractional bits (OpenCV INTER_BITS)
 
+// The two bilinear arithmetics of SPEC 7 (key remap.arithmetic).
+//   board:  the board's remap_hls IP: separable, each pass truncated,
+//           a = ((32-fx) p00 + fx p01) >> 5, b likewise on the row below,
+//           out = ((32-fy) a + fy b) >> 5. Equals every pixel of the board's
+//           captures (reference/fpga/remap/, tests/remap_board).
+//   opencv: one rounded 2-D sum, (sum of the four weights x pixels + 512) >> 10,
+//           bit-exact with cv::remap(INTER_LINEAR, BORDER_CONSTANT 0); equals
+//           about 26 % of the board's rectified pixels.
+enum class RemapArithmetic { board, opencv };
+const char* remap_arithmetic_name(RemapArithmetic a);
+RemapArithmetic remap_arithmetic_from(const std::string& name);  // "board" / "opencv"; svp::Error otherwise
+
 // out = bilinear fixed-point sample of src, 0 outside the image.
-cv::Mat remap_fixed(const cv::Mat& src, const FixedMap& map);
+cv::Mat remap_fixed(const cv::Mat& src, const FixedMap& map, RemapArithmetic arithmetic);
 // Rows [row_begin, row_end) of the output, written to out (stride = map width).
-void remap_rows(const cv::Mat& src, const FixedMap& map, int row_begin, int row_end, uint8_t* out);
+void remap_rows(const cv::Mat& src, const FixedMap& map, int row_begin, int row_end, uint8_t* out,
+                RemapArithmetic arithmetic);
 
 // From float maps (CV_32FC1 x and y, or CV_32FC2) via cv::convertMaps.
 FixedMap fixed_from_float(const cv::Mat& mapx, const cv::Mat& mapy = cv::Mat());
 
 // FileStorage with map1/map2 (CV_16SC2 + CV_16UC1), or rmap0/rmap1 as in the
-// board folder. Throws svp::Error naming the file on any problem.
-FixedMap load_map(const std::string& path);
+// board folder; or, for a path ending in .bin, the board's DDR words (below:
+// no header, so the frame's width x height must be given and the file must
+// hold exactly width*height*4 bytes). Throws svp::Error naming the file on
+// any problem.
+FixedMap load_map(const std::string& path, int width = 0, int height = 0);
+bool is_ddr_map_path(const std::string& path);  // ends in .bin
+// The .bin file's words, checked for its size (width*height*4 bytes).
+std::vector<uint32_t> load_ddr_map_words(const std::string& path, int width, int height);
 void save_map(const std::string& path, const FixedMap& map);
 
 struct StereoMaps {
