@@ -1,14 +1,15 @@
 // The SGM blocks and the remaps reuse the output of an earlier run whose input
 // is byte-identical (sgm_block.h, remap_hls.h): with raw frames that change,
 // repeat and change back, every disparity frame must still equal the golden
-// model on the camera frame it came from, computed here with cv::remap on the
-// maps the remap hardware decoded (independent of the remap model) and
-// svp::sgm_disparity.
+// model on the camera frame it came from, computed here with a plain
+// transcription of the board's remap arithmetic on the maps the remap
+// hardware decoded (independent of the remap model) and svp::sgm_disparity.
 #include <gtest/gtest.h>
 #include <filesystem>
 #include <set>
 #include <opencv2/imgproc.hpp>
 #include "child.h"
+#include "plain_board_remap.h"
 #include "svp/golden/image_io.h"
 #include "svp/golden/remap.h"
 #include "svp/golden/scene.h"
@@ -58,8 +59,9 @@ TEST(BitExact, RawSequenceWithRepeatedAndChangingFrames) {
         const auto& raw = raws[std::min<size_t>(size_t(seq - 1), raws.size() - 1)];
         seeds_seen.insert(seeds[std::min<size_t>(size_t(seq - 1), raws.size() - 1)]);
         cv::Mat rl, rr;
-        cv::remap(raw.first, rl, maps[0].map1, maps[0].map2, cv::INTER_LINEAR, cv::BORDER_CONSTANT, 0);
-        cv::remap(raw.second, rr, maps[1].map1, maps[1].map2, cv::INTER_LINEAR, cv::BORDER_CONSTANT, 0);
+        // (the remap IPs' board arithmetic, plainly: tests/vp/plain_board_remap.h)
+        rl = svp::test::plain_board_remap(raw.first, maps[0]);
+        rr = svp::test::plain_board_remap(raw.second, maps[1]);
         char n[64];
         std::snprintf(n, sizeof n, "/disparity_%04d.png", f["index"].get<int>());
         const cv::Mat got = svp::read_unchanged(req.out + n);

@@ -2,6 +2,7 @@
 // The virtual platform against the paper's figures, the model's own timing
 // formula, the golden model (bit-exactness) and bad input.
 #include <gtest/gtest.h>
+#include <algorithm>
 #include <filesystem>
 #include <functional>
 #include <fstream>
@@ -9,6 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include "child.h"
+#include "plain_board_remap.h"
 #include "cpu/arm_cpu.h"
 #include "elab/resources.h"
 #include "elab/soc.h"
@@ -46,10 +48,13 @@ double fps_of(std::vector<std::string> sets, int frames = 3) {
 
 // Disparity frames out of the simulated DDR equal the golden model on the
 // same rectified input: computed here from the run's camera frame and the
-// maps the remap hardware decoded from DDR, with cv::remap (independent of
-// the remap model) and svp::disparity (the SPEC kernel, or the board
-// implementation when a board option is set).
+// maps the remap hardware decoded from DDR, with a plain transcription of the
+// board's remap arithmetic (tests/vp/plain_board_remap.h; cv::remap with
+// remap.arithmetic=opencv), both independent of the remap model, and
+// svp::disparity (the SPEC kernel, or the board implementation when a board
+// option is set).
 void expect_bit_exact_builtin(const std::vector<std::string>& sets) {
+    const bool opencv = std::find(sets.begin(), sets.end(), "remap.arithmetic=opencv") != sets.end();
     RunRequest req;
     req.sets = sets;
     req.frames = 2;
@@ -57,13 +62,15 @@ void expect_bit_exact_builtin(const std::vector<std::string>& sets) {
     const json rep = run_ok(req);
     ASSERT_EQ(rep.at("frames").get<int>(), 2);
     svp::SgmConfig cfg;
-    for (const auto& s : sets) cfg.set(s.substr(0, s.find('=')), s.substr(s.find('=') + 1));
+    for (const auto& s : sets)
+        if (s.rfind("sgm.", 0) == 0 || s.rfind("image.", 0) == 0) cfg.set(s.substr(0, s.find('=')), s.substr(s.find('=') + 1));
     cv::Mat rect[2];
     const char* side[2] = {"left", "right"};
     for (int i = 0; i < 2; ++i) {
         const cv::Mat raw = svp::read_grey(req.out + "/camera_" + side[i] + "_0000.png");
         const svp::FixedMap m = svp::load_map(req.out + "/remap_" + side[i] + "_map.yml");
-        cv::remap(raw, rect[i], m.map1, m.map2, cv::INTER_LINEAR, cv::BORDER_CONSTANT, 0);
+        if (opencv) cv::remap(raw, rect[i], m.map1, m.map2, cv::INTER_LINEAR, cv::BORDER_CONSTANT, 0);
+        else rect[i] = svp::test::plain_board_remap(raw, m);
     }
     const cv::Mat want = svp::disparity(rect[0], rect[1], cfg);
     for (int f = 0; f < 2; ++f) {
@@ -128,6 +135,8 @@ TEST(Formula, FpsFollowsTheSearchedDisparities) {
 }
 
 TEST(BitExact, BuiltinSceneDefault) { expect_bit_exact_builtin({}); }
+// remap.arithmetic=opencv: the remap IPs compute cv::remap's rounded sum
+TEST(BitExact, BuiltinSceneOpenCvRemap) { expect_bit_exact_builtin({"remap.arithmetic=opencv"}); }
 
 TEST(BitExact, BuiltinSceneOtherKeys) {
     expect_bit_exact_builtin({"sgm.blocks=3", "sgm.disparities=64", "sgm.window=5", "sgm.p1=4", "sgm.p2=60"});
