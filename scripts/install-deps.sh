@@ -9,7 +9,7 @@ PKGS=(build-essential cmake pkg-config libsystemc-dev libopencv-dev libyaml-cpp-
       nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev gnuplot-nox libssl-dev libxml2-dev
       libhwy-dev g++-aarch64-linux-gnu parallel libpagmo-dev
       munge slurmctld slurmd slurm-client  # sweep --slurm and its test (a one-node Slurm started by the test)
-      python3-dev pybind11-dev python3-numpy python3-opencv  # the stereo_vp Python module and its tests
+      python3-dev pybind11-dev python3-numpy python3-opencv python3-cffi  # the stereo_vp Python module (cffi: stereo_vp.pynq's Xlnk pointers) and its tests
       chromium)  # tests/report/browser.sh: the report page in a real browser (headless)
 if [ "${1:-}" = "--sanitizers" ]; then
   PKGS+=(clang-14 libclang-rt-14-dev libfuzzer-14-dev)

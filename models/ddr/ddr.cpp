@@ -2,8 +2,12 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <cerrno>
 #include <cstring>
+#include <fcntl.h>
 #include <sys/mman.h>
+#include <unistd.h>
+#include "svp/golden/error.h"
 #include "svp/vp/timeline.h"
 
 namespace svp {
@@ -34,7 +38,7 @@ const ParamTable<DdrTiming>& DdrTiming::params() {
 }
 
 Ddr::Ddr(sc_core::sc_module_name name, const DdrTiming& timing, const std::vector<std::string>& port_names,
-         uint64_t base, std::vector<int> ddrc_ports)
+         uint64_t base, std::vector<int> ddrc_ports, const std::string& backing)
     : sc_module(name), timing_(timing), base_(base), ddrc_(std::move(ddrc_ports)), stats_(port_names.size()),
       names_(port_names) {
     if (ddrc_.empty())  // every interface on a port of its own
@@ -46,9 +50,21 @@ Ddr::Ddr(sc_core::sc_module_name name, const DdrTiming& timing, const std::vecto
     // only what is touched; in 2 MiB pages where the kernel has them (madvise
     // mode), so the few MiB a run touches take a handful of page faults, not
     // thousands (each process of a sweep starts with a fresh DDR).
-    void* m = ::mmap(nullptr, kSize, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
-    if (m == MAP_FAILED) SC_REPORT_FATAL("svp/ddr", "cannot allocate 512 MiB of DDR storage");
-    ::madvise(m, kSize, MADV_HUGEPAGE);  // a hint: without it, 4 KiB pages
+    void* m = MAP_FAILED;
+    if (backing.empty()) {
+        m = ::mmap(nullptr, kSize, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+        if (m == MAP_FAILED) SC_REPORT_FATAL("svp/ddr", "cannot allocate 512 MiB of DDR storage");
+        ::madvise(m, kSize, MADV_HUGEPAGE);  // a hint: without it, 4 KiB pages
+    } else {
+        // (sparse: only the pages either side touches take memory)
+        const int fd = ::open(backing.c_str(), O_RDWR | O_CLOEXEC);
+        if (fd < 0 || ::ftruncate(fd, off_t(kSize)) != 0 ||
+            (m = ::mmap(nullptr, kSize, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_NORESERVE, fd, 0)) == MAP_FAILED) {
+            if (fd >= 0) ::close(fd);
+            throw Error(backing + ": cannot map the DDR's 512 MiB shared storage (" + std::strerror(errno) + ")");
+        }
+        ::close(fd);  // the mapping stays
+    }
     mem_ = static_cast<uint8_t*>(m);
     for (size_t i = 0; i < port_names.size(); ++i) {
         auto s = std::make_unique<tlm_utils::simple_target_socket_tagged<Ddr>>(port_names[i].c_str());

@@ -46,8 +46,11 @@ class Ddr : public sc_core::sc_module {
     std::vector<std::unique_ptr<tlm_utils::simple_target_socket_tagged<Ddr>>> ports;
 
     // ddrc_ports: the DDRC port (0..3) of each interface (default: each its own, no port contention)
+    // backing: a host file the storage is mapped from, shared (the remote
+    // CPU port's DDR, which the external program maps too, as PYNQ maps its
+    // contiguous buffers from /dev/mem); empty = private anonymous memory.
     Ddr(sc_core::sc_module_name name, const DdrTiming& timing, const std::vector<std::string>& port_names,
-        uint64_t base = 0, std::vector<int> ddrc_ports = {});
+        uint64_t base = 0, std::vector<int> ddrc_ports = {}, const std::string& backing = "");
     ~Ddr() override;
 
     uint8_t* data() { return mem_; }

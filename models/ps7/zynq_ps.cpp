@@ -32,7 +32,7 @@ ZynqPs::ZynqPs(sc_core::sc_module_name name, const Ps7Config& cfg, std::unique_p
     ddrc.push_back(0);
     names.push_back("central");
     ddrc.push_back(3);
-    ddr = std::make_unique<Ddr>("ddr", cfg.ddr, names, 0, ddrc);
+    ddr = std::make_unique<Ddr>("ddr", cfg.ddr, names, 0, ddrc, cfg.ddr_backing);
 
     for (int i = 0; i < 4; ++i) {
         s_axi_hp[size_t(i)].register_b_transport(this, &ZynqPs::hp_b_transport, i);

@@ -33,6 +33,7 @@ struct Ps7Config {
     CameraParams camera;
     std::vector<std::string> slave_ports;  // the S_AXI_* ports the design uses (each gets a DDR interface)
     bool gp_enable[2] = {true, false};
+    std::string ddr_backing;  // host file the DDR storage is shared from (the remote CPU port); empty = private
 };
 
 class ZynqPs : public sc_core::sc_module {

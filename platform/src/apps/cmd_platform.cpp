@@ -71,6 +71,11 @@ void add_platform_commands(CLI::App& app) {
     cmd->add_option("--left-map", req->left_map,
                     "the left remap's map (FileStorage, or the board's .bin DDR words): the inputs are raw; with --right-map");
     cmd->add_option("--right-map", req->right_map, "the right remap's map (as --left-map)");
+    // the remote CPU port (models/cpu/remote_port.h): what `python3 -m stereo_vp.pynq` starts
+    cmd->add_option("--remote-port", req->remote_port,
+                    "mailbox file of a program outside the simulator that is the CPU (stereo_vp.pynq); no firmware runs");
+    cmd->add_option("--ddr-file", req->ddr_file, "with --remote-port: the file the DDR's 512 MiB are shared from");
+    cmd->add_option("--max-sim-s", req->max_sim_s, "with --remote-port: simulated seconds the program may run (default 3600)");
     cmd->add_option("--frames", req->frames, "disparity frames to produce (firmware.frames, 1..100000)")
         ->check(CLI::Range(1, 100000));
     cmd->add_option("--out", req->out, "output folder (report.json, disparity_NNNN.png, vga.png)");

@@ -16,6 +16,7 @@
 #include "util/progress.h"
 #include "util/temp_file.h"
 #include "util/signals.h"
+#include "cpu/remote_port.h"
 #include "elab/soc.h"
 #include "svp/golden/error.h"
 #include "svp/golden/image_io.h"
@@ -322,13 +323,24 @@ nlohmann::json run_platform(const RunRequest& req) {
     if (!req.video.empty() && (!req.left.empty() || !req.right.empty()))
         throw Error("--video and --left/--right are alternatives");
     const bool have_inputs = !req.left.empty() || !req.right.empty() || !req.video.empty();
+    const bool remote = !req.remote_port.empty();
+    if (remote) {
+        if (have_inputs || !req.calib.empty() || !req.left_map.empty() || !req.right_map.empty())
+            throw Error("--remote-port: the program drives the platform; it takes no --left/--right/--video/--calib/--left-map");
+        if (req.ddr_file.empty()) throw Error("--remote-port needs --ddr-file (the DDR storage shared with the program)");
+        if (!(req.max_sim_s >= 0 && req.max_sim_s <= 1e6)) throw Error("--max-sim-s must be in [0, 1e6] seconds");
+        // no camera frames: the program brings its own images (cv2.VideoCapture on the board is the CPU's)
+        sets.insert(sets.begin(), "camera.mode=rectified");
+    } else if (!req.ddr_file.empty() || req.max_sim_s != 0) {
+        throw Error("--ddr-file and --max-sim-s go with --remote-port");
+    }
     if (req.video.empty() && have_inputs && (req.left.empty() || req.right.empty()))
         throw Error("--left and --right go together");
     const bool sequence = have_inputs && req.video.empty() && (is_sequence_pattern(req.left) || is_sequence_pattern(req.right));
     const bool given_maps = !req.left_map.empty() || !req.right_map.empty();
     if (given_maps && (req.left_map.empty() || req.right_map.empty())) throw Error("--left-map and --right-map go together");
     if (given_maps && !req.calib.empty()) throw Error("--calib and --left-map/--right-map are alternatives");
-    if (given_maps && !have_inputs)
+    if (given_maps && !have_inputs && !remote)
         throw Error("--left-map/--right-map rectify raw inputs: give --left/--right or --video (the built-in scene has its own calibration)");
     if (have_inputs && req.calib.empty() && !given_maps) {
         // a rectified pair: the camera delivers rectified frames, no remap
@@ -363,13 +375,17 @@ nlohmann::json run_platform(const RunRequest& req) {
     throw_if_stopped();
 
     RunInputs in;
-    if (!req.video.empty()) {
+    in.ddr_backing = req.ddr_file;
+    if (remote) {
+        const cv::Mat black(h, w, CV_8UC1, cv::Scalar(0));
+        in.source = make_memory_source({{black, black}}, "remote port (no camera input)");
+    } else if (!req.video.empty()) {
         in.source = make_video_source(req.video);
     } else if (sequence) {
         in.source = make_sequence_source(req.left, req.right);
     } else if (have_inputs) {
         in.source = make_pair_source({{req.left, req.right}});
-    } else {
+    } else if (!remote) {
         // (the shared copy: a sweep's parent has made it once for all its points)
         const Scene scene = make_scene_shared(builtin_scene_options(w, h, plat.sgm.disparities));
         if (stage.active()) {  // its exact ground truth, for `stereo-vp eval --gt-scale 256`
@@ -442,21 +458,49 @@ nlohmann::json run_platform(const RunRequest& req) {
     };
     TraceOutputs traces(req, soc, stage);
     traced = &traces;
+    std::unique_ptr<remote_port::Server> port;
+    const double limit_s = remote && req.max_sim_s > 0 ? req.max_sim_s : 3600;
+    if (remote) {
+        port = std::make_unique<remote_port::Server>(req.remote_port, uint64_t(limit_s * 1e12));
+        ArmCpu* cpu = soc.cpu;
+        remote_port::Server* server = port.get();
+        nlohmann::json info = {{"instances", nlohmann::json::array()},
+                               {"gp_read_ns", soc.platform().cpu.gp_read_ns},
+                               {"gp_write_ns", soc.platform().cpu.gp_write_ns},
+                               {"camera_fps", soc.platform().camera.fps}};
+        for (const IpInstance& ip : soc.instances())
+            info["instances"].push_back({{"name", ip.name}, {"kind", ip.kind}, {"base", ip.base}});
+        server->set_info(info.dump());
+        cpu->set_firmware([cpu, server] { return server->serve(*cpu); });
+    }
     try {
-        soc.simulate(sc_core::sc_time(3600, sc_core::SC_SEC));
+        // (the remote port refuses requests past its limit; the margin lets the scanout finish)
+        soc.simulate(sc_core::sc_time(limit_s + 1, sc_core::SC_SEC));
     } catch (const sc_core::sc_report& e) {
         std::string msg = e.get_msg();
         for (char& c : msg)
             if (c == '\n') c = ' ';
         throw Error("simulation stopped: " + msg);
     }
+    if (remote && !port->client_quit()) throw Error("the remote-port program went away without quitting");
     if (!soc.cpu->finished()) throw Error("simulation stopped before the firmware finished");
-    if (soc.cpu->exit_code() != 0) throw Error("firmware exited with code " + std::to_string(soc.cpu->exit_code()));
+    if (!remote && soc.cpu->exit_code() != 0) throw Error("firmware exited with code " + std::to_string(soc.cpu->exit_code()));
     RunStats stats;
     stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     progress.finish();
     traces.finish();
     nlohmann::json report = make_report(soc, res, stats);
+    if (remote) {
+        // fps as completed SGM frames per simulated second of the program's run
+        const double t = port->quit_time_s();
+        const size_t n = soc.completed_frames();
+        report["fps"] = t > 0 ? double(n) / t : 0.0;
+        report["remote_port"] = {{"requests", port->requests()},
+                                 {"exit_status", soc.cpu->exit_code()},
+                                 {"simulated_s", t},
+                                 {"sgm_frames", n},
+                                 {"fps_definition", "completed SGM frames / simulated seconds until the program quit"}};
+    }
     if (quality) report["quality"] = compute_quality(*quality, report["config"], 0);
     if (is_hwh_path(req.platform)) report["config_source"] = req.platform;  // (PlatformConfig's source is YAML-only)
 

@@ -30,6 +30,11 @@ struct RunRequest {
     std::string quality;
     double quality_gt_scale = 1;       // a folder set's ground truth per pixel of disparity
     std::string shared;                // the shared/ folder (middlebury); empty = the build's default
+    // The remote CPU port (models/cpu/remote_port.h): a program outside this
+    // process is the CPU. remote_port = its mailbox file, ddr_file = the
+    // shared file the DDR is mapped from; no camera input, no firmware.
+    std::string remote_port, ddr_file;
+    double max_sim_s = 0;              // remote port: simulated seconds a program may run (0 = 3600)
 };
 
 // Runs and returns the report; throws svp::Error (bad input, AXI errors).

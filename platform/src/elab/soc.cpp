@@ -73,6 +73,7 @@ Soc::Soc(sc_core::sc_module_name name, const PlatformConfig& cfg, RunInputs in)
     pc.slave_ports = used_ports;
     pc.gp_enable[0] = p_.topo.gp_enable[0];
     pc.gp_enable[1] = p_.topo.gp_enable[1];
+    pc.ddr_backing = in.ddr_backing;
     ps = std::make_unique<ZynqPs>("ps7", pc, std::move(in.source), &provenance);
     ddr = ps->ddr.get();
     gic = ps->gic.get();
@@ -143,7 +144,10 @@ Soc::Soc(sc_core::sc_module_name name, const PlatformConfig& cfg, RunInputs in)
                 if (out + n <= Ddr::kSize) std::memcpy(pf.image.ptr<uint8_t>(rows.begin), ddr->data() + out, n);
                 f.done = std::max(f.done, sc_core::sc_time_stamp());
                 if (blk == 0) f.tag = provenance.lookup(out, n);
-                if (++pf.blocks_done == p_.sgm.blocks) complete(frame);
+                if (++pf.blocks_done == p_.sgm.blocks) {
+                    ++completed_;
+                    complete(frame);
+                }
             };
         } else {
             VgaTiming vt = p_.vga;

@@ -33,6 +33,9 @@ struct RunInputs {
     std::unique_ptr<FrameSource> source;
     bool have_maps = false;
     FixedMap left_map, right_map;  // used when camera.mode = raw
+    // A host file the DDR's storage is mapped from, shared with a program
+    // outside the simulator (the remote CPU port, stereo_vp.pynq); empty = private memory.
+    std::string ddr_backing;
 };
 
 // A completed disparity frame: when the last block wrote its section, and
@@ -76,6 +79,8 @@ class Soc : public sc_core::sc_module {
     const Interconnect* interconnect(const std::string& name) const;
 
     const std::vector<DisparityFrame>& frames() const { return frames_; }
+    // frames every SGM block has finished (frames() also holds ones only some blocks wrote)
+    size_t completed_frames() const { return completed_; }
     // Called with each disparity frame as it left DDR, in order, once every
     // block has written its section (and, for frames still open when the
     // simulation ends, by flush_frames()).
@@ -93,6 +98,7 @@ class Soc : public sc_core::sc_module {
     uint64_t vga_base_ = 0;
     sc_core::sc_signal<bool> irq_tie_low_;  // IRQ_F2P lines no IP drives
     std::vector<DisparityFrame> frames_;
+    size_t completed_ = 0;
     struct Pending {
         cv::Mat image;
         int blocks_done = 0;
