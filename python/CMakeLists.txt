@@ -97,6 +97,14 @@ foreach(_case Match HandWorked Eval Remap Files Run Errors)
   set_tests_properties(python_${_case} PROPERTIES TIMEOUT 120
     ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1;SVP_TEST_STEREO_VP=$<TARGET_FILE:stereo-vp>;SVP_SHARED_DIR=${SVP_SHARED_DIR}")
 endforeach()
+# stereo_vp.pynq: PYNQ scripts in the authors' style run unmodified against the platform (python/tests/test_pynq.py)
+foreach(_case FiveBlocks RemapSgm CameraLoop Allocate Refusals)
+  add_test(NAME pynq_${_case}
+           COMMAND ${Python3_EXECUTABLE} -m unittest -v test_pynq.Test${_case}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  set_tests_properties(pynq_${_case} PROPERTIES TIMEOUT 600
+    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1;SVP_TEST_STEREO_VP=$<TARGET_FILE:stereo-vp>;SVP_SHARED_DIR=${SVP_SHARED_DIR}")
+endforeach()
 # The README's notebook-style example runs end to end (into the build tree).
 add_test(NAME python_example
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/examples/notebook.py ${CMAKE_CURRENT_BINARY_DIR}/example-out)

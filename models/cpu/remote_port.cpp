@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstring>
 #include <ctime>
+#include <sched.h>
 #include <fcntl.h>
 #include <linux/futex.h>
 #include <sys/mman.h>
@@ -70,12 +71,18 @@ Server::~Server() {
     }
 }
 
-// Spins ~50 us (a register poll loop answers in microseconds), then sleeps on
-// req_seq in 2 ms steps, checking that the client (the parent) is alive.
+// A register poll loop sends its next request within microseconds: spin a
+// few microseconds, then keep looking while yielding the core (on a loaded
+// machine the client may be waiting for it), then sleep on req_seq in 2 ms
+// steps, checking that the client (the parent) is alive.
 bool Server::wait_request(uint32_t last) {
-    for (int i = 0; i < 20000; ++i) {
+    for (int i = 0; i < 256; ++i) {
         if (load(mb_, kOffReqSeq) != last) return true;
         __builtin_ia32_pause();
+    }
+    for (int i = 0; i < 2000; ++i) {
+        if (load(mb_, kOffReqSeq) != last) return true;
+        ::sched_yield();
     }
     for (;;) {
         store(mb_, kOffServerWaiting, 1);
@@ -141,7 +148,9 @@ int Server::serve(ArmCpu& cpu) {
                 case kSleep:
                     if (max_ps_ && t + a0 > max_ps_) {
                         if (max_ps_ > t) sc_core::wait((max_ps_ - t) * ps);
-                        limit("sleeping " + std::to_string(double(a0) * 1e-12) + " s");
+                        char b[48];
+                        std::snprintf(b, sizeof b, "sleeping %g s", double(a0) * 1e-12);
+                        limit(b);
                     } else {
                         sc_core::wait(a0 * ps);
                     }

@@ -161,9 +161,9 @@ class _Session:
                 out = self.port.quit(status)
             finally:
                 # the platform's warnings (buffer hazards, ...) reach the user's stderr
-                text = self.port.child_stderr()
-                if text.strip():
-                    sys.stderr.write(text if text.endswith("\n") else text + "\n")
+                lines = [l for l in self.port.child_stderr().splitlines() if l.strip() and l != self.port.error_line]
+                if lines:
+                    sys.stderr.write("\n".join(lines) + "\n")
             import json
             self.report = json.loads(out) if out and out.strip() else None
             if _options.report and self.report is not None:

@@ -255,8 +255,8 @@ def _describe(addr, write, ip_dict):
         if d["phys_addr"] <= addr < d["phys_addr"] + d["addr_range"]:
             off = addr - d["phys_addr"]
             reg = next((r for r, v in d["registers"].items() if v["address_offset"] == off), "0x%x" % off)
-            return "%s %s %s (0x%08x)" % ("a write of" if write else "reading", name, reg, addr)
-    return "%s 0x%08x" % ("a write of" if write else "reading", addr)
+            return "%s %s %s (0x%08x)" % ("writing" if write else "reading", name, reg, addr)
+    return "%s 0x%08x" % ("writing" if write else "reading", addr)
 
 
 def main(argv=None):
@@ -284,9 +284,11 @@ def main(argv=None):
         s = pynq_module.session()
         what = str(e)
         if s is not None:
+            ips = pynq_module.parse_hwh(s.hwh_path)
             if what.startswith("reading ") or what.startswith("writing "):
-                addr = int(what.split()[1], 16)
-                what = _describe(addr, what.startswith("writing"), pynq_module.parse_hwh(s.hwh_path))
+                what = _describe(int(what.split()[1], 16), what.startswith("writing"), ips)
+            elif s.port.last_access is not None:
+                what += "; its last register access: " + _describe(s.port.last_access[1], s.port.last_access[0], ips)
         print("python3 -m stereo_vp.pynq: {} ran past --max-sim-s {:g} s of simulated time while {}".format(
             args.script, args.max_sim_s or 3600, what), file=sys.stderr)
         status = 1

@@ -76,8 +76,10 @@ class Port:
         self._req_addr = ctypes.c_void_p(base + OFF_REQ_SEQ)
         self._tmo = _Timespec(0, 20_000_000)
         self.requests = 0
+        self.last_access = None  # (write?, address) of the last register access
         self.time_ps = 0
         self.closed = False
+        self.error_line = None  # the child's own error line, once it failed (not echoed twice)
         self._stderr_path = os.path.join(self._dir, "stderr")
         self._stderr_file = open(self._stderr_path, "w+b") if stderr is None else None
         cmd = [exe, "run", "--remote-port", self.mailbox_path, "--ddr-file", self.ddr_path] + list(args)
@@ -99,13 +101,16 @@ class Port:
         return self._stderr_file.read().decode("utf-8", "replace")
 
     def _fail_child(self, what):
-        out, _ = self.proc.communicate()
+        """Raises PlatformError with the child's last stderr line (its one-line error), or `what`."""
+        if self.proc.returncode is None:
+            self.proc.communicate()
         lines = [l for l in self.child_stderr().splitlines() if l.strip()]
-        why = lines[-1] if lines else "exit status %d" % self.proc.returncode
+        why = lines[-1] if lines else "%s (exit status %d)" % (what, self.proc.returncode)
         if why.startswith("stereo-vp: error: "):
             why = why[len("stereo-vp: error: "):]
         self.closed = True
-        raise PlatformError("%s: %s" % (what, why))
+        self.error_line = lines[-1] if lines else None
+        raise PlatformError(why)
 
     def _text(self):
         raw = bytes(self._mb[OFF_TEXT:MAILBOX_BYTES])
@@ -126,7 +131,9 @@ class Port:
         spins = 0
         while words[rep] != seq:
             spins += 1
-            if spins > 2000:  # ~100 us: the simulation is busy, sleep until it answers
+            if spins > 64:  # the simulation is busy: keep looking, yielding the core
+                os.sched_yield()
+            if spins > 1064:  # ~1 ms: sleep until it answers
                 words[OFF_CLIENT_WAITING // 4] = 1
                 while words[rep] != seq:
                     self._libc.syscall(_SYS_FUTEX, self._rep_addr, _FUTEX_WAIT, words[rep],
@@ -147,9 +154,11 @@ class Port:
         return r0
 
     def read32(self, addr):
+        self.last_access = (False, addr)
         return self.call(OP_READ32, addr)
 
     def write32(self, addr, value):
+        self.last_access = (True, addr)
         self.call(OP_WRITE32, addr, value)
 
     def sleep_ps(self, ps):
@@ -174,8 +183,8 @@ class Port:
             self.closed = True
         out, _ = self.proc.communicate()
         if self.proc.returncode != 0:
-            lines = [l for l in self.child_stderr().splitlines() if l.strip()]
-            raise PlatformError(lines[-1] if lines else "the platform exited with status %d" % self.proc.returncode)
+            self.closed = False
+            self._fail_child("the platform failed")
         return out.decode("utf-8", "replace")
 
     def close(self):
