@@ -105,6 +105,31 @@ void Server::reply(uint32_t seq) {
     if (load(mb_, kOffClientWaiting)) futex(word(mb_, kOffRepSeq), FUTEX_WAKE, 1, nullptr);
 }
 
+// One read for the stall rule: true while the reads since the last reset all
+// returned what their address returned before and no IP has run.
+bool Server::stall_step(uint64_t addr, uint32_t value) {
+    const uint64_t t = now_ps();
+    auto restart = [&] {
+        polled_.clear();
+        polled_.emplace_back(addr, value);
+        same_count_ = 1;
+        same_since_ps_ = t;
+        return false;
+    };
+    if (active_ && active_()) return restart();
+    for (auto& [a, v] : polled_)
+        if (a == addr) {
+            if (v != value) return restart();
+            ++same_count_;
+            return true;
+        }
+    if (polled_.size() >= 64) return restart();
+    if (polled_.empty()) same_since_ps_ = t;
+    polled_.emplace_back(addr, value);
+    ++same_count_;
+    return true;
+}
+
 int Server::serve(ArmCpu& cpu) {
     uint32_t last = load(mb_, kOffReqSeq);
     put64(mb_, kOffTimePs, now_ps());
@@ -119,6 +144,7 @@ int Server::serve(ArmCpu& cpu) {
         last = seq;
         ++requests_;
         const uint32_t op = load(mb_, kOffOp);
+        if (op != kRead32 && op != kSleep && op != kTime) polled_.clear(), same_count_ = 0;  // a write, an IRQ wait
         const uint64_t a0 = get64(mb_, kOffA0), a1 = get64(mb_, kOffA1);
         int32_t status = kOk;
         uint64_t r0 = 0;
@@ -132,8 +158,24 @@ int Server::serve(ArmCpu& cpu) {
         try {
             switch (op) {
                 case kRead32:
-                    if (past) limit("reading " + hex32(a0));
-                    else r0 = cpu.read32(a0);
+                    if (past) {
+                        limit("reading " + hex32(a0));
+                        break;
+                    }
+                    r0 = cpu.read32(a0);
+                    if (stall_step(a0, uint32_t(r0))) {
+                        if (same_count_ >= kStallReads && now_ps() - same_since_ps_ >= kStallPs) {
+                            char b[200];
+                            std::snprintf(b, sizeof b,
+                                          "reading %s returns 0x%08x unchanged (%llu reads over %.1f ms) while no IP runs",
+                                          hex32(a0).c_str(), unsigned(r0), (unsigned long long)same_count_,
+                                          double(now_ps() - same_since_ps_) * 1e-9);
+                            status = kStalled;
+                            text = b;
+                            polled_.clear();
+                            same_count_ = 0;
+                        }
+                    }
                     break;
                 case kWrite32:
                     if (a1 > 0xFFFFFFFFull) {

@@ -23,6 +23,7 @@
 // sleeps so the other wakes it.
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -60,7 +61,17 @@ enum Status : int32_t {
     kAxiError = 1,   // the access got an AXI error response (text says which)
     kTimeLimit = 2,  // the request would pass the simulated-time limit (text says what it waited for)
     kBadRequest = 3,
+    kStalled = 4,    // the program polls a register that cannot change (below; text says which)
 };
+
+// A program waits for ever when it only reads registers (sleeping between
+// reads or not), each always returning what it returned before, while no IP
+// runs: nothing in the SoC can change them (the classic case: ap_done,
+// clear-on-read, consumed by an earlier read). After kStallReads such reads
+// spanning at least kStallPs of simulated time the read is refused with
+// kStalled instead of spinning on to --max-sim-s.
+constexpr uint64_t kStallReads = 1000;
+constexpr uint64_t kStallPs = 10'000'000'000;  // 10 ms
 
 // The server end, in the simulator's process.
 class Server {
@@ -80,12 +91,15 @@ class Server {
     // Text the client finds in the mailbox once the server serves (the
     // platform's instances, as JSON).
     void set_info(std::string info) { info_ = std::move(info); }
+    // True while anything in the SoC can change a register (an IP runs); for the stall rule.
+    void set_activity(std::function<bool()> active) { active_ = std::move(active); }
     uint64_t requests() const { return requests_; }
     bool client_quit() const { return quit_; }
     double quit_time_s() const { return quit_time_s_; }
 
   private:
     bool wait_request(uint32_t last);
+    bool stall_step(uint64_t addr, uint32_t value);
     void reply(uint32_t seq);
 
     uint8_t* mb_ = nullptr;
@@ -95,6 +109,10 @@ class Server {
     double quit_time_s_ = 0;
     int parent_ = 0;
     std::string info_;
+    std::function<bool()> active_;
+    // the stall rule: reads since the last write, IRQ wait or IP activity, all unchanged
+    std::vector<std::pair<uint64_t, uint32_t>> polled_;  // address, last value
+    uint64_t same_count_ = 0, same_since_ps_ = 0;
 };
 
 }  // namespace remote_port

@@ -80,6 +80,10 @@ class Client {
             wait_word(kOffRepSeq, load(kOffRepSeq), 20'000'000);
         }
         info_ = text();
+        // both sides have the files mapped: nothing is left behind, however either ends
+        ::unlink(mailbox_path_.c_str());
+        ::unlink(ddr_path_.c_str());
+        ::rmdir(dir_.c_str());
     }
     ~Client() {
         if (pid_ > 0 && !exited_) {

@@ -407,12 +407,27 @@ class TestRefusals(Board):
         stdout, stderr, out = self.run_script("from pynq import Overlay\nOverlay('/home/xilinx/nothing.bit')\n", expect=1)
         self.assertIn("OSError: Bitstream file /home/xilinx/nothing.bit does not exist.", stderr)
 
-    def test_waiting_for_ever_ends_in_one_line(self):
-        stdout, stderr, out = self.run_script(PRELUDE + "wait_done([sgms[3]])\n", "--max-sim-s", "0.01", expect=1)
+    def test_clear_on_read_wait_is_found(self):
+        """Waiting for both remaps with `and` consumes one's ap_done (clear-on-read) and waits for ever, on the
+        board too; the platform sees that nothing can change the polled register and says so in one line."""
+        stdout, stderr, out = self.run_script(PRELUDE + textwrap.dedent("""\
+            remap_hls_0.register_map.CTRL.AP_START = 1
+            remap_hls_1.register_map.CTRL.AP_START = 1
+            while not (remap_hls_0.register_map.CTRL.AP_DONE and remap_hls_1.register_map.CTRL.AP_DONE):
+                pass
+            """), expect=1)
         lines = [l for l in stderr.splitlines() if l.strip()]
         self.assertEqual(len(lines), 1, stderr)
-        self.assertRegex(lines[0], r"ran past --max-sim-s 0\.01 s of simulated time while (sleeping 0\.0005 s; its last "
-                                   r"register access: )?reading SGM_GreyCost_3 CTRL \(0x43c50000\)$")
+        self.assertRegex(lines[0], r"waits for ever: reading remap_hls_0 CTRL \(0x43c00000\) returns 0x00000004 "
+                                   r"unchanged \(\d+ reads over [\d.]+ ms\) while no IP runs")
+
+    def test_waiting_for_ever_ends_in_one_line(self):
+        stdout, stderr, out = self.run_script(PRELUDE + "sgms[3].register_map.CTRL.AP_IDLE\nwhile True:\n"
+                                              "    time.sleep(0.01)\n", "--max-sim-s", "0.3", expect=1)
+        lines = [l for l in stderr.splitlines() if l.strip()]
+        self.assertEqual(len(lines), 1, stderr)
+        self.assertRegex(lines[0], r"ran past --max-sim-s 0\.3 s of simulated time while sleeping 0\.01 s; its last "
+                                   r"register access: reading SGM_GreyCost_3 CTRL \(0x43c50000\)$")
 
 
 if __name__ == "__main__":

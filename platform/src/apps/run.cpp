@@ -471,6 +471,14 @@ nlohmann::json run_platform(const RunRequest& req) {
         for (const IpInstance& ip : soc.instances())
             info["instances"].push_back({{"name", ip.name}, {"kind", ip.kind}, {"base", ip.base}});
         server->set_info(info.dump());
+        Soc* s = &soc;
+        server->set_activity([s] {
+            for (const auto& r : s->remaps)
+                if (!r->ctrl.idle()) return true;
+            for (const auto& b : s->sgms)
+                if (!b->ctrl.idle()) return true;
+            return false;
+        });
         cpu->set_firmware([cpu, server] { return server->serve(*cpu); });
     }
     try {

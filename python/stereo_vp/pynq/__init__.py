@@ -40,7 +40,7 @@ import xml.etree.ElementTree as ElementTree
 import numpy as np
 
 from . import _port
-from ._port import AxiError, PlatformError, TimeLimit
+from ._port import AxiError, PlatformError, Stalled, TimeLimit
 
 __all__ = ["Overlay", "DefaultIP", "MMIO", "Xlnk", "ContiguousArray", "allocate", "PynqBuffer", "Register",
            "RegisterMap", "Bitstream", "PL", "configure", "session", "AxiError", "PlatformError", "TimeLimit"]

@@ -280,6 +280,14 @@ def main(argv=None):
         status = e.code if isinstance(e.code, int) else (0 if e.code is None else 1)
         if e.code is not None and not isinstance(e.code, int):
             print(e.code, file=sys.stderr)
+    except pynq_module.Stalled as e:
+        s = pynq_module.session()
+        what = str(e)
+        if s is not None and what.startswith("reading "):
+            what = _describe(int(what.split()[1], 16), False, pynq_module.parse_hwh(s.hwh_path)) + \
+                what[len("reading 0x00000000"):] + " (and the other registers it polls do not change either)"
+        print("python3 -m stereo_vp.pynq: {} waits for ever: {}".format(args.script, what), file=sys.stderr)
+        status = 1
     except pynq_module.TimeLimit as e:
         s = pynq_module.session()
         what = str(e)

@@ -27,7 +27,7 @@ OFF_OP, OFF_A0, OFF_A1, OFF_A2 = 32, 40, 48, 56
 OFF_STATUS, OFF_R0, OFF_TIME_PS, OFF_TEXT = 64, 72, 80, 88
 STATE_STARTING, STATE_SERVING, STATE_FINISHED = 0, 1, 2
 OP_READ32, OP_WRITE32, OP_SLEEP, OP_TIME, OP_IRQ_ENABLE, OP_WAIT_IRQ, OP_QUIT = 1, 2, 3, 4, 5, 6, 7
-ST_OK, ST_AXI_ERROR, ST_TIME_LIMIT, ST_BAD_REQUEST = 0, 1, 2, 3
+ST_OK, ST_AXI_ERROR, ST_TIME_LIMIT, ST_BAD_REQUEST, ST_STALLED = 0, 1, 2, 3, 4
 DDR_BYTES = 512 << 20
 
 _SYS_FUTEX = 202  # x86-64 (the only kind of machine this project runs on)
@@ -44,6 +44,10 @@ class AxiError(RuntimeError):
 
 class TimeLimit(RuntimeError):
     """The program ran past --max-sim-s of simulated time; the message names what it waited for."""
+
+
+class Stalled(TimeLimit):
+    """The program polls a register that cannot change (the same value, over and over, while no IP runs)."""
 
 
 class _Timespec(ctypes.Structure):
@@ -80,18 +84,19 @@ class Port:
         self.time_ps = 0
         self.closed = False
         self.error_line = None  # the child's own error line, once it failed (not echoed twice)
-        self._stderr_path = os.path.join(self._dir, "stderr")
-        self._stderr_file = open(self._stderr_path, "w+b") if stderr is None else None
+        self._stderr_file = tempfile.TemporaryFile() if stderr is None else None
         cmd = [exe, "run", "--remote-port", self.mailbox_path, "--ddr-file", self.ddr_path] + list(args)
         self.proc = subprocess.Popen(cmd, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
                                      stderr=self._stderr_file if stderr is None else stderr)
         # the child elaborates the SoC, then serves
         while self._words[OFF_STATE // 4] == STATE_STARTING:
             if self.proc.poll() is not None:
+                self._unlink()
                 self._fail_child("the platform did not start")
             self._libc.syscall(_SYS_FUTEX, self._rep_addr, _FUTEX_WAIT, 0, ctypes.byref(self._tmo), None, 0)
         self.info = self._text()
         self.time_ps = struct.unpack_from("<Q", self._mb, OFF_TIME_PS)[0]
+        self._unlink()  # both sides have them mapped: nothing is left behind, however either ends
 
     # -- errors ------------------------------------------------------------------------------
     def child_stderr(self):
@@ -150,6 +155,8 @@ class Port:
                 raise AxiError(text)
             if status == ST_TIME_LIMIT:
                 raise TimeLimit(text)
+            if status == ST_STALLED:
+                raise Stalled(text)
             raise PlatformError(text)
         return r0
 
@@ -210,9 +217,12 @@ class Port:
                 pass
         if self._stderr_file is not None:
             self._stderr_file.close()
-        for f in ("mailbox", "ddr", "stderr"):
+        self._unlink()
+
+    def _unlink(self):
+        for f in (self.mailbox_path, self.ddr_path):
             try:
-                os.unlink(os.path.join(self._dir, f))
+                os.unlink(f)
             except OSError:
                 pass
         try:
