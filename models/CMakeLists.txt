@@ -5,7 +5,7 @@ add_library(svp_models STATIC
   ddr/ddr.cpp interconnect/interconnect.cpp hls_ctrl/hls_ctrl.cpp
   sgm/sgm_block.cpp remap/remap_hls.cpp vga/vga_scanout.cpp
   camera/camera.cpp camera/frame_source.cpp intc/gic.cpp cpu/arm_cpu.cpp
-  common/src/timeline.cpp common/src/regbank.cpp ps7/zynq_ps.cpp)
+  common/src/timeline.cpp common/src/regbank.cpp common/src/hazard.cpp ps7/zynq_ps.cpp)
 target_include_directories(svp_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} common/include)
 target_link_libraries(svp_models PUBLIC svp_golden svp_firmware PkgConfig::SYSTEMC ${CMAKE_DL_LIBS})
 

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <sys/mman.h>
+#include "svp/vp/hazard.h"
 #include "svp/vp/timeline.h"
 
 namespace svp {
@@ -84,6 +85,8 @@ void Ddr::b_transport(int port, tlm::tlm_generic_payload& gp, sc_time& delay) {
 
     // Price the transaction on the shared DDR data bus.
     AxiExt* ext = gp.get_extension<AxiExt>();
+    if (auto* hz = HazardTracker::get(); hz && ext && ext->initiator)
+        hz->access(ext->initiator, gp.is_read(), gp.get_address(), len, sc_core::sc_time_stamp() + delay);
     const AxiPattern pattern = ext ? ext->pattern : AxiPattern::burst;
     // data time of the interconnect in front: pipelined with ours, so the max counts
     sc_time upstream = ext ? ext->data_time : sc_core::SC_ZERO_TIME;

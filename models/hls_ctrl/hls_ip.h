@@ -11,6 +11,7 @@
 #include <tlm_utils/simple_initiator_socket.h>
 #include "hls_ctrl/hls_ctrl.h"
 #include "svp/vp/clock.h"
+#include "svp/vp/hazard.h"
 #include "svp/vp/timeline.h"
 
 namespace svp {
@@ -42,7 +43,9 @@ class HlsIp : public sc_core::sc_module {
             ctrl.wait_start();
             const sc_core::sc_time t0 = sc_core::sc_time_stamp();
             busy.write(true);
+            if (auto* h = HazardTracker::get()) h->run_begin(name());
             run();
+            if (auto* h = HazardTracker::get()) h->run_end(name());
             busy.write(false);
             if (auto* t = Timeline::get()) t->span("PL", basename(), activity_, t0, sc_core::sc_time_stamp() - t0);
             busy_cycles_ += clock_.to_cycles(sc_core::sc_time_stamp() - t0);

@@ -40,9 +40,10 @@ void RemapHls::run() {
     const int w = width_, h = height_;
     const uint64_t map_addr = ctrl.arg("map_data"), pin = ctrl.arg("pin"), pout = ctrl.arg("pout");
     const uint64_t frame = uint64_t(w) * h;
-    // The raw frame is read at random; take it as it is at ap_start.
+    // The raw frame is read at random; take it as it is at ap_start (and again
+    // when a timed source-row read below returns other bytes).
     cv::Mat raw(h, w, CV_8UC1);
-    {
+    auto take_raw = [&] {
         tlm::tlm_generic_payload gp;
         gp.set_command(tlm::TLM_READ_COMMAND);
         gp.set_address(pin);
@@ -55,17 +56,21 @@ void RemapHls::run() {
                           (unsigned long long)pin);
             SC_REPORT_ERROR("svp/axi", buf);
         }
-    }
+    };
+    take_raw();
     if (provenance_) provenance_->propagate(pin, frame, pout, uint64_t(w) * rows_out_);
     // An output row is a pure function of the raw frame and the row's map
     // words: rows whose raw frame and words are those of a row computed
     // before (a static scene, a repeated frame, the same maps) reuse it.
-    if (last_raw_.size() != frame || std::memcmp(last_raw_.data(), raw.data, frame) != 0) {
-        last_raw_.assign(raw.data, raw.data + frame);
-        last_words_.assign(size_t(w) * rows_out_, 0);
-        last_out_.assign(size_t(w) * rows_out_, 0);
-        row_known_.assign(size_t(rows_out_), false);
-    }
+    auto key_cache = [&] {
+        if (last_raw_.size() != frame || std::memcmp(last_raw_.data(), raw.data, frame) != 0) {
+            last_raw_.assign(raw.data, raw.data + frame);
+            last_words_.assign(size_t(w) * rows_out_, 0);
+            last_out_.assign(size_t(w) * rows_out_, 0);
+            row_known_.assign(size_t(rows_out_), false);
+        }
+    };
+    key_cache();
 
     qk_.reset();
     std::vector<uint32_t> words(w);
@@ -89,6 +94,16 @@ void RemapHls::run() {
         }
         axi_transport(m_axi, name(), tlm::TLM_READ_COMMAND, pin + uint64_t(std::clamp(src_row, 0, h - 2)) * w, scratch.data(),
                       uint32_t(2 * w), reads, AxiPattern::random, 2 * w, 2, loop);
+        // The modelled reads stand for the row's random reads: when they return
+        // other bytes than the copy, the writer has been at the frame since
+        // ap_start: this row and the ones after it are computed from the frame
+        // as it is now. (Changes to rows the modelled reads do not touch go unseen.)
+        const int read_row = std::clamp(src_row, 0, h - 2);
+        if (std::memcmp(scratch.data(), raw.ptr<uint8_t>(read_row), size_t(2) * w) != 0) {
+            ++races_;
+            take_raw();
+            key_cache();
+        }
         const sc_time compute = qk_.get_local_time() + loop;
         uint32_t* known_words = last_words_.data() + size_t(y) * w;
         uint8_t* known_out = last_out_.data() + size_t(y) * w;

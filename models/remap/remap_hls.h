@@ -57,6 +57,9 @@ class RemapHls : public HlsIp {
 
     std::vector<OnChipMemory> memories() const { return remap_memories(width_); }
     uint64_t rows_processed() const { return rows_; }
+    // Source-row reads that returned other bytes than the raw frame taken at
+    // ap_start (something wrote the frame during the run): the frame is taken again.
+    uint64_t input_races() const { return races_; }
 
   private:
     void run() override;
@@ -66,7 +69,7 @@ class RemapHls : public HlsIp {
     RemapTiming timing_;
     Provenance* provenance_;
     tlm_utils::tlm_quantumkeeper qk_;
-    uint64_t rows_ = 0;
+    uint64_t rows_ = 0, races_ = 0;
     // the raw frame of the last run, and per output row the map words and output computed from it
     std::vector<uint8_t> last_raw_, last_out_;
     std::vector<uint32_t> last_words_;

@@ -77,7 +77,8 @@ void SgmBlock::run() {
     const uint64_t in_bytes = uint64_t(in.size()) * w, out_bytes = uint64_t(out.size()) * w;
 
     // Function: snapshot the section's input as it is in DDR at ap_start and
-    // compute it on a worker thread while the timing below runs. The snapshot
+    // compute it on a worker thread while the timing below runs; a timed row
+    // read that returns other bytes than the snapshot's restarts it (below). The snapshot
     // frames are allocated (zero) once: every run rewrites the same rows, and
     // the previous run's worker has finished when run() returned (joined at
     // the first output row, or by the future's destructor). calloc: the rows
@@ -118,23 +119,26 @@ void SgmBlock::run() {
     const uint8_t* now_r = right.ptr<uint8_t>(in.begin);
     std::vector<uint8_t> disparity;
     std::future<std::vector<uint8_t>> result;
-    if (!last_out_.empty() && last_in_l_.size() == in_bytes && std::memcmp(last_in_l_.data(), now_l, in_bytes) == 0 &&
-        std::memcmp(last_in_r_.data(), now_r, in_bytes) == 0) {
-        disparity = last_out_;
-        ++reused_;
-    } else {
-        last_in_l_.assign(now_l, now_l + in_bytes);
-        last_in_r_.assign(now_r, now_r + in_bytes);
-        last_out_.clear();
-        const SgmConfig cfg = cfg_;
-        const int k = index_;
+    bool reused = false;
+    const SgmConfig cfg = cfg_;
+    const int k = index_;
+    auto launch = [&] {
         result = std::async(std::launch::async, [=] {
             std::vector<uint8_t> o(size_t(out.size()) * w);
             const WorkerSlot slot;  // at most sim.threads of these at once
             disparity_block(left, right, cfg, k, o.data());
             return o;
         });
+    };
+    if (!last_out_.empty() && last_in_l_.size() == in_bytes && std::memcmp(last_in_l_.data(), now_l, in_bytes) == 0 &&
+        std::memcmp(last_in_r_.data(), now_r, in_bytes) == 0) {
+        disparity = last_out_;
+        ++reused_;
+        reused = true;
+    } else {
+        launch();
     }
+    bool recomputed = false;
 
     // Timing: the HLS row/column loop, one AXI transaction per row and port.
     qk_.reset();
@@ -154,16 +158,33 @@ void SgmBlock::run() {
         axi_transport(m_axi, name(), tlm::TLM_READ_COMMAND, src_r + off, row_r.data(), w, dr,
                       AxiPattern::dependent, w, 1, compute);
         if (std::memcmp(row_l.data(), left.ptr<uint8_t>(y), w) || std::memcmp(row_r.data(), right.ptr<uint8_t>(y), w)) {
-            if (races_++ == 0)
-                SC_REPORT_WARNING("svp/sgm", (std::string(name()) + ": input rows changed while the block ran "
-                                              "(buffer race); the output uses the rows as at ap_start").c_str());
+            // Something wrote this row after the input was taken: the block
+            // computes from the row as its read returned it. The output rows
+            // written so far depend only on rows above (census window, causal
+            // paths), so they stand; the rest come from a new computation on
+            // the rows read so far, this one, and the rows below as they are
+            // in DDR now (a writer ahead of the block has usually written
+            // them already, so one recompute tends to suffice).
+            ++races_;
+            if (result.valid()) result.get();  // the worker reads left/right: join it first
+            std::memcpy(left.ptr<uint8_t>(y), row_l.data(), w);
+            std::memcpy(right.ptr<uint8_t>(y), row_r.data(), w);
+            if (y + 1 < in.end) {
+                const uint64_t below = off + uint64_t(w), n = in_bytes - below;
+                dbg_read(src_l + below, left.ptr<uint8_t>(y + 1), n);
+                dbg_read(src_r + below, right.ptr<uint8_t>(y + 1), n);
+            }
+            disparity.clear();
+            launch();
+            ++recomputes_;
+            recomputed = true;
         }
         qk_.set(std::max(dl, dr) + clock_.cycles(w * pixel_cycles + timing_.row_overhead));
         ++rows_;
         if (trace_rows_) row.write(uint32_t(y - in.begin + 1));
         // an output row is complete once the census window below it is in
         while (next_out < out.end && (next_out + r <= y || y == in.end - 1)) {
-            if (disparity.empty()) last_out_ = disparity = result.get();
+            if (disparity.empty()) disparity = result.get();
             sc_time d = qk_.get_local_time();
             axi_transport(m_axi, name(), tlm::TLM_WRITE_COMMAND, dst + uint64_t(next_out - out.begin) * w,
                           disparity.data() + size_t(next_out - out.begin) * w, w, d, AxiPattern::posted, w, 1,
@@ -172,6 +193,13 @@ void SgmBlock::run() {
             ++next_out;
         }
         if (qk_.need_sync()) qk_.sync();
+    }
+    if (result.valid()) disparity = result.get();  // (no output rows: still join)
+    // The run's input as finally read (every row matched the snapshot or replaced it) and its output.
+    if (!reused || recomputed) {
+        last_in_l_.assign(now_l, now_l + in_bytes);
+        last_in_r_.assign(now_r, now_r + in_bytes);
+        last_out_ = disparity;
     }
     qk_.sync();
 }

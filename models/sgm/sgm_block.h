@@ -6,7 +6,9 @@
 // 94-row sections); inL/inR/outD point at its first_row.
 //
 // Function: the golden model (svp::disparity_block), run on a worker thread
-// outside the SystemC kernel so the blocks compute in parallel.
+// outside the SystemC kernel so the blocks compute in parallel, from the input
+// rows as the block's AXI reads returned them (recomputed when a row read
+// differs from the rows taken at ap_start).
 // Timing (sgm_timing.h): the HLS loop nest of the paper, row by row.
 #include <cstdint>
 #include <cstdlib>
@@ -40,7 +42,10 @@ class SgmBlock : public HlsIp {
     // statistics for the report
     uint64_t rows_processed() const { return rows_; }
     const std::vector<sc_core::sc_time>& done_times() const { return done_times_; }
+    // Row reads that returned other bytes than the block's input copy (a
+    // writer changed the rows after ap_start), and the recomputations they caused.
     uint64_t input_races() const { return races_; }
+    uint64_t recomputes() const { return recomputes_; }
     // Input rows read in the current run (a bus value for waveforms; written
     // only after trace_rows(true), so an untraced run has no such events).
     sc_core::sc_signal<uint32_t> row;
@@ -61,14 +66,16 @@ class SgmBlock : public HlsIp {
     SgmTiming timing_;
     Provenance* provenance_;
     tlm_utils::tlm_quantumkeeper qk_;
-    uint64_t rows_ = 0, races_ = 0;
+    uint64_t rows_ = 0, races_ = 0, recomputes_ = 0;
     bool trace_rows_ = false;
     std::vector<sc_core::sc_time> done_times_;
     struct Free {
         void operator()(uint8_t* p) const { std::free(p); }
     };
     std::unique_ptr<uint8_t[], Free> snap_mem_l_, snap_mem_r_;
-    cv::Mat snap_l_, snap_r_;  // the input frames as at ap_start (the section's rows), on snap_mem_*
+    // the input frames (the section's rows) as at ap_start, each row replaced by the
+    // bytes its read returned when they differ (and the rows below it re-taken), on snap_mem_*
+    cv::Mat snap_l_, snap_r_;
     // the last computed run: its input rows and output, reused while the input is the same
     std::vector<uint8_t> last_in_l_, last_in_r_, last_out_;
     uint64_t reused_ = 0;

@@ -218,6 +218,19 @@ int stereo_app(const XParameters& hw, const AppConfig& cfg) {
         for (int f = 0; f < cfg.frames; ++f) {
             seq = camera::wait_frame(hw.camera_base, seq, &slot);
             uint32_t l, r;
+            if (cfg.rectify && cfg.shared_buffer) {
+                // the SGM blocks start with the remaps on the buffer they are writing
+                start_remap(slot, 0);
+                sgm_inputs(0, l, r);
+                start_sgm(l, r, pb.disparity[f % 2]);
+                std::vector<Pending> w;
+                add_remaps(w);
+                add_sgms(w);
+                wait_all(w, cfg.use_irq, cfg.poll_us);
+                camera::release(hw.camera_base, slot);
+                vga::show(hw.vga_base, pb.disparity[f % 2]);
+                continue;
+            }
             if (cfg.rectify) {
                 start_remap(slot, 0);
                 wait_remaps();

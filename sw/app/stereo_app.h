@@ -19,6 +19,10 @@ struct XParameters {
 struct AppConfig {
     int frames = 3;              // disparity frames to produce
     bool double_buffer = true;   // remap frame n+1 while the SGM blocks work on frame n
+    // (single buffering only) start the SGM blocks together with the remaps on
+    // the buffer being rectified, without waiting for them: a buffer race, for
+    // studying read-after-write hazards (firmware.buffering = shared)
+    bool shared_buffer = false;
     bool use_irq = true;         // wait for ap_done by interrupt (else poll CTRL)
     unsigned poll_us = 50;       // polling period
     bool rectify = true;         // false: the camera delivers rectified frames (RealSense)

@@ -26,9 +26,14 @@ const ParamTable<AppConfig>& firmware_params() {
     using T = AppConfig;
     static const ParamTable<T> t{{
         param::integer("firmware.frames", &T::frames, 1, 100000, "disparity frames to produce"),
-        param::choice<T, bool>("firmware.buffering", &T::double_buffer, {"single", "double"},
-                               [](const std::string& v) { return v == "double"; },
-                               [](bool d) { return std::string(d ? "double" : "single"); }, "rectified-image buffering"),
+        // (two fields: a choice of three values)
+        {{"firmware.buffering", KeySpec::Text, "double", 0, 0, {"single", "double", "shared"},
+          "rectified-image buffering (shared: single, with the SGM blocks started together with the remaps on "
+          "the buffer they write, a buffer race)", {}},
+         [](T& s, const std::string& v) {
+             s.double_buffer = v == "double";
+             s.shared_buffer = v == "shared";
+         }},
         param::choice<T, bool>("firmware.wait", &T::use_irq, {"irq", "poll"}, [](const std::string& v) { return v == "irq"; },
                                [](bool i) { return std::string(i ? "irq" : "poll"); }, "wait for ap_done by interrupt or polling"),
         param::integer("firmware.poll_us", &T::poll_us, 1, 100000, "polling period"),

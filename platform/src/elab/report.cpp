@@ -64,10 +64,42 @@ json make_report(const Soc& soc, const Resources& res, const RunStats& stats) {
     for (const auto& b : soc.sgms) {
         json j = block(*b, b->rows_processed());
         j["input_races"] = b->input_races();
+        j["recomputes"] = b->recomputes();
         blocks.push_back(j);
     }
-    for (const auto& b : soc.remaps) blocks.push_back(block(*b, b->rows_processed()));
+    for (const auto& b : soc.remaps) {
+        json j = block(*b, b->rows_processed());
+        j["input_races"] = b->input_races();
+        blocks.push_back(j);
+    }
     r["blocks"] = blocks;
+
+    // read-after-write hazards between the masters, per reader's frame (svp/vp/hazard.h)
+    json hz = json::array();
+    const HazardTracker& ht = soc.hazards;
+    auto hexs = [](uint64_t v) {
+        char b[24];
+        std::snprintf(b, sizeof b, "0x%08llx", (unsigned long long)v);
+        return std::string(b);
+    };
+    for (const Hazard& h : ht.hazards()) {
+        const auto [first, last] = ht.rows(h);
+        json e{{"reader", h.reader},
+               {"writer", h.writer},
+               {"frame", ht.frame(h)},
+               {"reader_run", h.run},
+               {"order", h.read_before_write ? "read_before_write" : "write_before_read"},
+               {"buffer", ht.buffer_name(h)},
+               {"address", {hexs(h.begin), hexs(h.end)}},
+               {"bytes", h.end - h.begin},
+               {"read_ms", {h.read_first.to_seconds() * 1e3, h.read_last.to_seconds() * 1e3}},
+               {"write_ms", {h.write_first.to_seconds() * 1e3, h.write_last.to_seconds() * 1e3}}};
+        if (first >= 0) e["rows"] = {first, last};
+        else e["rows"] = nullptr;
+        hz.push_back(e);
+    }
+    r["hazards"] = hz;
+    r["hazards_dropped"] = ht.dropped();
 
     json ports = json::array();
     auto port = [&](const std::string& n, const PortStats& s, double capacity_bytes_s) {

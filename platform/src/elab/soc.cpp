@@ -164,8 +164,35 @@ Soc::Soc(sc_core::sc_module_name name, const PlatformConfig& cfg, RunInputs in)
     xpar_.pipelines = p_.topo.pipelines;
     app_ = p_.firmware;
     if (p_.sgm.sections == SgmConfig::Sections::Driver) app_.sgm_section_rows = driver_section_rows(p_.sgm);
-    if (buffer_layout(xpar_, app_).end > Ddr::kSize)
+    const BufferLayout layout = buffer_layout(xpar_, app_);
+    if (layout.end > Ddr::kSize)
         throw Error("firmware.buffer_base = " + hex(app_.buffer_base) + " leaves too little DDR for the buffers");
+    {
+        const uint64_t frame = uint64_t(w) * h;
+        for (size_t i = 0; i < layout.raw_left.size(); ++i) {
+            hazards.name_buffer("raw_left[" + std::to_string(i) + "]", layout.raw_left[i], frame, w);
+            hazards.name_buffer("raw_right[" + std::to_string(i) + "]", layout.raw_right[i], frame, w);
+        }
+        hazards.name_buffer("map_left", layout.map_left, 4 * frame, 4 * uint64_t(w));
+        hazards.name_buffer("map_right", layout.map_right, 4 * frame, 4 * uint64_t(w));
+        for (size_t p = 0; p < layout.pipe.size(); ++p) {
+            const std::string pp = layout.pipe.size() > 1 ? "pipe" + std::to_string(p) + "." : "";
+            for (int i = 0; i < 2; ++i) {
+                const std::string n = "[" + std::to_string(i) + "]";
+                hazards.name_buffer(pp + "rect_left" + n, layout.pipe[p].rect_left[i], frame, w);
+                hazards.name_buffer(pp + "rect_right" + n, layout.pipe[p].rect_right[i], frame, w);
+                hazards.name_buffer(pp + "disparity" + n, layout.pipe[p].disparity[i], frame, w);
+            }
+        }
+        // a run of pipeline p's block is frame run * pipelines + p
+        std::map<std::string, int> pipeline;
+        for (const IpInstance& ip : instances_) pipeline[ip.name] = ip.pipeline;
+        const uint64_t pipelines = uint64_t(std::max(1, p_.topo.pipelines));
+        hazards.frame_of = [pipeline, pipelines](const std::string& reader, uint64_t run) {
+            const auto it = pipeline.find(reader.substr(reader.rfind('.') + 1));
+            return it == pipeline.end() ? run : run * pipelines + uint64_t(it->second);
+        };
+    }
     if (app_.rectify) {
         if (!in.have_maps) throw Error("camera.mode = raw needs rectification maps (--calib)");
         auto bytes = [](const FixedMap& m) {
@@ -180,9 +207,22 @@ Soc::Soc(sc_core::sc_module_name name, const PlatformConfig& cfg, RunInputs in)
     const XParameters xp = xpar_;
     const AppConfig ac = app_;
     cpu->set_firmware([xp, ac] { return stereo_app(xp, ac); });
+    HazardTracker::install(&hazards);  // (last: a constructor that throws leaves none installed)
 }
 
-Soc::~Soc() = default;
+Soc::~Soc() {
+    if (HazardTracker::get() == &hazards) HazardTracker::install(nullptr);
+}
+
+void Soc::warn_hazards() const {
+    for (auto [reader, line] : hazards.summaries()) {
+        for (const auto& b : sgms)
+            if (reader == b->name() && b->recomputes())
+                line += "; " + std::to_string(b->recomputes()) + " recompute" + (b->recomputes() == 1 ? "" : "s") +
+                        " from the rows as read";
+        SC_REPORT_WARNING("svp/hazard", line.c_str());
+    }
+}
 
 void Soc::complete(uint64_t run) {
     // frames complete in order (each block runs its frames in order), so every
@@ -220,6 +260,7 @@ void Soc::simulate(const sc_time& limit) {
         throw_if_stopped();
     }
     flush_frames();
+    warn_hazards();
 }
 
 }  // namespace svp

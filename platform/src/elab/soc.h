@@ -22,6 +22,7 @@
 #include "remap/remap_hls.h"
 #include "sgm/sgm_block.h"
 #include "svp/golden/remap.h"
+#include "svp/vp/hazard.h"
 #include "svp/vp/provenance.h"
 #include "vga/vga_scanout.h"
 #include "app/stereo_app.h"
@@ -60,6 +61,9 @@ class Soc : public sc_core::sc_module {
     SgmConfig sgm_config() const { return p_.sgm; }
     Clock pl_clock;
     Provenance provenance;
+    // Read-after-write hazards between the masters (installed while the Soc lives;
+    // its buffers named after the firmware's layout, frames after the pipelines).
+    HazardTracker hazards;
 
     std::unique_ptr<ZynqPs> ps;
     // (the PS's parts, by their usual names)
@@ -100,6 +104,7 @@ class Soc : public sc_core::sc_module {
     std::map<uint64_t, Pending> pending_;  // frames some blocks have not finished yet
     void complete(uint64_t run);
     void flush_frames();
+    void warn_hazards() const;  // one SC_REPORT_WARNING per block with hazards
 };
 
 // The IP instances of a platform, checked (interconnects, ports, interrupt

@@ -21,6 +21,7 @@ struct AxiExt : tlm::tlm_extension<AxiExt> {
     uint32_t beats = 0;       // single-beat patterns: number of beats (0 = length / beat_bytes)
     uint32_t beat_bytes = 0;  // bytes per beat used (0 = bus width)
     int master = -1;          // set by the interconnect: index of the requesting master
+    const char* initiator = nullptr;  // the master's name (axi_transport), for the hazard tracker
     // random/posted: time the beats are spread over; dependent: compute time the
     // master spends between its beats (on top of the round trips)
     sc_core::sc_time spread = sc_core::SC_ZERO_TIME;
@@ -70,6 +71,7 @@ void axi_transport(Socket& socket, const std::string& initiator, tlm::tlm_comman
     ext.beats = beats;
     ext.beat_bytes = beat_bytes;
     ext.spread = spread;
+    ext.initiator = initiator.c_str();
     gp.set_command(cmd);
     gp.set_address(addr);
     gp.set_data_ptr(static_cast<unsigned char*>(data));
