@@ -27,7 +27,7 @@ target_link_libraries(svp_models PUBLIC svp_sc_main)
 
 # Unit tests of the models, each next to its block (one testbench per forked child).
 add_executable(model_tests hls_ctrl/test_hls_ctrl.cpp common/test_link.cpp common/test_regbank.cpp interconnect/test_interconnect.cpp
-  ddr/test_ddr.cpp ps7/test_ps7.cpp camera/test_frame_source.cpp camera/test_camera.cpp)
+  ddr/test_ddr.cpp ps7/test_ps7.cpp sgm/test_sgm_block.cpp camera/test_frame_source.cpp camera/test_camera.cpp)
 target_include_directories(model_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # (videoio only to write the test's video)
 target_link_libraries(model_tests PRIVATE svp_models svp_util GTest::gtest_main opencv_videoio)

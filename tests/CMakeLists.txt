@@ -36,3 +36,6 @@ set_tests_properties(cli_json_progress PROPERTIES ENVIRONMENT "SVP_SHARED_DIR=${
 add_test(NAME cli_remap_board
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/remap_board.sh $<TARGET_FILE:stereo-vp> ${SVP_SHARED_DIR})
 set_tests_properties(cli_remap_board PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+# read-after-write hazards between blocks (issue 20): none by default; firmware.buffering=shared reports them per block
+add_test(NAME cli_hazards COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hazards.sh $<TARGET_FILE:stereo-vp>)
+set_tests_properties(cli_hazards PROPERTIES TIMEOUT 300)
