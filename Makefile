@@ -26,6 +26,7 @@ bench: build
 	@for b in $(BUILD)/tests/bench/svp_bench*; do \
 	  if [ -f "$$b" ] && [ -x "$$b" ]; then echo "== $$b"; "$$b" || exit 1; fi; \
 	done
+	@echo "== tests/bench/bench_pynq.py"; /usr/bin/python3 tests/bench/bench_pynq.py $(BUILD)/stereo-vp
 
 accuracy: build
 	@bash scripts/accuracy.sh

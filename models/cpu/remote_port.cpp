@@ -84,13 +84,14 @@ bool Server::wait_request(uint32_t last) {
         if (load(mb_, kOffReqSeq) != last) return true;
         ::sched_yield();
     }
+    if (stop_ && stop_()) return false;
     for (;;) {
         store(mb_, kOffServerWaiting, 1);
         if (load(mb_, kOffReqSeq) != last) break;
         const timespec t{0, 2'000'000};
         futex(word(mb_, kOffReqSeq), FUTEX_WAIT, last, &t);
         if (load(mb_, kOffReqSeq) != last) break;
-        if (int(::getppid()) != parent_) {  // the client is gone
+        if (int(::getppid()) != parent_ || (stop_ && stop_())) {  // the client is gone, or a stop signal
             store(mb_, kOffServerWaiting, 0);
             return false;
         }

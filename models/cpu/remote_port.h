@@ -93,6 +93,8 @@ class Server {
     void set_info(std::string info) { info_ = std::move(info); }
     // True while anything in the SoC can change a register (an IP runs); for the stall rule.
     void set_activity(std::function<bool()> active) { active_ = std::move(active); }
+    // True once the process was asked to stop (SIGINT/SIGTERM): the server stops waiting.
+    void set_stop_check(std::function<bool()> stop) { stop_ = std::move(stop); }
     uint64_t requests() const { return requests_; }
     bool client_quit() const { return quit_; }
     double quit_time_s() const { return quit_time_s_; }
@@ -109,7 +111,7 @@ class Server {
     double quit_time_s_ = 0;
     int parent_ = 0;
     std::string info_;
-    std::function<bool()> active_;
+    std::function<bool()> active_, stop_;
     // the stall rule: reads since the last write, IRQ wait or IP activity, all unchanged
     std::vector<std::pair<uint64_t, uint32_t>> polled_;  // address, last value
     uint64_t same_count_ = 0, same_since_ps_ = 0;

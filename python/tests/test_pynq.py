@@ -279,6 +279,48 @@ class TestRemapSgm(Board):
         self.assertNotIn("hazard", stderr.lower())
 
 
+class TestStartedTogether(Board):
+    def test_remap_and_sgm_started_together_report_the_hazard(self):
+        """The remaps and the SGM blocks started together on one rectified buffer (as the authors'
+        mgm_overlay_multi.py does): the blocks read rows the remaps write later or while they run; every
+        such read-after-write hazard is in the report (reader, writer, rows) and one warning line per block."""
+        body = PRELUDE + textwrap.dedent("""\
+            imagel = cv2.imread('/home/xilinx/sgm_pynq_ver/test_images/teddy_left.ppm', 0)
+            imager = cv2.imread('/home/xilinx/sgm_pynq_ver/test_images/teddy_right.ppm', 0)
+            left_rmap = np.fromfile("/home/xilinx/sgm_pynq_ver/elp_capture/elp640_left_rmap.bin", dtype=np.ubyte)
+            right_rmap = np.fromfile("/home/xilinx/sgm_pynq_ver/elp_capture/elp640_right_rmap.bin", dtype=np.ubyte)
+            xlnk = Xlnk()
+            Image_buf = xlnk.cma_alloc(0x0A00000, data_type="unsigned char")
+            phys = xlnk.cma_get_phy_addr(Image_buf)
+            xlnk.cma_get_buffer(Image_buf, 10 * image_size)[0:10 * image_size] = np.concatenate(
+                [imagel.flatten(), imager.flatten(), left_rmap, right_rmap]).tobytes()
+            for k, r in enumerate([remap_hls_0, remap_hls_1]):
+                r.write(map_data_V, phys + (2 + 4 * k) * image_size)
+                r.write(pin_V, phys + k * image_size)
+                r.write(pout_V, phys + (10 + k) * image_size)
+            point_sgms(phys, 10 * image_size, 11 * image_size, 12 * image_size)
+            remap_hls_0.write(CTRL, 1)
+            remap_hls_1.write(CTRL, 1)
+            for b in reversed(sgms):
+                b.write(CTRL, 1)
+            wait_done(sgms)
+            """)
+        report = os.path.join(self.tmp, "report.json")
+        stdout, stderr, out = self.run_script(body, "--profile", "board", "--report", report)
+        with open(report) as f:
+            rep = json.load(f)
+        hz = rep["hazards"]
+        self.assertTrue(hz, "no hazard reported")
+        readers = {h["reader"].split(".")[-1] for h in hz}
+        writers = {h["writer"].split(".")[-1] for h in hz}
+        self.assertTrue(readers <= {"SGM_GreyCost_%d" % k for k in range(5)}, readers)
+        self.assertTrue(writers <= {"remap_hls_0", "remap_hls_1"}, writers)
+        warned = [l for l in stderr.splitlines() if "hazard" in l.lower()]
+        self.assertEqual(len(warned), len(readers), stderr)
+        for r in readers:
+            self.assertEqual(sum(r in l for l in warned), 1, r)
+
+
 class TestCameraLoop(Board):
     def test_auto_restart_with_a_file_camera(self):
         """The authors' camera loop (mgm_overlay_multi.py's shape): auto-restart on every block, frames from
@@ -411,6 +453,10 @@ class TestRefusals(Board):
         """Waiting for both remaps with `and` consumes one's ap_done (clear-on-read) and waits for ever, on the
         board too; the platform sees that nothing can change the polled register and says so in one line."""
         stdout, stderr, out = self.run_script(PRELUDE + textwrap.dedent("""\
+            for k, r in enumerate([remap_hls_0, remap_hls_1]):  # (zero maps and frames of their own)
+                r.write(map_data_V, 0x18000000 + k * 0x200000)
+                r.write(pin_V, 0x18500000 + k * 0x80000)
+                r.write(pout_V, 0x18600000 + k * 0x80000)
             remap_hls_0.register_map.CTRL.AP_START = 1
             remap_hls_1.register_map.CTRL.AP_START = 1
             while not (remap_hls_0.register_map.CTRL.AP_DONE and remap_hls_1.register_map.CTRL.AP_DONE):

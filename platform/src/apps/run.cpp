@@ -471,6 +471,7 @@ nlohmann::json run_platform(const RunRequest& req) {
         for (const IpInstance& ip : soc.instances())
             info["instances"].push_back({{"name", ip.name}, {"kind", ip.kind}, {"base", ip.base}});
         server->set_info(info.dump());
+        server->set_stop_check([] { return stop_signal() != 0; });
         Soc* s = &soc;
         server->set_activity([s] {
             for (const auto& r : s->remaps)
