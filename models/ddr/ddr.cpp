@@ -6,6 +6,7 @@
 #include <cstring>
 #include <fcntl.h>
 #include <sys/mman.h>
+#include <sys/stat.h>
 #include <unistd.h>
 #include "svp/golden/error.h"
 #include "svp/vp/hazard.h"
@@ -57,14 +58,19 @@ Ddr::Ddr(sc_core::sc_module_name name, const DdrTiming& timing, const std::vecto
         if (m == MAP_FAILED) SC_REPORT_FATAL("svp/ddr", "cannot allocate 512 MiB of DDR storage");
         ::madvise(m, kSize, MADV_HUGEPAGE);  // a hint: without it, 4 KiB pages
     } else {
-        // (sparse: only the pages either side touches take memory)
+        // The client made it, sparse, of exactly the DDR's size: nothing else
+        // is taken (a file of another size is not resized, so a wrong path
+        // never changes the file it names).
         const int fd = ::open(backing.c_str(), O_RDWR | O_CLOEXEC);
-        if (fd < 0 || ::ftruncate(fd, off_t(kSize)) != 0 ||
-            (m = ::mmap(nullptr, kSize, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_NORESERVE, fd, 0)) == MAP_FAILED) {
+        struct stat st {};
+        if (fd < 0 || ::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode) || uint64_t(st.st_size) != kSize) {
             if (fd >= 0) ::close(fd);
-            throw Error(backing + ": cannot map the DDR's 512 MiB shared storage (" + std::strerror(errno) + ")");
+            throw Error(backing + ": not a DDR storage file (a regular file of exactly 512 MiB, as the remote-port "
+                                  "client creates it)");
         }
+        m = ::mmap(nullptr, kSize, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_NORESERVE, fd, 0);
         ::close(fd);  // the mapping stays
+        if (m == MAP_FAILED) throw Error(backing + ": cannot map the DDR's 512 MiB shared storage (" + std::strerror(errno) + ")");
     }
     mem_ = static_cast<uint8_t*>(m);
     for (size_t i = 0; i < port_names.size(); ++i) {

@@ -439,6 +439,10 @@ nlohmann::json run_platform(const RunRequest& req) {
     const auto first = in.source->frame(0);
 
     const auto t0 = std::chrono::steady_clock::now();
+    // the remote port's mailbox is checked before the SoC maps the DDR file
+    std::unique_ptr<remote_port::Server> port;
+    const double limit_s = remote && req.max_sim_s > 0 ? req.max_sim_s : 3600;
+    if (remote) port = std::make_unique<remote_port::Server>(req.remote_port, uint64_t(limit_s * 1e12));
     Soc soc("soc", cfg, std::move(in));
     Progress progress("run", size_t(plat.firmware.frames), "frames", !req.quiet);
     const bool images = stage.active() && req.write_images;
@@ -458,10 +462,7 @@ nlohmann::json run_platform(const RunRequest& req) {
     };
     TraceOutputs traces(req, soc, stage);
     traced = &traces;
-    std::unique_ptr<remote_port::Server> port;
-    const double limit_s = remote && req.max_sim_s > 0 ? req.max_sim_s : 3600;
     if (remote) {
-        port = std::make_unique<remote_port::Server>(req.remote_port, uint64_t(limit_s * 1e12));
         ArmCpu* cpu = soc.cpu;
         remote_port::Server* server = port.get();
         nlohmann::json info = {{"instances", nlohmann::json::array()},
