@@ -12,5 +12,6 @@ sgm:
   sections: driver       # mgm_overlay_test_image.py: 94-row sections from FILTER_SIZE = 9
   filter_size: 9
   drop_last_rows: true   # rows y >= H - 2r stay 0
+  argmin_visible: true   # the output argmin over d <= x only (right centre inside the image); +0.06..+0.24 on every D=92 dump
   p1: 4                  # calibrated on disp_im_buffer_teddy_7sr_7ws (the D = 92, 7x7 build; P1 scan 2..6)
   p2: 96

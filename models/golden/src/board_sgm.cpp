@@ -128,13 +128,16 @@ void board_block(const cv::Mat& left, const cv::Mat& right, const SgmConfig& cfg
                 if (path_tr && c + 1 < w) add(&prev[size_t(c + 1) * nd], prev_min[c + 1]);  // top-right
             }
             int* lp = &cur[size_t(c) * nd];
-            int best = d0, m = 256;
+            int best = d0, m = 256, mv = 256;
+            // sgm.argmin_visible: the output's argmin over d <= x only (M over all d)
+            const int d_out = cfg.argmin_visible ? x : d1;
             for (int d = d0; d <= d1; ++d) {
                 // sgm.shift_scope: smooth = SPEC 4, total = (C + S) >> 2
                 const int v = total ? (cost[d] + sum[d]) >> 2 : cost[d] + (sum[d] >> 2);
                 lp[d] = std::min(v, lmax);
-                if (lp[d] < m) {  // SPEC 5: the smallest d wins a tie
-                    m = lp[d];
+                m = std::min(m, lp[d]);
+                if (d <= d_out && lp[d] < mv) {  // SPEC 5: the smallest d wins a tie
+                    mv = lp[d];
                     best = d;
                 }
             }

@@ -42,6 +42,8 @@ const ParamTable<SgmConfig>& SgmConfig::params() {
         param::integer("sgm.filter_size", &T::filter_size, 3, 15,
                        "the driver's FILTER_SIZE: sections of (H - 2*(F/2))/N rows (sgm.sections=driver)"),
         param::flag("sgm.drop_last_rows", &T::drop_last_rows, "rows y >= H - 2r are never written (0), as on the board"),
+        param::flag("sgm.argmin_visible", &T::argmin_visible,
+                    "the output argmin only over d <= x (right centre inside the image); L and M(p) over all (the board)"),
         param::integer("sgm.cost_bits", &T::cost_bits, 5, 8,
                        "bits of the stored cost vector (cost_row): L and the pads saturate at 2^bits-1 (SPEC: 8)"),
         param::canonical<T, unsigned>("sgm.paths", &T::paths, parse_paths, paths_text,
@@ -142,7 +144,7 @@ void SgmConfig::validate() const {
     }
     if (board_path() && section_overlap != 0)
         throw Error("sgm.section_overlap cannot be combined with the board options (sgm.edges, sgm.shift_scope, "
-                    "sgm.d_first, sgm.d_skip_top, sgm.sections, sgm.drop_last_rows)");
+                    "sgm.d_first, sgm.d_skip_top, sgm.sections, sgm.drop_last_rows, sgm.argmin_visible)");
     check_range("sgm.cost_bits", cost_bits, 5, 8);
     if ((paths & kAllPaths) == 0 || (paths & ~kAllPaths) != 0)
         throw Error("sgm.paths: the set of paths must be a non-empty subset of l, tl, t, tr");
@@ -169,9 +171,10 @@ bool SgmConfig::set(const std::string& key, const std::string& value) {
         return true;
     }
     if (key == "sgm.sections") { sections = choose("spec", "driver") ? Sections::Driver : Sections::Spec; return true; }
-    if (key == "sgm.drop_last_rows") {
-        if (value == "true" || value == "1" || value == "yes" || value == "on") drop_last_rows = true;
-        else if (value == "false" || value == "0" || value == "no" || value == "off") drop_last_rows = false;
+    if (key == "sgm.drop_last_rows" || key == "sgm.argmin_visible") {
+        bool& flag = key == "sgm.drop_last_rows" ? drop_last_rows : argmin_visible;
+        if (value == "true" || value == "1" || value == "yes" || value == "on") flag = true;
+        else if (value == "false" || value == "0" || value == "no" || value == "off") flag = false;
         else throw Error(key + ": '" + value + "' is not true or false");
         return true;
     }

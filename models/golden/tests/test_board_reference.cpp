@@ -30,6 +30,7 @@ struct Options {
     bool driver = false;      // sgm.sections = driver
     int filter_size = 9;
     bool drop_last_rows = false;
+    bool argmin_visible = false;  // the output's argmin over d <= x (centre column) only
     int out_col_shift = 0;
     int cost_bits = 8;          // sgm.cost_bits: L <= 2^cost_bits - 1 where the README says 255
     unsigned paths = 0xF;       // sgm.paths: bit n = the n-th neighbour (left, top-left, top, top-right) is summed
@@ -141,10 +142,12 @@ std::vector<int> block(const Options& o, const Image& left, const Image& right, 
                 }
             }
             int best = lo, bestL = 1 << 30;
+            const int centre = o.stream ? c - r : c;
             for (int d = lo; d <= hi; ++d) {
                 const int C = cost(o, left, right, b, c, y, d);
                 const int v = std::min(o.total ? (C + S[d]) / 4 : C + S[d] / 4, cap);  // all terms >= 0
                 at(c, y, d) = v;
+                if (o.argmin_visible && d > centre) continue;  // stored, not a candidate
                 if (v < bestL) {
                     bestL = v;
                     best = d;
@@ -218,6 +221,7 @@ svp::SgmConfig to_config(const bref::Options& o) {
     c.sections = o.driver ? svp::SgmConfig::Sections::Driver : svp::SgmConfig::Sections::Spec;
     c.filter_size = o.filter_size;
     c.drop_last_rows = o.drop_last_rows;
+    c.argmin_visible = o.argmin_visible;
     c.out_col_shift = o.out_col_shift;
     c.cost_bits = o.cost_bits;
     c.paths = o.paths;
@@ -229,7 +233,7 @@ std::string describe(const bref::Options& o) {
     s << o.width << "x" << o.height << " D=" << o.disparities << " w=" << o.window << " P1=" << o.p1 << " P2=" << o.p2
       << " N=" << o.blocks << (o.le ? " le" : "") << (o.stream ? " stream" : "") << (o.total ? " total" : "")
       << " d=[" << o.d_first << ", D-1-" << o.d_skip_top << "]" << (o.driver ? " driver F=" + std::to_string(o.filter_size) : "")
-      << (o.drop_last_rows ? " drop" : "") << " shift=" << o.out_col_shift << " bits=" << o.cost_bits
+      << (o.drop_last_rows ? " drop" : "") << (o.argmin_visible ? " argmin_visible" : "") << " shift=" << o.out_col_shift << " bits=" << o.cost_bits
       << " paths=" << svp::paths_text(o.paths);
     return s.str();
 }
@@ -267,13 +271,15 @@ TEST(BoardReference, RandomCasesBitExact) {
         o.blocks = uniform(rng, 1, 5);
         if (o.driver && o.height - 2 * (o.filter_size / 2) < o.blocks) o.filter_size = 3;
         o.drop_last_rows = i % 5 != 4;
+        o.argmin_visible = i % 3 == 1;  // (no draw: the other options' cases stay as they were)
         o.out_col_shift = i % 7 == 0 ? uniform(rng, -3, 3) : 0;
         SCOPED_TRACE("case " + std::to_string(i) + ": " + describe(o));
         bref::Image l, r;
         make_pair(rng, o.width, o.height, uniform(rng, 0, o.disparities - 1), l, r);
         const svp::SgmConfig cfg = to_config(o);
         ASSERT_NO_THROW(cfg.validate());
-        ASSERT_TRUE(cfg.board_path() || (!o.stream && !o.total && !o.d_first && !o.d_skip_top && !o.driver && !o.drop_last_rows));
+        ASSERT_TRUE(cfg.board_path() || (!o.stream && !o.total && !o.d_first && !o.d_skip_top && !o.driver && !o.drop_last_rows &&
+                                         !o.argmin_visible));
         const cv::Mat got = svp::disparity(to_mat(l, o.width, o.height), to_mat(r, o.width, o.height), cfg, unsigned(i % 3));
         EXPECT_EQ(differing(got, bref::frame(o, l, r), o.width, o.height), 0);
     }
@@ -304,6 +310,7 @@ TEST(BoardReference, ArithmeticKnobsBitExact) {
         o.blocks = uniform(rng, 1, 4);
         if (o.driver && o.height - 2 * (o.filter_size / 2) < o.blocks) o.filter_size = 3;
         o.drop_last_rows = board && i % 7 == 2;
+        o.argmin_visible = board && i % 4 == 3;
         SCOPED_TRACE("case " + std::to_string(i) + ": " + describe(o));
         bref::Image l, r;
         make_pair(rng, o.width, o.height, uniform(rng, 0, o.disparities - 1), l, r);

@@ -85,19 +85,25 @@ SceneData load_scene(const fs::path& dir, const MiddleburyScene& s, cv::Size siz
 const std::vector<Dump>& dumps() {
     // Build parameters: the file names, the dumps' maximum value (D-3 for the
     // D = 92 builds, D-2 for the others: sgm.d_skip_top) and their zero rows
-    // (2r). Penalties: the file name where it has them, else fitted on the
-    // dump with the board profile (docs/fidelity.md).
+    // (2r). Penalties: fitted on each dump with the board profile, the figure
+    // behind each value in its note (% equal, `agreement --only DUMP --set
+    // sgm.p1=..`, stop 20, sgm.argmin_visible on); the file names are hints
+    // only (docs/fidelity.md section 7).
     static const std::vector<Dump> d = {
-        {"disp_im_buffer_teddy_7sr_7ws.png", "Teddy", "teddy_left.ppm", "teddy_right.ppm", 92, 7, 4, 96, 2,
-         "D=92, 7x7 (max 89, 6 zero rows)", "fitted: P1 scan 2..6 peaks at 4; P2 48..96 equal"},
-        {"disp_im_buffer_teddy_7sr_7ws_p1_1_8bit.png", "Teddy", "teddy_left.ppm", "teddy_right.ppm", 92, 7, 1, 96, 2,
-         "D=92, 7x7, P1=1", "P1 from the file name"},
+        {"disp_im_buffer_teddy_7sr_7ws.png", "Teddy", "teddy_left.ppm", "teddy_right.ppm", 92, 7, 4, 72, 2,
+         "D=92, 7x7 (max 89, 6 zero rows)",
+         "fitted: P1=1..6 at P2=96: 64.03 73.66 80.49 84.09 80.43 76.90; P2 at P1=4: 16 82.17, 32 83.87, 48 84.28, "
+         "64 84.43, 72 84.46, 80 84.43, 96 84.09"},
+        {"disp_im_buffer_teddy_7sr_7ws_p1_1_8bit.png", "Teddy", "teddy_left.ppm", "teddy_right.ppm", 92, 7, 1, 40, 2,
+         "D=92, 7x7, P1=1",
+         "fitted (the name's P1=1 agrees): P1=1..6 at P2=96: 83.71 73.41 66.79 62.62 59.76 57.69; P2 at P1=1: 8 82.40, "
+         "20 83.91, 32 84.13, 40 84.16, 48 84.05, 64 83.80, 96 83.71"},
         {"disp_im_buffer_books_7sr.png", "Books", nullptr, nullptr, 92, 7, 2, 20, 2, "D=92, 7x7 (max 89)",
-         "fitted: P1=2, P2=20 (the repository's design_1_p1_2_p2_20 bitstreams)"},
+         "fitted: P1=1..6 at P2=20: 68.60 77.33 71.36 67.02 64.19 62.15; P2 20 77.33, 96 72.15"},
         {"disp_im_buffer_Dolls.png", "Dolls", nullptr, nullptr, 92, 7, 2, 20, 2, "D=92, 7x7 (max 89, 6 zero rows)",
-         "fitted: P1=2, P2=20 (as books_7sr)"},
+         "fitted: P1=1..6 at P2=20: 70.13 80.23 73.08 67.54 63.56 60.64; P2 20 80.23, 96 76.94"},
         {"disp_im_buffer_books_7sr_5wins.png", "Books", nullptr, nullptr, 92, 5, 4, 20, 2, "D=92, 5x5 (4 zero rows)",
-         "fitted: P1=4 (scan 1..8), P2=20 (of 20, 96)"},
+         "fitted: P1=1..6 at P2=20: 49.11 59.55 65.93 69.03 66.16 63.72; P2 20 69.03, 96 66.14"},
         {"disp_im_buffer_books_80sr.png", "Books", nullptr, nullptr, 80, 7, 4, 20, 1, "D=80 (max 78)",
          "fitted: P1=4 (scan 1..8), P2=20 (of 20, 96)"},
         {"disp_im_buffer_books.png", "Books", nullptr, nullptr, 128, 9, 4, 96, 1, "earlier build: D=128 (max 126), 9x9",

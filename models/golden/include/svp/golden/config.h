@@ -73,6 +73,13 @@ struct SgmConfig {
     int filter_size = 9;
     // Rows y >= H - 2r are never written (0), as on the board. Key sgm.drop_last_rows.
     bool drop_last_rows = false;
+    // The output argmin looks only at the searched disparities whose right-image
+    // centre is inside the image, d <= x (x = the pixel's centre column: c - r
+    // with sgm.edges = stream, c otherwise; none: d_first is output); L is still
+    // computed and stored for every searched d, and M(p), the minimum the
+    // neighbours' T use, stays the minimum over all of them. Fits every D = 92
+    // dump of the board (docs/fidelity.md section 7). Key sgm.argmin_visible.
+    bool argmin_visible = false;
 
     // --- Arithmetic knobs that trade quality for resources (README "Arithmetic
     // knobs"). The defaults are the SPEC; both the SPEC kernel and the board
@@ -103,7 +110,7 @@ struct SgmConfig {
     // True when any board-faithful option above differs from the SPEC.
     bool board_path() const {
         return edges != Edges::Spec || shift_scope != ShiftScope::Smooth || d_first != 0 || d_skip_top != 0 ||
-               sections != Sections::Spec || drop_last_rows;
+               sections != Sections::Spec || drop_last_rows || argmin_visible;
     }
     int d_last() const { return disparities - 1 - d_skip_top; }
 
