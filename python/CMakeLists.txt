@@ -98,7 +98,7 @@ foreach(_case Match HandWorked Eval Remap Files Run Errors)
     ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1;SVP_TEST_STEREO_VP=$<TARGET_FILE:stereo-vp>;SVP_SHARED_DIR=${SVP_SHARED_DIR}")
 endforeach()
 # stereo_vp.pynq: PYNQ scripts in the authors' style run unmodified against the platform (python/tests/test_pynq.py)
-foreach(_case FiveBlocks RemapSgm StartedTogether CameraLoop Allocate Refusals)
+foreach(_case FiveBlocks RemapSgm StartedTogether CameraLoop Allocate InertIp Refusals)
   add_test(NAME pynq_${_case}
            COMMAND ${Python3_EXECUTABLE} -m unittest -v test_pynq.Test${_case}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tests)

@@ -420,6 +420,26 @@ class TestAllocate(Board):
         self.assertEqual(int(np.count_nonzero(got[hi:])), 0)
 
 
+class TestInertIp(Board):
+    def test_ips_without_a_model_are_inert_register_blocks(self):
+        """A platform with three SGM blocks under the five-block .hwh: SGM_GreyCost_3/4 have no model, become
+        inert ap_ctrl_hs register blocks (ap_idle, writes held) and are named in one warning."""
+        body = textwrap.dedent("""\
+            from pynq import Overlay
+            ov = Overlay('%s')
+            s4 = ov.SGM_GreyCost_4
+            s4.write(0x10, 0x1234)
+            print(hex(s4.read(0x10)), s4.register_map.CTRL.AP_IDLE, s4.register_map.CTRL.AP_DONE)
+            s4.register_map.CTRL.AP_START = 1
+            print(s4.register_map.CTRL.AP_START, s4.register_map.CTRL.AP_DONE)
+            """ % BIT)
+        stdout, stderr, out = self.run_script(body, "--set", "sgm.blocks=3")
+        self.assertEqual(stdout, "0x1234 1 0\n1 0\n")
+        warned = [l for l in stderr.splitlines() if "no model of" in l]
+        self.assertEqual(len(warned), 1, stderr)
+        self.assertIn("no model of SGM_GreyCost_3, SGM_GreyCost_4 (xilinx.com:hls:SGM_GreyCost:1.0)", warned[0])
+
+
 class TestRefusals(Board):
     def check(self, body, want, *options):
         stdout, stderr, out = self.run_script(PRELUDE + textwrap.dedent(body), *options, expect=1)

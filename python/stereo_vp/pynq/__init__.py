@@ -600,7 +600,10 @@ class Overlay(Bitstream):
         elif os.path.abspath(hwh) != _session.hwh_path:
             raise RuntimeError("stereo_vp.pynq: one Overlay per run: the platform is {}, not {}".format(
                 _session.hwh_path, hwh))
-        unmodelled = [n for n, d in self.ip_dict.items() if d["phys_addr"] not in _session.modelled]
+        # modelled: an instance of the platform at the IP's address, under its name (a platform may
+        # put something else there, e.g. the VGA scanout in the first free slot)
+        unmodelled = [n for n, d in self.ip_dict.items()
+                      if _session.modelled.get(d["phys_addr"]) != n.rpartition("/")[2]]
         for n in unmodelled:
             self.ip_dict[n]["_inert"] = True
         if unmodelled:
