@@ -86,6 +86,22 @@ long differing(const cv::Mat& a, const cv::Mat& b) {
 
 const std::string kBoard = std::string(SVP_SHARED_DIR) + "/reference/board/";
 
+// One hand-worked tap: source position (xi + fx/32, yi + fy/32), expected output.
+struct Tap {
+    int xi, yi, fx, fy, expected;
+};
+// A 1 x n map of the taps.
+svp::FixedMap tap_map(const Tap* taps, int n) {
+    svp::FixedMap m;
+    m.map1.create(1, n, CV_16SC2);
+    m.map2.create(1, n, CV_16UC1);
+    for (int i = 0; i < n; ++i) {
+        m.map1.at<cv::Vec2s>(0, i) = cv::Vec2s(int16_t(taps[i].xi), int16_t(taps[i].yi));
+        m.map2.at<uint16_t>(0, i) = uint16_t(taps[i].fy * 32 + taps[i].fx);
+    }
+    return m;
+}
+
 }  // namespace
 
 // Random float maps through convertMaps(CV_16SC2), with coordinates inside,
@@ -183,7 +199,6 @@ TEST(Remap, DistortionModel640x480MatchesOpenCV) {
 //                                 [30 40]
 TEST(Remap, HandWorked2x2) {
     const cv::Mat src = (cv::Mat_<uint8_t>(2, 2) << 10, 20, 30, 40);
-    struct Tap { int xi, yi, fx, fy, expected; };
     const Tap taps[] = {
         // (24*16*10 + 8*16*20 + 24*16*30 + 8*16*40) = 23040 = 22.5 * 1024; +512 -> 23 (half rounds up)
         {0, 0, 8, 16, 23},
@@ -204,13 +219,7 @@ TEST(Remap, HandWorked2x2) {
         {0, 0, 31, 31, 39},
     };
     const int n = int(sizeof(taps) / sizeof(taps[0]));
-    svp::FixedMap m;
-    m.map1.create(1, n, CV_16SC2);
-    m.map2.create(1, n, CV_16UC1);
-    for (int i = 0; i < n; ++i) {
-        m.map1.at<cv::Vec2s>(0, i) = cv::Vec2s(int16_t(taps[i].xi), int16_t(taps[i].yi));
-        m.map2.at<uint16_t>(0, i) = uint16_t(taps[i].fy * 32 + taps[i].fx);
-    }
+    const svp::FixedMap m = tap_map(taps, n);
     const cv::Mat got = svp::remap_fixed(src, m, svp::RemapArithmetic::opencv);
     const cv::Mat cvout = opencv_remap(src, m);
     for (int i = 0; i < n; ++i) {
@@ -223,7 +232,6 @@ TEST(Remap, HandWorked2x2) {
 // a = ((32-fx) p00 + fx p01) >> 5 on row yi, b on row yi+1, out = ((32-fy) a + fy b) >> 5.
 TEST(RemapBoard, HandWorked2x2) {
     const cv::Mat src = (cv::Mat_<uint8_t>(2, 2) << 10, 20, 30, 40);
-    struct Tap { int xi, yi, fx, fy, expected; };
     const Tap taps[] = {
         // a = (24*10 + 8*20) >> 5 = 400 >> 5 = 12, b = (24*30 + 8*40) >> 5 = 1040 >> 5 = 32,
         // out = (16*12 + 16*32) >> 5 = 704 >> 5 = 22 (OpenCV: 23)
@@ -245,14 +253,7 @@ TEST(RemapBoard, HandWorked2x2) {
         {0, 0, 31, 31, 38},
     };
     const int n = int(sizeof(taps) / sizeof(taps[0]));
-    svp::FixedMap m;
-    m.map1.create(1, n, CV_16SC2);
-    m.map2.create(1, n, CV_16UC1);
-    for (int i = 0; i < n; ++i) {
-        m.map1.at<cv::Vec2s>(0, i) = cv::Vec2s(int16_t(taps[i].xi), int16_t(taps[i].yi));
-        m.map2.at<uint16_t>(0, i) = uint16_t(taps[i].fy * 32 + taps[i].fx);
-    }
-    const cv::Mat got = svp::remap_fixed(src, m, svp::RemapArithmetic::board);
+    const cv::Mat got = svp::remap_fixed(src, tap_map(taps, n), svp::RemapArithmetic::board);
     for (int i = 0; i < n; ++i) EXPECT_EQ(int(got.at<uint8_t>(0, i)), taps[i].expected) << "tap " << i;
 }
 

@@ -732,7 +732,25 @@ class _Cma:
         return sum(self.blocks.values())
 
 
-class ContiguousArray(np.ndarray):
+class _Contiguous:
+    """What PYNQ's contiguous arrays share: cache maintenance (a no-op: the simulated DDR has no CPU
+    cache in front of it, the buffers are coherent) and `with` freeing the buffer."""
+
+    def flush(self):
+        pass
+
+    def invalidate(self):
+        pass
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, exc_type, exc_value, traceback):
+        self.freebuffer()
+        return 0
+
+
+class ContiguousArray(_Contiguous, np.ndarray):
     """A numpy array in contiguous (CMA) memory: the simulated DDR at physical_address."""
 
     def __array_finalize__(self, obj):
@@ -754,18 +772,6 @@ class ContiguousArray(np.ndarray):
     def close(self):
         self.freebuffer()
 
-    def flush(self):
-        pass  # coherent: the simulated DDR has no CPU cache in front of it
-
-    def invalidate(self):
-        pass
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, exc_type, exc_value, traceback):
-        self.freebuffer()
-        return 0
 
 
 class Xlnk:
@@ -844,7 +850,7 @@ class Xlnk:
         self.bufmap.clear()
 
 
-class PynqBuffer(np.ndarray):
+class PynqBuffer(_Contiguous, np.ndarray):
     """A numpy array in contiguous memory (PYNQ 2.5's allocate): device_address = physical address."""
 
     def __array_finalize__(self, obj):
@@ -873,18 +879,6 @@ class PynqBuffer(np.ndarray):
     def close(self):
         pass  # as PYNQ 2.5: unused, for backwards compatibility
 
-    def flush(self):
-        pass  # coherent
-
-    def invalidate(self):
-        pass
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, exc_type, exc_value, traceback):
-        self.freebuffer()
-        return 0
 
 
 def allocate(shape, dtype="u4", target=None, **kwargs):
