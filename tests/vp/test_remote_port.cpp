@@ -155,6 +155,47 @@ TEST(RemotePort, OneBlockDrivenFromOutsideIsBitExactAndTimed) {
     EXPECT_EQ(cpu.quit(), 0);
 }
 
+// The interrupt path: ap_done through the block's GIER/IP_IER, its IRQ_F2P
+// line and the GIC to the CPU's nIRQ; WAIT_IRQ returns when it rises, with
+// simulated time at least the frame's, and times out (false) when nothing runs.
+TEST(RemotePort, WaitForTheBlocksInterrupt) {
+    const Pair p = scene();
+    Client cpu(SVP_EXE, small_platform());
+    const std::smatch m = [&] {
+        std::smatch r;
+        static const std::regex id(R"("gic_id":(\d+),"kind":"SGM_GreyCost","name":"SGM_GreyCost_0")");
+        EXPECT_TRUE(std::regex_search(cpu.info(), r, id)) << cpu.info();
+        return r;
+    }();
+    ASSERT_EQ(m.size(), 2u);
+    const int gic_id = std::stoi(m[1].str());
+    EXPECT_GE(gic_id, 61);
+    EXPECT_FALSE(cpu.wait_irq(1'000'000'000));  // 1 ms, nothing enabled or running: times out
+    EXPECT_EQ(cpu.time_ps(), 1'000'000'000u);
+    std::memcpy(cpu.ddr() + kBuf, p.left.data, size_t(kW) * kH);
+    std::memcpy(cpu.ddr() + kBuf + kW * kH, p.right.data, size_t(kW) * kH);
+    cpu.irq_enable(gic_id);
+    cpu.write32(kSgm0 + 0x04, 1);  // GIER
+    cpu.write32(kSgm0 + 0x08, 1);  // IP_IER: ap_done
+    cpu.write32(kSgm0 + 0x10, uint32_t(kBuf));
+    cpu.write32(kSgm0 + 0x18, uint32_t(kBuf + kW * kH));
+    cpu.write32(kSgm0 + 0x20, uint32_t(kBuf + 2 * kW * kH));
+    const uint64_t start = cpu.time_ps();
+    cpu.write32(kSgm0, 1);
+    EXPECT_TRUE(cpu.wait_irq());  // no timeout: until nIRQ rises
+    EXPECT_GT(cpu.time_ps() - start, 1'000'000'000u);  // a 160x120 frame takes milliseconds
+    EXPECT_EQ(cpu.read32(kSgm0 + 0x0C) & 1, 1u);  // IP_ISR: ap_done
+    EXPECT_EQ(cpu.read32(kSgm0) & 2, 2u);        // CTRL: ap_done
+    svp::SgmConfig cfg;
+    cfg.width = kW;
+    cfg.height = kH;
+    cfg.disparities = kD;
+    cfg.blocks = 1;
+    const cv::Mat got(kH, kW, CV_8UC1, cpu.ddr() + kBuf + 2 * kW * kH);
+    EXPECT_EQ(cv::countNonZero(got != svp::disparity(p.left, p.right, cfg)), 0);
+    EXPECT_EQ(cpu.quit(), 0);
+}
+
 TEST(RemotePort, TimeLimitRefusesAndSaysWhatWasAwaited) {
     Client cpu(SVP_EXE, small_platform({"--max-sim-s", "0.001"}));
     cpu.sleep_ps(500'000'000);  // 0.5 ms: inside

@@ -470,7 +470,8 @@ nlohmann::json run_platform(const RunRequest& req) {
                                {"gp_write_ns", soc.platform().cpu.gp_write_ns},
                                {"camera_fps", soc.platform().camera.fps}};
         for (const IpInstance& ip : soc.instances())
-            info["instances"].push_back({{"name", ip.name}, {"kind", ip.kind}, {"base", ip.base}});
+            info["instances"].push_back({{"name", ip.name}, {"kind", ip.kind}, {"base", ip.base},
+                                         {"gic_id", ip.irq_line >= 0 ? kIrqF2P(ip.irq_line) : -1}});
         server->set_info(info.dump());
         server->set_stop_check([] { return stop_signal() != 0; });
         Soc* s = &soc;
