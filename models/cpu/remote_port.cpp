@@ -1,5 +1,6 @@
 #include "cpu/remote_port.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <climits>
 #include <cstdio>
@@ -106,9 +107,11 @@ void Server::reply(uint32_t seq) {
     if (load(mb_, kOffClientWaiting)) futex(word(mb_, kOffRepSeq), FUTEX_WAKE, 1, nullptr);
 }
 
-// One read for the stall rule: true while the reads since the last reset all
-// returned what their address returned before and no IP has run.
-bool Server::stall_step(uint64_t addr, uint32_t value) {
+// One read for the stall rule (remote_port.h): true, with the refusal's text,
+// once the reads since the last reset have all returned what their address
+// returned before, no IP has run, and there are enough of them over long
+// enough; the rule then starts afresh.
+bool Server::stalled(uint64_t addr, uint32_t value, std::string& text) {
     const uint64_t t = now_ps();
     auto restart = [&] {
         polled_.clear();
@@ -118,16 +121,21 @@ bool Server::stall_step(uint64_t addr, uint32_t value) {
         return false;
     };
     if (active_ && active_()) return restart();
-    for (auto& [a, v] : polled_)
-        if (a == addr) {
-            if (v != value) return restart();
-            ++same_count_;
-            return true;
-        }
-    if (polled_.size() >= 64) return restart();
-    if (polled_.empty()) same_since_ps_ = t;
-    polled_.emplace_back(addr, value);
-    ++same_count_;
+    auto it = std::find_if(polled_.begin(), polled_.end(), [&](const auto& p) { return p.first == addr; });
+    if (it != polled_.end() && it->second != value) return restart();
+    if (it == polled_.end()) {
+        if (polled_.size() >= 64) return restart();
+        if (polled_.empty()) same_since_ps_ = t;
+        polled_.emplace_back(addr, value);
+    }
+    if (++same_count_ < kStallReads || t - same_since_ps_ < kStallPs) return false;
+    char b[200];
+    std::snprintf(b, sizeof b, "reading %s returns 0x%08x unchanged (%llu reads over %.1f ms) while no IP runs",
+                  hex32(addr).c_str(), unsigned(value), (unsigned long long)same_count_,
+                  double(t - same_since_ps_) * 1e-9);
+    text = b;
+    polled_.clear();
+    same_count_ = 0;
     return true;
 }
 
@@ -164,19 +172,7 @@ int Server::serve(ArmCpu& cpu) {
                         break;
                     }
                     r0 = cpu.read32(a0);
-                    if (stall_step(a0, uint32_t(r0))) {
-                        if (same_count_ >= kStallReads && now_ps() - same_since_ps_ >= kStallPs) {
-                            char b[200];
-                            std::snprintf(b, sizeof b,
-                                          "reading %s returns 0x%08x unchanged (%llu reads over %.1f ms) while no IP runs",
-                                          hex32(a0).c_str(), unsigned(r0), (unsigned long long)same_count_,
-                                          double(now_ps() - same_since_ps_) * 1e-9);
-                            status = kStalled;
-                            text = b;
-                            polled_.clear();
-                            same_count_ = 0;
-                        }
-                    }
+                    if (stalled(a0, uint32_t(r0), text)) status = kStalled;
                     break;
                 case kWrite32:
                     if (a1 > 0xFFFFFFFFull) {

@@ -101,7 +101,7 @@ class Server {
 
   private:
     bool wait_request(uint32_t last);
-    bool stall_step(uint64_t addr, uint32_t value);
+    bool stalled(uint64_t addr, uint32_t value, std::string& text);
     void reply(uint32_t seq);
 
     uint8_t* mb_ = nullptr;

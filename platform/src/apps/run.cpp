@@ -385,7 +385,7 @@ nlohmann::json run_platform(const RunRequest& req) {
         in.source = make_sequence_source(req.left, req.right);
     } else if (have_inputs) {
         in.source = make_pair_source({{req.left, req.right}});
-    } else if (!remote) {
+    } else {
         // (the shared copy: a sweep's parent has made it once for all its points)
         const Scene scene = make_scene_shared(builtin_scene_options(w, h, plat.sgm.disparities));
         if (stage.active()) {  // its exact ground truth, for `stereo-vp eval --gt-scale 256`
@@ -467,8 +467,7 @@ nlohmann::json run_platform(const RunRequest& req) {
         remote_port::Server* server = port.get();
         nlohmann::json info = {{"instances", nlohmann::json::array()},
                                {"gp_read_ns", soc.platform().cpu.gp_read_ns},
-                               {"gp_write_ns", soc.platform().cpu.gp_write_ns},
-                               {"camera_fps", soc.platform().camera.fps}};
+                               {"gp_write_ns", soc.platform().cpu.gp_write_ns}};
         for (const IpInstance& ip : soc.instances())
             info["instances"].push_back({{"name", ip.name}, {"kind", ip.kind}, {"base", ip.base},
                                          {"gic_id", ip.irq_line >= 0 ? kIrqF2P(ip.irq_line) : -1}});

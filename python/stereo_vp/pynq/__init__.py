@@ -67,7 +67,6 @@ class _Options:
         self.max_sim_s = 0
         self.missing_ip = "error"  # or "stub"
         self.path_map = None  # callable: a script's path -> the host path to read
-        self.quiet = True
 
 
 _options = _Options()

@@ -190,7 +190,6 @@ class Port:
             self.closed = True
         out, _ = self.proc.communicate()
         if self.proc.returncode != 0:
-            self.closed = False
             self._fail_child("the platform failed")
         return out.decode("utf-8", "replace")
 
