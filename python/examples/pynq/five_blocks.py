@@ -1,5 +1,5 @@
 # A PYNQ 2.4 script in the style of the authors' mgm_overlay_test_image.py: the two remaps rectify a
-# raw pair through the ELP maps, then five SGM blocks compute the disparity with the driver's section
+# raw ELP camera pair (the frames of the board's capture 52fe7f8) through the ELP maps, then five SGM blocks compute the disparity with the driver's section
 # arithmetic, polling ap_done. It runs unchanged on the board and on the platform:
 #
 #     python/examples/pynq/make_board_root.sh ../shared board
@@ -31,8 +31,8 @@ map_data_V = remaps[0].register_map.map_data_V.address
 pin_V = remaps[0].register_map.pin_V.address
 pout_V = remaps[0].register_map.pout_V.address
 
-imagel = cv2.imread('/home/xilinx/sgm_pynq_ver/test_images/teddy_left.ppm', 0)
-imager = cv2.imread('/home/xilinx/sgm_pynq_ver/test_images/teddy_right.ppm', 0)
+imagel = cv2.imread('/home/xilinx/sgm_pynq_ver/test_images/elp_left.png', 0)
+imager = cv2.imread('/home/xilinx/sgm_pynq_ver/test_images/elp_right.png', 0)
 left_rmap = np.fromfile("/home/xilinx/sgm_pynq_ver/elp_capture/elp640_left_rmap.bin", dtype=np.ubyte)
 right_rmap = np.fromfile("/home/xilinx/sgm_pynq_ver/elp_capture/elp640_right_rmap.bin", dtype=np.ubyte)
 

@@ -5,6 +5,7 @@
 #   DIR/sgm_pynq_ver/census_mgm_multi_bit/design_1.hwh   (reference/board/pynq-z1-5sections.hwh)
 #   DIR/sgm_pynq_ver/elp_capture/elp640_{left,right}_rmap.bin
 #   DIR/sgm_pynq_ver/test_images/teddy_{left,right}.ppm
+#   DIR/sgm_pynq_ver/test_images/elp_{left,right}.png   (raw ELP camera frames the board's remaps read: capture 52fe7f8)
 # usage: make_board_root.sh SHARED_DIR DIR
 set -euo pipefail
 SHARED=${1:?usage: make_board_root.sh SHARED_DIR DIR}
@@ -17,4 +18,6 @@ mkdir -p "$V/census_mgm_multi_bit" "$V/elp_capture" "$V/test_images"
 cp "$REF/board/pynq-z1-5sections.hwh" "$V/census_mgm_multi_bit/design_1.hwh"
 cp "$REF/board/elp640_left_rmap.bin" "$REF/board/elp640_right_rmap.bin" "$V/elp_capture/"
 cp "$REF/fpga/inputs/teddy_left.ppm" "$REF/fpga/inputs/teddy_right.ppm" "$V/test_images/"
+cp "$REF/fpga/remap/52fe7f8_raw_iml.png" "$V/test_images/elp_left.png"
+cp "$REF/fpga/remap/52fe7f8_raw_imr.png" "$V/test_images/elp_right.png"
 echo "board root: $DIR"
