@@ -36,14 +36,37 @@
 
 namespace {
 
-// no_sanitize: its own frame is then plain memory, below what it unpoisons' upper bound
-__attribute__((noinline, no_sanitize("address"))) void main_stack_is_current() {
-    pthread_attr_t attr;
-    if (pthread_getattr_np(pthread_self(), &attr) != 0) return;
+// The main thread's stack bounds, asked once: glibc's pthread_getattr_np reads and
+// parses /proc/self/maps for the main thread, and a run returns from sc_start
+// once per simulation step (Soc::simulate: 155 times for 2 frames), which made
+// that parse 38 % of an ASan run's time (perf, issue 23 item 3). The main stack's
+// place does not change while the process lives (thread_local: a program that
+// runs the kernel from another thread gets that thread's stack, as before).
+struct MainStack {
     void* low = nullptr;
     size_t size = 0;
-    pthread_attr_getstack(&attr, &low, &size);
-    pthread_attr_destroy(&attr);
+    bool ok = false;
+};
+
+const MainStack& main_stack() {
+    thread_local const MainStack s = [] {
+        MainStack m;
+        pthread_attr_t attr;
+        if (pthread_getattr_np(pthread_self(), &attr) != 0) return m;
+        pthread_attr_getstack(&attr, &m.low, &m.size);
+        pthread_attr_destroy(&attr);
+        m.ok = true;
+        return m;
+    }();
+    return s;
+}
+
+// no_sanitize: its own frame is then plain memory, below what it unpoisons' upper bound
+__attribute__((noinline, no_sanitize("address"))) void main_stack_is_current() {
+    const MainStack& m = main_stack();
+    if (!m.ok) return;
+    void* low = m.low;
+    const size_t size = m.size;
     void* fake = nullptr;
     __sanitizer_start_switch_fiber(&fake, low, size);
     __sanitizer_finish_switch_fiber(fake, nullptr, nullptr);
