@@ -16,7 +16,7 @@ set(SVP_FUZZ_TARGETS platform_yaml hwh set map calibration map_words image seque
 
 add_library(svp_fuzz_common STATIC fuzz_common.cpp)
 target_include_directories(svp_fuzz_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(svp_fuzz_common PUBLIC svp_platform svp_golden svp_models)
+target_link_libraries(svp_fuzz_common PUBLIC svp_apps svp_golden svp_models)
 
 # `stereo-vp run` stand-in of the scenario target: plain C++, no sanitizers
 # (it is exec'd for every input; an ASan start-up would dominate)

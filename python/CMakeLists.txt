@@ -71,9 +71,9 @@ set_target_properties(svp_golden_pic PROPERTIES POSITION_INDEPENDENT_CODE ON
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 set(SVP_PY_PACKAGE ${CMAKE_CURRENT_BINARY_DIR}/stereo_vp)
-# platform/src/apps/match.cpp: the same entry point as `stereo-vp match`.
-pybind11_add_module(stereo_vp_core MODULE NO_EXTRAS src/core.cpp ${CMAKE_SOURCE_DIR}/platform/src/apps/match.cpp)
-target_include_directories(stereo_vp_core PRIVATE ${CMAKE_SOURCE_DIR}/platform/src)
+# apps/match.cpp: the same entry point as `stereo-vp match`.
+pybind11_add_module(stereo_vp_core MODULE NO_EXTRAS src/core.cpp ${CMAKE_SOURCE_DIR}/apps/match.cpp)
+target_include_directories(stereo_vp_core PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(stereo_vp_core PRIVATE svp_golden_pic)
 set_target_properties(stereo_vp_core PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${SVP_PY_PACKAGE})
 # run() needs the executable; `make` builds both anyway, this keeps a

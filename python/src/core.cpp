@@ -17,7 +17,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "apps/match.h"  // platform/src: the one entry point `stereo-vp match` uses
+#include "apps/match.h"  // apps/: the one entry point `stereo-vp match` uses
 #include "svp/golden/error.h"
 #include "svp/golden/eval.h"
 #include "svp/golden/image_io.h"

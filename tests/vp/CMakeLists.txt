@@ -1,5 +1,5 @@
 add_executable(vp_tests test_vp.cpp test_reuse.cpp test_throughput.cpp)
-target_link_libraries(vp_tests PRIVATE svp_platform GTest::gtest_main)
+target_link_libraries(vp_tests PRIVATE svp_apps GTest::gtest_main)
 target_compile_definitions(vp_tests PRIVATE SVP_SHARED_DIR="${SVP_SHARED_DIR}")
 gtest_discover_tests(vp_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 add_test(NAME vp_bad_platform COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_platform.sh $<TARGET_FILE:stereo-vp>)

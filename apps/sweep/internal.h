@@ -1,5 +1,5 @@
 #pragma once
-// The sweep's parts, shared by its files (platform/src/apps/sweep/):
+// The sweep's parts, shared by its files (apps/sweep/):
 //   grid.cpp     the grid: axes, points, each point's resolved configuration
 //   table.cpp    a record's values, the CSV and the summary (sweep.csv, sweep.json)
 //   records.cpp  sweep.jsonl: checked reading (resume, merge) and appending; file I/O

@@ -1,5 +1,5 @@
 #pragma once
-// The parts of `stereo-vp explore` (platform/src/apps/explore/):
+// The parts of `stereo-vp explore` (apps/explore/):
 //   space.cpp    the decision space (--grid) and the objectives (--objectives)
 //   explore.cpp  the evaluator (points through the sweep's runner, the cache, the records), the command
 //   search.cpp   pagmo: the problem, the batch evaluator, NSGA-II generation by generation

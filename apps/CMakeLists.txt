@@ -1,0 +1,41 @@
+# apps/: the tool standing on the platform (../platform/: description, elaboration, estimates):
+#   run.cpp, regress.cpp, quality.cpp, match.cpp, reference_data.cpp  the applications' entry points
+#   sweep/    stereo-vp sweep: grid, points, records, table, plots, merge, Slurm
+#   explore/  stereo-vp explore: the Pareto search (pagmo2's NSGA-II), its output and Slurm
+#   report/   stereo-vp report: the HTML page
+#   main.cpp, cmd_*.cpp, commands.h  the command line (CLI11)
+# Headers are included as "apps/...": the include root is the project's top folder.
+add_library(svp_apps STATIC
+  run.cpp regress.cpp quality.cpp reference_data.cpp match.cpp
+  sweep/sweep.cpp sweep/grid.cpp sweep/table.cpp sweep/records.cpp sweep/plots.cpp sweep/merge.cpp sweep/slurm.cpp
+  report/report_page.cpp report/html.cpp)
+target_include_directories(svp_apps PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(svp_apps PUBLIC svp_platform)
+# regress: SHA-256 of the disparity frames (Debian libssl-dev), the shared/ folder of shared: inputs
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+# report/html.cpp checks the page it writes with libxml2's HTML parser (Debian libxml2-dev)
+find_package(LibXml2 REQUIRED)
+target_link_libraries(svp_apps PRIVATE OpenSSL::Crypto CLI11::CLI11 LibXml2::LibXml2)
+set_source_files_properties(regress.cpp quality.cpp PROPERTIES COMPILE_DEFINITIONS SVP_SHARED_DIR="${SVP_SHARED_DIR}")
+
+# stereo-vp explore: the Pareto search, pagmo2's NSGA-II (Debian libpagmo-dev; its CMake
+# config in /usr/lib/x86_64-linux-gnu/cmake/pagmo finds Boost and Eigen3 itself)
+find_package(pagmo REQUIRED)
+add_library(svp_explore STATIC explore/explore.cpp explore/space.cpp explore/search.cpp
+  explore/output.cpp explore/slurm.cpp)
+target_link_libraries(svp_explore PUBLIC svp_apps PRIVATE Pagmo::pagmo CLI11::CLI11)
+
+add_executable(stereo-vp main.cpp cmd_golden.cpp cmd_platform.cpp cmd_accuracy.cpp cmd_agreement.cpp)
+# accuracy / agreement default --shared to the shared folder
+target_compile_definitions(stereo-vp PRIVATE SVP_SHARED_DIR="${SVP_SHARED_DIR}")
+# --version: the project version and the commit it was built from
+find_package(Git QUIET)
+set(SVP_GIT "unknown commit")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                  OUTPUT_VARIABLE SVP_GIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+endif()
+set_source_files_properties(main.cpp PROPERTIES COMPILE_DEFINITIONS "SVP_VERSION=\"${PROJECT_VERSION} ${SVP_GIT}\"")
+target_link_libraries(stereo-vp PRIVATE svp_explore svp_apps svp_golden CLI11::CLI11)
+# build/stereo-vp, where SPEC section 12 says it is
+set_target_properties(stereo-vp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
