@@ -30,7 +30,8 @@ VgaScanout::VgaScanout(sc_core::sc_module_name name, const VgaTiming& timing, Pr
       status_(bank_, "STATUS", vga_hw::STATUS, 0, Access::RO),
       underflow_reg_(bank_, "UNDERFLOW", vga_hw::UNDERFLOW, 0, Access::RO),
       gain_(bank_, "GAIN", vga_hw::GAIN, 32, Access::RW, 0xFFFF),
-      screen_(timing.v_active, timing.h_active, CV_8UC3, cv::Scalar::all(0)) {
+      raw_(timing.v_active, timing.h_active, CV_8UC1, cv::Scalar::all(0)),
+      line_key_(size_t(timing.v_active), NOT_SHOWN) {
     status_.on_read([this] { return uint32_t(vblank_) | uint32_t(frames_ & 0xFFFF) << 16; });
     underflow_reg_.on_read([this] { return uint32_t(std::min<uint64_t>(underflow_, 0xFFFFFFFF)); });
     s_axi_control.register_b_transport(this, &VgaScanout::b_transport);
@@ -43,10 +44,10 @@ void VgaScanout::b_transport(tlm::tlm_generic_payload& gp, sc_time&) { bank_.acc
 unsigned VgaScanout::transport_dbg(tlm::tlm_generic_payload& gp) { return bank_.debug(gp); }
 
 // The colour of one 8-bit disparity value through the gain and the map.
-cv::Vec3b VgaScanout::colour_of(uint8_t v) const {
-    const int g = std::min(255, int(v) * int(gain_) / 16);
+cv::Vec3b VgaScanout::colour_of(uint8_t v, uint32_t gain, bool jet) {
+    const int g = std::min(255, int(v) * int(gain) / 16);
     int r = g, gr = g, b = g;
-    if (ctrl_ & 2) {  // jet: blue (far) -> red (near)
+    if (jet) {  // jet: blue (far) -> red (near)
         const double t = g / 255.0;
         auto ramp = [](double x) { return int(255 * std::clamp(1.5 - std::abs(x), 0.0, 1.0)); };
         r = ramp(4 * t - 3);
@@ -57,16 +58,26 @@ cv::Vec3b VgaScanout::colour_of(uint8_t v) const {
     return cv::Vec3b(uint8_t((b >> 4) * 17), uint8_t((gr >> 4) * 17), uint8_t((r >> 4) * 17));
 }
 
-void VgaScanout::colour_line(int y, const uint8_t* src) {
-    // a pixel's colour depends on its value, GAIN and CTRL only: a table of
-    // the 256 colours, rebuilt when the registers change
-    const uint32_t key = gain_ << 2 | (ctrl_ & 2);
-    if (key != lut_key_) {
-        for (int v = 0; v < 256; ++v) lut_[v] = colour_of(uint8_t(v));
-        lut_key_ = key;
+// The monitor's last picture, coloured now: a line's colour depends on its
+// values and on GAIN and CTRL when it was scanned (line_key_), so the scanout
+// keeps the fetched values and colours once, here, instead of every line 60
+// times a simulated second (it was 21 % of an ASan run's time, perf, issue 23).
+cv::Mat VgaScanout::screen() const {
+    cv::Mat out(raw_.rows, raw_.cols, CV_8UC3, cv::Scalar::all(0));
+    cv::Vec3b lut[256];
+    uint32_t lut_key = NOT_SHOWN;
+    for (int y = 0; y < raw_.rows; ++y) {
+        const uint32_t key = line_key_[size_t(y)];
+        if (key == NOT_SHOWN) continue;  // never scanned with a framebuffer: black
+        if (key != lut_key) {
+            for (int v = 0; v < 256; ++v) lut[v] = colour_of(uint8_t(v), key >> 2, (key & 2) != 0);
+            lut_key = key;
+        }
+        const uint8_t* src = raw_.ptr<uint8_t>(y);
+        cv::Vec3b* dst = out.ptr<cv::Vec3b>(y);
+        for (int x = 0; x < raw_.cols; ++x) dst[x] = lut[src[x]];
     }
-    cv::Vec3b* dst = screen_.ptr<cv::Vec3b>(y);
-    for (int x = 0; x < timing_.h_active; ++x) dst[x] = lut_[src[x]];
+    return out;
 }
 
 void VgaScanout::thread() {
@@ -95,7 +106,8 @@ void VgaScanout::thread() {
                 const sc_time issued = d;
                 axi_transport(m_axi, name(), tlm::TLM_READ_COMMAND, uint64_t(fb) + uint64_t(y) * w, line_.data(), w, d);
                 if (d - issued > line) ++underflow_;
-                colour_line(y, line_.data());
+                std::memcpy(raw_.ptr<uint8_t>(y), line_.data(), size_t(w));
+                line_key_[size_t(y)] = uint32_t(gain_) << 2 | (ctrl_ & 2);
             }
             if (trace_lines_) {
                 qk_.sync();

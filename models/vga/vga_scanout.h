@@ -60,14 +60,13 @@ class VgaScanout : public sc_core::sc_module {
     const std::vector<ScanoutEvent>& scanouts() const { return scanouts_; }
     // What the monitor showed in the last frame that had a framebuffer, RGB444
     // expanded to 8 bits per channel (BGR for cv::imwrite).
-    const cv::Mat& screen() const { return screen_; }
+    cv::Mat screen() const;
 
   private:
     void thread();
     void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
     unsigned transport_dbg(tlm::tlm_generic_payload& gp);
-    void colour_line(int y, const uint8_t* src);
-    cv::Vec3b colour_of(uint8_t v) const;
+    static cv::Vec3b colour_of(uint8_t v, uint32_t gain, bool jet);
 
     VgaTiming timing_;
     Provenance* provenance_;
@@ -77,9 +76,11 @@ class VgaScanout : public sc_core::sc_module {
     RegisterBank bank_;
     Register ctrl_, fb_base_, status_, underflow_reg_, gain_;
     std::vector<ScanoutEvent> scanouts_;
-    cv::Mat screen_;
-    cv::Vec3b lut_[256];
-    uint32_t lut_key_ = ~0u;  // GAIN and CTRL the table was made for
+    // The last value fetched for every screen line, and GAIN << 2 | CTRL's jet bit
+    // when it was fetched (NOT_SHOWN: never scanned with a framebuffer, black)
+    static constexpr uint32_t NOT_SHOWN = ~0u;
+    cv::Mat raw_;
+    std::vector<uint32_t> line_key_;
     // The line just fetched (part of line_fifo): module state, not a local of
     // thread(), because SystemC never unwinds a thread still waiting when the
     // simulation ends, so a local's heap buffer would never be freed.
