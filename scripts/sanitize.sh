@@ -13,6 +13,7 @@
 #   scripts/sanitize.sh [--asan-only | --tsan-only | --configure-only]
 #   BUILD_ASAN, BUILD_TSAN   build trees
 #   TSAN_TESTS               ctest -R regex of the TSan run
+#   TSAN_TARGETS             the executables the TSan tree builds (those TSAN_TESTS run)
 #   ASAN_EXCLUDE             ctest -E regex of the ASan run (timed tests)
 #   JOBS                     build and ctest parallelism (default: cores)
 #
@@ -31,6 +32,11 @@ CXX14=${SVP_CLANG:-clang++-14}
 # simulation: BitExact, Figures, Latency, Vga, Faults, Topology), and sweeps
 # (cli_sweep, fuzz_seeds.sweep_*: forked children, each with worker threads).
 TSAN_TESTS=${TSAN_TESTS:-'^(Targets/Sgm|Sgm|Scene\.GoldenSgm|Scene\.RawFrames|BitExact\.|Figures\.|Latency\.|Vga\.|Faults\.|Topology|cli_sweep|fuzz_seeds)'}
+# The executables those tests run, the only ones the TSan tree builds (issue 23
+# item 3: the rest of the tree took half its build time and ran nothing). A
+# test whose executable is missing fails as "not found", so a test added to
+# TSAN_TESTS from another executable shows up here rather than passing unrun.
+TSAN_TARGETS=${TSAN_TARGETS:-golden_tests model_tests vp_tests stereo-vp svp-fuzz-replay svp-fuzz-seeds}
 # Left out under ASan: nothing (issue 21 made the one test that asserted a wall time a benchmark)
 ASAN_EXCLUDE=${ASAN_EXCLUDE:-'^$'}
 
@@ -76,6 +82,7 @@ if [ "$mode" = all ] || [ "$mode" = asan ]; then
 fi
 if [ "$mode" = all ] || [ "$mode" = tsan ]; then
   configure "$BT" thread
-  step "TSan build ($BT)" cmake --build "$BT" -j "$JOBS" -- --no-print-directory
+  # shellcheck disable=SC2086  # (a list of target names)
+  step "TSan build ($BT: $TSAN_TARGETS)" cmake --build "$BT" -j "$JOBS" --target $TSAN_TARGETS -- --no-print-directory
   (cd "$BT" && step "TSan: threaded tests" ctest --output-on-failure -j "$JOBS" -R "$TSAN_TESTS")
 fi

@@ -1,4 +1,8 @@
-# end-to-end tests of the stereo-vp command line
+# end-to-end tests of the stereo-vp command line.
+# COST (here and in the sub-folders): seconds a test took under ASan+UBSan (2-core AMD EPYC,
+# stop 22). CTest starts tests in descending cost when it has no record of earlier runs (a
+# fresh clone: CI), so the long end-to-end tests start first instead of running alone at the
+# end of the suite; only the order changes.
 add_test(NAME cli_smoke COMMAND $<TARGET_FILE:stereo-vp> --help)
 # bad input: non-zero exit, one line on stderr naming the problem, nothing written
 add_test(NAME cli_bad_input
@@ -6,7 +10,7 @@ add_test(NAME cli_bad_input
 # sgm.cost_bits / sgm.paths: match = run, canonical spelling, sweep axes, refusals
 add_test(NAME cli_arith_knobs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/arith_knobs.sh $<TARGET_FILE:stereo-vp>)
-set_tests_properties(cli_arith_knobs PROPERTIES TIMEOUT 300)
+set_tests_properties(cli_arith_knobs PROPERTIES TIMEOUT 300 COST 25)
 add_subdirectory(vp)
 add_subdirectory(bench)
 add_subdirectory(regress)
@@ -28,10 +32,10 @@ else()
   set_tests_properties(hardening_refusals PROPERTIES ENVIRONMENT "SVP_SHARED_DIR=${SVP_SHARED_DIR};SVP_TEST_NO_MEMLIMIT=1" TIMEOUT 900)
 endif()
 add_test(NAME hardening_outputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hardening/outputs.sh $<TARGET_FILE:stereo-vp> ${CMAKE_SOURCE_DIR}/traces)
-set_tests_properties(hardening_outputs PROPERTIES TIMEOUT 600)
+set_tests_properties(hardening_outputs PROPERTIES TIMEOUT 600 COST 8)
 # --json: one document on stdout for every subcommand; progress bars on a terminal (issue 12)
 add_test(NAME cli_json_progress COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/json_progress.sh $<TARGET_FILE:stereo-vp> ${CMAKE_SOURCE_DIR}/traces)
-set_tests_properties(cli_json_progress PROPERTIES ENVIRONMENT "SVP_SHARED_DIR=${SVP_SHARED_DIR}" TIMEOUT 300)
+set_tests_properties(cli_json_progress PROPERTIES ENVIRONMENT "SVP_SHARED_DIR=${SVP_SHARED_DIR}" TIMEOUT 300 COST 150)
 # the remap IP against the board's own captures (issue 19): remap --map .bin, both arithmetics, run --left-map
 add_test(NAME cli_remap_board
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/remap_board.sh $<TARGET_FILE:stereo-vp> ${SVP_SHARED_DIR})

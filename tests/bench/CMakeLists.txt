@@ -1,6 +1,7 @@
 # Benchmarks are built with the project but not run by ctest (speed is
 # measured, not asserted): `make bench` runs every svp_bench* here.
-if(benchmark_FOUND)
+# Not in the sanitizer trees: nothing runs them there (make sanitize runs CTest).
+if(benchmark_FOUND AND SVP_SANITIZE STREQUAL "")
   add_executable(svp_bench bench_vp.cpp)
   target_link_libraries(svp_bench PRIVATE svp_apps benchmark::benchmark)
   # the golden kernel against OpenCV's StereoSGBM (bench_golden.cpp)

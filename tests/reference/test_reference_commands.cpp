@@ -90,33 +90,29 @@ TEST(ReferenceCommands, AgreementBoardRowIsMatchWithItsKeys) {
     fs::remove(png);
 }
 
-TEST(ReferenceCommands, AccuracySearchJson) {
-    NEED_REFERENCE();
-    const Result r = cli("accuracy --json");
-    ASSERT_EQ(r.rc, 0) << r.err;
-    const nlohmann::json j = nlohmann::json::parse(r.out);
-    EXPECT_EQ(j["search"].size(), 48u);
-    ASSERT_EQ(j["scenes"].size(), 5u);
-    // the search is sorted and its head is the reported best
-    double prev = -1;
-    for (const auto& t : j["search"]) {
-        const double v = std::min(t["distance_pct"]["spec"].get<double>(), t["distance_pct"]["board"].get<double>());
-        EXPECT_GE(v, prev);
-        prev = v;
-    }
-    EXPECT_EQ(j["best"]["name"], j["search"][0]["name"]);
-    // every scene's model figure in the table is the best protocol's
-    for (const auto& s : j["scenes"]) EXPECT_GT(s["model"]["pixels"].get<long>(), 100000);
-}
-
-// `accuracy --set` (the arithmetic knobs): the models change, the protocol
-// (found with the models at their defaults) does not, so the figures compare.
-TEST(ReferenceCommands, AccuracySetKeepsTheProtocol) {
+// `accuracy --json`: the protocol search and the scene table; then `accuracy
+// --set` (the arithmetic knobs): the models change, the protocol (found with
+// the models at their defaults) does not, so the figures compare. (One test:
+// the default run is the slowest command of the suite under ASan, ~50 s, and
+// both halves read it.)
+TEST(ReferenceCommands, AccuracySearchJsonAndSetKeepsTheProtocol) {
     NEED_REFERENCE();
     const Result d = cli("accuracy --json"), k = cli("accuracy --json --set sgm.cost_bits=5 --set sgm.paths=l+t");
     ASSERT_EQ(d.rc, 0) << d.err;
     ASSERT_EQ(k.rc, 0) << k.err;
     const nlohmann::json jd = nlohmann::json::parse(d.out), jk = nlohmann::json::parse(k.out);
+    // the search: 48 protocols, sorted, its head the reported best; every scene's
+    // model figure in the table is the best protocol's
+    EXPECT_EQ(jd["search"].size(), 48u);
+    ASSERT_EQ(jd["scenes"].size(), 5u);
+    double prev = -1;
+    for (const auto& t : jd["search"]) {
+        const double v = std::min(t["distance_pct"]["spec"].get<double>(), t["distance_pct"]["board"].get<double>());
+        EXPECT_GE(v, prev);
+        prev = v;
+    }
+    EXPECT_EQ(jd["best"]["name"], jd["search"][0]["name"]);
+    for (const auto& s : jd["scenes"]) EXPECT_GT(s["model"]["pixels"].get<long>(), 100000);
     EXPECT_EQ(jk["sets"], nlohmann::json::array({"sgm.cost_bits=5", "sgm.paths=l+t"}));
     EXPECT_EQ(jk["best"]["name"], jd["best"]["name"]);
     EXPECT_EQ(jk["search"], jd["search"]);

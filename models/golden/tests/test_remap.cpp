@@ -332,7 +332,9 @@ TEST(MapFile, BinNeedsItsSizeAndExactLength) {
             const std::string msg = e.what();
             EXPECT_NE(msg.find(path), std::string::npos) << msg;
             EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
-            if (w > 0) EXPECT_NE(msg.find("1228800 bytes"), std::string::npos) << msg;
+            if (w > 0) {
+                EXPECT_NE(msg.find("1228800 bytes"), std::string::npos) << msg;
+            }
         }
     }
     EXPECT_THROW(svp::load_map("/nonexistent/map.bin", 640, 480), svp::Error);

@@ -697,8 +697,17 @@ TEST_P(SgmReference, ArithmeticKnobsBitExact) {
 }
 
 // The knobs on the built-in scene at 640x480 (SPEC defaults otherwise), every
-// target forced in turn for each configuration; the reference takes ~2 s each.
-TEST(SgmReferenceEveryTarget, ArithmeticKnobsBuiltinScene) {
+// target forced in turn for each configuration. One test per configuration,
+// so CTest spreads them over the cores: as one test they took ~100 s under
+// ASan and could be the suite's last test, running alone.
+struct ArithmeticKnobs {
+    int bits;
+    unsigned paths;  // bit n: path n on
+};
+
+class SgmReferenceKnobs : public ::testing::TestWithParam<ArithmeticKnobs> {};
+
+TEST_P(SgmReferenceKnobs, BuiltinSceneEveryTarget) {
     const svp::Scene scene = svp::make_scene(svp::builtin_scene_options(640, 480, 92));
     ref::Image left(640, 480), right(640, 480);
     for (int y = 0; y < 480; ++y)
@@ -706,22 +715,25 @@ TEST(SgmReferenceEveryTarget, ArithmeticKnobsBuiltinScene) {
             left.at(x, y) = scene.left.at<uint8_t>(y, x);
             right.at(x, y) = scene.right.at<uint8_t>(y, x);
         }
-    struct Knobs {
-        int bits;
-        unsigned paths;
-    };
-    for (Knobs k : {Knobs{6, 0xF}, Knobs{5, 0x5}, Knobs{8, 0x1}, Knobs{7, 0xE}}) {
-        ref::Params p;  // SPEC defaults
-        p.cost_bits = k.bits;
-        for (int n = 0; n < 4; ++n) p.path[n] = (k.paths >> n) & 1;
-        const std::vector<int> want = ref::sgm(left, right, p);
-        for (int64_t target : svp::test::runnable_kernel_targets()) {
-            hwy::SetSupportedTargetsForTest(target);
-            ASSERT_EQ(svp::kernel::dispatched_target(), target);
-            SCOPED_TRACE(describe(p, 640, 480, "built-in scene") + std::string(", target ") +
-                         svp::kernel::target_name(target));
-            EXPECT_EQ(compare(svp::sgm_disparity(scene.left, scene.right, to_config(p, 640, 480)), want, 640, 480), 0);
-        }
-        hwy::SetSupportedTargetsForTest(0);
+    const ArithmeticKnobs k = GetParam();
+    ref::Params p;  // SPEC defaults
+    p.cost_bits = k.bits;
+    for (int n = 0; n < 4; ++n) p.path[n] = (k.paths >> n) & 1;
+    const std::vector<int> want = ref::sgm(left, right, p);
+    for (int64_t target : svp::test::runnable_kernel_targets()) {
+        hwy::SetSupportedTargetsForTest(target);
+        ASSERT_EQ(svp::kernel::dispatched_target(), target);
+        SCOPED_TRACE(describe(p, 640, 480, "built-in scene") + std::string(", target ") +
+                     svp::kernel::target_name(target));
+        EXPECT_EQ(compare(svp::sgm_disparity(scene.left, scene.right, to_config(p, 640, 480)), want, 640, 480), 0);
     }
+    hwy::SetSupportedTargetsForTest(0);
 }
+
+// (the names start with "Sgm": scripts/sanitize.sh's TSAN_TESTS runs them under TSan too)
+INSTANTIATE_TEST_SUITE_P(SgmKnobs, SgmReferenceKnobs,
+                         ::testing::Values(ArithmeticKnobs{6, 0xF}, ArithmeticKnobs{5, 0x5}, ArithmeticKnobs{8, 0x1},
+                                           ArithmeticKnobs{7, 0xE}),
+                         [](const ::testing::TestParamInfo<ArithmeticKnobs>& i) {
+                             return "bits" + std::to_string(i.param.bits) + "_paths" + std::to_string(i.param.paths);
+                         });
