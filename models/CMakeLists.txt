@@ -9,6 +9,8 @@ add_library(svp_models STATIC
 target_include_directories(svp_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} common/include)
 target_link_libraries(svp_models PUBLIC svp_golden svp_firmware PkgConfig::SYSTEMC ${CMAKE_DL_LIBS})
 
+add_subdirectory(median)
+
 # The video input (cv::VideoCapture) in a module of its own, loaded when
 # `run --video` needs it: OpenCV's videoio and its ~100 libraries would
 # otherwise be relocated at every process start (camera/video_module.h).

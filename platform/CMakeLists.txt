@@ -12,7 +12,7 @@ target_link_libraries(svp_util PUBLIC svp_golden)
 
 add_library(svp_platform STATIC
   src/elab/platform_config.cpp src/elab/platform_params.cpp src/elab/topology.cpp src/elab/hwh.cpp src/elab/profile.cpp
-  src/elab/soc.cpp src/elab/resources.cpp src/elab/power.cpp src/elab/throughput.cpp src/elab/report.cpp)
+  src/elab/ip_kind.cpp src/elab/soc.cpp src/elab/resources.cpp src/elab/power.cpp src/elab/throughput.cpp src/elab/report.cpp)
 target_include_directories(svp_platform PUBLIC src)
 target_link_libraries(svp_platform PUBLIC svp_util)
 target_link_libraries(svp_platform PUBLIC svp_models svp_firmware yaml-cpp nlohmann_json::nlohmann_json)

@@ -4,6 +4,7 @@
 // A model derives, implements run() (function and timing of one
 // invocation) and may add finished() (just before ap_done).
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -21,6 +22,9 @@ class HlsIp : public sc_core::sc_module {
     HlsCtrl ctrl;
     tlm_utils::simple_initiator_socket<HlsIp> m_axi;
     sc_core::sc_signal<bool> busy;
+
+    // called after each run, just before ap_done (the platform's hook: a filter's frame is out)
+    std::function<void()> on_run_end;
 
     uint64_t runs() const { return runs_; }
     double busy_cycles() const { return busy_cycles_; }
@@ -51,6 +55,7 @@ class HlsIp : public sc_core::sc_module {
             busy_cycles_ += clock_.to_cycles(sc_core::sc_time_stamp() - t0);
             ++runs_;
             finished();
+            if (on_run_end) on_run_end();
             ctrl.finish();
         }
     }

@@ -76,6 +76,17 @@ resources:
        source: "h/v counters (800 x 525 total) and sync generation"}
     - {term: pixel_pipeline, per: one, lut: 150, ff: 150, dsp: 0, basis: estimate,
        source: "gain shift, grey/jet colour map, RGB444 output registers"}
+  median:   # one median_filter (models/median: disparity median after the SGM blocks, II=1)
+    - {term: control, per: one, lut: 250, ff: 350, dsp: 0, basis: estimate,
+       source: "HLS ap_ctrl_hs + s_axi_lite with 2 pointer args (pin, pout)"}
+    - {term: m_axi_adapter, per: one, lut: 1100, ff: 1400, dsp: 0, basis: estimate,
+       source: "one bundled HLS m_axi master, as for SGM"}
+    - {term: compare_exchange, per: compare_exchanges, lut: 12, ff: 16, dsp: 0, basis: estimate,
+       source: "8-bit compare (2 CARRY4 + ~4 LUT) + two 8-bit min/max muxes (8 LUT), registered (II=1 pipeline)"}
+    - {term: window_registers, per: window_pixels, lut: 0, ff: 8, dsp: 0, basis: estimate,
+       source: "the window's pixels shifted in from the line buffers, 8 bits each"}
+    - {term: address_counters, per: addr_bits, lut: 10, ff: 10, dsp: 0, basis: estimate,
+       source: "x, y, row pointers over log2(width)"}
   smartconnect:   # one AXI SmartConnect per PL interconnect: N masters -> one PS7 slave port
     - {term: core, per: one, lut: 300, ff: 400, dsp: 0, basis: estimate,
        source: "SmartConnect switchboard/arbiter base (PG247-style figure)"}

@@ -5,6 +5,7 @@
 #include <functional>
 #include "bsp/bsp.h"
 #include "drivers/vga_scanout.h"
+#include "drivers/xmedian_filter.h"
 #include "drivers/xremap_hls.h"
 #include "drivers/xsgm_greycost.h"
 
@@ -35,6 +36,9 @@ BufferLayout buffer_layout(const XParameters& hw, const AppConfig& cfg) {
             pp.rect_right[i] = take(frame);
             pp.disparity[i] = take(frame);
         }
+    // (after every other buffer: a design without the filter keeps its layout)
+    if (!hw.median_base.empty())
+        for (int i = 0; i < 2; ++i) b.pipe[0].filtered[i] = take(frame);
     b.end = p;
     return b;
 }
@@ -180,6 +184,19 @@ int stereo_app(const XParameters& hw, const AppConfig& cfg) {
         }
         for (auto* s : sgms) XSgm_greycost_Start(s);
     };
+    // The median filter (when the design has one) reads the finished disparity
+    // frame and writes the filtered one, which is what the screen shows; the
+    // firmware polls its ap_done (the filter gets no interrupt line).
+    XMedian_filter median;
+    if (!hw.median_base.empty()) XMedian_filter_Initialize(&median, hw.median_base[0]);
+    auto filtered = [&](int parity) {
+        if (hw.median_base.empty()) return pb.disparity[parity];
+        XMedian_filter_Set_pin(&median, pb.disparity[parity]);
+        XMedian_filter_Set_pout(&median, pb.filtered[parity]);
+        XMedian_filter_Start(&median);
+        wait_all({{[] { return 0u; }, [] {}, [&] { return XMedian_filter_IsDone(&median) != 0; }}}, false, cfg.poll_us);
+        return pb.filtered[parity];
+    };
     auto add_remaps = [&](std::vector<Pending>& w) {
         for (auto* r : remaps)
             w.push_back({[r] { return XRemap_hls_InterruptGetStatus(r); }, [r] { XRemap_hls_InterruptClear(r, 1); },
@@ -228,7 +245,7 @@ int stereo_app(const XParameters& hw, const AppConfig& cfg) {
                 add_sgms(w);
                 wait_all(w, cfg.use_irq, cfg.poll_us);
                 camera::release(hw.camera_base, slot);
-                vga::show(hw.vga_base, pb.disparity[f % 2]);
+                vga::show(hw.vga_base, filtered(f % 2));
                 continue;
             }
             if (cfg.rectify) {
@@ -243,7 +260,7 @@ int stereo_app(const XParameters& hw, const AppConfig& cfg) {
             start_sgm(l, r, pb.disparity[f % 2]);
             wait_sgms();
             if (!cfg.rectify) camera::release(hw.camera_base, slot);
-            vga::show(hw.vga_base, pb.disparity[f % 2]);
+            vga::show(hw.vga_base, filtered(f % 2));
         }
         return 0;
     }
@@ -265,7 +282,7 @@ int stereo_app(const XParameters& hw, const AppConfig& cfg) {
         if (sgm_now) add_sgms(w);
         wait_all(w, cfg.use_irq, cfg.poll_us);
         if (remap_now) camera::release(hw.camera_base, slot);
-        if (sgm_now) vga::show(hw.vga_base, pb.disparity[(i - 1) % 2]);
+        if (sgm_now) vga::show(hw.vga_base, filtered((i - 1) % 2));
     }
     return 0;
 }

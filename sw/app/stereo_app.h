@@ -14,6 +14,9 @@ struct XParameters {
     int camera_irq = 0;
     int width = 640, height = 480;
     int pipelines = 1;  // whole pipelines: remap_base/sgm_base hold pipeline 0's instances, then pipeline 1's, ...
+    // a disparity median filter after the SGM blocks (one pipeline), or none: the
+    // firmware filters each disparity frame into `filtered` and shows that
+    std::vector<uintptr_t> median_base;
 };
 
 struct AppConfig {
@@ -46,6 +49,7 @@ int stereo_app(const XParameters& hw, const AppConfig& cfg);
 struct BufferLayout {
     struct Pipeline {
         uint32_t rect_left[2], rect_right[2], disparity[2];
+        uint32_t filtered[2] = {0, 0};  // the median filter's output (only with hw.median_base)
     };
     std::vector<uint32_t> raw_left, raw_right;
     uint32_t map_left = 0, map_right = 0;

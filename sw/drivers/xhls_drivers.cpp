@@ -1,6 +1,7 @@
 // The per-IP entry points of the generated drivers, over xhls_ctrl.
 #include "bsp/bsp.h"
 #include "xhls_ctrl.h"
+#include "xmedian_filter.h"
 #include "xremap_hls.h"
 #include "xsgm_greycost.h"
 
@@ -20,6 +21,7 @@
 
 XHLS_DRIVER(XRemap_hls, XRemap_hls)
 XHLS_DRIVER(XSgm_greycost, XSgm_greycost)
+XHLS_DRIVER(XMedian_filter, XMedian_filter)
 
 void XRemap_hls_Set_map_data(XRemap_hls* i, uint32_t a) { Xil_Out32(i->Control_BaseAddress + XREMAP_HLS_CONTROL_ADDR_MAP_DATA_DATA, a); }
 void XRemap_hls_Set_pin(XRemap_hls* i, uint32_t a) { Xil_Out32(i->Control_BaseAddress + XREMAP_HLS_CONTROL_ADDR_PIN_DATA, a); }
@@ -27,3 +29,5 @@ void XRemap_hls_Set_pout(XRemap_hls* i, uint32_t a) { Xil_Out32(i->Control_BaseA
 void XSgm_greycost_Set_inL(XSgm_greycost* i, uint32_t a) { Xil_Out32(i->Control_BaseAddress + XSGM_GREYCOST_CONTROL_ADDR_INL_DATA, a); }
 void XSgm_greycost_Set_inR(XSgm_greycost* i, uint32_t a) { Xil_Out32(i->Control_BaseAddress + XSGM_GREYCOST_CONTROL_ADDR_INR_DATA, a); }
 void XSgm_greycost_Set_outD(XSgm_greycost* i, uint32_t a) { Xil_Out32(i->Control_BaseAddress + XSGM_GREYCOST_CONTROL_ADDR_OUTD_DATA, a); }
+void XMedian_filter_Set_pin(XMedian_filter* i, uint32_t a) { Xil_Out32(i->Control_BaseAddress + XMEDIAN_FILTER_CONTROL_ADDR_PIN_DATA, a); }
+void XMedian_filter_Set_pout(XMedian_filter* i, uint32_t a) { Xil_Out32(i->Control_BaseAddress + XMEDIAN_FILTER_CONTROL_ADDR_POUT_DATA, a); }

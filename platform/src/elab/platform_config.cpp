@@ -10,6 +10,7 @@
 #include "svp/golden/config.h"
 #include "svp/golden/error.h"
 #include "svp/golden/input_limits.h"
+#include "elab/ip_kind.h"
 #include "elab/platform_params.h"
 #include <algorithm>
 #include <cctype>
@@ -73,6 +74,10 @@ const std::vector<KeySpec>& key_registry() {
         add(CameraParams::params().specs());
         add(firmware_params().specs());
         add(SimParams::params().specs());
+        for (const IpKind* k : ip_kinds()) {
+            add(ip_group_keys(*k));
+            add(k->keys);
+        }
         return all;
     }();
     return keys;
@@ -184,6 +189,15 @@ Platform PlatformConfig::platform() const {
     CameraParams::params().apply(p.camera, value_of);
     firmware_params().apply(p.firmware, value_of);
     SimParams::params().apply(p.sim, value_of);
+    for (const IpKind* k : ip_kinds()) {
+        KindGroup kg;
+        kg.kind = k;
+        kg.group.count = int(integer(k->prefix + ".count"));
+        kg.group.base = uint64_t(integer(k->prefix + ".base"));
+        kg.group.master = text(k->prefix + ".master");
+        for (const KeySpec& ks : k->keys) kg.values[ks.key] = text(ks.key);
+        p.topo.kinds.push_back(std::move(kg));
+    }
     p.topo.sgm.count = p.sgm.blocks;
     p.topo.vga.count = 1;
     p.firmware.rectify = p.camera.raw;

@@ -1,4 +1,5 @@
 #include "elab/power.h"
+#include "elab/ip_kind.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -56,6 +57,9 @@ nlohmann::json power_report(const Soc& soc, const Resources& res, const Throughp
             from = "busy cycles per run x runs per second";
         } else if (m.kind == "remap" && size_t(m.index) < soc.remaps.size()) {
             a = tp.block_activity(soc.remaps[m.index]->basename());
+            from = "busy cycles per run x runs per second";
+        } else if (find_ip_kind(m.kind)) {
+            a = tp.block_activity(m.name);
             from = "busy cycles per run x runs per second";
         } else if (m.kind == "vga") {
             mhz = VgaTiming{}.pixel_mhz;  // scans out continuously in its pixel-clock domain

@@ -7,6 +7,7 @@
 #include "remap/remap_hls.h"
 #include "sgm/sgm_timing.h"
 #include "svp/golden/error.h"
+#include "elab/ip_kind.h"
 #include "elab/soc.h"
 #include "vga/vga_scanout.h"
 
@@ -108,7 +109,7 @@ Resources estimate_resources(const PlatformConfig& cfg) {
     unchecked.firmware.use_irq = false;
     const std::vector<IpInstance> ips = instances_of(unchecked);  // a design that cannot be placed has no estimate
     auto add = [&](const std::string& name, const std::string& kind, int index, std::vector<OnChipMemory> mems,
-                   double masters, double slaves, double irqs) {
+                   double masters, double slaves, double irqs, const std::map<std::string, double>& extra = {}) {
         ModuleResources m;
         m.name = name;
         m.memories = std::move(mems);
@@ -118,7 +119,8 @@ Resources estimate_resources(const PlatformConfig& cfg) {
         r.bram18 += m.bram18;
         auto it = model().find(kind);
         if (it == model().end()) throw Error(resource_model_file() + ": no terms for module kind '" + kind + "'");
-        const auto scales = resource_scales(p, kind, masters, slaves, irqs);
+        auto scales = resource_scales(p, kind, masters, slaves, irqs);
+        scales.insert(extra.begin(), extra.end());
         for (const Term& t : it->second) {
             auto s = scales.find(t.per);
             if (s == scales.end())
@@ -137,7 +139,7 @@ Resources estimate_resources(const PlatformConfig& cfg) {
     std::map<std::string, double> masters_of;
     double slaves[2] = {0, 0};
     for (const IpInstance& ip : ips) {
-        if (ip.kind != "vga_scanout") ++irq_sources;
+        if (ip.kind != "vga_scanout" && !ip.registered) ++irq_sources;
         if (!masters_of.count(ip.master)) ics.push_back(ip.master);
         masters_of[ip.master] += 1;
         slaves[ip.base >= 0x80000000 ? 1 : 0] += 1;
@@ -145,6 +147,17 @@ Resources estimate_resources(const PlatformConfig& cfg) {
     for (const IpInstance& ip : ips) {
         if (ip.kind == "remap_hls") add(ip.name, "remap", ip.index, remap_memories(sc.width), 0, 0, 0);
         else if (ip.kind == "SGM_GreyCost") add(ip.name, "sgm", ip.index, sgm_memories(sc), 0, 0, 0);
+        else if (ip.registered) {
+            const KindGroup* kg = nullptr;
+            for (const KindGroup& g : p.topo.kinds)
+                if (g.kind == ip.registered) kg = &g;
+            IpContext c;
+            c.width = sc.width;
+            c.height = sc.height;
+            c.key = [kg](const std::string& key) -> const std::string& { return kg->values.at(key); };
+            add(ip.name, ip.registered->prefix, ip.index, ip.registered->memories(c), 0, 0, 0,
+                ip.registered->scales ? ip.registered->scales(c) : std::map<std::string, double>{});
+        }
         else add(ip.name, "vga", 0, vga_memories(sc.width), 0, 0, 0);
     }
     // infrastructure (no BRAM: SmartConnect FIFOs are in registers at these depths)

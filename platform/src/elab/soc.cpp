@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include "elab/ip_kind.h"
 #include "elab/resources.h"
 #include "util/signals.h"
 #include "svp/golden/error.h"
@@ -144,12 +145,44 @@ Soc::Soc(sc_core::sc_module_name name, const PlatformConfig& cfg, RunInputs in)
                 if (out + n <= Ddr::kSize) std::memcpy(pf.image.ptr<uint8_t>(rows.begin), ddr->data() + out, n);
                 f.done = std::max(f.done, sc_core::sc_time_stamp());
                 if (blk == 0) f.tag = provenance.lookup(out, n);
-                if (++pf.blocks_done == p_.sgm.blocks) {
+                if (++pf.blocks_done == p_.sgm.blocks && !filter_) {
                     f.complete = true;
                     ++completed_;
                     complete(frame);
                 }
             };
+        } else if (ip.registered) {
+            const IpKind& k = *ip.registered;
+            const std::map<std::string, std::string>* values = nullptr;
+            for (const KindGroup& kg : p_.topo.kinds)
+                if (kg.kind == &k) values = &kg.values;
+            IpContext c;
+            c.width = w;
+            c.height = h;
+            c.key = [values](const std::string& key) -> const std::string& { return values->at(key); };
+            c.clock = &pl_clock;
+            c.provenance = &provenance;
+            c.name = ip.name;
+            ips.push_back(k.build(c));
+            HlsIp& m = *ips.back();
+            attach(ip, m.ctrl.s_axi_control, m.m_axi, nullptr);
+            if (k.role == "disparity_filter") {
+                xpar_.median_base.push_back(ip.base);
+                filter_ = &m;
+                // the filter's output is the run's disparity frame (one pipeline: its n-th run is frame n)
+                m.on_run_end = [this, &m] {
+                    const uint64_t frame = filter_runs_++;
+                    auto it = pending_.find(frame);
+                    if (it == pending_.end()) return;
+                    const uint64_t out = m.ctrl.arg("pout"), n = uint64_t(p_.sgm.width) * p_.sgm.height;
+                    if (out + n <= Ddr::kSize) std::memcpy(it->second.image.data, ddr->data() + out, n);
+                    DisparityFrame& f = frames_[frame];
+                    f.done = sc_core::sc_time_stamp();
+                    f.complete = true;
+                    ++completed_;
+                    complete(frame);
+                };
+            }
         } else {
             VgaTiming vt = p_.vga;
             vga_base_ = ip.base;

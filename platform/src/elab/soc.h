@@ -80,6 +80,7 @@ class Soc : public sc_core::sc_module {
     std::vector<std::unique_ptr<RemapHls>> remaps;
     std::vector<std::unique_ptr<SgmBlock>> sgms;
     std::unique_ptr<VgaScanout> vga;
+    std::vector<std::unique_ptr<HlsIp>> ips;  // the registered kinds' instances (elab/ip_kind.h)
     const std::vector<IpInstance>& instances() const { return instances_; }
     const Interconnect* interconnect(const std::string& name) const;
 
@@ -104,6 +105,8 @@ class Soc : public sc_core::sc_module {
     sc_core::sc_signal<bool> irq_tie_low_;  // IRQ_F2P lines no IP drives
     std::vector<DisparityFrame> frames_;
     size_t completed_ = 0;
+    HlsIp* filter_ = nullptr;  // a disparity filter: frames complete when it has written them
+    uint64_t filter_runs_ = 0;
     struct Pending {
         cv::Mat image;
         int blocks_done = 0;

@@ -62,6 +62,7 @@ Throughput throughput(const Soc& soc) {
     std::map<std::string, const HlsIp*> blocks;
     for (const auto& b : soc.sgms) blocks[b->basename()] = b.get();
     for (const auto& b : soc.remaps) blocks[b->basename()] = b.get();
+    for (const auto& b : soc.ips) blocks[b->basename()] = b.get();
     // the VGA reads from its first scanout on (the first frame), whatever the frame rate
     const double vga_span = soc.vga && !soc.vga->scanouts().empty() ? sim_s - soc.vga->scanouts().front().time.to_seconds() : 0;
 
@@ -113,7 +114,7 @@ Throughput throughput(const Soc& soc) {
     for (const auto& [name, b] : blocks) {
         Stage s;
         s.b.stage = name;
-        s.b.kind = name.rfind("SGM", 0) == 0 ? "SGM block" : "remap IP";
+        s.b.kind = name.rfind("SGM", 0) == 0 ? "SGM block" : name.rfind("remap", 0) == 0 ? "remap IP" : "IP block";
         s.t_run = b->runs() ? b->busy_cycles() / hz / double(b->runs()) : 0;
         s.pipeline = pipeline_of.count(name) ? pipeline_of[name] : 0;
         s.b.fps = s.t_run > 0 ? P / s.t_run : kInf;
@@ -236,7 +237,7 @@ Throughput throughput(const Soc& soc) {
     };
     for (Stage& s : stages) {
         double a = 0, bytes_s = 0;
-        if (s.b.kind == "SGM block" || s.b.kind == "remap IP") a = s.t_run * rate[size_t(s.pipeline)];
+        if (s.b.kind == "SGM block" || s.b.kind == "remap IP" || s.b.kind == "IP block") a = s.t_run * rate[size_t(s.pipeline)];
         else if (s.b.kind == "camera") a = std::isfinite(s.b.fps) && s.b.fps > 0 ? t.fps / s.b.fps : 0;
         else if (s.b.kind == "firmware (ARM)") a = s.load.frame_s * t.fps;
         else a = busy_at(s.load, bytes_s);
@@ -247,7 +248,7 @@ Throughput throughput(const Soc& soc) {
         s.b.busy_pct = 100 * a;
         if (s.b.kind == "firmware (ARM)") t.cpu_active = std::min(1.0, a);
         if (s.b.kind == "interconnect") t.activity_.push_back({"ic:" + s.b.stage, std::min(1.0, a)});
-        else if (s.b.kind == "SGM block" || s.b.kind == "remap IP") t.activity_.push_back({s.b.stage, std::min(1.0, a)});
+        else if (s.b.kind == "SGM block" || s.b.kind == "remap IP" || s.b.kind == "IP block") t.activity_.push_back({s.b.stage, std::min(1.0, a)});
     }
     std::stable_sort(stages.begin(), stages.end(), [](const Stage& a, const Stage& b) { return a.b.fps < b.b.fps; });
     for (const Stage& s : stages) t.stages.push_back(s.b);

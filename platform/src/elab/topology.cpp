@@ -1,4 +1,5 @@
 #include "elab/topology.h"
+#include "elab/ip_kind.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -153,6 +154,32 @@ std::vector<IpInstance> place_instances(const Topology& t, int remaps, int sgms,
         out.push_back(v);
     }
 
+    // the registered kinds, after the fixed design (their base 0: the next free slot)
+    for (const KindGroup& kg : t.kinds) {
+        if (kg.group.count == 0) continue;
+        const std::string& prefix = kg.kind->prefix;
+        if (kg.kind->role == "disparity_filter" && t.pipelines > 1)
+            throw Error(prefix + ".count = " + std::to_string(kg.group.count) + " with pipelines.count = " +
+                        std::to_string(t.pipelines) + ": the firmware filters the disparity of one pipeline only");
+        check_master(kg.group, prefix.c_str());
+        uint64_t next = 0;
+        for (const IpInstance& ip : out) next = std::max(next, ip.base + kSlot);
+        const uint64_t base = kg.group.base ? kg.group.base : next;
+        for (int p = 0; p < t.pipelines; ++p)
+            for (int i = 0; i < kg.group.count; ++i) {
+                IpInstance ip;
+                ip.kind = kg.kind->ip_name;
+                ip.registered = kg.kind;
+                ip.index = p * kg.group.count + i;
+                ip.pipeline = p;
+                ip.local = i;
+                ip.name = ip.kind + "_" + std::to_string(ip.index);
+                ip.base = base + uint64_t(ip.index) * kSlot;
+                ip.master = kg.group.master_list()[0];
+                out.push_back(ip);  // (no interrupt line: the firmware polls it)
+            }
+    }
+
     // interrupt lines: explicit first lines, then auto in instance order
     std::map<int, std::string> line_owner;
     auto take = [&](IpInstance& ip, int line, const char* prefix) {
@@ -182,7 +209,7 @@ std::vector<IpInstance> place_instances(const Topology& t, int remaps, int sgms,
     explicit_irq(t.sgm, "sgm", "SGM_GreyCost");
     if (need_irqs) {
         int total = 0;
-        for (const IpInstance& ip : out) total += ip.kind != "vga_scanout";
+        for (const IpInstance& ip : out) total += ip.kind != "vga_scanout" && !ip.registered;
         int next = 0;
         for (const char* k : {"remap_hls", "SGM_GreyCost"}) {
             const IpGroup& g = std::string(k) == "remap_hls" ? t.remap : t.sgm;

@@ -11,6 +11,7 @@
 //   remap.* / sgm.* / vga.*: base, stride, master, spread, irq (see topology.cpp)
 //   pipelines.count                                   whole pipelines (remaps + SGM blocks), frames dealt in turn
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 #include "svp/golden/params.h"
@@ -43,6 +44,14 @@ struct IpGroup {
     const std::string& master_of(int k, int p) const;
 };
 
+struct IpKind;
+// A group of a registered IP kind (elab/ip_kind.h): its placement and its own keys' values.
+struct KindGroup {
+    const IpKind* kind = nullptr;
+    IpGroup group;  // count per pipeline, base (0: next free slot), master
+    std::map<std::string, std::string> values;  // <prefix>.* as text
+};
+
 struct Topology {
     bool gp_enable[2] = {true, false};
     int hp_data_bits[4] = {64, 64, 64, 64};
@@ -51,13 +60,15 @@ struct Topology {
     // the VGA in the next free slot, all on the one SmartConnect
     IpGroup remap{2, 0x43C00000}, sgm{5, 0x43C20000}, vga{1, 0};
     int pipelines = 1;
+    std::vector<KindGroup> kinds;  // every registered kind, count 0 when absent
     static const ParamTable<Topology>& params();
     const InterconnectSpec* find(const std::string& name) const;
 };
 
 // One IP instance placed in the design: name, registers, master, interrupt.
 struct IpInstance {
-    std::string kind;      // remap_hls | SGM_GreyCost | vga_scanout
+    std::string kind;      // remap_hls | SGM_GreyCost | vga_scanout | a registered kind's ip_name
+    const IpKind* registered = nullptr;  // that kind's entry
     std::string name;      // remap_hls_3, SGM_GreyCost_7, vga_scanout
     int index = 0;         // within its kind
     int pipeline = 0;
