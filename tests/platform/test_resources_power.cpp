@@ -87,6 +87,33 @@ TEST(Resources, GrowWithBlocksDisparitiesWindowWidth) {
     EXPECT_NEAR(more.lut - base.lut, sgm_lut + 550 + 60, 1e-6);  // + one SmartConnect SI + one GP0 slave
 }
 
+// The median filter (a registered IP kind) adds its module: its BRAM18 are
+// worked out by hand from its memories: window-1 line buffers of one 640-byte
+// row each (5120 bits: one RAMB18 each) and the two 512 x 32 m_axi buffers
+// (16 Kib: one RAMB18 each); plus one SmartConnect SI and one GP0 slave.
+TEST(Resources, MedianFilterLineBuffersAndTerms) {
+    const Resources base = estimate({});
+    const Resources m3 = estimate({"median.count=1", "median.window=3"});
+    const Resources m5 = estimate({"median.count=1", "median.window=5"});
+    EXPECT_EQ(m3.bram18 - base.bram18, 2 + 2);
+    EXPECT_EQ(m5.bram18 - base.bram18, 4 + 2);
+    const ModuleResources* med = nullptr;
+    for (const auto& m : m3.modules)
+        if (m.name == "median_filter_0") med = &m;
+    ASSERT_NE(med, nullptr);
+    EXPECT_EQ(med->kind, "median");
+    // resource_model.yml's median terms: 250 + 1100 + 19 x 12 + 10 x 10 (addr_bits = ceil(log2 640))
+    EXPECT_NEAR(med->lut, 250 + 1100 + 19 * 12 + 10 * 10, 1e-9);
+    EXPECT_NEAR(m3.lut - base.lut, med->lut + 550 + 60, 1e-6);
+    EXPECT_GT(m5.lut, m3.lut);  // the median-of-25 network: 99 compare-exchanges
+}
+
+TEST(Resources, MedianFilterRefusals) {
+    EXPECT_THROW(estimate({"median.count=1", "median.window=4"}), Error);
+    EXPECT_THROW(estimate({"median.count=1", "pipelines.count=2"}), Error);
+    EXPECT_THROW(estimate({"median.count=1", "median.master=nowhere"}), Error);
+}
+
 TEST(Resources, InfeasibleBlockCountNamesTheResource) {
     const Resources r = estimate({"sgm.blocks=6"});
     EXPECT_FALSE(r.feasible);

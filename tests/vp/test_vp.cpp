@@ -20,6 +20,7 @@
 #include "svp/golden/sgm.h"
 #include "svp/golden/disparity.h"
 #include "elab/profile.h"
+#include "median/median.h"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -53,10 +54,17 @@ double fps_of(std::vector<std::string> sets, int frames = 3) {
 // remap.arithmetic=opencv), both independent of the remap model, and
 // svp::disparity (the SPEC kernel, or the board implementation when a board
 // option is set).
-void expect_bit_exact_builtin(const std::vector<std::string>& sets) {
+// median_window > 0: the design has the median filter (median.count=1); the
+// frames are then the golden median (models/median, itself equal to
+// cv::medianBlur) of the golden disparity.
+void expect_bit_exact_builtin(const std::vector<std::string>& sets, int median_window = 0) {
     const bool opencv = std::find(sets.begin(), sets.end(), "remap.arithmetic=opencv") != sets.end();
     RunRequest req;
     req.sets = sets;
+    if (median_window) {
+        req.sets.push_back("median.count=1");
+        req.sets.push_back("median.window=" + std::to_string(median_window));
+    }
     req.frames = 2;
     req.out = tmpdir("exact");
     const json rep = run_ok(req);
@@ -72,7 +80,15 @@ void expect_bit_exact_builtin(const std::vector<std::string>& sets) {
         if (opencv) cv::remap(raw, rect[i], m.map1, m.map2, cv::INTER_LINEAR, cv::BORDER_CONSTANT, 0);
         else rect[i] = svp::test::plain_board_remap(raw, m);
     }
-    const cv::Mat want = svp::disparity(rect[0], rect[1], cfg);
+    cfg.width = rect[0].cols;  // (image.* are the platform's keys, not SgmConfig::set's)
+    cfg.height = rect[0].rows;
+    cv::Mat want = svp::disparity(rect[0], rect[1], cfg);
+    if (median_window) {
+        cv::Mat filtered(want.size(), CV_8UC1);
+        svp::median_frame(want.data, want.cols, want.rows, median_window, filtered.data);
+        ASSERT_GT(cv::countNonZero(filtered != want), 0);  // the filter changes the frame (else the test proves nothing)
+        want = filtered;
+    }
     for (int f = 0; f < 2; ++f) {
         char n[64];
         std::snprintf(n, sizeof n, "/disparity_%04d.png", f);
@@ -136,6 +152,13 @@ TEST(Formula, FpsFollowsTheSearchedDisparities) {
 
 TEST(BitExact, BuiltinSceneDefault) { expect_bit_exact_builtin({}); }
 // remap.arithmetic=opencv: the remap IPs compute cv::remap's rounded sum
+TEST(BitExact, BuiltinSceneMedianFilter3x3Small) {
+    expect_bit_exact_builtin({"image.width=320", "image.height=240"}, 3);
+}
+TEST(BitExact, BuiltinSceneMedianFilter5x5Small) {
+    expect_bit_exact_builtin({"image.width=320", "image.height=240", "sgm.blocks=2"}, 5);
+}
+
 TEST(BitExact, BuiltinSceneOpenCvRemap) { expect_bit_exact_builtin({"remap.arithmetic=opencv"}); }
 
 TEST(BitExact, BuiltinSceneOtherKeys) {
