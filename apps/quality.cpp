@@ -8,6 +8,7 @@
 #include <opencv2/core.hpp>
 #include "apps/match.h"
 #include "apps/reference_data.h"
+#include "elab/ip_kind.h"
 #include "svp/golden/config.h"
 #include "svp/golden/disparity.h"
 #include "svp/golden/error.h"
@@ -39,6 +40,16 @@ std::vector<std::string> sgm_sets(const json& config) {
         if (config.contains(k.key)) sets.push_back(k.key + "=" + text_of(config, k.key));
     }
     return sets;
+}
+
+// The registered disparity filters a configuration has (elab/ip_kind.h), in
+// registration order: the frame the design shows is theirs.
+std::vector<const IpKind*> filters_of(const json& config) {
+    std::vector<const IpKind*> out;
+    for (const IpKind* k : ip_kinds())
+        if (k->role == "disparity_filter" && config.contains(k->prefix + ".count") && int_of(config, k->prefix + ".count") > 0)
+            out.push_back(k);
+    return out;
 }
 
 struct Pair {
@@ -165,6 +176,10 @@ std::string arithmetic_key(const QualitySet& set, const json& config) {
     if (set.kind != QualitySet::Kind::Folder)
         k += " image=" + text_of(config, "image.width") + "x" + text_of(config, "image.height");
     for (const std::string& s : sgm_sets(config)) k += " " + s;
+    for (const IpKind* f : filters_of(config)) {
+        k += " " + f->prefix;
+        for (const KeySpec& ks : f->keys) k += " " + ks.key + "=" + text_of(config, ks.key);
+    }
     return k;
 }
 
@@ -175,7 +190,18 @@ json compute_quality(const QualitySet& set, const json& config, unsigned threads
     const std::vector<Pair> pairs = pairs_of(set, config);
     for (const Pair& p : pairs) {
         const SgmConfig cfg = cli::sgm_config_from_sets(sets, p.left.cols, p.left.rows);
-        const cv::Mat d = disparity(p.left, p.right, cfg, threads);
+        cv::Mat d = disparity(p.left, p.right, cfg, threads);
+        for (const IpKind* f : filters_of(config)) {
+            IpContext c;
+            c.width = d.cols;
+            c.height = d.rows;
+            std::map<std::string, std::string> values;
+            for (const KeySpec& ks : f->keys) values[ks.key] = text_of(config, ks.key);
+            c.key = [&values](const std::string& key) -> const std::string& { return values.at(key); };
+            cv::Mat out(d.size(), CV_8UC1);
+            f->golden(c, d.data, out.data);
+            d = out;
+        }
         EvalOptions o;
         o.gt_scale = p.gt_scale;
         o.thresholds = {1.0, 5.0};

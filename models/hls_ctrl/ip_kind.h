@@ -36,6 +36,9 @@ struct IpKind {
     std::string role;     // "disparity_filter": reads the disparity frame, writes the one the run shows
     int max_per_pipeline = 1;
     std::vector<KeySpec> keys;  // the kind's own parameter table (prefix.*)
+    // role disparity_filter: the kind's function on one width x height disparity
+    // frame (what the quality scores of a design with it see)
+    std::function<void(const IpContext&, const uint8_t* in, uint8_t* out)> golden;
     std::function<std::unique_ptr<HlsIp>(const IpContext&)> build;
     std::function<std::vector<OnChipMemory>(const IpContext&)> memories;
     // the kind's scales for its resource_model.yml terms (besides one, addr_bits, masters, ...)

@@ -1,5 +1,6 @@
 // The median filter's IP-kind entry: everything the platform knows of it.
 #include "hls_ctrl/ip_kind.h"
+#include "median/median.h"
 #include "median/median_hls.h"
 
 namespace svp {
@@ -22,6 +23,9 @@ const IpKind& median_kind() {
         k.keys = MedianParams::params().specs();
         k.build = [](const IpContext& c) -> std::unique_ptr<HlsIp> {
             return std::make_unique<MedianHls>(c.name.c_str(), c.width, c.height, params_of(c), *c.clock, c.provenance);
+        };
+        k.golden = [](const IpContext& c, const uint8_t* in, uint8_t* out) {
+            median_frame(in, c.width, c.height, params_of(c).window, out);
         };
         k.scales = [](const IpContext& c) {
             // compare-exchange units of the pixel's sorting network (II=1): the
