@@ -324,6 +324,7 @@ class TraceOutputs {
                 sc_core::sc_trace(tf_, busy, n + ".busy");
             };
             for (auto& r : soc.remaps) hls(*r, r->ctrl, r->busy);
+            for (auto& m : soc.ips) hls(*m, m->ctrl, m->busy);
             for (auto& s : soc.sgms) {
                 hls(*s, s->ctrl, s->busy);
                 s->trace_rows(true);

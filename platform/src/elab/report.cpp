@@ -82,6 +82,8 @@ json make_report(const Soc& soc, const Resources& res, const RunStats& stats) {
         j["input_races"] = b->input_races();
         blocks.push_back(j);
     }
+    // the registered kinds' instances (whole frames per run)
+    for (const auto& b : soc.ips) blocks.push_back(block(*b, b->runs() * uint64_t(soc.sgm_config().height)));
     r["blocks"] = blocks;
 
     // read-after-write hazards between the masters, per reader's frame (svp/vp/hazard.h)

@@ -1,0 +1,36 @@
+# Timing reference, written by `stereo-vp regress --update` (edit tolerances by hand; --update keeps them).
+# tolerance: exact | N% (relative to value) | a number (absolute)
+fps:                                            {value: 30, tolerance: "1%"}
+latency_ms.min:                                 {value: 64.39247801, tolerance: "1%"}
+latency_ms.mean:                                {value: 64.40905134, tolerance: "1%"}
+latency_ms.max:                                 {value: 64.42562467, tolerance: "1%"}
+blocks.soc.SGM_GreyCost_0.cycles:               {value: 4905073.316, tolerance: "0.5%"}
+blocks.soc.SGM_GreyCost_1.cycles:               {value: 5193669.156, tolerance: "0.5%"}
+blocks.soc.SGM_GreyCost_2.cycles:               {value: 5194141.06, tolerance: "0.5%"}
+blocks.soc.SGM_GreyCost_3.cycles:               {value: 5194213.069, tolerance: "0.5%"}
+blocks.soc.SGM_GreyCost_4.cycles:               {value: 4905763.994, tolerance: "0.5%"}
+blocks.soc.remap_hls_0.cycles:                  {value: 1271704.97, tolerance: "0.5%"}
+blocks.soc.remap_hls_1.cycles:                  {value: 1272936.999, tolerance: "0.5%"}
+blocks.soc.median_filter_0.cycles:              {value: 224258.0264, tolerance: "0.5%"}
+ports.smartconnect/remap_hls_0.read_bytes:      {value: 921600, tolerance: "exact"}
+ports.smartconnect/remap_hls_0.write_bytes:     {value: 153600, tolerance: "exact"}
+ports.smartconnect/remap_hls_1.read_bytes:      {value: 921600, tolerance: "exact"}
+ports.smartconnect/remap_hls_1.write_bytes:     {value: 153600, tolerance: "exact"}
+ports.smartconnect/SGM_GreyCost_0.read_bytes:   {value: 65280, tolerance: "exact"}
+ports.smartconnect/SGM_GreyCost_0.write_bytes:  {value: 30720, tolerance: "exact"}
+ports.smartconnect/SGM_GreyCost_1.read_bytes:   {value: 69120, tolerance: "exact"}
+ports.smartconnect/SGM_GreyCost_1.write_bytes:  {value: 30720, tolerance: "exact"}
+ports.smartconnect/SGM_GreyCost_2.read_bytes:   {value: 69120, tolerance: "exact"}
+ports.smartconnect/SGM_GreyCost_2.write_bytes:  {value: 30720, tolerance: "exact"}
+ports.smartconnect/SGM_GreyCost_3.read_bytes:   {value: 69120, tolerance: "exact"}
+ports.smartconnect/SGM_GreyCost_3.write_bytes:  {value: 30720, tolerance: "exact"}
+ports.smartconnect/SGM_GreyCost_4.read_bytes:   {value: 65280, tolerance: "exact"}
+ports.smartconnect/SGM_GreyCost_4.write_bytes:  {value: 30720, tolerance: "exact"}
+ports.smartconnect/vga_scanout.read_bytes:      {value: 1055360, tolerance: "exact"}
+ports.smartconnect/vga_scanout.write_bytes:     {value: 0, tolerance: "exact"}
+ports.smartconnect/median_filter_0.read_bytes:  {value: 153600, tolerance: "exact"}
+ports.smartconnect/median_filter_0.write_bytes: {value: 153600, tolerance: "exact"}
+ports.ddr/S_AXI_HP0.read_bytes:                 {value: 3390080, tolerance: "exact"}
+ports.ddr/S_AXI_HP0.write_bytes:                {value: 614400, tolerance: "exact"}
+ports.ddr/PS.read_bytes:                        {value: 0, tolerance: "exact"}
+ports.ddr/PS.write_bytes:                       {value: 1228800, tolerance: "exact"}
