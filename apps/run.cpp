@@ -495,14 +495,11 @@ nlohmann::json run_platform(const RunRequest& req) {
     // Everything that needs no input is checked before any input is read or
     // made (issue 11: a 4096x4096 design that does not fit was refused only
     // after 19 s and 735 MB of scene generation).
-    try {
-        check_platform(cfg);
-    } catch (const Error& e) {
-        // the capacity check is the last one check_platform makes: every
-        // other check has passed when it is the one that threw
-        if (!req.ignore_capacity || std::string(e.what()).rfind("the design does not fit the device: ", 0) != 0) throw;
-    }
-    const Platform plat = cfg.platform();
+    // The design is elaborated once (typed parameters, placement, checks,
+    // resource estimate) and shared by everything below.
+    const Design design = elaborate(cfg);
+    if (!req.ignore_capacity) check_capacity(design);
+    const Platform& plat = design.platform;
     const int w = plat.sgm.width, h = plat.sgm.height;
     if (!have_inputs) {
         // the built-in scene's own limits, named by the platform keys that set them
@@ -570,7 +567,7 @@ nlohmann::json run_platform(const RunRequest& req) {
     if (in.have_maps && (in.left_map.width() != w || in.left_map.height() != h))
         throw Error("rectification maps are " + std::to_string(in.left_map.width()) + "x" +
                     std::to_string(in.left_map.height()) + " but the platform is " + std::to_string(w) + "x" + std::to_string(h));
-    const Resources res = estimate_resources(cfg);
+    const Resources& res = design.resources;
 
     // What the remap hardware sees: the maps decoded back from their DDR words
     // (only written with the images: a sweep's points skip it).
@@ -587,7 +584,7 @@ nlohmann::json run_platform(const RunRequest& req) {
     std::unique_ptr<remote_port::Server> port;
     const double limit_s = remote && req.max_sim_s > 0 ? req.max_sim_s : 3600;
     if (remote) port = std::make_unique<remote_port::Server>(req.remote_port, uint64_t(limit_s * 1e12));
-    Soc soc("soc", cfg, std::move(in));
+    Soc soc("soc", design, std::move(in));
     Progress progress("run", size_t(plat.firmware.frames), "frames", !req.quiet);
     const bool images = stage.active() && req.write_images;
     // each frame written as it completes: nothing per frame is kept in memory

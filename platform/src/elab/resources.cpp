@@ -99,15 +99,19 @@ const std::map<std::string, std::vector<Term>>& model() {
 }  // namespace
 
 Resources estimate_resources(const PlatformConfig& cfg) {
-    Resources r;
     const Platform p = cfg.platform();
-    r.device = load_device(p.board.device);
-    const SgmConfig& sc = p.sgm;
     // the instances as placed, without the interrupt check (a design may be
     // estimated before it is known whether its firmware polls)
     Platform unchecked = p;
     unchecked.firmware.use_irq = false;
     const std::vector<IpInstance> ips = instances_of(unchecked);  // a design that cannot be placed has no estimate
+    return estimate_resources(p, load_device(p.board.device), ips);
+}
+
+Resources estimate_resources(const Platform& p, const Device& device, const std::vector<IpInstance>& ips) {
+    Resources r;
+    r.device = device;
+    const SgmConfig& sc = p.sgm;
     auto add = [&](const std::string& name, const std::string& kind, int index, std::vector<OnChipMemory> mems,
                    double masters, double slaves, double irqs, const std::map<std::string, double>& extra = {}) {
         ModuleResources m;

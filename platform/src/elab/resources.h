@@ -45,6 +45,10 @@ struct Resources {
 };
 
 Resources estimate_resources(const PlatformConfig& cfg);
+// The same from a design already placed (elab/soc.h elaborate()): the
+// platform, its device and its instances.
+struct IpInstance;
+Resources estimate_resources(const Platform& p, const Device& device, const std::vector<IpInstance>& instances);
 
 // The quantities the model's terms scale with, for one module kind of a configuration.
 struct Platform;

@@ -31,23 +31,37 @@ std::vector<std::string> device_ports(const Device& d) {
 
 }  // namespace
 
-std::vector<IpInstance> instances_of(const Platform& p) {
-    const Device dev = load_device(p.board.device);
+namespace {
+std::vector<IpInstance> place(const Platform& p, const Device& dev) {
     return place_instances(p.topo, p.topo.remap.count, p.sgm.blocks, p.firmware.use_irq, dev.irq_f2p ? dev.irq_f2p : 16,
                            device_ports(dev), p.board.device);
 }
+}  // namespace
 
-void check_platform(const PlatformConfig& cfg) {
-    const Platform p = cfg.platform();
+std::vector<IpInstance> instances_of(const Platform& p) { return place(p, load_device(p.board.device)); }
+
+Design elaborate(const PlatformConfig& cfg) {
+    Design d;
+    d.cfg = cfg;
+    d.platform = cfg.platform();
+    const Platform& p = d.platform;
     p.sgm.validate();
     if (p.camera.raw && p.topo.remap.count == 0)
         throw Error("camera.mode = raw needs remap.count >= 2 (set camera.mode=rectified to run without remap)");
     if (p.topo.remap.count > 2 && p.topo.remap.count / 2 > p.sgm.height)
         throw Error("remap.count = " + std::to_string(p.topo.remap.count) + ": more image bands than rows");
-    (void)instances_of(p);
-    const Resources res = estimate_resources(cfg);
-    if (!res.feasible) throw Error("the design does not fit the device: " + res.reason);
+    d.device = load_device(p.board.device);
+    d.instances = place(p, d.device);
+    // (the estimate counts instances, not interrupt lines: the checked placement serves it)
+    d.resources = estimate_resources(p, d.device, d.instances);
+    return d;
 }
+
+void check_capacity(const Design& d) {
+    if (!d.resources.feasible) throw Error("the design does not fit the device: " + d.resources.reason);
+}
+
+void check_platform(const PlatformConfig& cfg) { check_capacity(elaborate(cfg)); }
 
 const Interconnect* Soc::interconnect(const std::string& name) const {
     for (const auto& ic : interconnects)
@@ -55,10 +69,12 @@ const Interconnect* Soc::interconnect(const std::string& name) const {
     return nullptr;
 }
 
-Soc::Soc(sc_core::sc_module_name name, const PlatformConfig& cfg, RunInputs in)
-    : sc_module(name), pl_clock(cfg.platform().board.pl_clock_mhz), cfg_(cfg), p_(cfg.platform()), irq_tie_low_("irq_tie_low") {
+Soc::Soc(sc_core::sc_module_name name, const PlatformConfig& cfg, RunInputs in) : Soc(name, elaborate(cfg), std::move(in)) {}
+
+Soc::Soc(sc_core::sc_module_name name, const Design& d, RunInputs in)
+    : sc_module(name), pl_clock(d.platform.board.pl_clock_mhz), cfg_(d.cfg), p_(d.platform), irq_tie_low_("irq_tie_low") {
     const int w = p_.sgm.width, h = p_.sgm.height;
-    instances_ = instances_of(p_);
+    instances_ = d.instances;
     tlm::tlm_global_quantum::instance().set(sc_time(p_.sim.quantum_ns, SC_NS));
     SgmBlock::set_worker_limit(p_.sim.threads);
 

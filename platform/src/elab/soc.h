@@ -19,6 +19,7 @@
 #include "ps7/zynq_ps.h"
 #include "elab/topology.h"
 #include "elab/platform_config.h"
+#include "elab/resources.h"
 #include "remap/remap_hls.h"
 #include "sgm/sgm_block.h"
 #include "svp/golden/remap.h"
@@ -48,6 +49,21 @@ struct DisparityFrame {
     bool complete = false;  // every SGM block wrote its section (the frame counts for fps)
 };
 
+// The placed design, computed once per run from the platform description
+// (issue 22 item 3) and shared by the checks, the resource estimate, the SoC,
+// power and the report: the typed parameters, the device, every instance
+// placed and checked, and the resource estimate of those instances.
+struct Design {
+    PlatformConfig cfg;
+    Platform platform;
+    Device device;
+    std::vector<IpInstance> instances;
+    Resources resources;
+};
+// Checks (as check_platform, but the capacity: see resources.feasible) and
+// places; throws svp::Error in one line naming the element.
+Design elaborate(const PlatformConfig& cfg);
+
 // The SoC: the Zynq PS (ZynqPs, with the PS7's ports) and the PL built from
 // the platform's topology: the register interconnects on M_AXI_GP0/1, the
 // PL interconnects into the PS7's slave ports, and the IP instances, each
@@ -55,6 +71,7 @@ struct DisparityFrame {
 class Soc : public sc_core::sc_module {
   public:
     Soc(sc_core::sc_module_name name, const PlatformConfig& cfg, RunInputs inputs);
+    Soc(sc_core::sc_module_name name, const Design& design, RunInputs inputs);
     ~Soc() override;
 
     // Simulates until the firmware returns (or `limit` of simulated time).
@@ -123,5 +140,6 @@ std::vector<IpInstance> instances_of(const Platform& p);
 
 // Checks that need no simulation (address map, device capacity); throws svp::Error.
 void check_platform(const PlatformConfig& cfg);
+void check_capacity(const Design& d);  // the last of those checks, on a design already elaborated
 
 }  // namespace svp
