@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include "elab/ip_kind.h"
 #include "elab/resources.h"
 #include "util/signals.h"
 #include "svp/golden/error.h"
@@ -30,23 +31,37 @@ std::vector<std::string> device_ports(const Device& d) {
 
 }  // namespace
 
-std::vector<IpInstance> instances_of(const Platform& p) {
-    const Device dev = load_device(p.board.device);
+namespace {
+std::vector<IpInstance> place(const Platform& p, const Device& dev) {
     return place_instances(p.topo, p.topo.remap.count, p.sgm.blocks, p.firmware.use_irq, dev.irq_f2p ? dev.irq_f2p : 16,
                            device_ports(dev), p.board.device);
 }
+}  // namespace
 
-void check_platform(const PlatformConfig& cfg) {
-    const Platform p = cfg.platform();
+std::vector<IpInstance> instances_of(const Platform& p) { return place(p, load_device(p.board.device)); }
+
+Design elaborate(const PlatformConfig& cfg) {
+    Design d;
+    d.cfg = cfg;
+    d.platform = cfg.platform();
+    const Platform& p = d.platform;
     p.sgm.validate();
     if (p.camera.raw && p.topo.remap.count == 0)
         throw Error("camera.mode = raw needs remap.count >= 2 (set camera.mode=rectified to run without remap)");
     if (p.topo.remap.count > 2 && p.topo.remap.count / 2 > p.sgm.height)
         throw Error("remap.count = " + std::to_string(p.topo.remap.count) + ": more image bands than rows");
-    (void)instances_of(p);
-    const Resources res = estimate_resources(cfg);
-    if (!res.feasible) throw Error("the design does not fit the device: " + res.reason);
+    d.device = load_device(p.board.device);
+    d.instances = place(p, d.device);
+    // (the estimate counts instances, not interrupt lines: the checked placement serves it)
+    d.resources = estimate_resources(p, d.device, d.instances);
+    return d;
 }
+
+void check_capacity(const Design& d) {
+    if (!d.resources.feasible) throw Error("the design does not fit the device: " + d.resources.reason);
+}
+
+void check_platform(const PlatformConfig& cfg) { check_capacity(elaborate(cfg)); }
 
 const Interconnect* Soc::interconnect(const std::string& name) const {
     for (const auto& ic : interconnects)
@@ -54,10 +69,12 @@ const Interconnect* Soc::interconnect(const std::string& name) const {
     return nullptr;
 }
 
-Soc::Soc(sc_core::sc_module_name name, const PlatformConfig& cfg, RunInputs in)
-    : sc_module(name), pl_clock(cfg.platform().board.pl_clock_mhz), cfg_(cfg), p_(cfg.platform()), irq_tie_low_("irq_tie_low") {
+Soc::Soc(sc_core::sc_module_name name, const PlatformConfig& cfg, RunInputs in) : Soc(name, elaborate(cfg), std::move(in)) {}
+
+Soc::Soc(sc_core::sc_module_name name, const Design& d, RunInputs in)
+    : sc_module(name), pl_clock(d.platform.board.pl_clock_mhz), cfg_(d.cfg), p_(d.platform), irq_tie_low_("irq_tie_low") {
     const int w = p_.sgm.width, h = p_.sgm.height;
-    instances_ = instances_of(p_);
+    instances_ = d.instances;
     tlm::tlm_global_quantum::instance().set(sc_time(p_.sim.quantum_ns, SC_NS));
     SgmBlock::set_worker_limit(p_.sim.threads);
 
@@ -144,12 +161,44 @@ Soc::Soc(sc_core::sc_module_name name, const PlatformConfig& cfg, RunInputs in)
                 if (out + n <= Ddr::kSize) std::memcpy(pf.image.ptr<uint8_t>(rows.begin), ddr->data() + out, n);
                 f.done = std::max(f.done, sc_core::sc_time_stamp());
                 if (blk == 0) f.tag = provenance.lookup(out, n);
-                if (++pf.blocks_done == p_.sgm.blocks) {
+                if (++pf.blocks_done == p_.sgm.blocks && !filter_) {
                     f.complete = true;
                     ++completed_;
                     complete(frame);
                 }
             };
+        } else if (ip.registered) {
+            const IpKind& k = *ip.registered;
+            const std::map<std::string, std::string>* values = nullptr;
+            for (const KindGroup& kg : p_.topo.kinds)
+                if (kg.kind == &k) values = &kg.values;
+            IpContext c;
+            c.width = w;
+            c.height = h;
+            c.key = [values](const std::string& key) -> const std::string& { return values->at(key); };
+            c.clock = &pl_clock;
+            c.provenance = &provenance;
+            c.name = ip.name;
+            ips.push_back(k.build(c));
+            HlsIp& m = *ips.back();
+            attach(ip, m.ctrl.s_axi_control, m.m_axi, nullptr);
+            if (k.role == "disparity_filter") {
+                xpar_.median_base.push_back(ip.base);
+                filter_ = &m;
+                // the filter's output is the run's disparity frame (one pipeline: its n-th run is frame n)
+                m.on_run_end = [this, &m] {
+                    const uint64_t frame = filter_runs_++;
+                    auto it = pending_.find(frame);
+                    if (it == pending_.end()) return;
+                    const uint64_t out = m.ctrl.arg("pout"), n = uint64_t(p_.sgm.width) * p_.sgm.height;
+                    if (out + n <= Ddr::kSize) std::memcpy(it->second.image.data, ddr->data() + out, n);
+                    DisparityFrame& f = frames_[frame];
+                    f.done = sc_core::sc_time_stamp();
+                    f.complete = true;
+                    ++completed_;
+                    complete(frame);
+                };
+            }
         } else {
             VgaTiming vt = p_.vga;
             vga_base_ = ip.base;
