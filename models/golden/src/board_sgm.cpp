@@ -58,7 +58,68 @@ void check_inputs(const cv::Mat& left, const cv::Mat& right, const SgmConfig& cf
                     std::to_string(cfg.height));
 }
 
+// SplitMix64's finaliser (Steele et al. 2014): a well-mixed 64-bit value of
+// (seed, y, x), so a pixel's draw depends on nothing else (not the blocks, the
+// threads or the order the pixels are computed in).
+uint64_t mix(uint64_t z) {
+    z += 0x9e3779b97f4a7c15ull;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+}
+
 }  // namespace
+
+// The measured curves (docs/fidelity.md 7.8): % of the interior pixels
+// (x 100..619, y 12..439) the board outputs as top salt (d_last-2..d_last,
+// more than 8 from the model) against the margin M(p) - (C(d_last) >> 2), and
+// as bottom salt (d_first, d_first+1) among the others against M(p) -
+// (C(d_first) >> 2); the mean of the five D = 92 dumps with their build keys.
+// Index 0 is margin <= -8, index 15 >= 7; from margin 5 on (under 1 % of the
+// pixels, a few hundred per dump) the curves are held at margin 5's value.
+namespace {
+constexpr double kTopRate[16] = {0.03, 0.04,  0.06,  0.12,  0.18,  0.39,  0.81,  1.70,
+                                 4.86, 15.64, 24.59, 30.60, 34.61, 37.93, 37.93, 37.93};
+constexpr double kBottomRate[16] = {0.00, 0.03,  0.03,  0.08,  0.19,  0.31,  0.74,  1.71,
+                                    4.66, 11.88, 21.56, 32.41, 41.90, 45.72, 45.72, 45.72};
+// Shares of the salt values from the range end inwards (d_last, d_last-1, d_last-2; d_first, d_first+1).
+constexpr double kTopValue[3] = {61.5, 26.5, 11.9};
+constexpr double kBottomValue[2] = {66.0, 34.0};
+}  // namespace
+
+double board_salt_rate(int margin, bool top) {
+    const int i = std::clamp(margin, -8, 7) + 8;
+    return (top ? kTopRate : kBottomRate)[i] / 100.0;
+}
+
+double board_salt_draw(int seed, int x, int y, int which) {
+    const uint64_t h = mix(mix(mix(uint64_t(uint32_t(seed))) ^ uint64_t(uint32_t(y))) ^
+                           (uint64_t(uint32_t(x)) << 2 | uint64_t(which)));
+    return double(h >> 11) * 0x1.0p-53;  // [0, 1)
+}
+
+int board_salt(const SgmConfig& cfg, int x, int y, int m, int c_first, int c_last) {
+    // The margin by which the unsmoothed cost of the range end undercuts M(p):
+    // the board's salt rises with it (it loses the smoothing there, in part).
+    const bool total = cfg.shift_scope == SgmConfig::ShiftScope::Total;
+    const int top_margin = m - (total ? c_last >> 2 : c_last);
+    const int bottom_margin = m - (total ? c_first >> 2 : c_first);
+    const double pt = board_salt_rate(top_margin, true), pb = board_salt_rate(bottom_margin, false);
+    const double u = board_salt_draw(cfg.salt_seed, x, y, 0), v = board_salt_draw(cfg.salt_seed, x, y, 1);
+    // Top first, then bottom from what is left: P(top) = pt, P(bottom) = (1 - pt) pb.
+    const double* shares = nullptr;
+    int n = 0, end = 0, step = 0;
+    if (u < pt) shares = kTopValue, n = 3, end = cfg.d_last(), step = -1;
+    else if (u < pt + (1 - pt) * pb) shares = kBottomValue, n = 2, end = cfg.d_first, step = 1;
+    else return -1;
+    double acc = 0, total_share = 0;
+    for (int i = 0; i < n; ++i) total_share += shares[i];
+    for (int i = 0; i < n; ++i) {
+        acc += shares[i] / total_share;
+        if (v < acc || i == n - 1) return std::clamp(end + step * i, cfg.d_first, cfg.d_last());
+    }
+    return -1;
+}
 
 void board_block(const cv::Mat& left, const cv::Mat& right, const SgmConfig& cfg, int k, uint8_t* out_rows) {
     const int w = cfg.width, h = cfg.height, r = cfg.radius(), nd = cfg.disparities;
@@ -144,6 +205,11 @@ void board_block(const cv::Mat& left, const cv::Mat& right, const SgmConfig& cfg
             cur_min[c] = m;
             // SPEC 5, or (stream) every column but the first and the last
             const bool out_valid = stream ? c > 0 && c < w - 1 : census_valid;
+            // sgm.salt = stat: at the output only; the stored L and M(p) are untouched.
+            if (cfg.salt == SgmConfig::Salt::Stat && out_valid) {
+                const int s = board_salt(cfg, x, y, m, cost[d0], cost[d1]);
+                if (s >= 0) best = s;
+            }
             line[c] = out_valid ? uint8_t(best) : 0;
         }
         if (y >= rows.written.begin && y < rows.written.end) {

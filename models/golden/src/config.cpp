@@ -44,6 +44,12 @@ const ParamTable<SgmConfig>& SgmConfig::params() {
         param::flag("sgm.drop_last_rows", &T::drop_last_rows, "rows y >= H - 2r are never written (0), as on the board"),
         param::flag("sgm.argmin_visible", &T::argmin_visible,
                     "the output argmin only over d <= x (right centre inside the image); L and M(p) over all (the board)"),
+        choice<T, Salt>("sgm.salt", &T::salt, {"off", "stat"},
+                        [](const std::string& v) { return v == "stat" ? Salt::Stat : Salt::Off; },
+                        [](Salt s) { return std::string(s == Salt::Stat ? "stat" : "off"); },
+                        "statistical salt at the output (seeded, rate = the dumps' curve against M(p); "
+                        "quality estimates only, never where the board's salt is)"),
+        param::integer("sgm.salt_seed", &T::salt_seed, 0, 2147483647, "seed of sgm.salt = stat (same seed, same output)"),
         param::integer("sgm.cost_bits", &T::cost_bits, 5, 8,
                        "bits of the stored cost vector (cost_row): L and the pads saturate at 2^bits-1 (SPEC: 8)"),
         param::canonical<T, unsigned>("sgm.paths", &T::paths, parse_paths, paths_text,
@@ -144,8 +150,9 @@ void SgmConfig::validate() const {
     }
     if (board_path() && section_overlap != 0)
         throw Error("sgm.section_overlap cannot be combined with the board options (sgm.edges, sgm.shift_scope, "
-                    "sgm.d_first, sgm.d_skip_top, sgm.sections, sgm.drop_last_rows, sgm.argmin_visible)");
+                    "sgm.d_first, sgm.d_skip_top, sgm.sections, sgm.drop_last_rows, sgm.argmin_visible, sgm.salt)");
     check_range("sgm.cost_bits", cost_bits, 5, 8);
+    if (salt_seed < 0) throw Error("sgm.salt_seed = " + std::to_string(salt_seed) + " is out of range [0, 2147483647]");
     if ((paths & kAllPaths) == 0 || (paths & ~kAllPaths) != 0)
         throw Error("sgm.paths: the set of paths must be a non-empty subset of l, tl, t, tr");
     if (disparities > width)
@@ -178,6 +185,7 @@ bool SgmConfig::set(const std::string& key, const std::string& value) {
         else throw Error(key + ": '" + value + "' is not true or false");
         return true;
     }
+    if (key == "sgm.salt") { salt = choose("off", "stat") ? Salt::Stat : Salt::Off; return true; }
     if (key == "sgm.paths") { paths = parse_paths(value); return true; }
     int* field = nullptr;
     if (key == "sgm.disparities") field = &disparities;
@@ -191,6 +199,7 @@ bool SgmConfig::set(const std::string& key, const std::string& value) {
     else if (key == "sgm.d_skip_top") field = &d_skip_top;
     else if (key == "sgm.filter_size") field = &filter_size;
     else if (key == "sgm.cost_bits") field = &cost_bits;
+    else if (key == "sgm.salt_seed") field = &salt_seed;
     else return false;
     *field = parse_int(value, key);
     return true;

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <sstream>
 #include <string>
@@ -420,4 +421,114 @@ TEST(BoardReference, BadCombinationsAreRefused) {
     EXPECT_THROW(f.set("sgm.edges", "zero"), svp::Error);
     EXPECT_TRUE(f.set("sgm.shift_scope", "total"));
     EXPECT_TRUE(f.board_path());
+}
+
+// sgm.salt = stat (docs/fidelity.md 7.8): a statistical option, so its tests
+// check the claims it makes: off by default, the same seed gives the same
+// output, its rate is the curve it names, and it changes the output only.
+namespace {
+svp::SgmConfig salt_config(int w, int h) {
+    svp::SgmConfig c;  // the board profile's arithmetic on a small frame
+    c.width = w;
+    c.height = h;
+    c.disparities = 16;
+    c.window = 5;
+    c.p1 = 4;
+    c.p2 = 20;
+    c.blocks = 1;
+    c.census_compare = svp::SgmConfig::CensusCompare::Le;
+    c.edges = svp::SgmConfig::Edges::Stream;
+    c.shift_scope = svp::SgmConfig::ShiftScope::Total;
+    c.d_first = 1;
+    c.d_skip_top = 2;
+    c.argmin_visible = true;
+    return c;
+}
+}  // namespace
+
+TEST(BoardSalt, OffByDefaultAndSeeded) {
+    EXPECT_EQ(svp::SgmConfig{}.salt, svp::SgmConfig::Salt::Off);
+    std::mt19937 rng(19);
+    svp::SgmConfig c = salt_config(96, 40);
+    bref::Image l, r;
+    make_pair(rng, c.width, c.height, 6, l, r);
+    const cv::Mat lm = to_mat(l, c.width, c.height), rm = to_mat(r, c.width, c.height);
+    const cv::Mat off = svp::board_disparity(lm, rm, c, 1);
+    c.salt = svp::SgmConfig::Salt::Stat;
+    c.salt_seed = 7;
+    const cv::Mat a = svp::board_disparity(lm, rm, c, 1), b = svp::board_disparity(lm, rm, c, 2);
+    EXPECT_EQ(cv::countNonZero(a != b), 0) << "same seed, same output";
+    c.salt_seed = 8;
+    const cv::Mat other = svp::board_disparity(lm, rm, c, 1);
+    EXPECT_GT(cv::countNonZero(a != other), 0) << "another seed, other positions";
+    // Only the output: every changed pixel holds a range-end value, the rest
+    // is the salt-free output (the stored L and M(p) are not touched).
+    long changed = 0;
+    for (int y = 0; y < c.height; ++y)
+        for (int x = 0; x < c.width; ++x) {
+            const int v = a.at<uint8_t>(y, x);
+            if (v == off.at<uint8_t>(y, x)) continue;
+            ++changed;
+            EXPECT_TRUE(v <= c.d_first + 1 || v >= c.d_last() - 2) << x << "," << y << ": " << v;
+        }
+    EXPECT_GT(changed, 0);
+}
+
+// A constant pair, worked by hand: where both windows of every searched d lie
+// inside the image all costs are 0 and so are L and M(p), both margins are 0,
+// and the salt-free output is d_first. Each pixel there must be exactly what
+// board_salt draws for (x, y, M = 0, C = 0, C = 0).
+TEST(BoardSalt, ConstantPairByHand) {
+    svp::SgmConfig c = salt_config(160, 64);
+    c.salt = svp::SgmConfig::Salt::Stat;
+    c.salt_seed = 3;
+    const cv::Mat flat(c.height, c.width, CV_8UC1, cv::Scalar(90));
+    const cv::Mat got = svp::board_disparity(flat, flat, c, 1);
+    const int r = c.radius();
+    long n = 0, salted = 0;
+    for (int y = r; y < c.height - r; ++y)
+        for (int col = c.d_last() + 2 * r + 1; col < c.width - 1; ++col) {  // centre x = col - r
+            const int x = col - r;
+            const int want = svp::board_salt(c, x, y, 0, 0, 0);
+            EXPECT_EQ(got.at<uint8_t>(y, col), want < 0 ? c.d_first : want) << x << "," << y;
+            ++n;
+            salted += want >= 0;
+        }
+    ASSERT_GT(n, 1000);
+    EXPECT_GT(salted, 0);
+}
+
+// The draws against the curve the option claims: at each margin the share of
+// top and of bottom salt over 40,000 pixels within 5 standard deviations of
+// board_salt_rate (top) and (1 - top) * bottom; the values in the range's ends.
+TEST(BoardSalt, RateFollowsItsCurve) {
+    svp::SgmConfig c = salt_config(640, 480);
+    c.disparities = 92;
+    c.salt = svp::SgmConfig::Salt::Stat;
+    for (int margin = -9; margin <= 8; ++margin) {
+        EXPECT_GE(svp::board_salt_rate(margin + 1, true), svp::board_salt_rate(margin, true)) << margin;
+        EXPECT_GE(svp::board_salt_rate(margin + 1, false), svp::board_salt_rate(margin, false)) << margin;
+        // M = margin + 40 and the unsmoothed cost 40 at one end (margin `margin`), 100 above M at the other
+        const int m = margin + 40;
+        for (int bottom_case = 0; bottom_case < 2; ++bottom_case) {
+            const int at = 4 * (m - margin), far = 4 * (m + 60);
+            const int c_first = bottom_case ? at : far, c_last = bottom_case ? far : at;
+            const double pt = svp::board_salt_rate(bottom_case ? -60 : margin, true);
+            const double pb = (1 - pt) * svp::board_salt_rate(bottom_case ? margin : -60, false);
+            long top = 0, bottom = 0, n = 0;
+            for (int y = 0; y < 200; ++y)
+                for (int x = 0; x < 200; ++x, ++n) {
+                    const int v = svp::board_salt(c, x, y, m, c_first, c_last);
+                    if (v < 0) continue;
+                    ASSERT_TRUE(v == 1 || v == 2 || v >= 87) << v;
+                    (v >= 87 ? top : bottom)++;
+                }
+            const double p = bottom_case ? pb : pt, got = double(bottom_case ? bottom : top) / n;
+            EXPECT_NEAR(got, p, 5 * std::sqrt(p * (1 - p) / n) + 1e-9) << "margin " << margin << (bottom_case ? " bottom" : " top");
+        }
+    }
+    svp::SgmConfig bad;
+    EXPECT_THROW(bad.set("sgm.salt", "random"), svp::Error);
+    bad.salt_seed = -1;
+    EXPECT_THROW(bad.validate(), svp::Error);
 }

@@ -18,4 +18,13 @@ void board_block(const cv::Mat& left, const cv::Mat& right, const SgmConfig& cfg
 // them later on the board: see block_rows), rows no block writes 0.
 cv::Mat board_disparity(const cv::Mat& left, const cv::Mat& right, const SgmConfig& cfg, unsigned threads = 0);
 
+// sgm.salt = stat (SgmConfig::Salt): the output value of pixel (x, y) given its
+// M(p) and its raw costs at d_first and d_last, or -1 when it stays as it is.
+// board_salt_rate: the probability of top (or bottom) salt at a margin
+// M(p) - unsmoothed C(range end); board_salt_draw: the pixel's uniform [0, 1)
+// draw `which` (0: whether, 1: which value) for a seed.
+int board_salt(const SgmConfig& cfg, int x, int y, int m, int c_first, int c_last);
+double board_salt_rate(int margin, bool top);
+double board_salt_draw(int seed, int x, int y, int which);
+
 }  // namespace svp

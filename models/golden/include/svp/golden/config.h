@@ -80,6 +80,17 @@ struct SgmConfig {
     // neighbours' T use, stays the minimum over all of them. Fits every D = 92
     // dump of the board (docs/fidelity.md section 7). Key sgm.argmin_visible.
     bool argmin_visible = false;
+    // A statistical stand-in for the board's salt (docs/fidelity.md 7.5, 7.8):
+    // no rule found reproduces where the board's outputs jump to the ends of
+    // the searched range, so Stat draws them per pixel from a seeded hash at
+    // the rate the D = 92 dumps show against the margins M(p) - (C(d_last) >> 2)
+    // (top) and M(p) - (C(d_first) >> 2) (bottom) (board_salt_rate). It acts on
+    // the output only (the stored L and M(p) are unchanged, as on the board) and
+    // is for quality estimates that include the salt, never a model of where
+    // it is: the positions are random. Keys sgm.salt = off | stat, sgm.salt_seed.
+    enum class Salt { Off, Stat };
+    Salt salt = Salt::Off;
+    int salt_seed = 1;
 
     // --- Arithmetic knobs that trade quality for resources (README "Arithmetic
     // knobs"). The defaults are the SPEC; both the SPEC kernel and the board
@@ -110,7 +121,7 @@ struct SgmConfig {
     // True when any board-faithful option above differs from the SPEC.
     bool board_path() const {
         return edges != Edges::Spec || shift_scope != ShiftScope::Smooth || d_first != 0 || d_skip_top != 0 ||
-               sections != Sections::Spec || drop_last_rows || argmin_visible;
+               sections != Sections::Spec || drop_last_rows || argmin_visible || salt != Salt::Off;
     }
     int d_last() const { return disparities - 1 - d_skip_top; }
 
