@@ -44,6 +44,8 @@ find_package(GTest REQUIRED)
 find_package(benchmark QUIET)
 
 enable_testing()
+# install() destinations (bin, share, lib/<multiarch>, share/man): cmake/Install.cmake, `make deb`
+include(GNUInstallDirs)
 include(GoogleTest)
 
 set(SVP_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "the shared/ folder with reference/ (tests skip without it)")
@@ -63,3 +65,5 @@ add_subdirectory(tests)
 add_subdirectory(python)
 # libFuzzer targets (SVP_FUZZ=ON) and, in every build, the replay tests of fuzz/regressions/
 add_subdirectory(fuzz)
+# install() rules and the Debian package (CPack's DEB generator): `make deb`, docs/install.md
+include(cmake/Install.cmake)

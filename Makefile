@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS  ?= $(shell nproc)
 OUT   ?= out/run
 
-.PHONY: deps configure build run test bench accuracy sanitize fuzz clean
+.PHONY: deps configure build run test bench accuracy sanitize fuzz deb clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -20,6 +20,12 @@ run: build
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# the Debian package (CPack's DEB generator, cmake/Install.cmake): $(BUILD)/stereo-vp_VERSION_ARCH.deb,
+# then `apt install ./$(BUILD)/stereo-vp_*.deb` (docs/install.md)
+deb: build
+	@cd $(BUILD) && cpack -G DEB >/dev/null
+	@ls -1 $(BUILD)/stereo-vp_*.deb
 
 # every benchmark executable (tests/bench/: svp_bench, svp_bench_golden, ...)
 bench: build

@@ -16,7 +16,6 @@ find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 # report/html.cpp checks the page it writes with libxml2's HTML parser (Debian libxml2-dev)
 find_package(LibXml2 REQUIRED)
 target_link_libraries(svp_apps PRIVATE OpenSSL::Crypto CLI11::CLI11 LibXml2::LibXml2)
-set_source_files_properties(regress.cpp quality.cpp PROPERTIES COMPILE_DEFINITIONS SVP_SHARED_DIR="${SVP_SHARED_DIR}")
 
 # stereo-vp explore: the Pareto search, pagmo2's NSGA-II (Debian libpagmo-dev; its CMake
 # config in /usr/lib/x86_64-linux-gnu/cmake/pagmo finds Boost and Eigen3 itself)
@@ -26,8 +25,7 @@ add_library(svp_explore STATIC explore/explore.cpp explore/space.cpp explore/sea
 target_link_libraries(svp_explore PUBLIC svp_apps PRIVATE Pagmo::pagmo CLI11::CLI11)
 
 add_executable(stereo-vp main.cpp cmd_golden.cpp cmd_platform.cpp cmd_accuracy.cpp cmd_agreement.cpp)
-# accuracy / agreement default --shared to the shared folder
-target_compile_definitions(stereo-vp PRIVATE SVP_SHARED_DIR="${SVP_SHARED_DIR}")
+# (--shared's default: svp::default_shared_dir, platform/src/util/install_paths.h)
 # --version: the project version and the commit it was built from
 find_package(Git QUIET)
 set(SVP_GIT "unknown commit")

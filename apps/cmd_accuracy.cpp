@@ -26,6 +26,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/calib3d.hpp>
 #include "apps/commands.h"
+#include "util/install_paths.h"
 #include "util/progress.h"
 #include "elab/profile.h"
 #include "apps/reference_data.h"
@@ -33,9 +34,6 @@
 #include "svp/golden/error.h"
 #include "svp/golden/image_io.h"
 
-#ifndef SVP_SHARED_DIR
-#define SVP_SHARED_DIR "../shared"
-#endif
 
 namespace svp::cli {
 
@@ -179,7 +177,7 @@ double distance(const std::vector<SceneRun>& runs, Algo a, const Protocol& p, in
 
 void add_accuracy_command(CLI::App& app) {
     auto* cmd = app.add_subcommand("accuracy", "the paper's Middlebury accuracy table under the protocol that fits it best");
-    auto shared = std::make_shared<std::string>(SVP_SHARED_DIR);
+    auto shared = std::make_shared<std::string>(default_shared_dir());
     auto out = std::make_shared<std::string>();
     auto json_out = std::make_shared<bool>(false);
     auto bs = std::make_shared<int>(5);
@@ -187,7 +185,7 @@ void add_accuracy_command(CLI::App& app) {
     cmd->add_option("--set", *sets,
                     "KEY=VALUE, an sgm.* key applied to both golden models (SPEC defaults and --profile board), "
                     "e.g. sgm.cost_bits=6 (repeatable)");
-    cmd->add_option("--shared", *shared, "the shared/ folder with reference/ (default " SVP_SHARED_DIR ")");
+    cmd->add_option("--shared", *shared, std::string("the shared/ folder with reference/ (") + kSharedDefaultHelp + ")");
     cmd->add_option("--out", *out, "also write the Markdown to this file");
     cmd->add_option("--sgbm-block", *bs, "StereoSGBM blockSize (odd, 1..11; default 5)");
     cmd->add_flag("--json", *json_out, "print one JSON document instead of Markdown");

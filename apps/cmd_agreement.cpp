@@ -10,15 +10,13 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 #include "apps/commands.h"
+#include "util/install_paths.h"
 #include "elab/profile.h"
 #include "apps/reference_data.h"
 #include "svp/golden/disparity.h"
 #include "svp/golden/error.h"
 #include "svp/golden/image_io.h"
 
-#ifndef SVP_SHARED_DIR
-#define SVP_SHARED_DIR "../shared"
-#endif
 
 namespace svp::cli {
 
@@ -150,12 +148,12 @@ std::string fmt(double v, int prec = 2) {
 
 void add_agreement_command(CLI::App& app) {
     auto* cmd = app.add_subcommand("agreement", "the golden model against the board's own disparity dumps, per region");
-    auto shared = std::make_shared<std::string>(SVP_SHARED_DIR);
+    auto shared = std::make_shared<std::string>(default_shared_dir());
     auto only = std::make_shared<std::string>();
     auto out = std::make_shared<std::string>();
     auto json_out = std::make_shared<bool>(false);
     auto sets = std::make_shared<std::vector<std::string>>();
-    cmd->add_option("--shared", *shared, "the shared/ folder with reference/ (default " SVP_SHARED_DIR ")");
+    cmd->add_option("--shared", *shared, std::string("the shared/ folder with reference/ (") + kSharedDefaultHelp + ")");
     cmd->add_option("--only", *only, "only dumps whose file name contains this");
     cmd->add_option("--out", *out, "folder for the difference images (DUMP_diff.png) and agreement.md");
     cmd->add_option("--set", *sets, "KEY=VALUE on top of the board row's keys (to try a hypothesis)");

@@ -1,4 +1,5 @@
 #include "apps/quality.h"
+#include "util/install_paths.h"
 
 #include <algorithm>
 #include <cmath>
@@ -102,7 +103,7 @@ std::vector<Pair> pairs_of(const QualitySet& set, const json& config) {
 }  // namespace
 
 QualitySet load_quality_set(const std::string& spec, const std::string& shared_in, double gt_scale) {
-    const std::string shared = shared_in.empty() ? std::string(SVP_SHARED_DIR) : shared_in;
+    const std::string shared = shared_in.empty() ? default_shared_dir() : shared_in;
     QualitySet s;
     s.spec = spec;
     if (!(gt_scale > 0) || !std::isfinite(gt_scale))

@@ -10,6 +10,8 @@ namespace fs = std::filesystem;
 namespace svp::refdata {
 
 fs::path reference_dir(const std::string& shared, const char* sub) {
+    if (shared.empty())
+        throw Error("no reference data: pass --shared DIR or set SVP_SHARED_DIR (an installed stereo-vp has no default)");
     const fs::path p = fs::path(shared) / "reference" / sub;
     if (!fs::is_directory(p)) throw Error("no reference data: " + p.string() + " is missing (pass --shared DIR)");
     return p;

@@ -1,4 +1,5 @@
 #include "apps/regress.h"
+#include "util/install_paths.h"
 
 #include <algorithm>
 #include <chrono>
@@ -29,9 +30,6 @@
 #include "util/process_pool.h"
 #include "util/signals.h"
 
-#ifndef SVP_SHARED_DIR
-#define SVP_SHARED_DIR "../shared"
-#endif
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -643,7 +641,7 @@ void print_table(const std::vector<Row>& rows) {
 }  // namespace
 
 int run_regress(const RegressOptions& opt) {
-    const fs::path shared = opt.shared.empty() ? fs::path(SVP_SHARED_DIR) : fs::path(opt.shared);
+    const fs::path shared = opt.shared.empty() ? fs::path(default_shared_dir()) : fs::path(opt.shared);
     const std::string exe = opt.exe.empty() ? fs::read_symlink("/proc/self/exe").string() : opt.exe;
     std::vector<Scenario> scenarios = find_scenarios(opt.dir, shared);
     std::vector<References> refs(scenarios.size());
@@ -800,7 +798,7 @@ void add_regress_command(CLI::App& app) {
     auto opt = std::make_shared<RegressOptions>();
     cmd->add_option("dir", opt->dir, "folder of scenario folders (default traces)");
     cmd->add_flag("--update", opt->update, "rewrite the references from the new runs");
-    cmd->add_option("--shared", opt->shared, "the shared/ folder for shared: inputs (default " SVP_SHARED_DIR ")");
+    cmd->add_option("--shared", opt->shared, std::string("the shared/ folder for shared: inputs (") + kSharedDefaultHelp + ")");
     cmd->add_option("--jobs", opt->jobs, "scenarios simulated at once (default 1)")->check(CLI::Range(1, 256));
     cmd->add_flag("--json", opt->json, "print one JSON document (every row, the counts) instead of the table");
     cmd->callback([opt] {

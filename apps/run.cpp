@@ -26,6 +26,7 @@
 #include "util/progress.h"
 #include "util/temp_file.h"
 #include "util/signals.h"
+#include "util/install_paths.h"
 #include "cpu/remote_port.h"
 #include "elab/soc.h"
 #include "svp/golden/error.h"
@@ -39,9 +40,9 @@ namespace fs = std::filesystem;
 namespace svp {
 
 std::string default_platform_file() {
-    for (const char* p : {SVP_PLATFORM_DIR "/zedboard.yml", "platform/zedboard.yml"})
-        if (fs::is_regular_file(p)) return p;
-    return "";
+    // PREFIX/share/stereo-vp installed, platform/ in the sources (util/install_paths.h)
+    const std::string p = platform_data_dir() + "/zedboard.yml";
+    return fs::is_regular_file(p) ? p : "";
 }
 
 PlatformConfig load_platform(const std::string& path, const std::vector<std::string>& sets) {

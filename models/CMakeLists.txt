@@ -18,7 +18,10 @@ target_include_directories(svp_video PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(svp_video PRIVATE opencv_core opencv_videoio)
 set_target_properties(svp_video PROPERTIES PREFIX "lib" OUTPUT_NAME svp_video LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 add_dependencies(svp_models svp_video)
+# installed: PREFIX/lib/<multiarch>/stereo-vp/libsvp_video.so, relative to PREFIX/bin/stereo-vp
+file(RELATIVE_PATH SVP_VIDEO_MODULE_REL "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAKE_INSTALL_FULL_LIBDIR}/stereo-vp/libsvp_video.so")
 target_compile_definitions(svp_models PRIVATE SVP_VIDEO_MODULE="$<TARGET_FILE:svp_video>")
+set_source_files_properties(camera/frame_source.cpp PROPERTIES COMPILE_DEFINITIONS SVP_VIDEO_MODULE_REL="${SVP_VIDEO_MODULE_REL}")
 
 # Every executable that links the models gets the (unused) sc_main stub.
 add_library(svp_sc_main INTERFACE)

@@ -6,8 +6,13 @@
 #          power, throughput, the report
 # (the one atomic file writer is svp::write_bytes/write_text, models/golden image_io.h:
 # the golden tools write through it too)
-add_library(svp_util STATIC src/util/process_pool.cpp src/util/signals.cpp)
+add_library(svp_util STATIC src/util/process_pool.cpp src/util/signals.cpp src/util/install_paths.cpp)
 target_include_directories(svp_util PUBLIC src)
+# where the platform files are (util/install_paths.h): PREFIX/share/stereo-vp relative to an
+# installed PREFIX/bin/stereo-vp, else these sources; and the build tree's default --shared
+file(RELATIVE_PATH SVP_DATADIR_REL "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAKE_INSTALL_FULL_DATADIR}/stereo-vp")
+set_source_files_properties(src/util/install_paths.cpp PROPERTIES COMPILE_DEFINITIONS
+  "SVP_PLATFORM_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}\";SVP_SHARED_DIR=\"${SVP_SHARED_DIR}\";SVP_DATADIR_REL=\"${SVP_DATADIR_REL}\"")
 target_link_libraries(svp_util PUBLIC svp_golden)
 
 add_library(svp_platform STATIC

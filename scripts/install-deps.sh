@@ -10,7 +10,8 @@ PKGS=(build-essential cmake pkg-config libsystemc-dev libopencv-dev libyaml-cpp-
       libhwy-dev g++-aarch64-linux-gnu parallel libpagmo-dev
       munge slurmctld slurmd slurm-client  # sweep --slurm and its test (a one-node Slurm started by the test)
       python3-dev pybind11-dev python3-numpy python3-opencv python3-cffi  # the stereo_vp Python module (cffi: stereo_vp.pynq's Xlnk pointers) and its tests
-      chromium)  # tests/report/browser.sh: the report page in a real browser (headless)
+      chromium  # tests/report/browser.sh: the report page in a real browser (headless)
+      help2man)  # the man page from --help (make deb, cmake/Install.cmake)
 if [ "${1:-}" = "--sanitizers" ]; then
   PKGS+=(clang-14 libclang-rt-14-dev libfuzzer-14-dev)
 fi

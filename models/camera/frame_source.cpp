@@ -39,16 +39,22 @@ void check_pair(const cv::Mat& l, const cv::Mat& r, const std::string& ln, const
                     " is " + std::to_string(r.cols) + "x" + std::to_string(r.rows));
 }
 
-// libsvp_video.so (video_module.h): where the build put it, else next to the executable.
+// libsvp_video.so (video_module.h): installed beside the executable (PREFIX/lib/<multiarch>/stereo-vp),
+// else next to it, else where the build put it.
 OpenVideoFn video_module(const std::string& video) {
     static std::once_flag once;
     static OpenVideoFn fn = nullptr;
     static std::string why;
     std::call_once(once, [] {
-        std::vector<std::string> tries = {SVP_VIDEO_MODULE};
+        std::vector<std::string> tries;
         char exe[4096];
         const ssize_t n = ::readlink("/proc/self/exe", exe, sizeof exe - 1);
-        if (n > 0) tries.push_back((std::filesystem::path(std::string(exe, size_t(n))).parent_path() / "libsvp_video.so").string());
+        if (n > 0) {
+            const std::filesystem::path dir = std::filesystem::path(std::string(exe, size_t(n))).parent_path();
+            for (const std::filesystem::path& t : {dir / SVP_VIDEO_MODULE_REL, dir / "libsvp_video.so"})
+                if (std::filesystem::is_regular_file(t)) tries.push_back(t.lexically_normal().string());
+        }
+        tries.push_back(SVP_VIDEO_MODULE);
         for (const std::string& t : tries) {
             if (void* h = ::dlopen(t.c_str(), RTLD_NOW | RTLD_LOCAL)) {
                 fn = reinterpret_cast<OpenVideoFn>(::dlsym(h, kOpenVideoSymbol));

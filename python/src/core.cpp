@@ -99,6 +99,11 @@ py::array match(const py::object& left, const py::object& right, const std::vect
     return to_numpy(std::move(d));
 }
 
+// The sgm.* KEY=VALUE list checked as match would check it (keys, values, ranges), for a
+// 4096x4096 image (what depends on the size is checked again by match): StereoMGM_create
+// refuses bad parameters when it is made, not at compute().
+void check_sgm(const std::vector<std::string>& sets) { (void)svp::cli::sgm_config_from_sets(sets, 4096, 4096); }
+
 // SPEC 7: map1 = (xi, yi) per output pixel (CV_16SC2), map2 = fy*32 + fx.
 py::array remap(const py::object& image, const py::object& map1, const py::object& map2, const std::string& arithmetic) {
     const svp::RemapArithmetic a = svp::remap_arithmetic_from(arithmetic);
@@ -223,6 +228,7 @@ PYBIND11_MODULE(_core, m) {
     });
     m.def("match", &match, py::arg("left"), py::arg("right"), py::arg("sets"), py::arg("threads"),
           "disparity of a rectified pair; sets = ['sgm.KEY=VALUE', ...] as `stereo-vp match --set`");
+    m.def("check_sgm", &check_sgm, py::arg("sets"));
     m.def("remap", &remap, py::arg("image"), py::arg("map1"), py::arg("map2"), py::arg("arithmetic"));
     m.def("load_map", &load_map, py::arg("path"), py::arg("width"), py::arg("height"));
     m.def("eval", &eval, py::arg("disparity"), py::arg("gt"), py::arg("gt_scale"), py::arg("mask"),

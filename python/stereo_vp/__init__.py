@@ -2,6 +2,8 @@
 
     import stereo_vp
     disp = stereo_vp.match(left, right, disparities=64, window=5)   # uint8 (H, W), bit-exact with `stereo-vp match`
+    mgm = stereo_vp.StereoMGM_create(numDisparities=64, blockSize=5)  # OpenCV's style (cv2.StereoSGBM_create)
+    d16 = mgm.compute(left, right)                                  # int16 disparity x 16, as cv2's compute
     rect = stereo_vp.remap(raw, map1, map2)                         # the board's arithmetic; or remap(raw, "map.yml"|"map.bin")
     map1, map2 = stereo_vp.load_map("map.yml")                      # or load_map("rmap.bin", size=(640, 480))
     scores = stereo_vp.eval(disp, gt, gt_scale=256)                 # the dict of `stereo-vp eval --json`
@@ -15,8 +17,10 @@ A non-array raises TypeError.
 
 run() starts one `stereo-vp run --json` child process per call (SystemC elaborates a design once
 per process). The executable is the `exe` argument, else $STEREO_VP_EXE, else the build's own
-build/stereo-vp (recorded in _build.py), else `stereo-vp` next to the package's folder's parent,
-else `stereo-vp` on PATH.
+build/stereo-vp (recorded in _build.py), else an installed package's own PREFIX/bin/stereo-vp
+(relative to the package's folder: the Debian package's /usr/lib/python3/dist-packages/stereo_vp,
+a virtual environment's lib/python3.X/site-packages/stereo_vp), else `stereo-vp` next to the
+package's folder's parent, else `stereo-vp` on PATH.
 """
 
 import json as _json
@@ -40,7 +44,8 @@ except ImportError:  # a copy of the package without the build's record
     _build = None
     __version__ = "unknown"
 
-__all__ = ["match", "remap", "load_map", "eval", "run", "read_image", "write_image", "executable", "RunError"]
+__all__ = ["match", "remap", "load_map", "eval", "run", "read_image", "write_image", "executable", "RunError",
+           "StereoMGM", "StereoMGM_create"]
 
 # stereo-vp match --threads: CLI::Range(0, 256)
 _MAX_THREADS = 256
@@ -109,6 +114,139 @@ def match(left, right, *, threads=0, set=None, **keys):
     """
     sets = _set_list(keys, set, "sgm.")
     return _core.match(left, right, sets, _whole("threads", threads, 0, _MAX_THREADS))
+
+
+# cv2.StereoSGBM's parameters the MGM model does not have: each is refused (ValueError) unless
+# given as the value with which cv2 itself does nothing.
+_CV_OFF = {
+    "uniquenessRatio": (0, "the model has no uniqueness check"),
+    "speckleWindowSize": (0, "the model has no speckle filter"),
+    "speckleRange": (0, "the model has no speckle filter"),
+}
+_CV_NEVER = {
+    "disp12MaxDiff": "the model has no left-right check (cv2.StereoSGBM always does one: 0 means 1 there)",
+    "preFilterCap": "the model matches census codes, not a prefiltered image (cv2 clips at max(preFilterCap, 15))",
+    "mode": "the model aggregates its own causal paths (sgm.paths), not cv2's SGBM/HH/3WAY modes",
+}
+
+
+class StereoMGM:
+    """The golden MGM matcher in OpenCV's style: made by StereoMGM_create(...), compute(left, right).
+
+    The parameters keep cv2.StereoSGBM's names where they mean the same thing:
+      minDisparity     first disparity searched (sgm.d_first; > 0 runs the board-faithful kernel, as
+                       match(d_first=...) does)
+      numDisparities   disparities searched: minDisparity .. minDisparity + numDisparities - 1
+                       (sgm.disparities = minDisparity + numDisparities)
+      blockSize        the census window (sgm.window: odd, 3..9); cv2's is the SAD block
+      P1, P2           the smoothness penalties (sgm.p1, sgm.p2) on the census (Hamming) costs, so
+                       their scale is not cv2's (which sums costs over the block: 8*blockSize**2 is
+                       typical there; here the defaults are 8 and 96)
+    and the model's own: blocks, censusCompare ("lt" | "le"), outColShift, sectionOverlap,
+    threads (section workers, 0 = all cores), and set={"sgm.KEY": VALUE} for any other sgm.* key.
+    The defaults are the model's (those of stereo_vp.match), not cv2's.
+
+    cv2.StereoSGBM's post-filters are not modelled: uniquenessRatio, speckleWindowSize and
+    speckleRange are taken only as 0 (off in cv2 too); disp12MaxDiff, preFilterCap and mode are
+    refused. A refused or out-of-range parameter raises ValueError when the matcher is made.
+    """
+
+    def __init__(self, minDisparity=0, numDisparities=92, blockSize=7, P1=8, P2=96, *, blocks=5,
+                 censusCompare="lt", outColShift=0, sectionOverlap=0, threads=0, set=None, **cv_only):
+        for name, value in cv_only.items():
+            if name in _CV_NEVER:
+                raise ValueError(f"{name} = {value!r}: not supported ({_CV_NEVER[name]})")
+            if name in _CV_OFF:
+                off, why = _CV_OFF[name]
+                if isinstance(value, (bool, _np.bool_)) or value != off:
+                    raise ValueError(f"{name} = {value!r}: only {off} (off) is supported ({why})")
+                continue
+            raise TypeError(f"StereoMGM_create() got an unexpected keyword argument '{name}'")
+        self._min = _whole("minDisparity", minDisparity, 0, 255)
+        self._num = _whole("numDisparities", numDisparities, 1, 256)
+        self._block = _whole("blockSize", blockSize, 0, 255)
+        self._p1 = _whole("P1", P1, 0, 255)
+        self._p2 = _whole("P2", P2, 0, 255)
+        self._keys = {"blocks": blocks, "census_compare": censusCompare, "out_col_shift": outColShift,
+                      "section_overlap": sectionOverlap}
+        self._set = dict(set) if set is not None else None
+        if self._set is not None:
+            for key in self._set:
+                if key in ("sgm.d_first", "sgm.disparities", "sgm.window", "sgm.p1", "sgm.p2"):
+                    raise ValueError(f"set: {key} is a named parameter here (minDisparity, numDisparities, "
+                                     "blockSize, P1, P2)")
+        self._threads = _whole("threads", threads, 0, _MAX_THREADS)
+        _core.check_sgm(self.sets)
+
+    @property
+    def sets(self):
+        """The sgm.* KEY=VALUE list compute() passes to the model (as `stereo-vp match --set`)."""
+        named = {"disparities": self._min + self._num, "window": self._block, "p1": self._p1, "p2": self._p2}
+        if self._min:
+            named["d_first"] = self._min
+        return _set_list({**named, **self._keys}, self._set, "sgm.")
+
+    def compute(self, left, right, disparity=None):
+        """Disparity of a rectified pair (2-D uint8 arrays of one size, left the reference), as
+        cv2.StereoSGBM.compute returns it: int16 (H, W), the disparity times 16, and
+        (minDisparity - 1) * 16 where the model has none (its 0 = invalid, stereo_vp.match).
+        The model's disparities are whole pixels, so the 4 fraction bits are always 0.
+        disparity: an int16 (H, W) array to write into (cv2's optional output), else a new one."""
+        d = _core.match(left, right, self.sets, self._threads)
+        out = _np.where(d == 0, _np.int16((self._min - 1) * 16), d.astype(_np.int16) * _np.int16(16))
+        if disparity is None:
+            return out.astype(_np.int16, copy=False)
+        if not isinstance(disparity, _np.ndarray) or disparity.dtype != _np.int16 or disparity.shape != out.shape:
+            raise ValueError(f"disparity: expected an int16 array of shape {out.shape}")
+        disparity[...] = out
+        return disparity
+
+    def _changed(self, **kw):
+        new = StereoMGM.__new__(StereoMGM)
+        new.__dict__.update(self.__dict__)
+        new._keys = dict(self._keys)
+        for k, v in kw.items():
+            setattr(new, k, v)
+        _core.check_sgm(new.sets)
+        self.__dict__.update(new.__dict__)
+
+    def getMinDisparity(self):
+        return self._min
+
+    def setMinDisparity(self, minDisparity):
+        self._changed(_min=_whole("minDisparity", minDisparity, 0, 255))
+
+    def getNumDisparities(self):
+        return self._num
+
+    def setNumDisparities(self, numDisparities):
+        self._changed(_num=_whole("numDisparities", numDisparities, 1, 256))
+
+    def getBlockSize(self):
+        return self._block
+
+    def setBlockSize(self, blockSize):
+        self._changed(_block=_whole("blockSize", blockSize, 0, 255))
+
+    def getP1(self):
+        return self._p1
+
+    def setP1(self, P1):
+        self._changed(_p1=_whole("P1", P1, 0, 255))
+
+    def getP2(self):
+        return self._p2
+
+    def setP2(self, P2):
+        self._changed(_p2=_whole("P2", P2, 0, 255))
+
+    def __repr__(self):
+        return f"stereo_vp.StereoMGM({', '.join(self.sets)})"
+
+
+def StereoMGM_create(minDisparity=0, numDisparities=92, blockSize=7, P1=8, P2=96, **kwargs):
+    """A StereoMGM (see its doc), named and called as cv2.StereoSGBM_create is."""
+    return StereoMGM(minDisparity, numDisparities, blockSize, P1, P2, **kwargs)
 
 
 def load_map(path, size=None):
@@ -208,7 +346,9 @@ def executable(exe=None):
             raise FileNotFoundError(2, "$STEREO_VP_EXE: no such executable", env)
         return env
     here = _os.path.dirname(_os.path.abspath(__file__))
+    bindir = getattr(_build, "BINDIR", None)
     for p in (_build.STEREO_VP if _build else None,
+              _os.path.join(here, bindir, "stereo-vp") if bindir else None,
               _os.path.join(here, _os.pardir, _os.pardir, "stereo-vp"),
               _shutil.which("stereo-vp")):
         if usable(p):

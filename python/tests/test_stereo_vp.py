@@ -8,6 +8,7 @@ is installed (the command line's `remap` otherwise).
 
 import json
 import os
+import re
 import signal
 import struct
 import subprocess
@@ -308,6 +309,147 @@ class TestHandWorked(unittest.TestCase):
 
     def test_p1_0(self):
         self.expect(0, [0, 0, 1, 1, 0])
+
+
+class TestMgm(unittest.TestCase):
+    """stereo_vp.StereoMGM_create(...).compute(): cv2.StereoSGBM's names and output format, and
+    bit-exact with stereo_vp.match on the same keys (issue 24 item 7)."""
+
+    def cv_format(self, d, min_disparity=0):
+        return np.where(d == 0, (min_disparity - 1) * 16, d.astype(np.int32) * 16).astype(np.int16)
+
+    def test_defaults_are_match_defaults(self):
+        left, right = stereo_pair(90, 130, seed=11)
+        mgm = stereo_vp.StereoMGM_create()
+        got = mgm.compute(left, right)
+        self.assertEqual((got.dtype, got.shape), (np.dtype(np.int16), left.shape))
+        d = stereo_vp.match(left, right)
+        self.assertGreater(np.count_nonzero(d), d.size // 2)
+        np.testing.assert_array_equal(got, self.cv_format(d))
+        self.assertEqual(np.count_nonzero(got == -16), np.count_nonzero(d == 0))
+        self.assertEqual((mgm.getNumDisparities(), mgm.getBlockSize(), mgm.getP1(), mgm.getP2()), (92, 7, 8, 96))
+
+    def test_cv_names_are_the_sgm_keys(self):
+        left, right = stereo_pair(80, 120, seed=12)
+        mgm = stereo_vp.StereoMGM_create(numDisparities=48, blockSize=5, P1=4, P2=40, blocks=3,
+                                         censusCompare="le", outColShift=2, sectionOverlap=6, threads=2,
+                                         uniquenessRatio=0, speckleWindowSize=0, speckleRange=0)
+        d = stereo_vp.match(left, right, disparities=48, window=5, p1=4, p2=40, blocks=3, census_compare="le",
+                            out_col_shift=2, section_overlap=6)
+        np.testing.assert_array_equal(mgm.compute(left, right), self.cv_format(d))
+        # cv2's optional output array, and the setters
+        out = np.zeros(left.shape, np.int16)
+        self.assertIs(mgm.compute(left, right, out), out)
+        np.testing.assert_array_equal(out, self.cv_format(d))
+        mgm.setNumDisparities(32)
+        mgm.setBlockSize(3)
+        d2 = stereo_vp.match(left, right, disparities=32, window=3, p1=4, p2=40, blocks=3, census_compare="le",
+                             out_col_shift=2, section_overlap=6)
+        self.assertFalse(np.array_equal(d2, d))
+        np.testing.assert_array_equal(mgm.compute(left, right), self.cv_format(d2))
+
+    def test_min_disparity_is_d_first(self):
+        left, right = stereo_pair(80, 120, seed=13)
+        mgm = stereo_vp.StereoMGM_create(minDisparity=4, numDisparities=40)
+        self.assertIn("sgm.d_first=4", mgm.sets)
+        self.assertIn("sgm.disparities=44", mgm.sets)
+        d = stereo_vp.match(left, right, d_first=4, disparities=44)
+        np.testing.assert_array_equal(mgm.compute(left, right), self.cv_format(d, 4))
+
+    def test_refusals(self):
+        cases = [
+            (dict(disp12MaxDiff=1), "disp12MaxDiff = 1: not supported (the model has no left-right check"),
+            (dict(preFilterCap=63), "preFilterCap = 63: not supported"),
+            (dict(mode=1), "mode = 1: not supported"),
+            (dict(uniquenessRatio=10), "uniquenessRatio = 10: only 0 (off) is supported"),
+            (dict(speckleWindowSize=100), "speckleWindowSize = 100: only 0 (off)"),
+            (dict(numDisparities=300), "numDisparities = 300 is out of range [1, 256]"),
+            (dict(blockSize=4), "sgm.window"),
+            (dict(censusCompare="ge"), "sgm.census_compare"),
+            (dict(set={"sgm.window": 5}), "set: sgm.window is a named parameter here"),
+        ]
+        for kw, msg in cases:
+            with self.subTest(kw=kw):
+                with self.assertRaises(ValueError) as e:
+                    stereo_vp.StereoMGM_create(**kw)
+                self.assertIn(msg, str(e.exception))
+        with self.assertRaises(TypeError):
+            stereo_vp.StereoMGM_create(numDisparity=64)  # a misspelt name is not taken silently
+        mgm = stereo_vp.StereoMGM_create()
+        with self.assertRaises(ValueError):
+            mgm.setBlockSize(10)
+        self.assertEqual(mgm.getBlockSize(), 7, "a refused setter leaves the matcher as it was")
+        with self.assertRaises(ValueError):
+            mgm.compute(np.zeros((40, 60), np.uint8), np.zeros((40, 60), np.float32))
+
+
+class TestStubs(unittest.TestCase):
+    """The type stubs (__init__.pyi) name the module's public names, with the same parameters."""
+
+    def test_stub_names_and_parameters(self):
+        import ast
+        import inspect
+        stub = os.path.join(os.path.dirname(stereo_vp.__file__), "__init__.pyi")
+        tree = ast.parse(open(stub).read())
+        top = {n.name: n for n in tree.body if isinstance(n, (ast.FunctionDef, ast.ClassDef))}
+        self.assertEqual(sorted(top), sorted(stereo_vp.__all__))
+
+        def params(fn):
+            a = fn.args
+            names = [x.arg for x in a.posonlyargs + a.args + a.kwonlyargs]
+            return names + (["*" + a.vararg.arg] if a.vararg else []) + (["**" + a.kwarg.arg] if a.kwarg else [])
+
+        def real(obj):
+            out = []
+            for p in inspect.signature(obj).parameters.values():
+                out.append({p.VAR_POSITIONAL: "*", p.VAR_KEYWORD: "**"}.get(p.kind, "") + p.name)
+            return out
+
+        for name, node in top.items():
+            obj = getattr(stereo_vp, name)
+            if isinstance(node, ast.FunctionDef):
+                self.assertEqual(params(node), real(obj), name)
+                continue
+            methods = {n.name: n for n in node.body if isinstance(n, ast.FunctionDef)}
+            public = {k for k, v in vars(obj).items() if callable(v) or isinstance(v, property)}
+            public = {k for k in public if not k.startswith("_") or k == "__init__"}
+            if name == "RunError":
+                public |= {"__init__"}
+            self.assertEqual(sorted(methods), sorted(public), name)
+            for m, fn in methods.items():
+                member = vars(obj)[m]
+                if isinstance(member, property):
+                    continue
+                self.assertEqual(params(fn), real(member), f"{name}.{m}")
+
+
+class TestDocs(unittest.TestCase):
+    """match's defaults as its docstring, docs/python.md and README.md give them are the model's
+    (`stereo-vp keys`): the README said 64 / 5 / "le" once (issue 24 item 7)."""
+
+    DEFAULTS = re.compile(r'disparities=(\d+), window=(\d+), p1=(\d+), p2=(\d+), blocks=(\d+), '
+                          r'census_compare="(\w+)", out_col_shift=(-?\d+), section_overlap=(\d+)')
+
+    def test_match_defaults(self):
+        keys = {}
+        for line in cli_ok(self, "keys").splitlines():
+            f = line.split()
+            if f and f[0].startswith("sgm."):
+                keys[f[0][len("sgm."):]] = f[1]
+        want = tuple(keys[k] for k in ("disparities", "window", "p1", "p2", "blocks", "census_compare",
+                                       "out_col_shift", "section_overlap"))
+        top = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
+
+        def read(*path):
+            with open(os.path.join(top, *path)) as f:
+                return f.read()
+
+        for where, text in (("match's docstring", stereo_vp.match.__doc__), ("docs/python.md", read("docs", "python.md")),
+                            ("README.md", read("README.md"))):
+            found = self.DEFAULTS.findall(" ".join(text.split()))  # across line breaks
+            self.assertTrue(found, f"{where} lists no match defaults (disparities=.., window=.., ...)")
+            for f in found:
+                self.assertEqual(f, want, f"{where}: match's defaults are not the model's (stereo-vp keys)")
 
 
 class TestEval(Folder):

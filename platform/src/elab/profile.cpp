@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 #include "elab/platform_config.h"
 #include "svp/golden/error.h"
+#include "util/install_paths.h"
 
 namespace svp {
 
@@ -11,7 +12,7 @@ std::string profile_path(const std::string& name) {
     if (name.find('/') != std::string::npos || name.find(".yml") != std::string::npos ||
         name.find(".yaml") != std::string::npos)
         return name;
-    return std::string(SVP_PLATFORM_DIR) + "/profiles/" + name + ".yml";
+    return platform_data_dir() + "/profiles/" + name + ".yml";
 }
 
 namespace {

@@ -9,15 +9,12 @@
 #include "svp/golden/error.h"
 #include "elab/soc.h"
 #include "vga/vga_scanout.h"
+#include "util/install_paths.h"
 
 namespace svp {
 
-static std::string devices_dir() {
-    // next to the sources (build tree), or installed beside the executable
-    for (const char* d : {SVP_PLATFORM_DIR "/devices", "platform/devices"})
-        if (std::filesystem::is_directory(d)) return d;
-    return SVP_PLATFORM_DIR "/devices";
-}
+// PREFIX/share/stereo-vp/devices installed, platform/devices in the sources (util/install_paths.h)
+static std::string devices_dir() { return platform_data_dir() + "/devices"; }
 
 std::string resource_model_file() { return devices_dir() + "/resource_model.yml"; }
 
