@@ -16,7 +16,10 @@ import sysconfig
 
 from setuptools import Extension, setup
 from setuptools.command.build_ext import build_ext
-from setuptools.command.install_data import install_data
+try:
+    from setuptools.command.install_data import install_data
+except ImportError:  # setuptools < 69 (Debian 12's 66): distutils' own, which setuptools provides
+    from distutils.command.install_data import install_data
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 CMAKE_BUILD = os.path.join(HERE, "build-pip")
@@ -76,6 +79,8 @@ class StageData(install_data):
 setup(
     version=version(),
     ext_modules=[Extension("stereo_vp._core", sources=[])],
+    # (a placeholder: StageData.run lists the files; without one, install_data is skipped)
+    data_files=[("share/stereo-vp", [])],
     cmdclass={"build_ext": CMakeBuild, "install_data": StageData},
     options={"build": {"build_base": "build-pip/setuptools"}, "egg_info": {"egg_base": "build-pip"}},
 )

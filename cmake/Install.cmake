@@ -12,6 +12,9 @@
 # The reference data (shared/) is not installed: an installed stereo-vp takes --shared DIR or
 # $SVP_SHARED_DIR for accuracy, agreement, regress and run --quality.
 
+# `make install` and cpack's preinstall step do not build `all` first: the package test runs
+# cpack while other tests run, and must not relink what they run (build first: make deb does)
+set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
 install(TARGETS stereo-vp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS svp_video LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/stereo-vp)
 install(FILES platform/zedboard.yml platform/zc706.yml DESTINATION ${CMAKE_INSTALL_DATADIR}/stereo-vp)
@@ -21,7 +24,10 @@ install(DIRECTORY platform/devices platform/profiles DESTINATION ${CMAKE_INSTALL
 # The man page: help2man over `stereo-vp --help` / `--version` (Debian help2man, scripts/install-deps.sh)
 find_program(HELP2MAN help2man)
 find_program(GZIP gzip)
-if(HELP2MAN AND GZIP)
+if(NOT SVP_SANITIZE STREQUAL "")
+  # an instrumented build is no package: its binary is not run at build time for the man page
+  message(STATUS "stereo-vp man page: not made under SVP_SANITIZE=${SVP_SANITIZE}")
+elseif(HELP2MAN AND GZIP)
   set(SVP_MAN ${CMAKE_BINARY_DIR}/stereo-vp.1.gz)
   add_custom_command(OUTPUT ${SVP_MAN}
     # run as `stereo-vp` from PATH, so the usage line names the command, not the build folder

@@ -31,7 +31,7 @@ for f in ./usr/bin/stereo-vp ./usr/share/stereo-vp/zedboard.yml ./usr/share/ster
   grep -qxF "$f" "$root/contents" || fail "the package has no $f"
 done
 grep -q '^\./usr/lib/python3/dist-packages/stereo_vp/_core\..*\.so$' "$root/contents" || fail "the package has no _core*.so"
-grep -q '/libsvp_video\.so$' "$root/contents" || fail "the package has no libsvp_video.so"
+video=$(grep '/libsvp_video\.so$' "$root/contents") || fail "the package has no libsvp_video.so"
 if grep -q "$(cd "$build" && pwd)" "$root/contents"; then fail "the package holds build-tree paths"; fi
 
 # 2. unpacked into ROOT/root, run from another folder
@@ -58,6 +58,13 @@ PY
 # the reference data is not installed: accuracy says how to give it, in one line
 if "$usr/bin/stereo-vp" accuracy > "$root/acc.out" 2> "$root/acc.err"; then fail "accuracy without --shared exited 0"; fi
 grep -q 'pass --shared DIR or set SVP_SHARED_DIR' "$root/acc.err" || fail "accuracy without --shared: $(cat "$root/acc.err")"
+
+# the video input module it loads (run --video) is ROOT's (the file is empty: the run then fails)
+: > "$root/empty.avi"
+LD_DEBUG=files "$usr/bin/stereo-vp" run --video "$root/empty.avi" --frames 1 > /dev/null 2> "$root/video.err" || true
+video=$root/root/${video#./}
+grep -qF "file=$video [0];  dynamically loaded by $usr/bin/stereo-vp" "$root/video.err" \
+  || fail "run --video did not load $video: $(grep svp_video "$root/video.err" | head -3)"
 
 # 3. Debian's python3 imports the unpacked module, and its run() starts the unpacked tool
 PYTHONPATH="$usr/lib/python3/dist-packages" PYTHONDONTWRITEBYTECODE=1 "$py" - "$usr" <<'PY' || fail "python3 -c 'import stereo_vp'"
