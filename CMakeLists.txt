@@ -44,6 +44,8 @@ find_package(GTest REQUIRED)
 find_package(benchmark QUIET)
 
 enable_testing()
+# install() destinations (bin, share, lib/<multiarch>, share/man): cmake/Install.cmake, `make deb`
+include(GNUInstallDirs)
 include(GoogleTest)
 
 set(SVP_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "the shared/ folder with reference/ (tests skip without it)")
@@ -70,3 +72,5 @@ svp_precompile(platform.h svp_platform svp-fuzz-replay)
 svp_precompile(apps.h svp_apps svp_explore stereo-vp)
 svp_precompile(vp_tests.h model_tests vp_tests)
 svp_precompile(golden_tests.h golden_tests)
+# install() rules and the Debian package (CPack's DEB generator): `make deb`, docs/install.md
+include(cmake/Install.cmake)
