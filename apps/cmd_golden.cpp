@@ -28,7 +28,7 @@ void add_golden_commands(CLI::App& app) {
         cmd->add_option("--set", *sets, "KEY=VALUE of an sgm.* key (stereo-vp keys lists them)");
         cmd->add_option("--profile", *profile, "named key set applied before --set: board (platform/profiles/board.yml) or a YAML file");
         cmd->add_option("--out", *out, "disparity PNG/PGM")->required();
-        cmd->add_option("--jobs,--threads", *threads, "worker threads for the sections (0 = all cores)")->check(CLI::Range(0, 256));
+        cmd->add_option("--jobs,--threads", *threads, "worker threads for the sections, 0..256 (0 = all cores; default 0)")->check(CLI::Range(0, 256).description(""));
         auto json = std::make_shared<bool>(false);
         auto colour = std::make_shared<std::string>();
         cmd->add_flag("--json", *json, "print one JSON object (size, valid pixels, output file)");

@@ -76,14 +76,17 @@ void add_platform_commands(CLI::App& app) {
                     "mailbox file of a program outside the simulator that is the CPU (stereo_vp.pynq); no firmware runs");
     cmd->add_option("--ddr-file", req->ddr_file, "with --remote-port: the file the DDR's 512 MiB are shared from");
     cmd->add_option("--max-sim-s", req->max_sim_s, "with --remote-port: simulated seconds the program may run (default 3600)");
-    cmd->add_option("--frames", req->frames, "disparity frames to produce (firmware.frames, 1..100000)")
-        ->check(CLI::Range(1, 100000));
-    cmd->add_option("--out", req->out, "output folder (report.json, disparity_NNNN.png, vga.png)");
+    // the defaults in words; CLI11's own "INT:INT in [1 - 100000]" is left out of the help (issue 24)
+    cmd->add_option("--frames", req->frames, "disparity frames to produce, 1..100000 (default: " + frames_default() + ")")
+        ->check(CLI::Range(1, 100000).description(""));
+    cmd->add_option("--out", req->out,
+                    "output folder (report.json, disparity_NNNN.png, vga.png); a rerun into it replaces the earlier run "
+                    "(default: none, only the report on stdout)");
     // "-" is not stdout here (the report or --json owns it): refused, not a file named "-.vcd" (issue 24)
     auto not_stdout = [](const char* what) {
         return CLI::Validator(
             [what](std::string& v) { return v == "-" ? std::string(what) + " goes to a file: give its name, not '-'" : std::string(); },
-            "FILE");
+            "");
     };
     cmd->add_option("--vcd", req->vcd, "write a VCD waveform")->check(not_stdout("the VCD"));
     cmd->add_option("--timeline", req->timeline, "write a Chrome/Perfetto trace-event JSON")->check(not_stdout("the timeline"));

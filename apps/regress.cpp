@@ -119,7 +119,7 @@ Scenario load_scenario_file(const fs::path& dir, const fs::path& shared) {
             const auto eq = kv.find('=');
             if (eq == std::string::npos || eq == 0) throw Error(file.string() + ": sets: '" + kv + "' is not KEY=VALUE");
             const KeySpec* spec = find_key(kv.substr(0, eq));
-            if (!spec) throw Error(file.string() + ": sets: unknown key '" + kv.substr(0, eq) + "'");
+            if (!spec) throw Error(file.string() + ": sets: unknown key '" + kv.substr(0, eq) + "'" + did_you_mean_key(kv.substr(0, eq)));
             // out of range here, not in the run: a refused scenario, not a failed one
             KeySpec named = *spec;
             named.key = kv.substr(0, eq);
@@ -801,7 +801,7 @@ void add_regress_command(CLI::App& app) {
     cmd->add_option("dir", opt->dir, "folder of scenario folders (default traces)");
     cmd->add_flag("--update", opt->update, "rewrite the references from the new runs");
     cmd->add_option("--shared", opt->shared, "the shared/ folder for shared: inputs (default " SVP_SHARED_DIR ")");
-    cmd->add_option("--jobs", opt->jobs, "scenarios simulated at once (default 1)")->check(CLI::Range(1, 256));
+    cmd->add_option("--jobs", opt->jobs, "scenarios simulated at once, 1..256 (default 1)")->check(CLI::Range(1, 256).description(""));
     cmd->add_flag("--json", opt->json, "print one JSON document (every row, the counts) instead of the table");
     cmd->callback([opt] {
         const int rc = run_regress(*opt);

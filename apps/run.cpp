@@ -179,10 +179,34 @@ class Staging {
             throw Error(out_ + ": cannot move the run into place (" + ec.message() + ")");
         }
         dir_.clear();
-        if (had) fs::remove_all(old, ec);
+        if (had) {
+            note_replaced(old);
+            fs::remove_all(old, ec);
+        }
     }
 
   private:
+    // One line on stderr when a rerun replaced an earlier run, naming what it
+    // took away: the earlier run's files this run did not write again (its
+    // report.html, waves.vcd, timeline.json went silently before; issue 24).
+    void note_replaced(const fs::path& old) const {
+        std::error_code ec;
+        std::vector<std::string> gone;
+        size_t files = 0;
+        for (fs::directory_iterator it(old, ec), end; !ec && it != end; it.increment(ec)) {
+            ++files;
+            const std::string n = it->path().filename().string();
+            std::error_code e2;
+            if (!fs::exists(target_ / n, e2)) gone.push_back(n);
+        }
+        std::sort(gone.begin(), gone.end());
+        std::string list;
+        for (size_t i = 0; i < gone.size() && i < 8; ++i) list += (list.empty() ? "" : ", ") + gone[i];
+        if (gone.size() > 8) list += ", and " + std::to_string(gone.size() - 8) + " more";
+        std::fprintf(stderr, "stereo-vp: note: %s: replaced the earlier run (%zu files)%s\n", out_.c_str(), files,
+                     gone.empty() ? "" : ("; not written by this run, so gone: " + list).c_str());
+    }
+
     std::string out_;
     fs::path target_, dir_;
     OutLock lock_;  // a member: released even when the constructor throws after taking it

@@ -1,6 +1,7 @@
 // `stereo-vp explore`: the evaluator (designs through the sweep's point runner,
 // the cache, the records), the outputs and the command.
 #include "apps/explore/explore.h"
+#include "apps/commands.h"  // frames_default
 
 #include <algorithm>
 #include <chrono>
@@ -224,8 +225,9 @@ void Explorer::run() {
     if (!req_.quality.empty())
         qset_ = std::make_unique<QualitySet>(load_quality_set(req_.quality, req_.shared, req_.quality_gt_scale));
     static_cast<PointsRequest&>(sreq_) = req_;  // the space's fixed part, out, quality (jobs and json: unused by the point runner)
-    if (!req_.slurm && (!req_.partition.empty() || req_.tasks_set || !req_.sbatch_args.empty()))
-        throw Error("explore: --partition, --tasks and --sbatch-arg go with --slurm");
+    if (!req_.slurm && (!req_.partition.empty() || req_.tasks_set || !req_.sbatch_args.empty() || !req_.time_limit.empty() ||
+                        !req_.mem.empty()))
+        throw Error("explore: --partition, --tasks, --time, --mem and --sbatch-arg go with --slurm");
     if (req_.slurm) {
         // the files as the Slurm tasks see them (their script names them absolutely): the
         // definition their records carry is then this one
@@ -442,7 +444,7 @@ void add_explore_command(CLI::App& app) {
                     "KEY (its registry range or choices), KEY=V1,V2,... or KEY=LO:HI[:STEP]: a decision variable (repeatable)");
     cmd->add_option("--set", req->sets, "KEY=VALUE override fixed for every design");
     cmd->add_option("--platform", req->platform, "platform description: YAML or a Vivado .hwh (default platform/zedboard.yml)");
-    auto* frames = cmd->add_option("--frames", req->frames, "disparity frames per design (firmware.frames, 1..100000)");
+    auto* frames = cmd->add_option("--frames", req->frames, "disparity frames per design, 1..100000 (default: " + cli::frames_default() + ")");
     cmd->add_option("--jobs", req->jobs, "designs run in parallel (default: number of cores)");
     cmd->add_option("--seed", req->seed, "seed of the search: the same seed replays the same search")->capture_default_str();
     cmd->add_option("--population", req->population, "NSGA-II population, a multiple of 4 >= 8 (default: from the budget)");
@@ -456,9 +458,13 @@ void add_explore_command(CLI::App& app) {
     auto* tasks = cmd->add_option("--tasks", req->tasks, "with --slurm: array tasks per generation at most (default 16)");
     cmd->add_option("--sbatch-arg", req->sbatch_args,
                     "with --slurm: one more sbatch option, written as an #SBATCH line (e.g. --sbatch-arg=--time=30)");
+    cmd->add_option("--time", req->time_limit,
+                    "with --slurm: every job's time limit (sbatch --time: MINUTES, HH:MM:SS, DAYS-HH:MM; default: the partition's)");
+    cmd->add_option("--mem", req->mem, "with --slurm: every job's memory (sbatch --mem, e.g. 2G; default: the partition's)");
     cmd->callback([=] {
         req->frames_set = frames->count() > 0;
         req->tasks_set = tasks->count() > 0;
+        sweep_impl::slurm::fold_limits(*req);  // --time, --mem: #SBATCH lines of every generation's job
         run_explore(*req);
     });
 }

@@ -140,7 +140,7 @@ void SlurmRunner::run(unsigned generation, const std::vector<Point>& pts, const 
         const std::string script =
             "#!/bin/bash\n# stereo-vp explore through Slurm: generation " + std::to_string(generation) + ", " +
             std::to_string(order.size()) + " new design(s) in " + nt + " task(s) (written and submitted by explore --slurm)\n" +
-            sbatch_lines("svp-explore-g" + std::to_string(generation), sd / "logs" / "task-%a.log", jobs_, req_.partition,
+            sbatch_lines(job_name("svp-explore", req_.out) + "-g" + std::to_string(generation), sd / "logs" / "task-%a.log", jobs_, req_.partition,
                          req_.sbatch_args) +
             "set -eu\nK=${SLURM_ARRAY_TASK_ID:?submit this script with sbatch --array=1-" + nt + "}\ncase $K in\n" + cases +
             "*) echo \"explore: no task $K in this submission (1.." + nt + ")\" >&2; exit 2 ;;\nesac\nexec " +

@@ -80,7 +80,7 @@ std::vector<Axis> parse_space(const std::vector<std::string>& grid, const Platfo
         if (a.key.empty() || (eq != std::string::npos && eq + 1 == g.size()))
             throw Error("--grid '" + g + "': expected KEY, KEY=V1,V2,... or KEY=LO:HI[:STEP]");
         const KeySpec* k = find_key(a.key);
-        if (!k) throw Error("--grid '" + g + "': unknown key '" + a.key + "'");
+        if (!k) throw Error("--grid '" + g + "': unknown key '" + a.key + "'" + did_you_mean_key(a.key));
         for (const Axis& b : axes)
             if (b.key == a.key) throw Error("--grid: key '" + a.key + "' is given twice");
         if (eq == std::string::npos) {

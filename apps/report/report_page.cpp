@@ -1111,6 +1111,146 @@ json write_report_page(const PageRequest& req) {
             {"plots", pg.plots},   {"images", pg.images}, {"charts", pg.charts}, {"links", pg.links},   {"notes", pg.notes}};
 }
 
+
+// ---------------------------------------------------------------- report A --compare B
+
+namespace {
+
+json load_run_report(const std::string& d, const char* which) {
+    if (d.empty()) throw Error(std::string("report --compare: the ") + which + " folder is empty");
+    std::error_code ec;
+    const fs::path dir = d;
+    if (!fs::exists(dir, ec)) throw Error(d + ": no such folder");
+    if (!fs::is_directory(dir, ec)) throw Error(d + ": not a folder");
+    if (!fs::is_regular_file(dir / "report.json", ec))
+        throw Error(d + ": not a run folder (no report.json); --compare takes two run folders (stereo-vp run --out DIR)");
+    const json r = load_json(dir / "report.json");
+    if (!r.contains("fps") || !r.contains("resources")) throw Error((dir / "report.json").string() + ": not a run's report (no fps or resources)");
+    check_run_figures(r, (dir / "report.json").string());
+    return r;
+}
+
+// "+1.234" / "-0.5" / "0": a difference as a person reads it
+std::string signed_fmt(double v, int digits = 4) {
+    if (!std::isfinite(v)) return "";
+    if (v == 0) return "0";
+    return (v > 0 ? "+" : "") + fmt(v, digits);
+}
+
+}  // namespace
+
+json compare_runs(const PageRequest& req, std::string& text) {
+    const json a = load_run_report(req.dir, "first");
+    const json b = load_run_report(req.compare, "second");
+    const fs::path out = req.out;
+    std::error_code ec;
+    if (!req.out.empty() && fs::is_directory(out, ec)) throw Error(req.out + ": is a folder; --out names the page's file");
+
+    json rows = json::array();
+    auto add = [&](const std::string& group, const std::string& name, const std::string& unit, double va, double vb) {
+        json row = {{"group", group}, {"name", name}, {"unit", unit}, {"a", nullptr}, {"b", nullptr}, {"delta", nullptr}, {"delta_pct", nullptr}};
+        if (std::isfinite(va)) row["a"] = va;
+        if (std::isfinite(vb)) row["b"] = vb;
+        if (std::isfinite(va) && std::isfinite(vb)) {
+            row["delta"] = vb - va;
+            if (va != 0) row["delta_pct"] = 100 * (vb - va) / std::fabs(va);
+        }
+        rows.push_back(row);
+    };
+    auto fig = [&](const std::string& group, const std::string& name, const std::string& unit, std::initializer_list<const char*> path) {
+        add(group, name, unit, num(a, path), num(b, path));
+    };
+    fig("throughput", "fps", "fps", {"fps"});
+    fig("throughput", "frame period", "ms", {"frame_period_ms"});
+    fig("latency", "min", "ms", {"latency_ms", "min"});
+    fig("latency", "mean", "ms", {"latency_ms", "mean"});
+    fig("latency", "max", "ms", {"latency_ms", "max"});
+    fig("power", "total", "W", {"power_w", "total"});
+    fig("power", "PL", "W", {"power_w", "pl"});
+    fig("power", "PS + camera", "W", {"power_w", "ps"});
+    fig("power", "energy per frame", "mJ", {"power_w", "energy_per_frame_mj"});
+    fig("resources", "BRAM36", "tiles", {"resources", "bram36"});
+    fig("resources", "BRAM", "% of device", {"resources", "bram_pct"});
+    fig("resources", "LUT", "LUTs", {"resources", "lut"});
+    fig("resources", "FF", "FFs", {"resources", "ff"});
+    fig("resources", "DSP", "DSPs", {"resources", "dsp"});
+    fig("DDR", "traffic", "MB/s", {"ddr", "mb_s"});
+    fig("DDR", "busy", "%", {"ddr", "utilisation_pct"});
+    // busy per block and port, matched by name (a block only one run has shows on one side)
+    auto named = [&](const char* list, const char* group, const char* field, const std::string& unit) {
+        std::vector<std::string> names;
+        std::map<std::string, double> va, vb;
+        for (const auto& [side, r] : {std::pair<std::map<std::string, double>*, const json*>{&va, &a}, {&vb, &b}})
+            if (r->contains(list) && r->at(list).is_array())
+                for (const json& e : r->at(list)) {
+                    const std::string n = str(e, {"name"});
+                    if (n.empty()) continue;
+                    if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
+                    (*side)[n] = num(e, {field});
+                }
+        for (const std::string& n : names) add(group, n, unit, va.count(n) ? va[n] : NAN, vb.count(n) ? vb[n] : NAN);
+    };
+    named("blocks", "busy per block", "busy_pct", "%");
+    named("ports", "busy per port", "utilisation_pct", "%");
+    auto limit = [](const json& r) {
+        std::string l = limited_by_text(r);
+        return l;
+    };
+    const json limited = {{"a", limit(a)}, {"b", limit(b)}};
+
+    // the terminal table
+    auto cellt = [](const json& v) { return v.is_number() ? fmt(v.get<double>()) : std::string("-"); };
+    std::string t = "stereo-vp report: A = " + req.dir + ", B = " + req.compare + "\n";
+    char line[512];
+    std::snprintf(line, sizeof line, "  %-34s %12s %12s %12s %9s\n", "", "A", "B", "B - A", "%");
+    t += line;
+    std::string group;
+    for (const json& r : rows) {
+        if (r["group"] != group) {
+            group = r["group"].get<std::string>();
+            t += group + "\n";
+        }
+        const std::string name = r["name"].get<std::string>() + " (" + r["unit"].get<std::string>() + ")";
+        std::snprintf(line, sizeof line, "  %-34s %12s %12s %12s %9s\n", name.c_str(), cellt(r["a"]).c_str(), cellt(r["b"]).c_str(),
+                      r["delta"].is_number() ? signed_fmt(r["delta"].get<double>()).c_str() : "-",
+                      r["delta_pct"].is_number() ? (signed_fmt(r["delta_pct"].get<double>(), 3) + " %").c_str() : "-");
+        t += line;
+    }
+    t += "limited by\n  A: " + limited["a"].get<std::string>() + "\n  B: " + limited["b"].get<std::string>() + "\n";
+    text = t;
+
+    json doc = {{"a", req.dir}, {"b", req.compare}, {"rows", rows}, {"limited_by", limited}};
+    if (!req.out.empty()) {
+        Page pg;
+        pg.kind = "compare";
+        pg.dir = req.dir;
+        pg.page_dir = fs::absolute(out).parent_path();
+        pg.title = "stereo-vp report: " + fs::path(req.dir).filename().string() + " vs " + fs::path(req.compare).filename().string();
+        pg.subtitle = "A = " + esc(req.dir) + ", B = " + esc(req.compare) + "; B &minus; A and its % of A";
+        std::string h = "<table><tr><th></th><th class=\"n\">A</th><th class=\"n\">B</th><th class=\"n\">B &minus; A</th><th class=\"n\">%</th></tr>\n";
+        group.clear();
+        for (const json& r : rows) {
+            if (r["group"] != group) {
+                group = r["group"].get<std::string>();
+                h += "<tr><th colspan=\"5\">" + esc(group) + "</th></tr>\n";
+            }
+            h += "<tr><td>" + esc(r["name"].get<std::string>() + " (" + r["unit"].get<std::string>() + ")") + "</td><td class=\"n\">" +
+                 esc(cellt(r["a"])) + "</td><td class=\"n\">" + esc(cellt(r["b"])) + "</td><td class=\"n\">" +
+                 esc(r["delta"].is_number() ? signed_fmt(r["delta"].get<double>()) : "-") + "</td><td class=\"n\">" +
+                 esc(r["delta_pct"].is_number() ? signed_fmt(r["delta_pct"].get<double>(), 3) + " %" : "-") + "</td></tr>\n";
+        }
+        h += "</table>\n";
+        pg.section("compare", "Side by side", h);
+        pg.section("limits", "What limits each",
+                   kv_table({{"A", esc(limited["a"].get<std::string>())}, {"B", esc(limited["b"].get<std::string>())}}));
+        const std::string html = pg.html();
+        write_text(out.string(), html);  // atomic: a failure leaves no half page
+        doc["out"] = out.string();
+        doc["bytes"] = html.size();
+    }
+    return doc;
+}
+
 namespace cli {
 void add_report_command(CLI::App& app) {
     auto* cmd = app.add_subcommand(
@@ -1123,13 +1263,28 @@ void add_report_command(CLI::App& app) {
         "VGA frames, per-frame latency histogram (from the timeline), blocks and ports, power, files, configuration.\n"
         "A sweep folder (stereo-vp sweep --out DIR; or any folder with the same sweep.json or sweep.csv): the points table with\n"
         "resources against capacity, Pareto fronts (fps vs power, vs BRAM, vs quality.bad5 when present; hover for a point's keys),\n"
-        "every plot (SVG inline), files. Images are data: URIs and nothing is loaded from the network.");
+        "every plot (SVG inline), files. Images are data: URIs and nothing is loaded from the network.\n"
+        "stereo-vp report A --compare B: two run folders side by side, B - A and its % of A (docs/report.md).");
     auto req = std::make_shared<PageRequest>();
     auto json_out = std::make_shared<bool>(false);
     cmd->add_option("DIR", req->dir, "the run or sweep folder")->required();
-    cmd->add_option("--out", req->out, "the page to write (default DIR/report.html)");
+    cmd->add_option("--out", req->out, "the page to write (default DIR/report.html; with --compare: none)");
     cmd->add_flag("--json", *json_out, "print one JSON document of what was written (file, kind, sections, plots, images, notes)");
+    auto* compare = cmd->add_option("--compare", req->compare,
+                    "B: a second run folder; prints DIR's and B's figures side by side with B - A (fps, latency, power, "
+                    "resources, DDR, busy per block and port, what limits each); writes a page only with --out");
     cmd->callback([=] {
+        if (compare->count()) {
+            std::string text;
+            const json j = compare_runs(*req, text);
+            if (*json_out) std::printf("%s\n", j.dump(2).c_str());
+            else {
+                std::printf("%s", text.c_str());
+                if (j.contains("out")) std::printf("report: %s (compare, %zu kB)\n", j.at("out").get<std::string>().c_str(),
+                                                   size_t(j.at("bytes").get<size_t>() / 1024));
+            }
+            return;
+        }
         const json j = write_report_page(*req);
         if (*json_out) std::printf("%s\n", j.dump(2).c_str());
         else {

@@ -25,7 +25,7 @@ std::vector<Axis> parse_grid(const std::vector<std::string>& grid) {
         Axis a;
         a.key = g.substr(0, eq);
         const KeySpec* spec = find_key(a.key);
-        if (!spec) throw Error("--grid '" + g + "': unknown key '" + a.key + "'");
+        if (!spec) throw Error("--grid '" + g + "': unknown key '" + a.key + "'" + did_you_mean_key(a.key));
         for (const Axis& b : axes)
             if (b.key == a.key) throw Error("--grid: key '" + a.key + "' is given twice");
         std::stringstream ss(g.substr(eq + 1));

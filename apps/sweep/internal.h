@@ -196,7 +196,8 @@ std::string format_number(const json& v);
 std::string csv_field(const std::string& s);
 std::string make_csv(const std::vector<Axis>& axes, const std::vector<json>& rows);
 void write_outputs(const fs::path& dir, const json& def, const std::string& shard, const std::vector<Axis>& axes,
-                   std::vector<json> rows, const json& first_config, const Signals& sig, Leftovers& left);
+                   std::vector<json> rows, const json& first_config, const Signals& sig, Leftovers& left,
+                   bool plots = true);
 // records.cpp
 [[noreturn]] void io_error(const fs::path& p, const std::string& what, int err);
 void write_all(int fd, const std::string& data, const fs::path& p);

@@ -20,6 +20,7 @@
 #include <sys/wait.h>
 #include <thread>
 #include <algorithm>
+#include <regex>
 #include <CLI/CLI.hpp>
 #include <opencv2/core.hpp>
 #include "apps/sweep/slurm.h"
@@ -170,6 +171,34 @@ void check_options(const std::string& who, const std::string& partition, const s
             if (find_in_path(prog).empty())
                 throw Error(who + ": " + prog + " not found in PATH (install slurm-client" +
                             (who.rfind("sweep", 0) == 0 ? ", or write the scripts with --slurm-script)" : ")"));
+}
+
+void fold_limits(SlurmRequest& r) {
+    std::vector<std::string> limits;
+    if (!r.time_limit.empty()) {
+        // sbatch(1): minutes, minutes:seconds, hours:minutes:seconds, days-hours,
+        // days-hours:minutes, days-hours:minutes:seconds; or UNLIMITED
+        static const std::regex t("[0-9]+(:[0-9]+){0,2}|[0-9]+-[0-9]+(:[0-9]+){0,2}|UNLIMITED|unlimited|INFINITE|infinite");
+        if (!std::regex_match(r.time_limit, t))
+            throw Error("--time '" + one_line(r.time_limit) + "': expected a Slurm time limit: MINUTES, HH:MM:SS or DAYS-HH[:MM[:SS]] (e.g. --time 30)");
+        limits.push_back("--time=" + r.time_limit);
+    }
+    if (!r.mem.empty()) {
+        static const std::regex m("[0-9]+[KMGTkmgt]?");  // sbatch --mem: a size, megabytes without a unit
+        if (!std::regex_match(r.mem, m)) throw Error("--mem '" + one_line(r.mem) + "': expected a size such as 2G or 500M (sbatch --mem)");
+        limits.push_back("--mem=" + r.mem);
+    }
+    r.sbatch_args.insert(r.sbatch_args.begin(), limits.begin(), limits.end());
+}
+
+std::string job_name(const std::string& what, const std::string& out) {
+    const fs::path p = fs::absolute(out).lexically_normal();
+    std::string n = (p.filename().empty() ? p.parent_path() : p).filename().string(), s;
+    for (unsigned char c : n) {
+        if (s.size() >= 40) break;
+        s += std::isalnum(c) || c == '.' || c == '_' || c == '-' ? char(c) : '_';
+    }
+    return s.empty() ? what : what + "-" + s;
 }
 
 std::string sbatch_lines(const std::string& name, const fs::path& log, int cpus, const std::string& partition,
@@ -409,6 +438,20 @@ size_t shard_done(const Plan& p, int k, size_t& mine) {
     return n;
 }
 
+// Has the merge already joined every point of this sweep into DIR (its records, sweep.csv, sweep.json)?
+bool merged_complete(const Plan& p) {
+    RecordFile f;
+    try {
+        if (!read_records(p.out, f, false) || f.legacy || f.def != p.def || !f.shard.empty()) return false;
+    } catch (const Error&) {
+        return false;  // unreadable: the merge runs again and says what is wrong, if anything
+    }
+    size_t n = 0;
+    for (const auto& [i, r] : f.records) n += i < p.pts.size() && r.status == "ok" && r.config == p.pts[i].config;
+    std::error_code ec;
+    return n == p.points && fs::is_regular_file(p.out / "sweep.csv", ec) && fs::is_regular_file(p.out / "sweep.json", ec);
+}
+
 void write_scripts(const Plan& p, const SweepRequest& req) {
     const std::string exe = sh_quote(self_exe("sweep --slurm"));
     const std::string head = "#!/bin/bash\n";
@@ -418,13 +461,13 @@ void write_scripts(const Plan& p, const SweepRequest& req) {
                         "# stereo-vp sweep through Slurm: array task K runs shard K of " + n +
                         " (written by stereo-vp sweep --slurm;\n# submit with sbatch --array=1-" + n +
                         ", or any subset of 1.." + n + ")\n" +
-                        sbatch_lines("svp-sweep", p.logs / "shard-%a.log", p.jobs, req.partition, req.sbatch_args) + "set -eu\n" +
+                        sbatch_lines(job_name("svp-sweep", p.out.string()), p.logs / "shard-%a.log", p.jobs, req.partition, req.sbatch_args) + "set -eu\n" +
                         "K=${SLURM_ARRAY_TASK_ID:?submit this script with sbatch --array=1-" + n + "}\n" + "exec " + exe +
                         " sweep" + args + " --jobs " + std::to_string(p.jobs) + " --shard \"$K/" + n + "\" --out " +
                         sh_quote(p.dir.string()) + "/shard-\"$K\"\n";
     std::string merge = head + "# stereo-vp sweep through Slurm: joins the " + n +
                         " shards into the sweep's folder (after every shard ended COMPLETED)\n" +
-                        sbatch_lines("svp-merge", p.logs / "merge.log", 1, req.partition, req.sbatch_args) + "set -eu\n" +
+                        sbatch_lines(job_name("svp-merge", p.out.string()), p.logs / "merge.log", 1, req.partition, req.sbatch_args) + "set -eu\n" +
                         "exec " + exe + " sweep --merge";
     for (int k = 1; k <= p.tasks; ++k) merge += " " + sh_quote(shard_dir(p, k).string());
     merge += " --out " + sh_quote(p.out.string()) + "\n";
@@ -459,6 +502,7 @@ void run_slurm(const SweepRequest& req_in) {
     if (!req.points.empty()) throw Error("sweep --slurm runs every point: it takes no --points");
     if (req.grid.empty()) throw Error("sweep: give at least one --grid KEY=V1,V2,... (or --merge DIR...)");
     if (req.jobs < 0) throw Error("--jobs " + std::to_string(req.jobs) + ": must be >= 1");
+    fold_limits(req);
     check_options(who, req.partition, req.sbatch_args, !req.slurm_script);
     Plan p;
     p.out = prepare_out(req.out);
@@ -555,6 +599,24 @@ void run_slurm(const SweepRequest& req_in) {
             const size_t d = shard_done(p, k, mine[size_t(k)]);
             if (d < mine[size_t(k)]) missing.push_back(k);
             else already += d;
+        }
+        // every shard complete and merged: nothing to submit (issue 24: a rerun queued a needless merge job)
+        if (missing.empty() && merged_complete(p)) {
+            left.release(p.out);
+            left.release(p.dir);
+            std::fprintf(stderr, "sweep: all %d shards of %s are complete and merged; nothing submitted; results in %s\n", p.tasks,
+                         req.out.c_str(), (p.out / "sweep.csv").string().c_str());
+            if (req.json) {
+                RecordFile f;
+                read_records(p.out, f, true);
+                std::vector<json> rows;
+                for (const auto& [i, r] : f.records) rows.push_back(r.lean);
+                json j = sweep_result_json(p.out, rows, 0, p.points, size_t(p.tasks), 0);
+                j["slurm"] = {{"shards", p.tasks}, {"submitted", json::array()}, {"array_job", ""}, {"merge_job", ""},
+                              {"folder", p.dir.string()}};
+                std::printf("%s\n", j.dump(1).c_str());
+            }
+            return;
         }
         if (!missing.empty()) array_id = submit({"--array=" + array_spec(missing), (p.dir / "sweep.sbatch").string()}, "shards", who);
         std::vector<std::string> b;

@@ -23,6 +23,12 @@ bool final_state(const std::string& s);
 // --sbatch-arg, and (unless only scripts are written) missing Slurm commands.
 void check_options(const std::string& who, const std::string& partition, const std::vector<std::string>& sbatch_args,
                    bool submitting);
+// --time and --mem (sbatch's forms, checked here in one line) as the first --sbatch-arg's
+// of `r`, so every job and every script carries them.
+void fold_limits(SlurmRequest& r);
+// A Slurm job name that says which sweep a job is of: "<what>-<the --out folder's name>",
+// the name in letters, digits, '.', '_', '-' (others as '_'), at most 40 of them.
+std::string job_name(const std::string& what, const std::string& out);
 // The #SBATCH lines of a job: name, log, cpus per task, partition, the --sbatch-arg lines.
 std::string sbatch_lines(const std::string& name, const fs::path& log, int cpus, const std::string& partition,
                          const std::vector<std::string>& sbatch_args);

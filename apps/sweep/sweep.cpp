@@ -1,4 +1,5 @@
 #include "apps/sweep/sweep.h"
+#include "apps/commands.h"  // frames_default
 
 #include <algorithm>
 #include <cerrno>
@@ -414,7 +415,7 @@ void run_points(const SweepRequest& req) {
     std::vector<json> rows;
     for (auto& [i, r] : done) rows.push_back(r);
     const json first_config = rows.empty() ? json::object() : json::parse(points[rows.front().at("index").get<size_t>()].config);
-    write_outputs(out, def, shard, axes, rows, first_config, sig, left);
+    write_outputs(out, def, shard, axes, rows, first_config, sig, left, req.points.empty());
     std::fprintf(stderr, "sweep: %zu point(s) in %.1f s (%zu run, %zu skipped); results in %s\n", mine, wall, todo.size(),
                  skipped, (out / "sweep.csv").string().c_str());
     if (req.json) std::printf("%s\n", sweep_result_json(out, rows, todo.size(), skipped, 0, wall).dump(1).c_str());
@@ -452,8 +453,8 @@ using namespace sweep_impl;
 void run_sweep(const SweepRequest& req) {
     try {
         const bool slurm = req.slurm || req.slurm_script;
-        if (!slurm && (!req.partition.empty() || req.tasks_set || !req.sbatch_args.empty()))
-            throw Error("sweep: --partition, --tasks and --sbatch-arg go with --slurm");
+        if (!slurm && (!req.partition.empty() || req.tasks_set || !req.sbatch_args.empty() || !req.time_limit.empty() || !req.mem.empty()))
+            throw Error("sweep: --partition, --tasks, --time, --mem and --sbatch-arg go with --slurm");
         if (slurm && !req.merge.empty()) throw Error("sweep: --slurm runs the points; --merge joins finished shards: not both");
         if (!req.merge.empty()) return run_merge(req);
         if (slurm) return run_slurm(req);
@@ -471,10 +472,10 @@ void add_sweep_command(CLI::App& app) {
     cmd->add_option("--platform", req->platform, "platform description: YAML or a Vivado .hwh (default platform/zedboard.yml)");
     cmd->add_option("--set", req->sets, "KEY=VALUE override fixed for every point");
     cmd->add_option("--grid", req->grid, "KEY=V1,V2,... swept key (repeatable: cartesian product, first slowest)");
-    auto* frames = cmd->add_option("--frames", req->frames, "disparity frames per point (firmware.frames, 1..100000)");
+    auto* frames = cmd->add_option("--frames", req->frames, "disparity frames per point, 1..100000 (default: " + cli::frames_default() + ")");
     cmd->add_option("--jobs", req->jobs, "points run in parallel (default: number of cores)");
-    cmd->add_option("--shard", req->shard, "K/N: run every N-th point starting at point K (1-based)");
-    cmd->add_option("--points", req->points, "I,J,...: run only these points (0-based: the point's row in the full grid, first --grid slowest)");
+    cmd->add_option("--shard", req->shard, "K/N: run every N-th point starting at point K (1-based); no plots: --merge draws them");
+    cmd->add_option("--points", req->points, "I,J,...: run only these points (0-based: the point's row in the full grid, first --grid slowest); no plots");
     cmd->add_option("--merge", req->merge, "join the records (sweep.jsonl) of these shard folders into --out");
     cmd->add_option("--out", req->out, "output folder (sweep.csv, sweep.jsonl, sweep.json, *.png)")->required();
     cmd->add_flag("--json", req->json, "print one JSON object (the folder, its files, the points by status) on stdout");
@@ -486,6 +487,9 @@ void add_sweep_command(CLI::App& app) {
     auto* tasks = cmd->add_option("--tasks", req->tasks, "with --slurm: shards = array tasks (default: points, at most 16)");
     cmd->add_option("--sbatch-arg", req->sbatch_args,
                     "with --slurm: one more sbatch option for both jobs, written as an #SBATCH line (e.g. --sbatch-arg=--time=30)");
+    cmd->add_option("--time", req->time_limit,
+                    "with --slurm: every job's time limit (sbatch --time: MINUTES, HH:MM:SS, DAYS-HH:MM; default: the partition's)");
+    cmd->add_option("--mem", req->mem, "with --slurm: every job's memory (sbatch --mem, e.g. 2G; default: the partition's)");
     cmd->add_flag("--slurm-script", req->slurm_script,
                   "write DIR/slurm/{sweep.sbatch,merge.sbatch,submit.sh} and submit nothing (clusters with their own conventions)");
     cmd->callback([=] {

@@ -57,6 +57,7 @@ struct SlurmRequest {
     int tasks = 0;                        // --tasks N: array tasks; with tasks_set
     bool tasks_set = false;
     std::vector<std::string> sbatch_args; // --sbatch-arg ARG: one more #SBATCH line each
+    std::string time_limit, mem;          // --time T, --mem M: sbatch's, for every job (many clusters require both)
 };
 
 struct SweepRequest : PointsRequest, SlurmRequest {

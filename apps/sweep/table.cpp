@@ -156,7 +156,7 @@ std::string make_csv(const std::vector<Axis>& axes, const std::vector<json>& row
 
 // sweep.csv, the summary sweep.json and the plots, from the lean rows sorted by index.
 void write_outputs(const fs::path& dir, const json& def, const std::string& shard, const std::vector<Axis>& axes,
-                   std::vector<json> rows, const json& first_config, const Signals& sig, Leftovers& left) {
+                   std::vector<json> rows, const json& first_config, const Signals& sig, Leftovers& left, bool plots) {
     std::sort(rows.begin(), rows.end(),
               [](const json& a, const json& b) { return a.at("index").get<size_t>() < b.at("index").get<size_t>(); });
     sig.check();
@@ -166,7 +166,9 @@ void write_outputs(const fs::path& dir, const json& def, const std::string& shar
                           {"columns", columns_of(axes, rows)}, {"rows", rows}};
     write_text((dir / "sweep.json").string(), summary.dump(1) + "\n", true);
     sig.check();
-    write_plots(dir, axes, rows, first_config, sig, left);
+    // a shard's (or --points') plots would be of its part of the grid, drawn again by
+    // every task of a Slurm sweep or explore: the merge draws them once, of every point (issue 24)
+    if (plots && shard.empty()) write_plots(dir, axes, rows, first_config, sig, left);
 }
 
 json sweep_result_json(const fs::path& out, const std::vector<json>& rows, size_t ran, size_t skipped, size_t merged_from,

@@ -1,5 +1,6 @@
 #include "elab/platform_config.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -86,6 +87,33 @@ const KeySpec* find_key(const std::string& key) {
     return nullptr;
 }
 
+std::string did_you_mean_key(const std::string& key) {
+    // Levenshtein distance, one row at a time
+    auto distance = [](const std::string& a, const std::string& b) {
+        std::vector<size_t> row(b.size() + 1);
+        for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+        for (size_t i = 1; i <= a.size(); ++i) {
+            size_t diag = row[0];
+            row[0] = i;
+            for (size_t j = 1; j <= b.size(); ++j) {
+                const size_t up = row[j];
+                row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+                diag = up;
+            }
+        }
+        return row[b.size()];
+    };
+    if (key.size() > 200) return "";  // (a pasted paragraph is no typo)
+    std::string near;
+    size_t best = key.size() >= 12 ? 4 : 3;  // closer than this
+    for (const KeySpec& k : key_registry()) {
+        if (k.key.find('<') != std::string::npos) continue;  // a family: no one spelling to offer
+        const size_t d = distance(key, k.key);
+        if (d < best) best = d, near = k.key;
+    }
+    return near.empty() ? "" : " (did you mean '" + near + "'?)";
+}
+
 double parse_number(const std::string& t, const std::string& what) {
     if (t.empty()) throw Error(what + ": empty value");
     char* end = nullptr;
@@ -141,7 +169,7 @@ void PlatformConfig::set(const std::string& key, const std::string& value, const
     if (!k) {
         const auto r = renamed().find(key);
         if (r != renamed().end()) throw Error(origin + ": key '" + key + "' is now " + r->second);
-        throw Error(origin + ": unknown key '" + key + "'");
+        throw Error(origin + ": unknown key '" + key + "'" + did_you_mean_key(key));
     }
     KeySpec spec = *k;
     spec.key = key;
