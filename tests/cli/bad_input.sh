@@ -81,6 +81,23 @@ expect_bad "even window 6"           "sgm.window"      out/d.png $M --set sgm.di
 # the command line itself (issue 24): an unknown subcommand is named, with the list and a near one
 expect_bad "unknown subcommand"      "no subcommand 'frobnicate'" "" frobnicate --out out/x
 expect_bad "mistyped subcommand"     "did you mean 'run'?"        "" rnu --frames 1
+# a mistyped key names the nearest one (issue 24); a key far from every key gets no guess
+expect_bad "mistyped --set key"      "unknown key 'sgm.blcks' (did you mean 'sgm.blocks'?)" "" run --frames 1 --set sgm.blcks=2 --out out/k
+expect_bad "mistyped --grid key"     "unknown key 'pl.clock_mz' (did you mean 'pl.clock_mhz'?)" "" sweep --grid pl.clock_mz=100 --out out/g
+expect_bad "mistyped explore key"    "(did you mean 'sgm.blocks'?)" "" explore --budget 2 --grid sgm.blokcs=1,2 --out out/e
+"$SVP" run --frames 1 --set zzzz.qqqq=1 > stdout.txt 2> stderr.txt
+if grep -q "did you mean" stderr.txt; then fail "a key near no key got a guess: $(cat stderr.txt)"; else echo "ok   no guess for a key near no key"; fi
+# --help: the defaults in words, not CLI11's "INT:INT in [1 - 100000]" (issue 24)
+for sub in run sweep explore; do
+    "$SVP" $sub --help > stdout.txt 2>&1
+    grep -- "--frames" stdout.txt | grep -q "default: the platform's firmware.frames, 3" || fail "$sub --help: no --frames default: $(grep -- --frames stdout.txt)"
+    if grep -q " in \[" stdout.txt; then fail "$sub --help shows a CLI11 range: $(grep ' in \[' stdout.txt)"; fi
+done
+"$SVP" run --help | grep -- "--out" | grep -q "default: none" || fail "run --help: no --out default"
+for sub in regress match; do
+    if "$SVP" $sub --help | grep -q " in \["; then fail "$sub --help shows a CLI11 range"; fi
+done
+echo "ok   --help shows the defaults, no CLI11 ranges"
 expect_bad "--vcd - (not stdout)"     "not '-'"                    "" run --frames 1 --vcd - --out out/x
 expect_bad "--timeline -"            "not '-'"                    "" run --frames 1 --timeline - --out out/x
 for sub in run sweep match regress report; do

@@ -52,4 +52,20 @@ elif [ $ra -ne 0 ] || [ ! -f "$T/both/disparity_0002.png" ] || [ -e "$T/.both.lo
 else
     echo "ok   concurrent runs into one --out: $(cat "$T/b.err"); the first kept its files"
 fi
+# a rerun into the folder says what it replaced, naming what this run did not write again (issue 24:
+# waves.vcd and timeline.json went silently)
+"$SVP" run --frames 1 --out "$T/re" --vcd "$T/re/waves.vcd" --timeline "$T/re/timeline.json" >"$T/stdout" 2>"$T/stderr"
+"$SVP" run --frames 1 --out "$T/re" >"$T/stdout" 2>"$T/stderr"
+if [ $? -ne 0 ] || ! grep -q "re: replaced the earlier run ([0-9]* files); not written by this run, so gone: timeline.json, waves.vcd$" "$T/stderr" ||
+   [ -e "$T/re/waves.vcd" ]; then
+    echo "FAIL: rerun into --out: $(head -c 300 "$T/stderr")"; fail=1
+else
+    echo "ok   rerun into --out: $(grep 'replaced' "$T/stderr")"
+fi
+"$SVP" run --frames 1 --out "$T/re" >"$T/stdout" 2>"$T/stderr"
+if ! grep -q "re: replaced the earlier run ([0-9]* files)$" "$T/stderr"; then
+    echo "FAIL: rerun writing the same files: $(head -c 300 "$T/stderr")"; fail=1
+else
+    echo "ok   rerun writing the same files: nothing named as gone"
+fi
 exit $fail

@@ -138,4 +138,57 @@ if "$SVP" report "$T/csv" --out "$T/csv.html" >/dev/null 2>"$T/c.err" && grep -q
 else
     echo "FAIL: sweep.csv alone: $(cat "$T/c.err")"; fail=1
 fi
+# report A --compare B (issue 24): the figures side by side; --json one document whose values are the two
+# report.json's and whose deltas are B - A; a page only with --out; a sweep folder or a missing one refused
+"$SVP" run --frames 1 --set sgm.blocks=2 --out "$T/run2" -q >/dev/null 2>&1 || { echo "FAIL: run2"; exit 1; }
+rm -f "$T/run/report.html" "$T/run2/report.html"
+if "$SVP" report "$T/run" --compare "$T/run2" >"$T/cmp.txt" 2>"$T/cmp.err" && grep -q '^  fps (fps) ' "$T/cmp.txt" &&
+   grep -q '^busy per block$' "$T/cmp.txt" && grep -q '^  B: ' "$T/cmp.txt" && [ ! -s "$T/cmp.err" ] &&
+   [ ! -e "$T/run/report.html" ] && [ ! -e "$T/run2/report.html" ]; then
+    echo "ok   report --compare: a table, no page written"
+else
+    echo "FAIL: report --compare: $(head -c 300 "$T/cmp.err") $(head -5 "$T/cmp.txt")"; fail=1
+fi
+"$SVP" report "$T/run" --compare "$T/run2" --json >"$T/cmp.json" 2>"$T/cmp.err"
+if /usr/bin/python3 - "$T/cmp.json" "$T/run/report.json" "$T/run2/report.json" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))          # one document: json.load refuses anything after it
+a, b = json.load(open(sys.argv[2])), json.load(open(sys.argv[3]))
+rows = {(r["group"], r["name"]): r for r in d["rows"]}
+def check(key, va, vb):
+    r = rows[key]
+    assert abs(r["a"] - va) < 1e-9 and abs(r["b"] - vb) < 1e-9, (key, r, va, vb)
+    assert abs(r["delta"] - (vb - va)) < 1e-9, (key, r)
+    if va: assert abs(r["delta_pct"] - 100 * (vb - va) / abs(va)) < 1e-6, (key, r)
+check(("throughput", "fps"), a["fps"], b["fps"])
+check(("power", "total"), a["power_w"]["total"], b["power_w"]["total"])
+check(("resources", "BRAM36"), a["resources"]["bram36"], b["resources"]["bram36"])
+check(("latency", "mean"), a["latency_ms"]["mean"], b["latency_ms"]["mean"])
+names_a = {x["name"] for x in a["blocks"]}
+names_b = {x["name"] for x in b["blocks"]}
+assert names_a != names_b, "the two runs should have different blocks"
+for n in names_a | names_b:
+    r = rows[("busy per block", n)]
+    assert (r["a"] is None) == (n not in names_a) and (r["b"] is None) == (n not in names_b), r
+    if r["a"] is None or r["b"] is None: assert r["delta"] is None, r
+for p in a["ports"]:
+    assert ("busy per port", p["name"]) in rows, p["name"]
+assert d["limited_by"]["a"] and d["limited_by"]["b"], d["limited_by"]
+assert "out" not in d, d
+PY
+then echo "ok   report --compare --json: one document, values and deltas from the two reports"
+else echo "FAIL: report --compare --json: $(head -c 300 "$T/cmp.err")"; fail=1
+fi
+if "$SVP" report "$T/run" --compare "$T/run2" --out "$T/cmp.html" --json >"$T/cmp2.json" 2>"$T/cmp.err" &&
+   /usr/bin/python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["out"].endswith("cmp.html")' "$T/cmp2.json" &&
+   grep -q '<h2>Side by side</h2>' "$T/cmp.html" && grep -q '<th colspan="5">busy per port</th>' "$T/cmp.html"; then
+    echo "ok   report --compare --out: the page"
+else
+    echo "FAIL: report --compare --out: $(head -c 300 "$T/cmp.err")"; fail=1
+fi
+touch "$T/stamp"
+refused "compare with a sweep folder" "not a run folder (no report.json)" "$T/run" --compare "$T/sweep"
+refused "compare with a missing folder" "nosuch: no such folder" "$T/run" --compare "$T/nosuch"
+refused "compare from a sweep folder" "not a run folder" "$T/sweep" --compare "$T/run" --out "$T/c3.html"
+refused "compare with an empty name" "the second folder is empty" "$T/run" --compare ""
 exit $fail
