@@ -41,7 +41,11 @@ for s in $(seq "$subs"); do
     nt=$(jsonget s1/slurm/jobs.json "len(d['submissions'][$s-1]['tasks'])")
     [ "$(scontrol show job -o "$aj" | grep -c 'JobState=COMPLETED')" -eq "$nt" ] ||
         fail "array job $aj: $(scontrol show job -o "$aj" | grep -o 'JobState=[A-Z]*' | sort | uniq -c)"
+    # its name says which exploration and generation it is of (issue 24)
+    scontrol show job -o "$aj" | grep -q 'JobName=svp-explore-s1-g[0-9]* ' || fail "array job $aj's name: $(scontrol show job -o "$aj" | grep -o 'JobName=[^ ]*' | sort -u)"
 done
+# the tasks' sweeps draw no plots (the explore's own are drawn once, in s1)
+ls s1/slurm/sub-*/task-*/*.png > /dev/null 2>&1 && fail "a task drew plots: $(ls s1/slurm/sub-*/task-*/*.png)"
 echo "ok: 12 designs in $subs job arrays through Slurm: explore.csv, front.csv and sweep.csv identical to the local search [${SECONDS} s]"
 # a rerun submits nothing (every design in the records)
 "$VP" explore "${S[@]}" --slurm --tasks 3 --out s1 2> s1b.log || fail "rerun: $(tail -2 s1b.log)"
@@ -107,6 +111,8 @@ refuse() {
 }
 refuse "go with --slurm" r1 "${S[@]}" --tasks 2 --out r1
 refuse "go with --slurm" r1 "${S[@]}" --partition debug --out r1
+refuse "go with --slurm" r1 "${S[@]}" --mem 1G --out r1
+refuse "expected a Slurm time limit" r1 "${S[@]}" --slurm --time 10x --out r1
 refuse "--tasks 0: must be 1..1000" r1 "${S[@]}" --slurm --tasks 0 --out r1
 refuse "--tasks 1001" r1 "${S[@]}" --slurm --tasks 1001 --out r1
 refuse "invalid partition specified: nosuch" r1 "${S[@]}" --slurm --partition nosuch --out r1

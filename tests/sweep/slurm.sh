@@ -33,12 +33,27 @@ aj=$(python3 -c 'import json; print(json.load(open("s1/slurm/jobs.json"))["submi
 mj=$(python3 -c 'import json; print(json.load(open("s1/slurm/jobs.json"))["submissions"][-1]["merge"])')
 [ "$(scontrol show job -o "$aj" | grep -c 'JobState=COMPLETED')" -eq 4 ] || fail "array job $aj: $(scontrol show job -o "$aj" | grep -o 'JobState=[A-Z]*')"
 scontrol show job -o "$mj" | grep 'JobState=COMPLETED' > /dev/null || fail "merge job $mj not COMPLETED"
+# the jobs' names say which sweep they are of (issue 24: every sweep's were svp-sweep / svp-merge)
+[ "$(scontrol show job -o "$aj" | grep -c 'JobName=svp-sweep-s1 ')" -eq 4 ] || fail "array job's name: $(scontrol show job -o "$aj" | grep -o 'JobName=[^ ]*' | sort -u)"
+scontrol show job -o "$mj" | grep -q 'JobName=svp-merge-s1 ' || fail "merge job's name: $(scontrol show job -o "$mj" | grep -o 'JobName=[^ ]*')"
+# plots drawn once, by the merge: none in a shard's folder
+ls s1/slurm/shard-*/*.png s1/slurm/shard-*/*.svg > /dev/null 2>&1 && fail "a shard drew plots: $(ls s1/slurm/shard-*/*.png s1/slurm/shard-*/*.svg)"
+if command -v gnuplot > /dev/null; then ls s1/*.png > /dev/null 2>&1 || fail "the merge drew no plots: $(ls s1)"; fi
 echo "ok: 16 points in 4 shards through Slurm: sweep.csv identical to the local sweep [${SECONDS} s]"
 
-# rerun of a complete sweep: nothing but the merge is submitted
-"$VP" sweep "${G[@]}" --slurm --tasks 4 --out s1 2> s1b.log || fail "rerun: $(tail -2 s1b.log)"
-grep -q "all 4 shards of s1 are complete" s1b.log || fail "rerun submitted shards again: $(head -2 s1b.log)"
+# rerun of a complete, merged sweep: nothing submitted, not even the merge (issue 24); --json one document
+"$VP" sweep "${G[@]}" --slurm --tasks 4 --json --out s1 > s1b.json 2> s1b.log || fail "rerun: $(tail -2 s1b.log)"
+grep -q "all 4 shards of s1 are complete and merged; nothing submitted" s1b.log || fail "rerun submitted jobs: $(head -2 s1b.log)"
+[ "$(python3 -c 'import json; print(len(json.load(open("s1/slurm/jobs.json"))["submissions"]))')" = 1 ] || fail "rerun recorded a submission"
+python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["ok"]==16 and d["ran"]==0 and d["slurm"]["submitted"]==[], d' s1b.json ||
+    fail "rerun --json: $(head -c 300 s1b.json)"
 cmp -s s1/sweep.csv local/sweep.csv || fail "rerun changed sweep.csv"
+# merged output gone, shards complete: only the merge is submitted
+mv s1/sweep.jsonl s1/sweep.jsonl.kept
+"$VP" sweep "${G[@]}" --slurm --tasks 4 --out s1 2> s1c.log || fail "rerun without the merged records: $(tail -2 s1c.log)"
+grep -q "all 4 shards of s1 are complete; merge: job" s1c.log || fail "rerun without the merged records: $(head -2 s1c.log)"
+cmp -s s1/sweep.csv local/sweep.csv || fail "re-merge changed sweep.csv"
+rm -f s1/sweep.jsonl.kept
 
 # --- 2. a shard killed: named with its log's last line, the merge does not run, exit 1
 ("$VP" sweep "${G[@]}" --slurm --tasks 4 --out s2 2> s2.log; echo $? > s2.rc) &
@@ -90,13 +105,20 @@ echo "ok: a stopped follower leaves the jobs running; the rerun follows them [${
 
 # --- 4. --slurm-script: the scripts, nothing submitted; submitted as written they give the same sweep
 before=$(squeue -h | wc -l)
-"$VP" sweep "${G[@]}" --slurm-script --tasks 2 --partition debug --sbatch-arg=--time=30 --out s4 2> s4.log || fail "--slurm-script: $(cat s4.log)"
+# (--mem 1M: the test node declares no RealMemory, which Slurm takes as 1 MB)
+"$VP" sweep "${G[@]}" --slurm-script --tasks 2 --partition debug --time 30 --mem 1M --sbatch-arg=--comment=svp-test --out s4 2> s4.log ||
+    fail "--slurm-script: $(cat s4.log)"
 [ "$(squeue -h | wc -l)" = "$before" ] || fail "--slurm-script submitted jobs"
 for f in sweep.sbatch merge.sbatch submit.sh; do
     [ -x "s4/slurm/$f" ] || fail "--slurm-script: no s4/slurm/$f"
     bash -n "s4/slurm/$f" || fail "s4/slurm/$f is not valid bash"
 done
-grep -q '^#SBATCH --time=30$' s4/slurm/sweep.sbatch || fail "--sbatch-arg not in the script"
+for f in sweep merge; do
+    grep -q '^#SBATCH --time=30$' s4/slurm/$f.sbatch || fail "--time not in $f.sbatch"
+    grep -q '^#SBATCH --mem=1M$' s4/slurm/$f.sbatch || fail "--mem not in $f.sbatch"
+    grep -q "^#SBATCH --job-name=svp-$f-s4$" s4/slurm/$f.sbatch || fail "job name in $f.sbatch: $(grep job-name s4/slurm/$f.sbatch)"
+done
+grep -q '^#SBATCH --comment=svp-test$' s4/slurm/sweep.sbatch || fail "--sbatch-arg not in the script"
 grep -q '^#SBATCH --partition=debug$' s4/slurm/merge.sbatch || fail "--partition not in the script"
 ids=$(bash s4/slurm/submit.sh) || fail "submit.sh: $ids"
 mj=$(echo "$ids" | sed -n 's/.*merge: job \([0-9]*\).*/\1/p')
@@ -107,6 +129,7 @@ while :; do  # until the job ends (no time cap, issue 21: CTest's timeout bounds
     sleep 0.1
 done
 [ "$st" = COMPLETED ] || fail "merge job of submit.sh: $st"
+scontrol show job -o "$mj" | grep -q 'TimeLimit=00:30:00' || fail "--time not passed: $(scontrol show job -o "$mj" | grep -o 'TimeLimit=[^ ]*')"
 cmp -s s4/sweep.csv local/sweep.csv || fail "the scripts' sweep differs from the local one"
 echo "ok: --slurm-script wrote the scripts without submitting; submit.sh gave the same sweep.csv [${SECONDS} s]"
 
@@ -129,6 +152,9 @@ refuse "not both" r1 --slurm --merge s1 --out r1
 refuse "invalid partition specified: nosuch" r1 "${G[@]}" --slurm --partition nosuch --out r1
 refuse "sbatch refused the shards" r1 "${G[@]}" --slurm --sbatch-arg=--no-such-option --out r1
 refuse "expected one sbatch option" r1 "${G[@]}" --slurm --sbatch-arg=time --out r1
+refuse "expected a Slurm time limit" r1 "${G[@]}" --slurm --time 1h --out r1
+refuse "expected a size such as 2G" r1 "${G[@]}" --slurm --mem lots --out r1
+refuse "go with --slurm" r1 "${G[@]}" --time 30 --out r1
 PATH=/nonexistent "$VP" sweep "${G[@]}" --slurm --out r1 2> r.err
 [ $? -eq 2 ] && grep -q "sbatch not found in PATH" r.err || fail "no sbatch: $(cat r.err)"
 refuse "holds this sweep in 4 shards" s1/none "${G[@]}" --slurm --tasks 2 --out s1
