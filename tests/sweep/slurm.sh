@@ -48,12 +48,13 @@ grep -q "all 4 shards of s1 are complete and merged; nothing submitted" s1b.log 
 python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["ok"]==16 and d["ran"]==0 and d["slurm"]["submitted"]==[], d' s1b.json ||
     fail "rerun --json: $(head -c 300 s1b.json)"
 cmp -s s1/sweep.csv local/sweep.csv || fail "rerun changed sweep.csv"
-# merged output gone, shards complete: only the merge is submitted
-mv s1/sweep.jsonl s1/sweep.jsonl.kept
+# merged records gone, shards complete: only the merge is submitted
+# (sweep.json too: without sweep.jsonl it would be read as a sweep of the earlier format)
+rm s1/sweep.jsonl s1/sweep.json
 "$VP" sweep "${G[@]}" --slurm --tasks 4 --out s1 2> s1c.log || fail "rerun without the merged records: $(tail -2 s1c.log)"
 grep -q "all 4 shards of s1 are complete; merge: job" s1c.log || fail "rerun without the merged records: $(head -2 s1c.log)"
 cmp -s s1/sweep.csv local/sweep.csv || fail "re-merge changed sweep.csv"
-rm -f s1/sweep.jsonl.kept
+[ -s s1/sweep.jsonl ] || fail "the re-merge wrote no records"
 
 # --- 2. a shard killed: named with its log's last line, the merge does not run, exit 1
 ("$VP" sweep "${G[@]}" --slurm --tasks 4 --out s2 2> s2.log; echo $? > s2.rc) &
