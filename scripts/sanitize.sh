@@ -37,8 +37,10 @@ TSAN_TESTS=${TSAN_TESTS:-'^(Targets/Sgm|Sgm|Scene\.GoldenSgm|Scene\.RawFrames|Bi
 # test whose executable is missing fails as "not found", so a test added to
 # TSAN_TESTS from another executable shows up here rather than passing unrun.
 TSAN_TARGETS=${TSAN_TARGETS:-golden_tests model_tests vp_tests stereo-vp svp-fuzz-replay svp-fuzz-seeds}
-# Left out under ASan: nothing (issue 21 made the one test that asserted a wall time a benchmark)
-ASAN_EXCLUDE=${ASAN_EXCLUDE:-'^$'}
+# Left out under ASan: the README's task table (docs_readme_tasks: it checks the landing page's
+# commands against the tool, runs the Python module, which is not built under a sanitizer, and
+# every binary it runs is under ASan in the tests of its own command)
+ASAN_EXCLUDE=${ASAN_EXCLUDE:-'^docs_readme_tasks$'}
 
 mode=all
 case "${1:-}" in

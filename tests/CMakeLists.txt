@@ -43,3 +43,6 @@ set_tests_properties(cli_remap_board PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 # read-after-write hazards between blocks (issue 20): none by default; firmware.buffering=shared reports them per block
 add_test(NAME cli_hazards COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hazards.sh $<TARGET_FILE:stereo-vp>)
 set_tests_properties(cli_hazards PROPERTIES TIMEOUT 300)
+# the README's task table: every command in it runs as written (issue 22 item 4)
+add_test(NAME docs_readme_tasks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/readme_tasks.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+set_tests_properties(docs_readme_tasks PROPERTIES TIMEOUT 600 COST 40)

@@ -424,7 +424,7 @@ class TestStubs(unittest.TestCase):
 
 
 class TestDocs(unittest.TestCase):
-    """match's defaults as its docstring, docs/python.md and README.md give them are the model's
+    """match's defaults as its docstring, docs/python.md and any other guide give them are the model's
     (`stereo-vp keys`): the README said 64 / 5 / "le" once (issue 24 item 7)."""
 
     DEFAULTS = re.compile(r'disparities=(\d+), window=(\d+), p1=(\d+), p2=(\d+), blocks=(\d+), '
@@ -444,10 +444,16 @@ class TestDocs(unittest.TestCase):
             with open(os.path.join(top, *path)) as f:
                 return f.read()
 
-        for where, text in (("match's docstring", stereo_vp.match.__doc__), ("docs/python.md", read("docs", "python.md")),
-                            ("README.md", read("README.md"))):
+        texts = [("match's docstring", stereo_vp.match.__doc__, True), ("docs/python.md", read("docs", "python.md"), True),
+                 ("README.md", read("README.md"), False)]
+        # any other guide that lists them must list the model's too (the README is a landing page now)
+        for name in sorted(os.listdir(os.path.join(top, "docs"))):
+            if name.endswith(".md") and name != "python.md":
+                texts.append(("docs/" + name, read("docs", name), False))
+        for where, text, required in texts:
             found = self.DEFAULTS.findall(" ".join(text.split()))  # across line breaks
-            self.assertTrue(found, f"{where} lists no match defaults (disparities=.., window=.., ...)")
+            if required:
+                self.assertTrue(found, f"{where} lists no match defaults (disparities=.., window=.., ...)")
             for f in found:
                 self.assertEqual(f, want, f"{where}: match's defaults are not the model's (stereo-vp keys)")
 
