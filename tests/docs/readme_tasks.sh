@@ -5,10 +5,13 @@
 # tool. Skipped, each with its reason printed: commands that need a Slurm cluster (the same
 # sweep --slurm runs in tests/sweep/slurm.sh against a one-node cluster), a user's PYNQ
 # script (tests/python: the authors' scripts) and make targets (CI runs them).
-#   tests/docs/readme_tasks.sh BUILD_DIR SOURCE_DIR
+# Commands that read the shared reference data (agreement) are skipped when it is absent, as
+# every test that reads it is.
+#   tests/docs/readme_tasks.sh BUILD_DIR SOURCE_DIR [SHARED_DIR]
 set -uo pipefail
 B=$(cd "$1" && pwd)
 S=$(cd "$2" && pwd)
+SHARED=${3:-}
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
@@ -42,6 +45,10 @@ while IFS= read -r cmd; do
         *--slurm*) echo "skip: $cmd   (needs a Slurm cluster: tests/sweep/slurm.sh runs it on one)"; continue ;;
         *SCRIPT.py*) echo "skip: $cmd   (a user's script: tests/python runs the authors' PYNQ scripts)"; continue ;;
         make\ *) echo "skip: $cmd   (a make target: CI runs it)"; continue ;;
+        *agreement*)
+            if [ -z "$SHARED" ] || [ ! -d "$SHARED/reference/fpga" ]; then
+                echo "skip: $cmd   (no shared reference data at '$SHARED')"; continue
+            fi ;;
     esac
     bash -c "$cmd" > "out.$n" 2> "err.$n" || fail "README task command exited $?: $cmd: $(tail -3 "err.$n")"
     ran=$((ran + 1))
