@@ -90,6 +90,11 @@ void add_platform_commands(CLI::App& app) {
     };
     cmd->add_option("--vcd", req->vcd, "write a VCD waveform")->check(not_stdout("the VCD"));
     cmd->add_option("--timeline", req->timeline, "write a Chrome/Perfetto trace-event JSON")->check(not_stdout("the timeline"));
+    cmd->add_option("--timeline-max-events", req->timeline_max_events,
+                    "spans the timeline keeps, 1..100000000 (default " + std::to_string(Timeline::kDefaultMaxEvents) +
+                        "); past it they are counted and the run warns")
+        ->check(CLI::Range(size_t(1), size_t(100000000)).description(""))
+        ->needs("--timeline");
     cmd->add_flag("--json", *json_out, "print the report JSON instead of the table (stdout: that document only)");
     cmd->add_flag("--quiet,-q", req->quiet, "no progress on stderr");
     add_quality_options(cmd, req->quality, req->quality_gt_scale, req->shared, "the run");

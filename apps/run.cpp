@@ -379,7 +379,7 @@ class TraceOutputs {
                 "vcd_ddr_sampler");
         }
         if (!req.timeline.empty()) {
-            tl_ = std::make_unique<Timeline>();
+            tl_ = std::make_unique<Timeline>(req.timeline_max_events);
             Timeline::install(tl_.get());
         }
     }
@@ -408,6 +408,13 @@ class TraceOutputs {
         } catch (const Error& e) {
             throw Error(timeline_ + ": cannot write the timeline (disk full?)");
         }
+        // a truncated timeline was only `truncated: true` inside the file (89k spans of a
+        // 20-frame run went unseen): said on stderr, whatever -q, since data is missing
+        if (tl_->dropped() > 0)
+            std::fprintf(stderr,
+                         "stereo-vp: warning: %s: truncated at %zu spans, %zu more dropped (later frames are missing; "
+                         "--timeline-max-events raises the cap)\n",
+                         timeline_.c_str(), tl_->max_events(), tl_->dropped());
     }
     // After the run folder's commit: a trace inside it has moved with it.
     void commit() {

@@ -5,6 +5,7 @@
 #include <vector>
 #include <nlohmann/json.hpp>
 #include "elab/platform_config.h"
+#include "svp/vp/timeline.h"
 
 namespace svp {
 
@@ -19,6 +20,9 @@ struct RunRequest {
     int frames = 0;                    // 0 = firmware.frames from the platform
     std::string out;                   // output folder (empty: no files)
     std::string vcd, timeline;         // optional traces
+    // --timeline-max-events: the timeline's cap on spans (Timeline::kDefaultMaxEvents); spans
+    // past it are counted, not kept, and the run says so on stderr (issue 24 item 4)
+    size_t timeline_max_events = Timeline::kDefaultMaxEvents;
     bool quiet = false;
     bool write_images = true;
     // Simulate even when the design does not fit the device (BRAM etc.), so a

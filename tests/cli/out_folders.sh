@@ -26,6 +26,22 @@ for pass in new again; do
         echo "ok   --vcd/--timeline inside --out ($pass)"
     fi
 done
+# a timeline past its cap (--timeline-max-events): the file says truncated and so does stderr,
+# in one line, with the figures the file holds (it was only "truncated": true inside the file)
+"$SVP" run --frames 1 --set image.width=320 --set image.height=240 --timeline "$T/cap.json" --timeline-max-events 100 -q \
+    --out "$T/cap" >"$T/stdout" 2>"$T/stderr"
+rc=$?
+read -r kept dropped trunc <<< "$(python3 -c 'import json,sys; o=json.load(open(sys.argv[1]))["otherData"]; print(o["max_events"], o["dropped_events"], o["truncated"])' "$T/cap.json" 2>/dev/null)"
+if [ $rc -ne 0 ] || [ "$trunc" != True ] || [ "$kept" != 100 ] || [ "$(grep -c warning "$T/stderr")" -ne 1 ] ||
+   ! grep -q "cap.json: truncated at 100 spans, $dropped more dropped" "$T/stderr"; then
+    echo "FAIL: a truncated timeline is not reported on stderr: rc=$rc file=($kept $dropped $trunc) $(head -c 300 "$T/stderr")"; fail=1
+else
+    echo "ok   a truncated timeline is said on stderr ($(cat "$T/stderr"))"
+fi
+"$SVP" run --frames 1 --set image.width=320 --set image.height=240 --timeline "$T/nocap.json" -q --out "$T/nocap" >"$T/stdout" 2>"$T/stderr"
+if [ $? -ne 0 ] || grep -q warning "$T/stderr"; then
+    echo "FAIL: an untruncated timeline warned: $(head -c 300 "$T/stderr")"; fail=1
+fi
 for bad in "--timeline $T/tr/report.json" "--vcd $T/tr/x.vcd --timeline $T/tr/x.vcd"; do
     # shellcheck disable=SC2086
     "$SVP" run --frames 1 --out "$T/tr" $bad >"$T/stdout" 2>"$T/stderr"
