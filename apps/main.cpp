@@ -8,6 +8,7 @@
 #include <systemc>
 #include "apps/commands.h"
 #include "apps/report/report_page.h"
+#include "elab/platform_config.h"
 #include <opencv2/core/utils/logger.hpp>
 #include "util/signals.h"
 #include "svp/golden/error.h"
@@ -19,22 +20,6 @@ static void report_handler(const sc_core::sc_report& r, const sc_core::sc_action
         std::fprintf(stderr, "stereo-vp: warning: %s\n", r.get_msg());
     else if (r.get_severity() != sc_core::SC_WARNING)
         sc_core::sc_report_handler::default_handler(r, actions);
-}
-
-// Levenshtein distance, for "did you mean" on a mistyped subcommand
-static size_t edit_distance(const std::string& a, const std::string& b) {
-    std::vector<size_t> row(b.size() + 1);
-    for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (size_t i = 1; i <= a.size(); ++i) {
-        size_t diag = row[0];
-        row[0] = i;
-        for (size_t j = 1; j <= b.size(); ++j) {
-            const size_t up = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-            diag = up;
-        }
-    }
-    return row[b.size()];
 }
 
 int main(int argc, char** argv) {
@@ -68,7 +53,7 @@ int main(int argc, char** argv) {
         size_t best = 3;  // "did you mean": the closest name within 2 edits
         for (const std::string& n : names) {
             list += (list.empty() ? "" : ", ") + n;
-            const size_t d = edit_distance(argv[1], n);
+            const size_t d = svp::edit_distance(argv[1], n);
             if (d < best) best = d, near = n;
         }
         std::string shown;

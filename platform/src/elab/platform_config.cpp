@@ -92,28 +92,28 @@ const KeySpec* find_key(const std::string& key) {
     return nullptr;
 }
 
-std::string did_you_mean_key(const std::string& key) {
-    // Levenshtein distance, one row at a time
-    auto distance = [](const std::string& a, const std::string& b) {
-        std::vector<size_t> row(b.size() + 1);
-        for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-        for (size_t i = 1; i <= a.size(); ++i) {
-            size_t diag = row[0];
-            row[0] = i;
-            for (size_t j = 1; j <= b.size(); ++j) {
-                const size_t up = row[j];
-                row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-                diag = up;
-            }
+size_t edit_distance(const std::string& a, const std::string& b) {
+    std::vector<size_t> row(b.size() + 1);  // one row at a time
+    for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (size_t i = 1; i <= a.size(); ++i) {
+        size_t diag = row[0];
+        row[0] = i;
+        for (size_t j = 1; j <= b.size(); ++j) {
+            const size_t up = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+            diag = up;
         }
-        return row[b.size()];
-    };
+    }
+    return row[b.size()];
+}
+
+std::string did_you_mean_key(const std::string& key) {
     if (key.size() > 200) return "";  // (a pasted paragraph is no typo)
     std::string near;
     size_t best = key.size() >= 12 ? 4 : 3;  // closer than this
     for (const KeySpec& k : key_registry()) {
         if (k.key.find('<') != std::string::npos) continue;  // a family: no one spelling to offer
-        const size_t d = distance(key, k.key);
+        const size_t d = edit_distance(key, k.key);
         if (d < best) best = d, near = k.key;
     }
     return near.empty() ? "" : " (did you mean '" + near + "'?)";

@@ -18,6 +18,8 @@ struct Platform;
 // interconnects.<name>.* is a family (one entry each, `<name>` in the key).
 const std::vector<KeySpec>& key_registry();
 const KeySpec* find_key(const std::string& key);
+// Levenshtein distance ("did you mean" for keys here, for subcommands in apps/main.cpp)
+size_t edit_distance(const std::string& a, const std::string& b);
 // " (did you mean 'sgm.blocks'?)" for a mistyped key: the registry's closest
 // key within 2 edits (or 3 for a long one); "" when none is that close.
 std::string did_you_mean_key(const std::string& key);
