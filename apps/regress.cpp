@@ -60,7 +60,7 @@ std::string read_file(const fs::path& p) {
 // references: through the one atomic writer, fsynced (svp::write_text)
 void write_file(const fs::path& p, const std::string& text) { write_text(p.string(), text, true); }
 
-fs::path project_dir() { return fs::path(SVP_PLATFORM_DIR).parent_path(); }
+fs::path project_dir() { return svp::source_dir(); }
 
 // `shared:X` -> SHARED/X; relative paths: the scenario folder, then the project.
 // X stays inside SHARED: `shared:../x` or `shared:/etc/x` would read a file the

@@ -31,6 +31,7 @@
 #include "svp/golden/scene.h"
 #include "apps/sweep/sweep.h"
 #include "tiny.h"
+#include "util/install_paths.h"
 
 namespace fs = std::filesystem;
 
@@ -69,7 +70,7 @@ void dict(const std::string& target, const std::set<std::string>& tokens) {
     }
 }
 
-fs::path project() { return fs::path(SVP_PLATFORM_DIR).parent_path(); }
+fs::path project() { return svp::source_dir(); }
 
 // ------------------------------------------------------------- platform YAML, --set
 

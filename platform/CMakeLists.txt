@@ -21,7 +21,6 @@ add_library(svp_platform STATIC
 target_include_directories(svp_platform PUBLIC src)
 target_link_libraries(svp_platform PUBLIC svp_util)
 target_link_libraries(svp_platform PUBLIC svp_models svp_firmware yaml-cpp nlohmann_json::nlohmann_json)
-target_compile_definitions(svp_platform PUBLIC SVP_PLATFORM_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 # --platform design.hwh: the Vivado hardware handoff is XML (Debian libxml2-dev)
 find_package(LibXml2 REQUIRED)
 target_link_libraries(svp_platform PRIVATE LibXml2::LibXml2)

@@ -14,6 +14,7 @@
 #include "apps/run.h"
 #include "elab/soc.h"
 #include "svp/golden/error.h"
+#include "util/install_paths.h"
 
 using namespace svp;
 
@@ -138,7 +139,7 @@ TEST(Resources, LutOverCapacityIsReported) {
     // wide windows and many disparities on the big device: BRAM fits, check the
     // reason lists whichever resources are over and only those
     const Resources r = estimate({"sgm.blocks=64", "firmware.wait=poll", "image.width=64", "image.height=480",
-                                  "sgm.disparities=256", "sgm.window=9"}, SVP_PLATFORM_DIR "/zc706.yml");
+                                  "sgm.disparities=256", "sgm.window=9"}, svp::source_dir() + "/platform/zc706.yml");
     EXPECT_EQ(r.feasible, r.reason.empty());
     EXPECT_EQ(r.lut > r.device.lut, r.reason.find("LUT") != std::string::npos) << r.reason;
     EXPECT_EQ(r.ff > r.device.ff, r.reason.find("FF") != std::string::npos) << r.reason;

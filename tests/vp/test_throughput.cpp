@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 #include "child.h"
+#include "util/install_paths.h"
 
 using nlohmann::json;
 using svp::RunRequest;
@@ -118,7 +119,7 @@ TEST(Throughput, SlowDdrSlowsTheBlocks) {
 // one per pipeline, too short; twelve are measured per pipeline and summed.
 // The report's old first-to-last figure was 41.6 fps over 12 frames.
 TEST(Throughput, FourPipelines) {
-    const std::string zc706 = SVP_PLATFORM_DIR "/zc706.yml";
+    const std::string zc706 = svp::source_dir() + "/platform/zc706.yml";
     const json four = run(kFourPipelines, 4, zc706), twelve = run(kFourPipelines, 12, zc706);
     EXPECT_FALSE(measured(four));
     EXPECT_EQ(four.at("throughput").at("frames_needed").get<int>(), 12);

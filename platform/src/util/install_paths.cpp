@@ -49,6 +49,10 @@ const Layout& layout() {
 }  // namespace
 
 const std::string& platform_data_dir() { return layout().dir; }
+const std::string& source_dir() {
+    static const std::string d = fs::path(SVP_PLATFORM_DIR).parent_path().string();
+    return d;
+}
 bool installed_layout() { return layout().installed; }
 
 std::string default_shared_dir() {

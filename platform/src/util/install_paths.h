@@ -12,6 +12,10 @@ namespace svp {
 std::string exe_dir();
 // PREFIX/share/stereo-vp beside an installed executable, else the sources' platform/ folder.
 const std::string& platform_data_dir();
+// The sources' folder this binary was built from (the project root: traces/, platform/...).
+// Compiled into install_paths.cpp alone, so no other object's flags name a worktree's path
+// (ccache hits across checkouts).
+const std::string& source_dir();
 // True when platform_data_dir() is the installed one.
 bool installed_layout();
 // The default of --shared (the reference data): $SVP_SHARED_DIR when set, else for a
