@@ -30,8 +30,11 @@ CXX14=${SVP_CLANG:-clang++-14}
 # models/golden/src/sgm.cpp: Targets/Sgm*, Sgm*, Scene.GoldenSgm*), the SGM
 # blocks' workers beside the SystemC kernel (models/sgm/sgm_block.cpp: every
 # simulation: BitExact, Figures, Latency, Vga, Faults, Topology), and sweeps
-# (cli_sweep, fuzz_seeds.sweep_*: forked children, each with worker threads).
-TSAN_TESTS=${TSAN_TESTS:-'^(Targets/Sgm|Sgm|Scene\.GoldenSgm|Scene\.RawFrames|BitExact\.|Figures\.|Latency\.|Vga\.|Faults\.|Topology|cli_sweep|fuzz_seeds)'}
+# (cli_sweep*, fuzz_seeds.sweep_*: forked children, each with worker threads).
+# Not cli_sweep_slurm (144 s under TSan): its stereo-vp processes are the shards and the
+# merge cli_sweep runs under TSan too (--shard 1/2, 2/2, merge), and the Slurm side is
+# sbatch and a polling loop without threads of its own; ASan still runs it.
+TSAN_TESTS=${TSAN_TESTS:-'^(Targets/Sgm|Sgm|Scene\.GoldenSgm|Scene\.RawFrames|BitExact\.|Figures\.|Latency\.|Vga\.|Faults\.|Topology|cli_sweep($|_hardening|_parallel|_quality)|fuzz_seeds)'}
 # The executables those tests run, the only ones the TSan tree builds (issue 23
 # item 3: the rest of the tree took half its build time and ran nothing). A
 # test whose executable is missing fails as "not found", so a test added to
