@@ -8,8 +8,16 @@
 add_library(svp_apps STATIC
   run.cpp regress.cpp quality.cpp reference_data.cpp match.cpp
   sweep/sweep.cpp sweep/grid.cpp sweep/table.cpp sweep/records.cpp sweep/plots.cpp sweep/merge.cpp sweep/slurm.cpp
-  report/report_page.cpp report/html.cpp)
+  report/report_page.cpp report/html.cpp ${CMAKE_CURRENT_BINARY_DIR}/report_templates.cpp)
 target_include_directories(svp_apps PUBLIC ${PROJECT_SOURCE_DIR})
+# report/templates/: the report page's HTML and CSS (Mustache, Debian libkainjow-mustache-dev),
+# compiled in as text (cmake/Embed.cmake)
+include(${PROJECT_SOURCE_DIR}/cmake/Embed.cmake)
+file(GLOB _svp_report_templates CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/report/templates/*)
+svp_embed_text(OUT ${CMAKE_CURRENT_BINARY_DIR}/report_templates.cpp NAMESPACE svp::report_templates
+               FILES ${_svp_report_templates})
+find_path(SVP_MUSTACHE_INCLUDE kainjow/mustache.hpp REQUIRED)
+target_include_directories(svp_apps PRIVATE ${SVP_MUSTACHE_INCLUDE})
 target_link_libraries(svp_apps PUBLIC svp_platform)
 # regress: SHA-256 of the disparity frames (Debian libssl-dev), the shared/ folder of shared: inputs
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)

@@ -8,6 +8,7 @@ set -euo pipefail
 PKGS=(build-essential cmake pkg-config libsystemc-dev libopencv-dev libyaml-cpp-dev
       nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev gnuplot-nox libssl-dev libxml2-dev
       libhwy-dev g++-aarch64-linux-gnu parallel libpagmo-dev
+      libkainjow-mustache-dev  # the report page's templates (apps/report/templates/)
       munge slurmctld slurmd slurm-client  # sweep --slurm and its test (a one-node Slurm started by the test)
       python3-dev pybind11-dev python3-numpy python3-opencv python3-cffi  # the stereo_vp Python module (cffi: stereo_vp.pynq's Xlnk pointers) and its tests
       chromium  # tests/report/browser.sh: the report page in a real browser (headless)

@@ -10,6 +10,7 @@
 #include <map>
 #include <set>
 #include <CLI/CLI.hpp>
+#include <kainjow/mustache.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include "apps/report/html.h"
 #include "apps/sweep/internal.h"  // parse_json (nesting-checked), csv_field
@@ -21,10 +22,33 @@
 
 namespace svp {
 
+// apps/report/templates/, compiled in by cmake/Embed.cmake (report_templates.cpp)
+namespace report_templates {
+const char* find(std::string_view name);
+}
+
 namespace fs = std::filesystem;
 using nlohmann::json;
 using page::esc;
 using page::fmt;
+using mdata = kainjow::mustache::data;
+
+namespace {
+// A template of apps/report/templates/ filled with `d` (Mustache: {{x}} is escaped
+// text, {{{x}}} markup the code made). A template that does not parse is a bug of
+// the build, said as such.
+std::string render(const char* name, const mdata& d) {
+    const char* text = report_templates::find(name);
+    if (!text) throw Error(std::string("report: no template ") + name + " was compiled in (apps/report/templates)");
+    kainjow::mustache::mustache m{std::string(text)};
+    if (!m.is_valid()) throw Error(std::string("report: template ") + name + ": " + m.error_message());
+    m.set_custom_escape([](const std::string& t) { return esc(t); });  // one escaping for the whole page
+    std::string out = m.render(d);
+    if (!m.is_valid()) throw Error(std::string("report: template ") + name + ": " + m.error_message());
+    return out;
+}
+mdata list() { return mdata(mdata::type::list); }
+}  // namespace
 
 namespace {
 // What limits the design, from the report's throughput (elab/throughput.h); reports
@@ -127,13 +151,17 @@ struct Page {
     std::string kind, title, subtitle;
     fs::path dir, page_dir;
     std::vector<std::pair<std::string, std::string>> toc;  // id, heading
-    std::string body;
+    mdata sections = list();                                // id, heading, html (page.html)
     json images = json::array(), plots = json::array(), charts = json::array(), links = json::array(), notes = json::array();
     int svg_count = 0;
 
     void section(const std::string& id, const std::string& heading, const std::string& html) {
         toc.push_back({id, heading});
-        body += "<section id=\"" + id + "\"><h2>" + esc(heading) + "</h2>\n" + html + "</section>\n";
+        mdata sec;
+        sec.set("id", id);
+        sec.set("heading", heading);
+        sec.set("html", html);
+        sections.push_back(sec);
     }
     // A note on the page (and in --json): what is missing and how to get it.
     std::string note(const std::string& text) {
@@ -231,7 +259,7 @@ struct Page {
         return h + "<div class=\"grid\">\n" + pngs + "</div>\n" + svgs;
     }
     std::string files_table(const std::vector<std::string>& files, const std::map<std::string, std::string>& what) {
-        std::string h = "<table class=\"files\"><tr><th>file</th><th>size</th><th>what</th></tr>\n";
+        mdata rows = list();
         for (const auto& f : files) {
             std::error_code ec;
             const uintmax_t sz = fs::file_size(dir / f, ec);
@@ -240,61 +268,39 @@ struct Page {
                 if (f == pat || (ends_with(pat, "*") && starts_with(f, pat.substr(0, pat.size() - 1))) ||
                     (starts_with(pat, "*") && ends_with(f, pat.substr(1))))
                     w = text;
-            h += "<tr><td>" + link(f) + "</td><td class=\"n\">" + (ec ? "" : human_bytes(sz)) + "</td><td>" + esc(w) + "</td></tr>\n";
+            mdata row;
+            row.set("link", link(f));
+            row.set("size", ec ? std::string() : human_bytes(sz));
+            row.set("what", w);
+            rows.push_back(row);
         }
-        return h + "</table>\n";
+        mdata d;
+        d.set("files", rows);
+        return render("files.html", d);
     }
 
     std::string html() const {
-        std::string nav;
-        for (const auto& [id, h] : toc) nav += "<a href=\"#" + id + "\">" + esc(h) + "</a>";
-        return "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
-               "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>" +
-               esc(title) + "</title>\n<style>\n" + css() + "</style>\n</head>\n<body>\n<header><h1>" + esc(title) + "</h1><p class=\"sub\">" +
-               subtitle + "</p><nav>" + nav + "</nav></header>\n<main>\n" + body +
-               "</main>\n<footer>Made by <code>stereo-vp report</code> from the files of this folder; nothing is loaded from the "
-               "network.</footer>\n</body></html>\n";
-    }
-    static std::string css() {
-        return "body{font:14px/1.45 system-ui,-apple-system,'Segoe UI',Roboto,'DejaVu Sans',sans-serif;margin:0;color:#1d2330;"
-               "background:#f4f5f7}\n"
-               "header{background:#1f3a5f;color:#fff;padding:14px 28px 10px}header h1{margin:0;font-size:22px;font-weight:600}"
-               ".sub{margin:4px 0 8px;color:#d6e2f0}nav a{color:#fff;margin-right:16px;font-size:13px;text-decoration:none;"
-               "border-bottom:1px dotted #9fb6d3}\n"
-               "main{padding:8px 28px 24px;max-width:1500px}section{background:#fff;border:1px solid #dde1e7;border-radius:6px;"
-               "padding:10px 18px 16px;margin:16px 0}h2{font-size:17px;margin:6px 0 10px;color:#1f3a5f}h3{font-size:14px;"
-               "margin:14px 0 6px}\n"
-               "table{border-collapse:collapse;font-size:13px;margin:4px 0 8px}th,td{border-bottom:1px solid #e3e6ea;"
-               "padding:3px 10px;text-align:left;vertical-align:middle}th{background:#f0f2f5;font-weight:600;position:sticky;top:0}"
-               "td.n,th.n{text-align:right;font-variant-numeric:tabular-nums;white-space:nowrap}\n"
-               "table.kv th{position:static;width:210px}.scroll{overflow:auto;max-height:640px;border:1px solid #e3e6ea}"
-               "tr.front td{background:#e6f4e6}tr.bad td{color:#a33}table.points{font-size:12px}td.pc{white-space:nowrap}"
-               "table.points .bar{width:56px}table.points td:last-child{min-width:220px}\n"
-               ".bar{display:inline-block;width:130px;height:10px;background:#e8ebef;border-radius:5px;overflow:hidden;"
-               "vertical-align:middle;margin-right:6px}.bar span{display:block;height:100%}.bar .ok{background:#3b82c4}"
-               ".bar .high{background:#e0a030}.bar .over{background:#d62728}\n"
-               ".grid{display:flex;flex-wrap:wrap;gap:14px;align-items:flex-start}figure{margin:0}"
-               "figure img{display:block;border:1px solid #ccd;image-rendering:auto;max-width:100%;height:auto}"
-               "figcaption{font-size:12px;color:#555;margin-top:3px;max-width:640px}\n"
-               ".svgbox svg{max-width:100%;height:auto;border:1px solid #dde}.charts{display:flex;flex-wrap:wrap;gap:18px}"
-               ".charts>div{flex:0 1 640px}\n"
-               "svg.chart{max-width:100%;height:auto;font:12px sans-serif}svg.chart .ct{font-size:14px;font-weight:600}"
-               "svg.chart .tk{fill:#444}svg.chart .al{fill:#222}svg.chart .grid{stroke:#e6e8eb}"
-               "svg.chart .box{fill:none;stroke:#888}svg.chart .p-ok{fill:#3b82c4;fill-opacity:.85;stroke:#fff}"
-               "svg.chart .p-front{fill:#2ca02c;stroke:#145214;stroke-width:1.5}svg.chart .p-bad{stroke:#d62728;stroke-width:2.5;"
-               "fill:none}svg.chart .front-line{fill:none;stroke:#2ca02c;stroke-width:2;stroke-dasharray:5 3}"
-               "svg.chart .hbar{fill:#3b82c4}svg.chart .mean{stroke:#d62728;stroke-width:2;stroke-dasharray:5 3}"
-               "svg.chart .legend text{font-size:12px;fill:#333}svg.chart .pt:hover{stroke:#000;stroke-width:2.5}\n"
-               ".note{color:#7a5b00;background:#fff8e1;border-left:3px solid #e0a030;padding:4px 10px;margin:6px 0}"
-               "code{background:#f0f2f5;padding:0 3px;border-radius:3px}details summary{cursor:pointer;margin:6px 0;color:#1f3a5f}"
-               "footer{color:#777;font-size:12px;padding:0 28px 20px}\n";
+        mdata d;
+        d.set("title", title);
+        d.set("subtitle", subtitle);  // markup (escaped where it is made)
+        d.set("css", std::string(report_templates::find("page.css") ? report_templates::find("page.css") : ""));
+        d.set("sections", sections);
+        return render("page.html", d);
     }
 };
 
+// rows of key (text) and value (markup)
 std::string kv_table(const std::vector<std::pair<std::string, std::string>>& rows) {
-    std::string h = "<table class=\"kv\">\n";
-    for (const auto& [k, v] : rows) h += "<tr><th>" + esc(k) + "</th><td>" + v + "</td></tr>\n";
-    return h + "</table>\n";
+    mdata l = list();
+    for (const auto& [k, v] : rows) {
+        mdata row;
+        row.set("key", k);
+        row.set("value", v);
+        l.push_back(row);
+    }
+    mdata d;
+    d.set("rows", l);
+    return render("kv.html", d);
 }
 
 // ---------------------------------------------------------------- a run
@@ -365,15 +371,22 @@ std::string resources_table(const json& res, const Device* dev) {
         {"FF", num(res, {"ff"}), cap_of("ff", "ff_pct", dev ? dev->ff : 0)},
         {"DSP", num(res, {"dsp"}), cap_of("dsp", "dsp_pct", dev ? dev->dsp : 0)},
     };
-    std::string h = "<table><tr><th>resource</th><th class=\"n\">used</th><th class=\"n\">capacity</th><th class=\"n\">%</th>"
-                    "<th>of the device (" + esc(str(res, {"device"})) + ")</th></tr>\n";
+    mdata l = list();
     for (const R& r : rows) {
         const double pct = r.cap > 0 ? 100 * r.used / r.cap : NAN;
-        h += std::string("<tr") + (pct > 100 ? " class=\"bad\"" : "") + "><td>" + r.name + "</td><td class=\"n\">" + cell(r.used, 6) +
-             "</td><td class=\"n\">" + cell(r.cap, 6) + "</td><td class=\"n\">" + cell(pct, 3) + "</td><td>" + page::pct_bar(pct) +
-             "</td></tr>\n";
+        mdata row;
+        row.set("over", pct > 100);
+        row.set("name", r.name);
+        row.set("used", cell(r.used, 6));
+        row.set("capacity", cell(r.cap, 6));
+        row.set("pct", cell(pct, 3));
+        row.set("bar", page::pct_bar(pct));
+        l.push_back(row);
     }
-    return h + "</table>\n";
+    mdata d;
+    d.set("device", str(res, {"device"}));
+    d.set("rows", l);
+    return render("resources.html", d);
 }
 
 // The figures the summary shows, each a finite number >= 0 when given (null:
@@ -415,6 +428,14 @@ void run_page(Page& pg, const json& r) {
     auto has = [&](const std::string& n) { return std::find(files.begin(), files.end(), n) != files.end(); };
     const json& cfg = r.contains("config") && r.at("config").is_object() ? r.at("config") : json::object();
     auto key = [&](const char* k) { return str(cfg, {k}); };
+    auto obj = [&](const json& j, const char* k) -> const json& {
+        static const json none = json::object();
+        return j.contains(k) && j.at(k).is_object() ? j.at(k) : none;
+    };
+    auto arr = [&](const json& j, const char* k) -> const json& {
+        static const json none = json::array();
+        return j.contains(k) && j.at(k).is_array() ? j.at(k) : none;
+    };
     const int D = std::atoi(key("sgm.disparities").c_str());
     pg.kind = "run";
     pg.title = "stereo-vp run: " + pg.dir.filename().string();
@@ -422,39 +443,44 @@ void run_page(Page& pg, const json& r) {
                   ", " + esc(key("sgm.blocks")) + " SGM blocks, D=" + esc(key("sgm.disparities")) + ", " + esc(key("image.width")) + "x" +
                   esc(key("image.height")) + ", " + esc(key("pl.clock_mhz")) + " MHz PL, " + esc(str(r, {"frames"})) + " frames";
 
-    // -- summary
+    // -- summary (templates/run_summary.html)
     {
-        const bool feasible = !(r.contains("resources") && r.at("resources").is_object() && r.at("resources").value("feasible", true) == false);
-        std::vector<std::pair<std::string, std::string>> rows = {
-            {"throughput", "<b>" + cell(num(r, {"fps"})) + " fps</b> (frame period " + cell(num(r, {"frame_period_ms"})) + " ms" +
-                               (r.contains("throughput") && r.at("throughput").is_object() && r.at("throughput").contains("basis")
-                                    ? "; " + esc(str(r, {"throughput", "basis"}))
-                                    : std::string()) +
-                               ")"},
-            {"limited by", esc(limited_by_text(r))},
-            {"latency (capture in DDR \u2192 scanout)",
-             cell(num(r, {"latency_ms", "min"})) + " min, <b>" + cell(num(r, {"latency_ms", "mean"})) + " mean</b>, " +
-                 cell(num(r, {"latency_ms", "max"})) + " max ms (" + esc(str(r, {"latency_ms", "samples"})) + " frames)"},
-            {"power", "<b>" + cell(num(r, {"power_w", "total"}), 3) + " W</b> total: PL " + cell(num(r, {"power_w", "pl"}), 3) +
-                          " W, PS + camera " + cell(num(r, {"power_w", "ps"}), 3) + " W; " +
-                          cell(num(r, {"power_w", "energy_per_frame_mj"})) + " mJ per frame"},
-            {"resources", cell(num(r, {"resources", "bram36"})) + " BRAM36 (" + cell(num(r, {"resources", "bram_pct"}), 3) + " %), " +
-                              cell(num(r, {"resources", "lut"}), 6) + " LUT, " + cell(num(r, {"resources", "ff"}), 6) + " FF, " +
-                              cell(num(r, {"resources", "dsp"}), 6) + " DSP" +
-                              (feasible ? std::string(": fits") : "<b class=\"bad\">: does not fit: " + esc(str(r, {"resources", "reason"})) + "</b>")},
-            {"DDR", cell(num(r, {"ddr", "mb_s"})) + " MB/s of " + cell(num(r, {"ddr", "peak_mb_s"})) + " peak (" +
-                        cell(num(r, {"ddr", "utilisation_pct"}), 3) + " % busy)"},
-            {"camera / VGA", esc(str(r, {"camera", "frames"})) + " camera frames (" + esc(str(r, {"camera", "dropped"})) + " dropped, " +
-                                 cell(num(r, {"camera", "fps"})) + " fps camera); " + esc(str(r, {"vga", "frames_shown"})) +
-                                 " VGA frames shown, " + esc(str(r, {"vga", "underflows"})) + " underflows"},
-            {"simulation", cell(num(r, {"sim", "simulated_s"})) + " s simulated in " + cell(num(r, {"sim", "wall_s"}), 3) + " s wall"},
-            {"platform file", esc(str(r, {"config_source"}))},
-        };
-        pg.section("summary", "Summary", kv_table(rows));
+        mdata d;
+        d.set("fps", cell(num(r, {"fps"})));
+        d.set("frame_period_ms", cell(num(r, {"frame_period_ms"})));
+        if (obj(r, "throughput").contains("basis")) d.set("basis", str(r, {"throughput", "basis"}));
+        d.set("limited_by", limited_by_text(r));
+        d.set("latency_min", cell(num(r, {"latency_ms", "min"})));
+        d.set("latency_mean", cell(num(r, {"latency_ms", "mean"})));
+        d.set("latency_max", cell(num(r, {"latency_ms", "max"})));
+        d.set("latency_samples", str(r, {"latency_ms", "samples"}));
+        d.set("power_total", cell(num(r, {"power_w", "total"}), 3));
+        d.set("power_pl", cell(num(r, {"power_w", "pl"}), 3));
+        d.set("power_ps", cell(num(r, {"power_w", "ps"}), 3));
+        d.set("energy_mj", cell(num(r, {"power_w", "energy_per_frame_mj"})));
+        d.set("bram36", cell(num(r, {"resources", "bram36"})));
+        d.set("bram_pct", cell(num(r, {"resources", "bram_pct"}), 3));
+        d.set("lut", cell(num(r, {"resources", "lut"}), 6));
+        d.set("ff", cell(num(r, {"resources", "ff"}), 6));
+        d.set("dsp", cell(num(r, {"resources", "dsp"}), 6));
+        d.set("feasible", obj(r, "resources").value("feasible", true) != false);
+        d.set("reason", str(r, {"resources", "reason"}));
+        d.set("ddr_mb_s", cell(num(r, {"ddr", "mb_s"})));
+        d.set("ddr_peak_mb_s", cell(num(r, {"ddr", "peak_mb_s"})));
+        d.set("ddr_pct", cell(num(r, {"ddr", "utilisation_pct"}), 3));
+        d.set("camera_frames", str(r, {"camera", "frames"}));
+        d.set("camera_dropped", str(r, {"camera", "dropped"}));
+        d.set("camera_fps", cell(num(r, {"camera", "fps"})));
+        d.set("vga_shown", str(r, {"vga", "frames_shown"}));
+        d.set("vga_underflows", str(r, {"vga", "underflows"}));
+        d.set("simulated_s", cell(num(r, {"sim", "simulated_s"})));
+        d.set("wall_s", cell(num(r, {"sim", "wall_s"}), 3));
+        d.set("config_source", str(r, {"config_source"}));
+        pg.section("summary", "Summary", render("run_summary.html", d));
     }
-    // -- resources against capacity
+    // -- resources against capacity (templates/run_resources.html)
     {
-        const json& res = r.contains("resources") && r.at("resources").is_object() ? r.at("resources") : json::object();
+        const json& res = obj(r, "resources");
         Device dev;
         bool known = false;
         try {
@@ -462,94 +488,105 @@ void run_page(Page& pg, const json& r) {
             known = true;
         } catch (const Error&) {
         }
-        std::string h = resources_table(res, known ? &dev : nullptr);
-        if (res.contains("modules") && res.at("modules").is_array()) {
-            h += "<details><summary>per module</summary><table><tr><th>module</th><th class=\"n\">BRAM18</th><th class=\"n\">LUT</th>"
-                 "<th class=\"n\">FF</th><th class=\"n\">DSP</th></tr>\n";
-            for (const json& m : res.at("modules"))
-                h += "<tr><td>" + esc(str(m, {"name"})) + "</td><td class=\"n\">" + cell(num(m, {"bram18"}), 6) + "</td><td class=\"n\">" +
-                     cell(num(m, {"lut"}), 6) + "</td><td class=\"n\">" + cell(num(m, {"ff"}), 6) + "</td><td class=\"n\">" +
-                     cell(num(m, {"dsp"}), 6) + "</td></tr>\n";
-            h += "</table></details>\n";
+        mdata d, mods = list();
+        d.set("table", resources_table(res, known ? &dev : nullptr));
+        d.set("has_modules", res.contains("modules") && res.at("modules").is_array());
+        for (const json& m : arr(res, "modules")) {
+            mdata row;
+            row.set("name", str(m, {"name"}));
+            for (const char* k : {"bram18", "lut", "ff", "dsp"}) row.set(k, cell(num(m, {k}), 6));
+            mods.push_back(row);
         }
-        pg.section("resources", "Resources against the device's capacity", h);
+        d.set("modules", mods);
+        pg.section("resources", "Resources against the device's capacity", render("run_resources.html", d));
     }
-    // -- frames: input, ground truth, disparity, VGA
+    // -- frames: input, ground truth, disparity, VGA (templates/run_frames.html)
     {
         std::vector<std::string> disp;  // disparity_NNNN.png (values)
         for (const auto& f : files)
             if (starts_with(f, "disparity_") && ends_with(f, ".png") && !ends_with(f, "_colour.png")) disp.push_back(f);
         constexpr int kShow = 420;  // px: two inputs in a row, ground truth | disparity | VGA in the next
-        std::string h = "<h3>input</h3><div class=\"grid\">\n";
+        mdata d, inputs = list();
         const std::string mode = key("camera.mode");
         for (const char* side : {"left", "right"}) {
             const std::string n = std::string("camera_") + side + "_0000.png";
-            if (has(n))
-                h += pg.figure(pg.image_file(n, n, kShow), std::string(side) + " camera, first frame (" + esc(n) + ")" +
-                                                               (mode == "raw" ? ": raw, distorted; the remap IPs rectify it" : ""));
+            if (!has(n)) continue;
+            mdata in;
+            in.set("figure", pg.figure(pg.image_file(n, n, kShow), std::string(side) + " camera, first frame (" + esc(n) + ")" +
+                                                                   (mode == "raw" ? ": raw, distorted; the remap IPs rectify it" : "")));
+            inputs.push_back(in);
         }
-        if (!has("camera_left_0000.png")) h += pg.note("no input frames in this folder (camera_left_0000.png)");
-        h += "</div>\n<h3>ground truth, disparity, VGA</h3><div class=\"grid\">\n";
+        d.set("inputs", inputs);
+        if (!has("camera_left_0000.png")) d.set("input_note", pg.note("no input frames in this folder (camera_left_0000.png)"));
         cv::Mat gt;
+        std::string gt_html;
         if (has("builtin_gt_x256.png")) {
             try {
                 gt = read_unchanged((pg.dir / "builtin_gt_x256.png").string());
             } catch (const Error& e) {
-                h += pg.note(e.what());
+                gt_html += pg.note(e.what());
             }
             if (!gt.empty()) {
                 cv::Mat g8;
                 gt.convertTo(g8, CV_8U, gt.depth() == CV_16U ? 1.0 / 256 : 1.0);
-                h += pg.figure(pg.image_mat(colour_disparity(g8, std::max(1, D - 1)), "builtin_gt_x256.png", "ground truth", kShow),
-                               "ground truth, exact (builtin_gt_x256.png = disparity &times; 256), in the disparity's colours");
+                gt_html += pg.figure(pg.image_mat(colour_disparity(g8, std::max(1, D - 1)), "builtin_gt_x256.png", "ground truth", kShow),
+                                     "ground truth, exact (builtin_gt_x256.png = disparity &times; 256), in the disparity's colours");
             }
         } else {
-            h += pg.note("no ground truth in this folder: the built-in scene writes builtin_gt_x256.png; for --left/--right inputs "
-                         "compare with stereo-vp eval --gt");
+            gt_html = pg.note("no ground truth in this folder: the built-in scene writes builtin_gt_x256.png; for --left/--right inputs "
+                              "compare with stereo-vp eval --gt");
         }
+        d.set("ground_truth", gt_html);
         if (!disp.empty()) {
             const std::string last = disp.back();
             const std::string colour = last.substr(0, last.size() - 4) + "_colour.png";
-            h += pg.figure(has(colour) ? pg.image_file(colour, colour, kShow) : pg.image_file(last, last, kShow),
-                           "disparity, last frame (" + esc(has(colour) ? colour : last) + "; jet colours, near = red, 0 = invalid)");
+            d.set("disparity", pg.figure(has(colour) ? pg.image_file(colour, colour, kShow) : pg.image_file(last, last, kShow),
+                                         "disparity, last frame (" + esc(has(colour) ? colour : last) +
+                                             "; jet colours, near = red, 0 = invalid)"));
         } else {
-            h += pg.note("no disparity frames in this folder (disparity_NNNN.png)");
+            d.set("disparity", pg.note("no disparity frames in this folder (disparity_NNNN.png)"));
         }
-        if (has("vga.png")) h += pg.figure(pg.image_file("vga.png", "vga.png", kShow), "what the VGA monitor shows at the end (vga.png, RGB444)");
-        else h += pg.note("no vga.png in this folder");
-        h += "</div>\n";
+        d.set("vga", has("vga.png") ? pg.figure(pg.image_file("vga.png", "vga.png", kShow), "what the VGA monitor shows at the end (vga.png, RGB444)")
+                                    : pg.note("no vga.png in this folder"));
         if (!disp.empty() && !gt.empty()) {
             try {
-                const cv::Mat d = read_unchanged((pg.dir / disp.back()).string());
+                const cv::Mat dm = read_unchanged((pg.dir / disp.back()).string());
                 EvalOptions o;
                 o.gt_scale = gt.depth() == CV_16U ? 256 : 1;
                 o.x_min = std::clamp(D, 0, gt.cols - 1);
-                const EvalResult e = evaluate(d, gt, o);
-                h += "<p>" + esc(disp.back()) + " against the ground truth (columns x &ge; " + std::to_string(o.x_min) +
-                     ", occluded pixels included): RMSE <b>" + fmt(e.rmse, 3) + "</b> px, " + fmt(e.bad_pct[0], 3) + " % off by more than 1 px, " +
-                     fmt(e.bad_pct[1], 3) + " % by more than 5 px, " + fmt(e.pixels ? 100.0 * e.invalid / e.pixels : 0, 3) +
-                     " % invalid.</p>\n";
+                const EvalResult e = evaluate(dm, gt, o);
+                mdata a;
+                a.set("file", disp.back());
+                a.set("x_min", std::to_string(o.x_min));
+                a.set("rmse", fmt(e.rmse, 3));
+                a.set("bad1", fmt(e.bad_pct[0], 3));
+                a.set("bad5", fmt(e.bad_pct[1], 3));
+                a.set("invalid_pct", fmt(e.pixels ? 100.0 * e.invalid / e.pixels : 0, 3));
+                d.set("accuracy", render("run_accuracy.html", a));
             } catch (const Error& e) {
-                h += pg.note(std::string("accuracy not computed: ") + e.what());
+                d.set("accuracy", pg.note(std::string("accuracy not computed: ") + e.what()));
             }
         }
         if (disp.size() > 1) {
-            h += "<h3>every disparity frame</h3><div class=\"grid\">\n";
+            mdata every, thumbs = list();
             std::vector<size_t> pick;
             for (size_t i = 0; i < std::min(disp.size(), kMaxFrameImages); ++i)
                 pick.push_back(disp.size() <= kMaxFrameImages ? i : i * (disp.size() - 1) / (kMaxFrameImages - 1));
             for (size_t i : pick) {
                 const std::string n = disp[i], colour = n.substr(0, n.size() - 4) + "_colour.png";
-                h += pg.figure(pg.image_file(has(colour) ? colour : n, n, 240), pg.link(n));
+                mdata t;
+                t.set("figure", pg.figure(pg.image_file(has(colour) ? colour : n, n, 240), pg.link(n)));
+                thumbs.push_back(t);
             }
-            h += "</div>\n";
-            if (disp.size() > kMaxFrameImages)
-                h += "<p>" + std::to_string(kMaxFrameImages) + " of " + std::to_string(disp.size()) +
-                     " frames shown, evenly spaced; every frame is in the folder.</p>\n";
+            every.set("thumbs", thumbs);
+            every.set("more", disp.size() > kMaxFrameImages);
+            every.set("shown", std::to_string(kMaxFrameImages));
+            every.set("total", std::to_string(disp.size()));
+            d.set("every", every);
         }
-        pg.section("frames", "Frames: input, ground truth, disparity, VGA", h);
+        pg.section("frames", "Frames: input, ground truth, disparity, VGA", render("run_frames.html", d));
     }
-    // -- latency histogram (per frame, from the timeline)
+    // -- latency histogram (per frame, from the timeline; templates/run_latency.html)
     std::string timeline;
     for (const auto& f : files) {
         if (!ends_with(f, ".json") || f == "report.json") continue;
@@ -569,11 +606,11 @@ void run_page(Page& pg, const json& r) {
             break;
         }
     {
-        std::string h;
+        mdata d;
         if (timeline.empty()) {
-            h += pg.note("report.json has only the latency's min / mean / max (" + fmt(num(r, {"latency_ms", "min"})) + " / " +
-                         fmt(num(r, {"latency_ms", "mean"})) + " / " + fmt(num(r, {"latency_ms", "max"})) +
-                         " ms); the per-frame latencies are in a timeline: stereo-vp run --out DIR --timeline DIR/timeline.json");
+            d.set("note", pg.note("report.json has only the latency's min / mean / max (" + fmt(num(r, {"latency_ms", "min"})) + " / " +
+                                  fmt(num(r, {"latency_ms", "mean"})) + " / " + fmt(num(r, {"latency_ms", "max"})) +
+                                  " ms); the per-frame latencies are in a timeline: stereo-vp run --out DIR --timeline DIR/timeline.json"));
         } else {
             Latencies lat;
             std::string bad;
@@ -583,74 +620,94 @@ void run_page(Page& pg, const json& r) {
                 bad = e.what();
             }
             if (!bad.empty()) {
-                h += pg.note(bad + "; no latency histogram");
+                d.set("note", pg.note(bad + "; no latency histogram"));
             } else if (lat.ms.empty()) {
-                h += pg.note(timeline + ": no frame was both captured and shown in it");
+                d.set("note", pg.note(timeline + ": no frame was both captured and shown in it"));
             } else {
-                h += "<div class=\"charts\"><div>" +
-                     page::histogram_svg(lat.ms, "Latency per frame (capture in DDR \u2192 first scanout)", "latency (ms)") + "</div><div>";
+                d.set("chart", true);
+                d.set("svg", page::histogram_svg(lat.ms, "Latency per frame (capture in DDR \u2192 first scanout)", "latency (ms)"));
                 pg.charts.push_back("latency histogram");
-                h += "<table><tr><th class=\"n\">camera frame</th><th class=\"n\">latency ms</th></tr>\n";
-                for (const auto& [seq, ms] : lat.frames)
-                    h += "<tr><td class=\"n\">" + std::to_string(seq) + "</td><td class=\"n\">" + fmt(ms, 5) + "</td></tr>\n";
-                h += "</table></div></div>\n<p>From the frame instants of " + pg.link(timeline) + ".</p>\n";
+                mdata frames = list();
+                for (const auto& [seq, ms] : lat.frames) {
+                    mdata f;
+                    f.set("seq", std::to_string(seq));
+                    f.set("ms", fmt(ms, 5));
+                    frames.push_back(f);
+                }
+                d.set("frames", frames);
+                d.set("timeline_link", pg.link(timeline));
+                std::string checks;
                 double mean = 0;
                 for (double v : lat.ms) mean += v;
                 mean /= double(lat.ms.size());
                 const double rep = num(r, {"latency_ms", "mean"});
                 if (std::isfinite(rep) && std::fabs(mean - rep) > 1e-3 * std::max(1.0, std::fabs(rep)))
-                    h += pg.note(timeline + ": its latencies (mean " + fmt(mean) + " ms) differ from report.json's (" + fmt(rep) +
-                                 " ms): the timeline may be of another run");
-                if (lat.truncated) h += pg.note(timeline + ": the timeline was truncated (max_events); frames may be missing");
+                    checks += pg.note(timeline + ": its latencies (mean " + fmt(mean) + " ms) differ from report.json's (" + fmt(rep) +
+                                      " ms): the timeline may be of another run");
+                if (lat.truncated) checks += pg.note(timeline + ": the timeline was truncated (max_events); frames may be missing");
+                d.set("checks", checks);
             }
         }
-        pg.section("latency", "Latency", h);
+        pg.section("latency", "Latency", render("run_latency.html", d));
     }
-    // -- activity: blocks and ports
+    // -- activity: blocks and ports (templates/run_activity.html)
     {
-        std::string h = "<table><tr><th>block</th><th class=\"n\">busy %</th><th class=\"n\">cycles/pixel</th><th class=\"n\">rows</th>"
-                        "<th class=\"n\">runs</th><th></th></tr>\n";
-        if (r.contains("blocks") && r.at("blocks").is_array())
-            for (const json& b : r.at("blocks"))
-                h += "<tr><td>" + esc(str(b, {"name"})) + "</td><td class=\"n\">" + cell(num(b, {"busy_pct"}), 3) + "</td><td class=\"n\">" +
-                     cell(num(b, {"cycles_per_pixel"})) + "</td><td class=\"n\">" + cell(num(b, {"rows"}), 8) + "</td><td class=\"n\">" +
-                     cell(num(b, {"runs"}), 8) + "</td><td>" + page::pct_bar(num(b, {"busy_pct"})) + "</td></tr>\n";
-        h += "</table>\n<table><tr><th>port</th><th class=\"n\">MB/s</th><th class=\"n\">capacity MB/s</th><th class=\"n\">busy %</th>"
-             "<th></th></tr>\n";
-        if (r.contains("ports") && r.at("ports").is_array())
-            for (const json& p : r.at("ports"))
-                h += "<tr><td>" + esc(str(p, {"name"})) + "</td><td class=\"n\">" + cell(num(p, {"mb_s"})) + "</td><td class=\"n\">" +
-                     cell(num(p, {"capacity_mb_s"})) + "</td><td class=\"n\">" + cell(num(p, {"utilisation_pct"}), 3) + "</td><td>" +
-                     page::pct_bar(num(p, {"utilisation_pct"})) + "</td></tr>\n";
-        h += "</table>\n";
-        pg.section("activity", "Blocks and ports", h);
-    }
-    // -- power
-    {
-        const json pw = r.contains("power_w") && r.at("power_w").is_object() ? r.at("power_w") : json::object();
-        std::vector<std::pair<std::string, std::string>> rows;
-        for (const char* k : {"pl_static", "pl_dynamic", "pl", "ps_static", "ps_cpu", "ddr", "camera", "ps", "total"})
-            if (pw.contains(k)) rows.push_back({k, cell(num(pw, {k}), 3) + " W"});
-        std::string h = kv_table(rows);
-        if (pw.contains("modules") && pw.at("modules").is_array()) {
-            h += "<details><summary>PL dynamic power per module</summary><table><tr><th>module</th><th class=\"n\">W</th>"
-                 "<th class=\"n\">activity</th><th>from</th></tr>\n";
-            for (const json& m : pw.at("modules"))
-                h += "<tr><td>" + esc(str(m, {"name"})) + "</td><td class=\"n\">" + cell(num(m, {"dynamic_w"}), 3) + "</td><td class=\"n\">" +
-                     cell(num(m, {"activity"}), 3) + "</td><td>" + esc(str(m, {"activity_from"})) + "</td></tr>\n";
-            h += "</table></details>\n";
+        mdata d, blocks = list(), ports = list();
+        for (const json& b : arr(r, "blocks")) {
+            mdata row;
+            row.set("name", str(b, {"name"}));
+            row.set("busy_pct", cell(num(b, {"busy_pct"}), 3));
+            row.set("cycles_per_pixel", cell(num(b, {"cycles_per_pixel"})));
+            row.set("rows", cell(num(b, {"rows"}), 8));
+            row.set("runs", cell(num(b, {"runs"}), 8));
+            row.set("bar", page::pct_bar(num(b, {"busy_pct"})));
+            blocks.push_back(row);
         }
-        if (pw.contains("model")) h += "<p>" + esc(str(pw, {"model"})) + "</p>\n";
-        pg.section("power", "Power", h);
+        for (const json& p : arr(r, "ports")) {
+            mdata row;
+            row.set("name", str(p, {"name"}));
+            row.set("mb_s", cell(num(p, {"mb_s"})));
+            row.set("capacity_mb_s", cell(num(p, {"capacity_mb_s"})));
+            row.set("utilisation_pct", cell(num(p, {"utilisation_pct"}), 3));
+            row.set("bar", page::pct_bar(num(p, {"utilisation_pct"})));
+            ports.push_back(row);
+        }
+        d.set("blocks", blocks);
+        d.set("ports", ports);
+        pg.section("activity", "Blocks and ports", render("run_activity.html", d));
     }
-    // -- files: the VCD, the timeline and the rest
+    // -- power (templates/run_power.html)
     {
-        std::string h = "<p>";
-        h += vcd.empty() ? pg.note("no VCD in this folder: stereo-vp run --out DIR --vcd DIR/waves.vcd")
-                         : "Waveforms: " + pg.link(vcd) + " (GTKWave). ";
-        h += timeline.empty() ? pg.note("no timeline in this folder: stereo-vp run --out DIR --timeline DIR/timeline.json")
-                              : "Timeline: " + pg.link(timeline) + " (Chrome trace events: open it in ui.perfetto.dev or chrome://tracing).";
-        h += "</p>\n";
+        const json& pw = obj(r, "power_w");
+        mdata d, rows = list(), mods = list();
+        for (const char* k : {"pl_static", "pl_dynamic", "pl", "ps_static", "ps_cpu", "ddr", "camera", "ps", "total"}) {
+            if (!pw.contains(k)) continue;
+            mdata row;
+            row.set("key", k);
+            row.set("watts", cell(num(pw, {k}), 3));
+            rows.push_back(row);
+        }
+        d.set("rows", rows);
+        d.set("has_modules", pw.contains("modules") && pw.at("modules").is_array());
+        for (const json& m : arr(pw, "modules")) {
+            mdata row;
+            row.set("name", str(m, {"name"}));
+            row.set("dynamic_w", cell(num(m, {"dynamic_w"}), 3));
+            row.set("activity", cell(num(m, {"activity"}), 3));
+            row.set("activity_from", str(m, {"activity_from"}));
+            mods.push_back(row);
+        }
+        d.set("modules", mods);
+        if (pw.contains("model")) d.set("model", str(pw, {"model"}));
+        pg.section("power", "Power", render("run_power.html", d));
+    }
+    // -- files: the VCD, the timeline and the rest (templates/run_files.html)
+    {
+        mdata d;
+        if (vcd.empty()) d.set("vcd_note", pg.note("no VCD in this folder: stereo-vp run --out DIR --vcd DIR/waves.vcd"));
+        else d.set("vcd_link", pg.link(vcd));
+        if (timeline.empty()) d.set("timeline_note", pg.note("no timeline in this folder: stereo-vp run --out DIR --timeline DIR/timeline.json"));
+        else d.set("timeline_link", pg.link(timeline));
         std::map<std::string, std::string> what = {
             {"report.json", "the run's report"},
             {"register_trace.txt", "firmware register accesses: time ns, R/W, address, value"},
@@ -664,23 +721,26 @@ void run_page(Page& pg, const json& r) {
             {"*.vcd", "waveforms (VCD)"},
             {"report.html", "this page"}};
         if (!timeline.empty()) what[timeline] = "timeline (trace events)";
-        h += "<details><summary>every file (" + std::to_string(files.size()) + ")</summary>" + pg.files_table(files, what) + "</details>\n";
-        pg.section("files", "Files", h);
+        d.set("count", std::to_string(files.size()));
+        d.set("table", pg.files_table(files, what));
+        pg.section("files", "Files", render("run_files.html", d));
     }
-    // -- configuration
+    // -- configuration (templates/run_config.html)
     {
         std::set<std::string> defaulted;
-        if (r.contains("defaults_used") && r.at("defaults_used").is_array())
-            for (const json& k : r.at("defaults_used"))
-                if (k.is_string()) defaulted.insert(k.get<std::string>());
-        std::string h = "<details><summary>" + std::to_string(cfg.size()) +
-                        " platform keys (italic: not set by the platform file, the key's default)</summary><table><tr><th>key</th>"
-                        "<th>value</th></tr>\n";
+        for (const json& k : arr(r, "defaults_used"))
+            if (k.is_string()) defaulted.insert(k.get<std::string>());
+        mdata d, keys = list();
         for (const auto& [k, v] : cfg.items()) {
-            const std::string val = esc(v.is_string() ? v.get<std::string>() : v.dump());
-            h += "<tr><td>" + esc(k) + "</td><td>" + (defaulted.count(k) ? "<i>" + val + "</i>" : val) + "</td></tr>\n";
+            mdata row;
+            row.set("key", k);
+            row.set("value", v.is_string() ? v.get<std::string>() : v.dump());
+            row.set("defaulted", defaulted.count(k) > 0);
+            keys.push_back(row);
         }
-        pg.section("config", "Configuration", h + "</table></details>\n");
+        d.set("count", std::to_string(cfg.size()));
+        d.set("keys", keys);
+        pg.section("config", "Configuration", render("run_config.html", d));
     }
 }
 
