@@ -6,7 +6,7 @@
 #   main.cpp, cmd_*.cpp, commands.h  the command line (CLI11)
 # Headers are included as "apps/...": the include root is the project's top folder.
 add_library(svp_apps STATIC
-  run.cpp regress.cpp quality.cpp reference_data.cpp match.cpp
+  run.cpp regress.cpp quality.cpp reference_data.cpp match.cpp cli_options.cpp
   sweep/sweep.cpp sweep/grid.cpp sweep/table.cpp sweep/records.cpp sweep/plots.cpp sweep/merge.cpp sweep/slurm.cpp
   report/report_page.cpp report/html.cpp ${CMAKE_CURRENT_BINARY_DIR}/report_templates.cpp)
 target_include_directories(svp_apps PUBLIC ${PROJECT_SOURCE_DIR})

@@ -26,7 +26,7 @@ void add_golden_commands(CLI::App& app) {
         cmd->add_option("--left", *left, "left (reference) image")->required();
         cmd->add_option("--right", *right, "right image")->required();
         cmd->add_option("--set", *sets, "KEY=VALUE of an sgm.* key (stereo-vp keys lists them)");
-        cmd->add_option("--profile", *profile, "named key set applied before --set: board (platform/profiles/board.yml) or a YAML file");
+        add_profile_option(cmd, *profile);
         cmd->add_option("--out", *out, "disparity PNG/PGM")->required();
         cmd->add_option("--jobs,--threads", *threads, "worker threads for the sections, 0..256 (0 = all cores; default 0)")->check(CLI::Range(0, 256).description(""));
         auto json = std::make_shared<bool>(false);

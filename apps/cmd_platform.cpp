@@ -60,10 +60,10 @@ void add_platform_commands(CLI::App& app) {
     auto* cmd = app.add_subcommand("run", "simulate the SoC running the firmware");
     auto req = std::make_shared<RunRequest>();
     auto json_out = std::make_shared<bool>(false);
-    cmd->add_option("--platform", req->platform, "platform description: YAML or a Vivado .hwh (default platform/zedboard.yml)");
+    add_platform_option(cmd, req->platform);
     auto profile = std::make_shared<std::string>();
     cmd->add_option("--set", req->sets, "KEY=VALUE override of any platform key");
-    cmd->add_option("--profile", *profile, "named key set applied before --set: board (platform/profiles/board.yml) or a YAML file");
+    add_profile_option(cmd, *profile);
     cmd->add_option("--left", req->left, "left input image, or a printf pattern of a sequence (rectified unless --calib)");
     cmd->add_option("--right", req->right, "right input image (or pattern)");
     cmd->add_option("--video", req->video, "side-by-side stereo video (left half | right half)");
@@ -76,9 +76,7 @@ void add_platform_commands(CLI::App& app) {
                     "mailbox file of a program outside the simulator that is the CPU (stereo_vp.pynq); no firmware runs");
     cmd->add_option("--ddr-file", req->ddr_file, "with --remote-port: the file the DDR's 512 MiB are shared from");
     cmd->add_option("--max-sim-s", req->max_sim_s, "with --remote-port: simulated seconds the program may run (default 3600)");
-    // the defaults in words; CLI11's own "INT:INT in [1 - 100000]" is left out of the help (issue 24)
-    cmd->add_option("--frames", req->frames, "disparity frames to produce, 1..100000 (default: " + frames_default() + ")")
-        ->check(CLI::Range(1, 100000).description(""));
+    add_frames_option(cmd, req->frames, "disparity frames to produce");
     cmd->add_option("--out", req->out,
                     "output folder (report.json, disparity_NNNN.png, vga.png); a rerun into it replaces the earlier run "
                     "(default: none, only the report on stdout)");

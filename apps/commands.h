@@ -16,4 +16,11 @@ inline std::string frames_default() {
     return "the platform's firmware.frames, " + (k ? k->fallback : std::string("?")) + " unless its file sets it";
 }
 void add_agreement_command(CLI::App& app);
+
+// Options written once for the commands that take them (issue 22 item 6: run, sweep and explore
+// each declared them). `each` names what the option applies to ("point", "design").
+CLI::Option* add_platform_option(CLI::App* cmd, std::string& platform);
+CLI::Option* add_profile_option(CLI::App* cmd, std::string& profile);
+// --frames N, checked 1..100000 (firmware.frames' range) with the default in words
+CLI::Option* add_frames_option(CLI::App* cmd, int& frames, const std::string& what);
 }  // namespace svp::cli

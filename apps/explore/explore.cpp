@@ -443,8 +443,8 @@ void add_explore_command(CLI::App& app) {
     cmd->add_option("--grid", req->grid,
                     "KEY (its registry range or choices), KEY=V1,V2,... or KEY=LO:HI[:STEP]: a decision variable (repeatable)");
     cmd->add_option("--set", req->sets, "KEY=VALUE override fixed for every design");
-    cmd->add_option("--platform", req->platform, "platform description: YAML or a Vivado .hwh (default platform/zedboard.yml)");
-    auto* frames = cmd->add_option("--frames", req->frames, "disparity frames per design, 1..100000 (default: " + cli::frames_default() + ")");
+    cli::add_platform_option(cmd, req->platform);
+    auto* frames = cli::add_frames_option(cmd, req->frames, "disparity frames per design");
     cmd->add_option("--jobs", req->jobs, "designs run in parallel (default: number of cores)");
     cmd->add_option("--seed", req->seed, "seed of the search: the same seed replays the same search")->capture_default_str();
     cmd->add_option("--population", req->population, "NSGA-II population, a multiple of 4 >= 8 (default: from the budget)");
@@ -454,13 +454,8 @@ void add_explore_command(CLI::App& app) {
     cmd->add_flag("--slurm", req->slurm,
                   "run each generation's new designs as a Slurm job array (DIR/slurm/sub-S), followed to the end; a rerun takes "
                   "what finished and follows what is still queued");
-    cmd->add_option("--partition", req->partition, "with --slurm: the partition (sbatch --partition)");
     auto* tasks = cmd->add_option("--tasks", req->tasks, "with --slurm: array tasks per generation at most (default 16)");
-    cmd->add_option("--sbatch-arg", req->sbatch_args,
-                    "with --slurm: one more sbatch option, written as an #SBATCH line (e.g. --sbatch-arg=--time=30)");
-    cmd->add_option("--time", req->time_limit,
-                    "with --slurm: every job's time limit (sbatch --time: MINUTES, HH:MM:SS, DAYS-HH:MM; default: the partition's)");
-    cmd->add_option("--mem", req->mem, "with --slurm: every job's memory (sbatch --mem, e.g. 2G; default: the partition's)");
+    cli::add_slurm_job_options(cmd, *req);
     cmd->callback([=] {
         req->frames_set = frames->count() > 0;
         req->tasks_set = tasks->count() > 0;

@@ -469,10 +469,10 @@ namespace cli {
 void add_sweep_command(CLI::App& app) {
     auto* cmd = app.add_subcommand("sweep", "design-space sweep: run the platform over a grid of keys (one process per point)");
     auto req = std::make_shared<SweepRequest>();
-    cmd->add_option("--platform", req->platform, "platform description: YAML or a Vivado .hwh (default platform/zedboard.yml)");
+    cli::add_platform_option(cmd, req->platform);
     cmd->add_option("--set", req->sets, "KEY=VALUE override fixed for every point");
     cmd->add_option("--grid", req->grid, "KEY=V1,V2,... swept key (repeatable: cartesian product, first slowest)");
-    auto* frames = cmd->add_option("--frames", req->frames, "disparity frames per point, 1..100000 (default: " + cli::frames_default() + ")");
+    auto* frames = cli::add_frames_option(cmd, req->frames, "disparity frames per point");
     cmd->add_option("--jobs", req->jobs, "points run in parallel (default: number of cores)");
     cmd->add_option("--shard", req->shard, "K/N: run every N-th point starting at point K (1-based); no plots: --merge draws them");
     cmd->add_option("--points", req->points, "I,J,...: run only these points (0-based: the point's row in the full grid, first --grid slowest); no plots");
@@ -483,13 +483,8 @@ void add_sweep_command(CLI::App& app) {
     cmd->add_flag("--slurm", req->slurm,
                   "run the points as a Slurm job array of shards (DIR/slurm/shard-K) and a dependent merge job into --out; "
                   "follows them; a rerun submits only the shards not complete");
-    cmd->add_option("--partition", req->partition, "with --slurm: the partition (sbatch --partition)");
     auto* tasks = cmd->add_option("--tasks", req->tasks, "with --slurm: shards = array tasks (default: points, at most 16)");
-    cmd->add_option("--sbatch-arg", req->sbatch_args,
-                    "with --slurm: one more sbatch option for both jobs, written as an #SBATCH line (e.g. --sbatch-arg=--time=30)");
-    cmd->add_option("--time", req->time_limit,
-                    "with --slurm: every job's time limit (sbatch --time: MINUTES, HH:MM:SS, DAYS-HH:MM; default: the partition's)");
-    cmd->add_option("--mem", req->mem, "with --slurm: every job's memory (sbatch --mem, e.g. 2G; default: the partition's)");
+    cli::add_slurm_job_options(cmd, *req);
     cmd->add_flag("--slurm-script", req->slurm_script,
                   "write DIR/slurm/{sweep.sbatch,merge.sbatch,submit.sh} and submit nothing (clusters with their own conventions)");
     cmd->callback([=] {

@@ -74,6 +74,8 @@ void run_sweep(const SweepRequest& req);
 
 namespace cli {
 void add_sweep_command(CLI::App& app);
+// --partition, --sbatch-arg, --time, --mem: what every job of a --slurm sweep or explore gets
+void add_slurm_job_options(CLI::App* cmd, SlurmRequest& req);
 }
 
 }  // namespace svp
