@@ -489,11 +489,11 @@ void write_scripts(const Plan& p, const SweepRequest& req) {
 
 }  // namespace
 
-void run_slurm(const SweepRequest& req_in) {
-    const std::string who = "sweep --slurm";
-    // the files it names as the shards see them (their scripts name them absolutely): the
-    // definition the shards record is then this one
-    SweepRequest req = req_in;
+namespace {
+
+// The request as the shards see it (files named absolutely: the definition the shards record
+// is then this one), validated, and the sweep's plan: points, shards, folders.
+Plan plan_of(SweepRequest& req) {
     if (!req.platform.empty()) req.platform = fs::absolute(req.platform).string();
     if (!req.quality.empty() && req.quality != "builtin" && req.quality != "middlebury")
         req.quality = fs::absolute(req.quality).string();
@@ -503,7 +503,7 @@ void run_slurm(const SweepRequest& req_in) {
     if (req.grid.empty()) throw Error("sweep: give at least one --grid KEY=V1,V2,... (or --merge DIR...)");
     if (req.jobs < 0) throw Error("--jobs " + std::to_string(req.jobs) + ": must be >= 1");
     fold_limits(req);
-    check_options(who, req.partition, req.sbatch_args, !req.slurm_script);
+    check_options("sweep --slurm", req.partition, req.sbatch_args, !req.slurm_script);
     Plan p;
     p.out = prepare_out(req.out);
     p.dir = p.out / "slurm";
@@ -518,8 +518,12 @@ void run_slurm(const SweepRequest& req_in) {
                     std::to_string(p.points) + " points)");
     p.tasks = req.tasks_set ? req.tasks : int(std::min<size_t>(max_tasks, 16));
     p.jobs = req.jobs > 0 ? req.jobs : 1;
+    return p;
+}
 
-    // what is already in DIR: the same sweep, sharded the same way
+// DIR/slurm/jobs.json: the submissions so far, refused when DIR holds another sweep (or
+// this one in another number of shards, or another sweep's records).
+json read_jobs(const Plan& p, const SweepRequest& req) {
     const fs::path jobs_path = p.dir / "jobs.json";
     json jobs = {{"definition", p.def}, {"tasks", p.tasks}, {"submissions", json::array()}};
     if (fs::exists(jobs_path)) {
@@ -536,24 +540,139 @@ void run_slurm(const SweepRequest& req_in) {
                         " shards: rerun with that --tasks, or use another --out");
         if (old.contains("submissions") && old["submissions"].is_array()) jobs["submissions"] = old["submissions"];
     }
-    {
-        RecordFile here;
-        bool have = false;
-        try {
-            have = read_records(p.out, here, false);
-        } catch (const Error&) {
-            have = true;
-            here.def = json();
-        }
-        if (have && here.def != p.def)
-            throw Error(req.out + " holds the records of another sweep (" + kRecords + "); use another --out");
+    RecordFile here;
+    bool have = false;
+    try {
+        have = read_records(p.out, here, false);
+    } catch (const Error&) {
+        have = true;
+        here.def = json();
     }
+    if (have && here.def != p.def) throw Error(req.out + " holds the records of another sweep (" + kRecords + "); use another --out");
+    return jobs;
+}
+
+// The jobs of one submission: the shards' array (none when every shard was complete) and the merge.
+struct Submission {
+    std::string array_id, merge_id;
+    std::vector<int> shards;  // the array's tasks
+};
+
+// The last submission when its merge is still queued or running: followed rather than submitted again.
+bool attach_earlier(const json& jobs, Submission& s) {
+    if (jobs["submissions"].empty()) return false;
+    const json& last = jobs["submissions"].back();
+    std::map<int, JobState> t;
+    JobState m;
+    std::string err;
+    const std::string mid = last.value("merge", std::string());
+    if (mid.empty() || !query(mid, t, m, err) || !err.empty() || m.state.empty() || final_state(m.state)) return false;
+    s.merge_id = mid;
+    s.array_id = last.value("array", std::string());
+    for (const json& k : last.value("shards", json::array())) s.shards.push_back(k.get<int>());
+    std::fprintf(stderr, "sweep: following the jobs submitted earlier (shards: job %s, merge: job %s)\n",
+                 s.array_id.empty() ? "none" : s.array_id.c_str(), s.merge_id.c_str());
+    return true;
+}
+
+// Submits the shards in `missing` (none: only the merge) and the merge after them.
+Submission submit_jobs(const Plan& p, const std::vector<int>& missing) {
+    const std::string who = "sweep --slurm";
+    Submission s;
+    s.shards = missing;
+    if (!missing.empty()) s.array_id = submit({"--array=" + array_spec(missing), (p.dir / "sweep.sbatch").string()}, "shards", who);
+    std::vector<std::string> b;
+    if (!s.array_id.empty()) {
+        b.push_back("--dependency=afterok:" + s.array_id);
+        b.push_back("--kill-on-invalid-dep=yes");
+    }
+    b.push_back((p.dir / "merge.sbatch").string());
+    try {
+        s.merge_id = submit(b, "merge job", who);
+    } catch (...) {
+        if (!s.array_id.empty()) cancel(s.array_id);
+        throw;
+    }
+    return s;
+}
+
+// Follows the shards as they change state and record points, then the merge; throws
+// CLI::RuntimeError(1), the reason on stderr, when a shard or the merge failed.
+void follow_submission(const Plan& p, const Submission& s, const std::vector<size_t>& mine, size_t already) {
+    const std::string who = "sweep --slurm", n = std::to_string(p.tasks);
+    std::vector<std::string> failed;
+    JobState merge;
+    try {
+        if (!s.array_id.empty()) {
+            Watch w;
+            w.who = who;
+            w.id = s.array_id;
+            w.tasks = s.shards;
+            w.total_tasks = size_t(p.tasks);
+            w.finished_before = size_t(p.tasks) - s.shards.size();
+            w.name = [&](int k) { return "shard " + std::to_string(k) + "/" + n; };
+            w.complete = [&](int k) {
+                size_t m = 0;
+                return shard_done(p, k, m) == mine[size_t(k)];
+            };
+            w.recorded = [&](int k) { return std::min(records_written(shard_dir(p, k)), mine[size_t(k)]); };
+            w.log = [&](int k) { return p.logs / ("shard-" + std::to_string(k) + ".log"); };
+            w.points = p.points;
+            w.points_before = already;
+            w.on_failure = [&] { cancel(s.merge_id); };
+            w.check = throw_if_stopped;
+            failed = follow_array(w);
+        }
+        if (failed.empty())
+            merge = follow_job(who, s.merge_id, throw_if_stopped,
+                               [&] { return fs::exists(p.out / "sweep.csv") ? std::string("COMPLETED") : std::string("GONE"); });
+    } catch (const Interrupted&) {
+        std::fprintf(stderr, "stereo-vp: stopped following; the jobs go on (shards: job %s, merge: job %s): rerun the same command to "
+                             "follow them, or scancel them\n",
+                     s.array_id.empty() ? "none" : s.array_id.c_str(), s.merge_id.c_str());
+        throw;
+    }
+    if (!failed.empty()) {
+        for (const std::string& f : failed) std::fprintf(stderr, "stereo-vp: error: %s\n", f.c_str());
+        std::fprintf(stderr, "stereo-vp: error: %zu of %d shard(s) failed; the merge (job %s) did not run; rerun the same command "
+                             "to submit the missing shards\n",
+                     failed.size(), p.tasks, s.merge_id.c_str());
+        std::fflush(stderr);
+        throw CLI::RuntimeError(1);
+    }
+    if (merge.state != "COMPLETED") {
+        const std::string ll = last_line_of(p.logs / "merge.log");
+        std::fprintf(stderr, "stereo-vp: error: the merge (job %s) ended %s%s: %s\n", s.merge_id.c_str(), merge.state.c_str(),
+                     merge.exit.empty() || merge.exit == "0:0" ? "" : (" (exit " + merge.exit + ")").c_str(),
+                     ll.empty() ? ("its log " + (p.logs / "merge.log").string() + " is empty").c_str() : ll.c_str());
+        std::fflush(stderr);
+        throw CLI::RuntimeError(1);
+    }
+}
+
+// --json: the merged sweep's result document with what went through Slurm.
+void print_json(const Plan& p, const Submission& s, size_t ran, size_t already, double wall) {
+    RecordFile f;
+    read_records(p.out, f, true);
+    std::vector<json> rows;
+    for (const auto& [i, r] : f.records) rows.push_back(r.lean);
+    json j = sweep_result_json(p.out, rows, ran, already, size_t(p.tasks), wall);
+    j["slurm"] = {{"shards", p.tasks}, {"submitted", s.shards}, {"array_job", s.array_id}, {"merge_job", s.merge_id},
+                  {"folder", p.dir.string()}};
+    std::printf("%s\n", j.dump(1).c_str());
+}
+
+}  // namespace
+
+void run_slurm(const SweepRequest& req_in) {
+    SweepRequest req = req_in;
+    const Plan p = plan_of(req);
+    json jobs = read_jobs(p, req);
     // a folder made here is removed again if nothing gets submitted (bad partition, sbatch refusing an option...)
     Leftovers left;
     if (!fs::exists(p.out)) left.add(p.out);
     else if (!fs::exists(p.dir)) left.add(p.dir);
     write_scripts(p, req);
-    const std::string n = std::to_string(p.tasks);
     if (req.slurm_script) {
         left.release(p.out);
         left.release(p.dir);
@@ -572,28 +691,16 @@ void run_slurm(const SweepRequest& req_in) {
         return;
     }
 
-    // an earlier submission still queued: follow it rather than submit again
-    std::string array_id, merge_id;
-    std::vector<int> submitted;
-    bool attached = false;
-    if (!jobs["submissions"].empty()) {
-        const json& last = jobs["submissions"].back();
-        std::map<int, JobState> t;
-        JobState m;
-        std::string err;
-        const std::string mid = last.value("merge", std::string());
-        if (!mid.empty() && query(mid, t, m, err) && err.empty() && !m.state.empty() && !final_state(m.state)) {
-            merge_id = mid;
-            array_id = last.value("array", std::string());
-            for (const json& k : last.value("shards", json::array())) submitted.push_back(k.get<int>());
-            attached = true;
-            std::fprintf(stderr, "sweep: following the jobs submitted earlier (shards: job %s, merge: job %s)\n",
-                         array_id.empty() ? "none" : array_id.c_str(), merge_id.c_str());
-        }
-    }
+    // points per shard, and those already recorded by shards this run does not (re)submit
     std::vector<size_t> mine(size_t(p.tasks) + 1, 0);
     size_t already = 0;
-    if (!attached) {
+    Submission s;
+    if (attach_earlier(jobs, s)) {
+        for (int k = 1; k <= p.tasks; ++k) {
+            const size_t d = shard_done(p, k, mine[size_t(k)]);
+            if (std::find(s.shards.begin(), s.shards.end(), k) == s.shards.end()) already += d;
+        }
+    } else {
         std::vector<int> missing;
         for (int k = 1; k <= p.tasks; ++k) {
             const size_t d = shard_done(p, k, mine[size_t(k)]);
@@ -606,111 +713,27 @@ void run_slurm(const SweepRequest& req_in) {
             left.release(p.dir);
             std::fprintf(stderr, "sweep: all %d shards of %s are complete and merged; nothing submitted; results in %s\n", p.tasks,
                          req.out.c_str(), (p.out / "sweep.csv").string().c_str());
-            if (req.json) {
-                RecordFile f;
-                read_records(p.out, f, true);
-                std::vector<json> rows;
-                for (const auto& [i, r] : f.records) rows.push_back(r.lean);
-                json j = sweep_result_json(p.out, rows, 0, p.points, size_t(p.tasks), 0);
-                j["slurm"] = {{"shards", p.tasks}, {"submitted", json::array()}, {"array_job", ""}, {"merge_job", ""},
-                              {"folder", p.dir.string()}};
-                std::printf("%s\n", j.dump(1).c_str());
-            }
+            if (req.json) print_json(p, Submission{}, 0, p.points, 0);
             return;
         }
-        if (!missing.empty()) array_id = submit({"--array=" + array_spec(missing), (p.dir / "sweep.sbatch").string()}, "shards", who);
-        std::vector<std::string> b;
-        if (!array_id.empty()) {
-            b.push_back("--dependency=afterok:" + array_id);
-            b.push_back("--kill-on-invalid-dep=yes");
-        }
-        b.push_back((p.dir / "merge.sbatch").string());
-        try {
-            merge_id = submit(b, "merge job", who);
-        } catch (...) {
-            if (!array_id.empty()) cancel(array_id);
-            throw;
-        }
-        submitted = missing;
-        jobs["submissions"].push_back({{"array", array_id}, {"shards", missing}, {"merge", merge_id}});
-        write_text(jobs_path.string(), jobs.dump(1) + "\n", true);
+        s = submit_jobs(p, missing);
+        jobs["submissions"].push_back({{"array", s.array_id}, {"shards", s.shards}, {"merge", s.merge_id}});
+        write_text((p.dir / "jobs.json").string(), jobs.dump(1) + "\n", true);
         left.release(p.out);
         left.release(p.dir);
         if (missing.empty())
-            std::fprintf(stderr, "sweep: all %d shards of %s are complete; merge: job %s\n", p.tasks, req.out.c_str(), merge_id.c_str());
+            std::fprintf(stderr, "sweep: all %d shards of %s are complete; merge: job %s\n", p.tasks, req.out.c_str(), s.merge_id.c_str());
         else
             std::fprintf(stderr, "sweep: submitted %zu of %d shard(s) (%zu point(s) to run, %d at a time each): job %s; merge: job %s\n",
-                         missing.size(), p.tasks, p.points - already, p.jobs, array_id.c_str(), merge_id.c_str());
-    } else {
-        for (int k = 1; k <= p.tasks; ++k) {
-            const size_t d = shard_done(p, k, mine[size_t(k)]);
-            if (std::find(submitted.begin(), submitted.end(), k) == submitted.end()) already += d;
-        }
+                         missing.size(), p.tasks, p.points - already, p.jobs, s.array_id.c_str(), s.merge_id.c_str());
     }
 
-    // follow: shard states as they change, points as the shards record them, then the merge
     const auto t0 = Clock::now();
-    std::vector<std::string> failed;
-    JobState merge;
-    try {
-        if (!array_id.empty()) {
-            Watch w;
-            w.who = who;
-            w.id = array_id;
-            w.tasks = submitted;
-            w.total_tasks = size_t(p.tasks);
-            w.finished_before = size_t(p.tasks) - submitted.size();
-            w.name = [&](int k) { return "shard " + std::to_string(k) + "/" + n; };
-            w.complete = [&](int k) {
-                size_t m = 0;
-                return shard_done(p, k, m) == mine[size_t(k)];
-            };
-            w.recorded = [&](int k) { return std::min(records_written(shard_dir(p, k)), mine[size_t(k)]); };
-            w.log = [&](int k) { return p.logs / ("shard-" + std::to_string(k) + ".log"); };
-            w.points = p.points;
-            w.points_before = already;
-            w.on_failure = [&] { cancel(merge_id); };
-            w.check = throw_if_stopped;
-            failed = follow_array(w);
-        }
-        if (failed.empty())
-            merge = follow_job(who, merge_id, throw_if_stopped,
-                               [&] { return fs::exists(p.out / "sweep.csv") ? std::string("COMPLETED") : std::string("GONE"); });
-    } catch (const Interrupted&) {
-        std::fprintf(stderr, "stereo-vp: stopped following; the jobs go on (shards: job %s, merge: job %s): rerun the same command to "
-                             "follow them, or scancel them\n",
-                     array_id.empty() ? "none" : array_id.c_str(), merge_id.c_str());
-        throw;
-    }
+    follow_submission(p, s, mine, already);
     const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
-    if (!failed.empty()) {
-        for (const std::string& f : failed) std::fprintf(stderr, "stereo-vp: error: %s\n", f.c_str());
-        std::fprintf(stderr, "stereo-vp: error: %zu of %d shard(s) failed; the merge (job %s) did not run; rerun the same command "
-                             "to submit the missing shards\n",
-                     failed.size(), p.tasks, merge_id.c_str());
-        std::fflush(stderr);
-        throw CLI::RuntimeError(1);
-    }
-    if (merge.state != "COMPLETED") {
-        const std::string ll = last_line_of(p.logs / "merge.log");
-        std::fprintf(stderr, "stereo-vp: error: the merge (job %s) ended %s%s: %s\n", merge_id.c_str(), merge.state.c_str(),
-                     merge.exit.empty() || merge.exit == "0:0" ? "" : (" (exit " + merge.exit + ")").c_str(),
-                     ll.empty() ? ("its log " + (p.logs / "merge.log").string() + " is empty").c_str() : ll.c_str());
-        std::fflush(stderr);
-        throw CLI::RuntimeError(1);
-    }
-    RecordFile f;
-    read_records(p.out, f, true);
-    std::vector<json> rows;
-    for (const auto& [i, r] : f.records) rows.push_back(r.lean);
     std::fprintf(stderr, "sweep: %zu point(s) through Slurm in %.1f s (%d shards, %zu submitted); results in %s\n", p.points, wall,
-                 p.tasks, submitted.size(), (p.out / "sweep.csv").string().c_str());
-    if (req.json) {
-        json j = sweep_result_json(p.out, rows, p.points - already, already, size_t(p.tasks), wall);
-        j["slurm"] = {{"shards", p.tasks}, {"submitted", submitted}, {"array_job", array_id}, {"merge_job", merge_id},
-                      {"folder", p.dir.string()}};
-        std::printf("%s\n", j.dump(1).c_str());
-    }
+                 p.tasks, s.shards.size(), (p.out / "sweep.csv").string().c_str());
+    if (req.json) print_json(p, s, p.points - already, already, wall);
 }
 
 }  // namespace svp::sweep_impl
