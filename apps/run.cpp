@@ -1,10 +1,14 @@
 #include "apps/run.h"
 
 #include <chrono>
+#include <cctype>
+#include <cmath>
+#include <type_traits>
 #include <condition_variable>
 #include <deque>
 #include <exception>
 #include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -34,6 +38,7 @@
 #include "svp/golden/scene.h"
 #include "camera/frame_source.h"
 #include "svp/vp/timeline.h"
+#include "svp/vp/traffic.h"
 
 namespace fs = std::filesystem;
 
@@ -303,35 +308,57 @@ void check_writable(const std::string& p, const std::string& shown, const std::s
 
 // --vcd / --timeline: each written under a hidden name next to its target
 // and renamed into place by commit(), so a failed run leaves neither behind.
+// The VCD comes with a GTKWave save file beside it (waves.vcd -> waves.gtkw,
+// written and replaced with it) that shows its signals grouped per block.
 // Made after the Soc (the VCD refers to its signals) and destroyed before it.
+// Nothing of this exists without --vcd or --timeline: no sampler, no watch.
 class TraceOutputs {
   public:
-    // Before anything is read or simulated: both targets can be written.
+    // Before anything is read or simulated: every target can be written.
     static void check_targets(const RunRequest& req, const Staging& stage) {
         if (!req.vcd.empty()) {
             const std::string v = vcd_name(req.vcd);
             check_writable(temp_of(v, stage, true) + ".vcd", v, "VCD");
+            check_writable(temp_of(gtkw_name(v), stage), gtkw_name(v), "GTKWave save file");
         }
         if (!req.timeline.empty()) check_writable(temp_of(req.timeline, stage), req.timeline, "timeline");
-        if (!req.vcd.empty() && !req.timeline.empty() &&
-            fs::absolute(vcd_name(req.vcd)).lexically_normal() == fs::absolute(req.timeline).lexically_normal())
-            throw Error(req.timeline + ": --vcd and --timeline name the same file");
+        if (!req.vcd.empty() && !req.timeline.empty()) {
+            const fs::path t = fs::absolute(req.timeline).lexically_normal();
+            const std::string v = vcd_name(req.vcd);
+            if (fs::absolute(v).lexically_normal() == t) throw Error(req.timeline + ": --vcd and --timeline name the same file");
+            if (fs::absolute(gtkw_name(v)).lexically_normal() == t)
+                throw Error(req.timeline + ": is the GTKWave save file written beside --vcd " + v + "; choose another name");
+        }
     }
     TraceOutputs(const RunRequest& req, Soc& soc, const Staging& stage) : soc_(soc) {
-        // both targets checked before anything is created
+        // every target checked before anything is created
         std::string base;
         if (!req.vcd.empty()) {
             vcd_ = vcd_name(req.vcd);
             base = temp_of(vcd_, stage, true);  // SystemC appends ".vcd"
             vcd_staged_ = stage.holds(vcd_);
+            gtkw_ = gtkw_name(vcd_);
+            gtkw_tmp_ = temp_of(gtkw_, stage);
         }
         if (!req.timeline.empty()) {
             timeline_ = req.timeline;
             timeline_tmp_ = temp_of(timeline_, stage);
             timeline_staged_ = stage.holds(timeline_);
         }
-        if (!req.vcd.empty()) check_writable(base + ".vcd", vcd_, "VCD");
+        if (!req.vcd.empty()) {
+            check_writable(base + ".vcd", vcd_, "VCD");
+            check_writable(gtkw_tmp_, gtkw_, "GTKWave save file");
+        }
         if (!req.timeline.empty()) check_writable(timeline_tmp_, timeline_, "timeline");
+        if (req.vcd.empty() && req.timeline.empty()) return;
+
+        // the HLS blocks (remap, registered kinds, SGM) and the ports of the report's "ports" list
+        std::vector<HlsIp*> blocks;
+        for (auto& r : soc.remaps) blocks.push_back(r.get());
+        for (auto& m : soc.ips) blocks.push_back(m.get());
+        for (auto& s : soc.sgms) blocks.push_back(s.get());
+        add_ports();
+
         if (!req.vcd.empty()) {
             vcd_tmp_ = base + ".vcd";
             tf_ = sc_core::sc_create_vcd_trace_file(base.c_str());
@@ -339,62 +366,65 @@ class TraceOutputs {
             // (quietly: the report may be JSON on stdout)
             sc_core::sc_report_handler::set_actions("tracing timescale unit set", sc_core::SC_DO_NOTHING);
             tf_->set_time_unit(1, sc_core::SC_PS);
-            auto hls = [&](const sc_core::sc_module& m, HlsCtrl& c, const sc_core::sc_signal<bool>& busy) {
-                const std::string n = m.name();
-                sc_core::sc_trace(tf_, c.ap_start, n + ".ap_start");
-                sc_core::sc_trace(tf_, c.ap_done, n + ".ap_done");
-                sc_core::sc_trace(tf_, c.ap_idle, n + ".ap_idle");
-                sc_core::sc_trace(tf_, c.ap_ready, n + ".ap_ready");
-                sc_core::sc_trace(tf_, c.interrupt, n + ".interrupt");
-                sc_core::sc_trace(tf_, busy, n + ".busy");
-            };
-            for (auto& r : soc.remaps) hls(*r, r->ctrl, r->busy);
-            for (auto& m : soc.ips) hls(*m, m->ctrl, m->busy);
-            for (auto& s : soc.sgms) {
-                hls(*s, s->ctrl, s->busy);
-                s->trace_rows(true);
-                sc_core::sc_trace(tf_, s->row, std::string(s->name()) + ".row");  // input rows read in this run
+            // in the save file's order: the frame counter, then the pipeline (camera,
+            // remap, SGM, VGA), then DDR and per-port throughput sampled every 10 us
+            trace(frames_done_, "soc.frames_done", "soc", Look::dec);  // disparity frames completed
+            trace(soc.camera->irq, std::string(soc.camera->name()) + ".irq", soc.camera->basename());
+            for (HlsIp* b : blocks) {
+                const std::string n = b->name(), g = b->basename();
+                trace(b->ctrl.ap_start, n + ".ap_start", g);
+                trace(b->ctrl.ap_done, n + ".ap_done", g);
+                trace(b->ctrl.ap_idle, n + ".ap_idle", g);
+                trace(b->ctrl.ap_ready, n + ".ap_ready", g);
+                trace(b->ctrl.interrupt, n + ".interrupt", g);
+                trace(b->busy, n + ".busy", g);
+                if (auto* s = dynamic_cast<SgmBlock*>(b)) {
+                    s->trace_rows(true);
+                    trace(s->row, n + ".row", g, Look::dec);  // input rows read in this run
+                }
             }
-            const std::string vn = soc.vga->name();
-            sc_core::sc_trace(tf_, soc.vga->hsync, vn + ".hsync");
-            sc_core::sc_trace(tf_, soc.vga->vsync, vn + ".vsync");
-            sc_core::sc_trace(tf_, soc.camera->irq, std::string(soc.camera->name()) + ".irq");
-            // bus values: disparity frames completed, DDR throughput sampled every 10 us
-            sc_core::sc_trace(tf_, frames_done_, "soc.frames_done");
-            sc_core::sc_trace(tf_, ddr_mb_s_, "soc.ddr.mb_s");
-            Ddr* ddr = soc.ddr;
-            sc_core::sc_spawn(
-                [this, ddr] {
-                    uint64_t last = 0;
-                    const sc_core::sc_time step(10, sc_core::SC_US);
-                    for (;;) {
-                        sc_core::wait(step);
-                        uint64_t bytes = 0;
-                        for (size_t i = 0; i < ddr->ports.size(); ++i)
-                            bytes += ddr->port_stats(i).read_bytes + ddr->port_stats(i).write_bytes;
-                        ddr_mb_s_.write(uint32_t((bytes - last) / 10));  // bytes per us = MB/s
-                        last = bytes;
-                    }
-                },
-                "vcd_ddr_sampler");
+            const std::string vn = soc.vga->name(), vg = soc.vga->basename();
+            trace(soc.vga->hsync, vn + ".hsync", vg);
+            trace(soc.vga->vsync, vn + ".vsync", vg);
+            for (size_t i = 0; i < ports_.size(); ++i) {
+                Port& p = ports_[i];
+                p.mb_s = std::make_unique<sc_core::sc_signal<uint32_t>>(("port_mb_s_" + std::to_string(i)).c_str());
+                trace(*p.mb_s, p.vcd, "ddr and ports (MB/s)", Look::analog, p.label);
+            }
         }
         if (!req.timeline.empty()) {
             tl_ = std::make_unique<Timeline>(req.timeline_max_events);
             Timeline::install(tl_.get());
+            for (HlsIp* b : blocks) watch(*b);
         }
+        spawn_sampler();
     }
     ~TraceOutputs() {
         close();
         std::error_code ec;
         if (!vcd_tmp_.empty()) fs::remove(vcd_tmp_, ec);
+        if (!gtkw_tmp_.empty()) fs::remove(gtkw_tmp_, ec);
         if (!timeline_tmp_.empty()) fs::remove(timeline_tmp_, ec);
     }
-    // After the simulation: closes the VCD, adds the frame marks and writes the timeline (still hidden).
+    // After the simulation: closes the VCD and writes its save file, adds the
+    // frame marks and the last counter values and writes the timeline (all still hidden).
     void finish() {
         const bool had_vcd = tf_ != nullptr;
         close();
-        if (had_vcd) check_vcd_complete();
+        if (had_vcd) {
+            check_vcd_complete();
+            write_gtkw();
+        }
         if (!tl_) return;
+        const sc_core::sc_time end = sc_core::sc_time_stamp();
+        // the interval since the last sample, then every counter back to 0 at the end
+        for (Port& p : ports_) {
+            if (!p.bins.empty()) p.tl_bytes += p.bins.front();  // (the step under way)
+            if (end > sampled_) counter(p, sampled_, end);
+            if (p.tl_value != 0) tl_->counter(p.process, p.name, "MB/s", end, 0);
+        }
+        for (auto& w : watches_)
+            if (w->pending) end_interrupt(*w, end);  // still raised when the simulation stopped
         const std::string fr = "frames";
         int i = 0;
         for (const sc_core::sc_time& t : soc_.camera->capture_times())
@@ -418,16 +448,24 @@ class TraceOutputs {
     }
     // After the run folder's commit: a trace inside it has moved with it.
     void commit() {
-        if (!vcd_tmp_.empty() && !vcd_staged_) fs::rename(vcd_tmp_, vcd_);
+        if (!vcd_tmp_.empty() && !vcd_staged_) {
+            fs::rename(vcd_tmp_, vcd_);
+            if (!gtkw_tmp_.empty()) fs::rename(gtkw_tmp_, gtkw_);
+        }
         if (!timeline_tmp_.empty() && !timeline_staged_) fs::rename(timeline_tmp_, timeline_);
         vcd_tmp_.clear();
+        gtkw_tmp_.clear();
         timeline_tmp_.clear();
     }
 
   private:
+    static constexpr int kVcdStepUs = 10;        // the VCD's MB/s: per 10 us
+    static constexpr int kTimelineStepUs = 100;  // the timeline's counters: per 100 us (a tenth of the events)
+
     static std::string vcd_name(const std::string& v) {
         return v.size() >= 4 && v.compare(v.size() - 4, 4, ".vcd") == 0 ? v : v + ".vcd";
     }
+    static std::string gtkw_name(const std::string& vcd) { return vcd.substr(0, vcd.size() - 4) + ".gtkw"; }
     // Where a trace is written until commit(): inside the --out folder, the
     // staging folder under its own name (it moves with the run; names the run
     // writes itself are refused); elsewhere a hidden name next to its target.
@@ -467,11 +505,268 @@ class TraceOutputs {
         if (tf_) sc_core::sc_close_vcd_trace_file(tf_);
         tf_ = nullptr;
         if (tl_) Timeline::install(nullptr);
+        if (traffic_) TrafficProbe::install(nullptr);
+    }
+
+    // ---- the VCD's signals, as the save file lists them
+    enum class Look { bit, dec, analog };
+    struct Wave {
+        std::string group, name;
+        int width;
+        Look look;
+        std::string alias;  // shown instead of the name's last part
+    };
+    template <typename Signal>
+    void trace(const Signal& s, const std::string& name, const std::string& group, Look look = Look::bit,
+               const std::string& alias = "") {
+        sc_core::sc_trace(tf_, s, name);
+        constexpr int width = std::is_same_v<std::decay_t<decltype(s.read())>, bool> ? 1 : 8 * int(sizeof(s.read()));
+        waves_.push_back({group, name, width, look, alias});
+    }
+    // GTKWave's save file (a list of directives, one a line: [dumpfile], the
+    // window, then the traces, each after the flags line "@hex" that applies:
+    // 0x8 binary, 0x4 decimal, 0x20 right-justified name, 0x8000 analog step,
+    // 0x20000 (with blank lines "-") a taller analog trace, 0x800000 /
+    // 0x1000000 a group's begin / end with 0x200 (blank: the group's label)).
+    // The VCD's scopes are under SystemC's top scope "SystemC"; a vector is
+    // named with its bit range, as GTKWave lists it.
+    void write_gtkw() const {
+        std::string g;
+        g += "[*] stereo-vp: GTKWave save file for " + fs::path(vcd_).filename().string() +
+             " (gtkwave " + fs::path(gtkw_).filename().string() + "), signals grouped per block\n";
+        g += "[dumpfile] \"" + fs::absolute(vcd_).lexically_normal().string() + "\"\n";
+        g += "[savefile] \"" + fs::absolute(gtkw_).lexically_normal().string() + "\"\n";
+        g += "[timestart] 0\n[size] 1600 1000\n[pos] -1 -1\n";
+        // the whole run in the window: GTKWave's "Zoom Full" of a 1600-pixel
+        // window is -log2(ps) + 2.28 (measured with GTKWave 3.3.118); a little less
+        const double ps = std::max(1.0, sc_core::sc_time_stamp().to_seconds() * 1e12);
+        char z[64];
+        std::snprintf(z, sizeof z, "*%.6f -1", -std::log2(ps) + 2.2);
+        g += z;
+        for (int i = 0; i < 26; ++i) g += " -1";
+        g += "\n[treeopen] SystemC.\n[treeopen] SystemC.soc.\n[sst_width] 240\n[signals_width] 330\n[sst_expanded] 1\n"
+             "[sst_vpaned_height] 300\n";
+        std::string flags;
+        auto set_flags = [&](const char* f) {
+            if (flags != f) g += std::string("@") + f + "\n";
+            flags = f;
+        };
+        for (size_t i = 0; i < waves_.size();) {
+            const std::string group = waves_[i].group;
+            set_flags("800200");
+            g += "-" + group + "\n";
+            for (; i < waves_.size() && waves_[i].group == group; ++i) {
+                const Wave& w = waves_[i];
+                const std::string n = "SystemC." + w.name + (w.width > 1 ? "[" + std::to_string(w.width - 1) + ":0]" : "");
+                set_flags(w.look == Look::bit ? "28" : w.look == Look::dec ? "24" : "8024");
+                g += (w.alias.empty() ? "" : "+{" + w.alias + "} ") + n + "\n";
+                if (w.look == Look::analog) {
+                    set_flags("20000");
+                    g += "-\n-\n";
+                }
+            }
+            set_flags("1000200");
+            g += "-" + group + "\n";
+        }
+        g += "[pattern_trace] 1\n[pattern_trace] 0\n";
+        try {
+            write_text(gtkw_tmp_, g);
+        } catch (const Error&) {
+            throw Error(gtkw_ + ": cannot write the GTKWave save file (disk full?)");
+        }
+    }
+
+    // ---- traffic per port (the VCD's mb_s signals, the timeline's MB/s counters)
+    // Each port's bytes are binned by time as the models report them (svp/vp/traffic.h:
+    // a transaction's bytes spread over its issue-to-response time), one bin per
+    // sampling step; the sampler takes the bin that has just ended.
+    struct Port {
+        std::string process, name, vcd, label;  // the timeline's counter `name` of `process`; the VCD's signal; the save file's alias
+        std::unique_ptr<sc_core::sc_signal<uint32_t>> mb_s;  // (with --vcd)
+        std::deque<double> bins;  // bytes per step from the sampler's current step on
+        double vcd_total = 0, tl_bytes = 0;
+        double tl_value = -1;
+    };
+    class Traffic : public TrafficProbe {
+      public:
+        explicit Traffic(TraceOutputs& o) : o_(o) {}
+        void moved(const void* component, int port, const sc_core::sc_time& start, const sc_core::sc_time& dur,
+                   uint64_t bytes) override {
+            const auto it = o_.routes_.find(component);
+            if (it == o_.routes_.end()) return;
+            for (const auto& [p, to] : it->second)
+                if (p < 0 || p == port) o_.add(to, start, dur, bytes);
+        }
+
+      private:
+        TraceOutputs& o_;
+    };
+    // bytes over [start, start + dur) into the bins they fall in, pro rata
+    void add(const std::vector<int>& to, const sc_core::sc_time& start, const sc_core::sc_time& dur, uint64_t bytes) {
+        const uint64_t w = step_.value(), s = start.value(), d = dur.value();
+        const uint64_t first = std::max(s / w, bin0_), last = d ? std::max((s + d - 1) / w, first) : first;
+        for (uint64_t k = first; k <= last; ++k) {
+            const uint64_t lo = k == first ? s : k * w, hi = std::min(s + d, (k + 1) * w);  // (before bin0_: into the first)
+            const double share = d ? double(hi - lo) / double(d) : 1.0;
+            for (int i : to) {
+                std::deque<double>& b = ports_[size_t(i)].bins;
+                if (b.size() <= k - bin0_) b.resize(k - bin0_ + 1, 0.0);
+                b[k - bin0_] += double(bytes) * share;
+            }
+        }
+    }
+    static std::string vcd_word(const std::string& s) {
+        std::string o = s;
+        for (char& c : o)
+            if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') c = '_';
+        return o;
+    }
+    // The DDR in total, then the ports of report.json's "ports" (each PL
+    // interconnect's masters, the PS7 slave ports S_AXI_*, "PS" for the
+    // masters inside the PS), then M_AXI_GP0/1 (the register accesses, all
+    // masters together). The VCD's DDR signals are under "soc.ddr" (its
+    // soc.ddr.mb_s from before; the model itself is soc.ps7.ddr).
+    void add_ports() {
+        Ddr* ddr = soc_.ddr;
+        const std::string dn = "soc.ddr", dp = ddr->basename();
+        auto port = [&](const std::string& process, const std::string& name, const std::string& vcd, const std::string& label) {
+            ports_.push_back({process, name, vcd, label, nullptr, {}, 0, 0, -1});
+            return int(ports_.size()) - 1;
+        };
+        const int total = port(dp, "DDR", dn + ".mb_s", "DDR MB/s");
+        for (const auto& ic : soc_.interconnects)
+            for (size_t i = 0; i < ic->masters(); ++i) {
+                const std::string m = ic->master_name(int(i)).empty() ? "master " + std::to_string(i) : ic->master_name(int(i));
+                const std::string b = ic->basename();
+                routes_[ic.get()].push_back({int(i), {port(b, m, std::string(ic->name()) + "." + vcd_word(m) + ".mb_s", b + "/" + m + " MB/s")}});
+            }
+        int ps = -1;
+        for (size_t i = 0; i < ddr->ports.size(); ++i) {
+            const std::string n = ddr->port_name(i);
+            int to;
+            if (n.rfind("S_AXI_", 0) == 0) {
+                to = port(dp, n, dn + "." + vcd_word(n) + ".mb_s", "ddr/" + n + " MB/s");
+            } else {  // the PS's own masters, together
+                if (ps < 0) ps = port(dp, "PS", dn + ".PS.mb_s", "ddr/PS MB/s");
+                to = ps;
+            }
+            routes_[ddr].push_back({int(i), {total, to}});
+        }
+        if (ps < 0) port(dp, "PS", dn + ".PS.mb_s", "ddr/PS MB/s");  // (report.json lists it whatever)
+        for (const auto& gp : soc_.gp_periph)
+            if (gp) {
+                std::string n = gp->basename();
+                for (char& c : n) c = char(std::toupper(static_cast<unsigned char>(c)));
+                routes_[gp.get()].push_back({-1, {port(gp->basename(), n, std::string(gp->name()) + ".mb_s", n + " MB/s")}});
+            }
+    }
+    // One process: every step (10 us with --vcd, else 100 us) it takes each
+    // port's bin that has just ended: the VCD gets its MB/s (bytes per us,
+    // the remainder carried so the samples add up to the bytes); every 100 us
+    // the timeline gets a counter value for the interval, placed at its start
+    // and written only when it changed.
+    void spawn_sampler() {
+        step_ = sc_core::sc_time(tf_ ? kVcdStepUs : kTimelineStepUs, sc_core::SC_US);
+        traffic_ = std::make_unique<Traffic>(*this);
+        TrafficProbe::install(traffic_.get());
+        sc_core::sc_spawn(
+            [this] {
+                const int every = tf_ ? kTimelineStepUs / kVcdStepUs : 1;
+                const double step_us = step_.to_seconds() * 1e6;
+                for (int k = 1;; ++k) {
+                    sc_core::wait(step_);
+                    const bool tl = tl_ && k % every == 0;
+                    const sc_core::sc_time now = sc_core::sc_time_stamp();
+                    for (Port& p : ports_) {
+                        double b = 0;
+                        if (!p.bins.empty()) {
+                            b = p.bins.front();
+                            p.bins.pop_front();
+                        }
+                        if (p.mb_s) {
+                            const double before = p.vcd_total;
+                            p.vcd_total += b;
+                            p.mb_s->write(uint32_t(std::floor(p.vcd_total / step_us) - std::floor(before / step_us)));
+                        }
+                        p.tl_bytes += b;
+                        if (tl) counter(p, sampled_, now);
+                    }
+                    ++bin0_;
+                    if (tl) sampled_ = now;
+                }
+            },
+            "trace_sampler");
+    }
+    // the bytes since `from` as MB/s over [from, to)
+    void counter(Port& p, const sc_core::sc_time& from, const sc_core::sc_time& to) {
+        const double v = p.tl_bytes / ((to - from).to_seconds() * 1e6);
+        p.tl_bytes = 0;
+        if (v != p.tl_value) tl_->counter(p.process, p.name, "MB/s", from, v);
+        p.tl_value = v;
+    }
+
+    // ---- per block (timeline): busy 0/1 as a counter, ap_start -> interrupt as a flow
+    struct Watch {
+        std::string name;
+        sc_core::sc_time start, irq, irq_start;
+        bool started = false, pending = false, irq_started = false;
+    };
+    void watch(HlsIp& b) {
+        watches_.push_back(std::make_unique<Watch>());
+        Watch* w = watches_.back().get();
+        w->name = b.basename();
+        HlsCtrl* c = &b.ctrl;
+        const sc_core::sc_signal<bool>* busy = &b.busy;
+        sc_core::sc_spawn(
+            [this, w, c, busy] {
+                tl_->counter("PL", w->name, "busy", sc_core::SC_ZERO_TIME, 0);
+                for (;;) {
+                    sc_core::wait(c->ap_start.value_changed_event() | c->interrupt.value_changed_event() |
+                                  busy->value_changed_event());
+                    const sc_core::sc_time now = sc_core::sc_time_stamp();
+                    if (busy->event()) tl_->counter("PL", w->name, "busy", now, busy->read() ? 1 : 0);
+                    if (c->ap_start.event() && c->ap_start.read()) {
+                        w->start = now;
+                        w->started = true;
+                    }
+                    if (c->interrupt.event()) {
+                        if (c->interrupt.read()) {  // the run started last is the one that interrupts
+                            w->irq = now;
+                            w->pending = true;
+                            w->irq_started = w->started;
+                            w->irq_start = w->start;
+                            w->started = false;
+                        } else if (w->pending) {
+                            end_interrupt(*w, now);
+                        }
+                    }
+                }
+            },
+            ("timeline_watch_" + w->name).c_str());
+    }
+    // The interrupt, raised until `end`, on the block's "ctrl" track: with the
+    // flow from its ap_start (an instant slice) when the run was started since.
+    void end_interrupt(Watch& w, const sc_core::sc_time& end) {
+        w.pending = false;
+        const std::string track = w.name + " ctrl";
+        if (w.irq_started)
+            tl_->flow("PL", track, "ap_start", w.irq_start, sc_core::SC_ZERO_TIME, "interrupt", w.irq, end - w.irq);
+        else if (tl_->want())
+            tl_->span("PL", track, "interrupt", w.irq, end - w.irq);
     }
 
     Soc& soc_;
     sc_core::sc_trace_file* tf_ = nullptr;
-    sc_core::sc_signal<uint32_t> frames_done_{"frames_done"}, ddr_mb_s_{"ddr_mb_s"};
+    sc_core::sc_signal<uint32_t> frames_done_{"frames_done"};
+    std::vector<Wave> waves_;
+    std::vector<Port> ports_;
+    // per component: (its port, or -1 for all; the ports_ its bytes count for)
+    std::map<const void*, std::vector<std::pair<int, std::vector<int>>>> routes_;
+    std::unique_ptr<Traffic> traffic_;
+    sc_core::sc_time step_;
+    uint64_t bin0_ = 0;  // the step the bins start at
+    std::vector<std::unique_ptr<Watch>> watches_;
+    sc_core::sc_time sampled_ = sc_core::SC_ZERO_TIME;  // the timeline's counters are written up to here
 
   public:
     // a disparity frame left DDR (the VCD's frame counter)
@@ -481,7 +776,7 @@ class TraceOutputs {
 
   private:
     std::unique_ptr<Timeline> tl_;
-    std::string vcd_, vcd_tmp_, timeline_, timeline_tmp_;
+    std::string vcd_, vcd_tmp_, gtkw_, gtkw_tmp_, timeline_, timeline_tmp_;
     bool vcd_staged_ = false, timeline_staged_ = false;
 };
 

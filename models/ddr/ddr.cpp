@@ -11,6 +11,7 @@
 #include "svp/golden/error.h"
 #include "svp/vp/hazard.h"
 #include "svp/vp/timeline.h"
+#include "svp/vp/traffic.h"
 
 namespace svp {
 
@@ -174,6 +175,7 @@ void Ddr::b_transport(int port, tlm::tlm_generic_payload& gp, sc_time& delay) {
     if (auto* t = Timeline::get(); t && t->want())
         t->span(basename(), names_[port], gp.is_read() ? "read" : "write", now, extra, gp.get_address(), len);
     stats_[port].count(gp, occupy);
+    if (auto* p = TrafficProbe::get()) p->moved(this, port, now, extra, len);
     // (DMI allowed stays false: see get_direct_mem_ptr)
     gp.set_response_status(tlm::TLM_OK_RESPONSE);
 }

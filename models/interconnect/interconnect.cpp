@@ -3,6 +3,7 @@
 #include <cmath>
 #include "svp/golden/error.h"
 #include "svp/vp/timeline.h"
+#include "svp/vp/traffic.h"
 
 namespace svp {
 
@@ -102,6 +103,7 @@ void Interconnect::b_transport(int id, tlm::tlm_generic_payload& gp, sc_time& de
         delay += ext->data_time;
         ext->data_time = sc_core::SC_ZERO_TIME;
     }
+    if (auto* p = TrafficProbe::get()) p->moved(this, id, now, sc_core::sc_time_stamp() + delay - now, len);
     if (auto* t = Timeline::get(); t && t->want())  // the master's view: issue to response, downstream included
         t->span(basename(), master_names_[id].empty() ? "master " + std::to_string(id) : master_names_[id],
                 gp.is_read() ? "read" : "write", now, sc_core::sc_time_stamp() + delay - now, addr, len);

@@ -55,13 +55,36 @@ void Timeline::span(const std::string& process, const std::string& thread, const
         ++dropped_;
         return;
     }
-    events_.push_back({start.value(), dur.value(), addr, bytes, track(process, thread), intern(name), 'X'});
+    events_.push_back({start.value(), dur.value(), addr, bytes, 0.0, 0, track(process, thread), intern(name), 'X', false});
+}
+
+void Timeline::counter(const std::string& process, const std::string& name, const std::string& series,
+                       const sc_core::sc_time& at, double value) {
+    if (events_.size() >= max_events_) {
+        ++dropped_;
+        return;
+    }
+    // (a process's counters share one track: they are drawn per process)
+    events_.push_back({at.value(), 0, uint64_t(intern(series)), 0, value, 0, track(process, "counters"), intern(name), 'C', false});
+}
+
+void Timeline::flow(const std::string& process, const std::string& thread, const std::string& from_name,
+                    const sc_core::sc_time& from, const sc_core::sc_time& from_dur, const std::string& to_name,
+                    const sc_core::sc_time& to, const sc_core::sc_time& to_dur) {
+    if (events_.size() + 2 > max_events_) {
+        dropped_ += 2;
+        return;
+    }
+    const uint64_t id = ++flows_;
+    const int t = track(process, thread);
+    events_.push_back({from.value(), from_dur.value(), 0, 0, 0.0, id, t, intern(from_name), 'X', true});
+    events_.push_back({to.value(), to_dur.value(), 0, 0, 0.0, id, t, intern(to_name), 'X', false});
 }
 
 void Timeline::instant(const std::string& process, const std::string& thread, const std::string& name,
                        const sc_core::sc_time& at) {
     // not capped: instants mark frames, a few per frame
-    events_.push_back({at.value(), 0, 0, 0, track(process, thread), intern(name), 'i'});
+    events_.push_back({at.value(), 0, 0, 0, 0.0, 0, track(process, thread), intern(name), 'i', false});
 }
 
 void Timeline::write(const std::string& path) const {
@@ -100,8 +123,8 @@ void Timeline::write(const std::string& path) const {
     if (!f) throw Error(path + ": cannot write the timeline");
     FILE* o = f.get();
     std::fprintf(o, "{\"displayTimeUnit\":\"ns\",\n\"otherData\":{\"generator\":\"stereo-vp\",\"events\":%zu,"
-                    "\"max_events\":%zu,\"dropped_events\":%zu,\"truncated\":%s},\n\"traceEvents\":[\n",
-                 events_.size(), max_events_, dropped_, dropped_ ? "true" : "false");
+                    "\"max_events\":%zu,\"dropped_events\":%zu,\"truncated\":%s,\"flows\":%zu},\n\"traceEvents\":[\n",
+                 events_.size(), max_events_, dropped_, dropped_ ? "true" : "false", flows_);
     bool first = true;
     auto sep = [&] {
         if (!first) std::fputs(",\n", o);
@@ -139,7 +162,11 @@ void Timeline::write(const std::string& path) const {
             if (e.bytes)
                 std::fprintf(o, ",\"args\":{\"addr\":\"0x%08llx\",\"bytes\":%llu}", (unsigned long long)e.addr,
                              (unsigned long long)e.bytes);
+            if (e.flow) std::fprintf(o, ",\"bind_id\":%llu,\"%s\":true", (unsigned long long)e.flow, e.flow_out ? "flow_out" : "flow_in");
             std::fputs("}", o);
+        } else if (e.ph == 'C') {
+            std::fprintf(o, "{\"ph\":\"C\",\"name\":%s,\"pid\":%d,\"tid\":%zu,\"ts\":%.6f,\"args\":{%s:%.9g}}",
+                         qnames[e.name].c_str(), tracks_[e.track].pid, tid, double(e.start) * us, qnames[e.addr].c_str(), e.value);
         } else {
             std::fprintf(o, "{\"ph\":\"i\",\"s\":\"t\",\"name\":%s,\"pid\":%d,\"tid\":%zu,\"ts\":%.6f}",
                          qnames[e.name].c_str(), tracks_[e.track].pid, tid, double(e.start) * us);
