@@ -19,7 +19,8 @@ fi
 for pass in new again; do
     "$SVP" run --frames 2 --out "$T/tr" --vcd "$T/tr/waves.vcd" --timeline "$T/tr/timeline.json" >"$T/stdout" 2>"$T/stderr"
     rc=$?
-    if [ $rc -ne 0 ] || [ ! -s "$T/tr/waves.vcd" ] || [ ! -s "$T/tr/timeline.json" ] || [ ! -f "$T/tr/report.json" ] ||
+    if [ $rc -ne 0 ] || [ ! -s "$T/tr/waves.vcd" ] || [ ! -s "$T/tr/waves.gtkw" ] || [ ! -s "$T/tr/timeline.json" ] || [ ! -f "$T/tr/report.json" ] ||
+       ! grep -qxF "[dumpfile] \"$T/tr/waves.vcd\"" "$T/tr/waves.gtkw" ||
        ls -a "$T" | grep -q partial; then
         echo "FAIL: --vcd/--timeline inside --out ($pass): rc=$rc $(head -c 300 "$T/stderr")"; fail=1
     else
@@ -42,7 +43,7 @@ fi
 if [ $? -ne 0 ] || grep -q warning "$T/stderr"; then
     echo "FAIL: an untruncated timeline warned: $(head -c 300 "$T/stderr")"; fail=1
 fi
-for bad in "--timeline $T/tr/report.json" "--vcd $T/tr/x.vcd --timeline $T/tr/x.vcd"; do
+for bad in "--timeline $T/tr/report.json" "--vcd $T/tr/x.vcd --timeline $T/tr/x.vcd" "--vcd $T/tr/x.vcd --timeline $T/tr/x.gtkw"; do
     # shellcheck disable=SC2086
     "$SVP" run --frames 1 --out "$T/tr" $bad >"$T/stdout" 2>"$T/stderr"
     rc=$?
@@ -69,11 +70,11 @@ else
     echo "ok   concurrent runs into one --out: $(cat "$T/b.err"); the first kept its files"
 fi
 # a rerun into the folder says what it replaced, naming what this run did not write again (issue 24:
-# waves.vcd and timeline.json went silently)
+# waves.vcd and timeline.json went silently; the VCD's save file goes with it)
 "$SVP" run --frames 1 --out "$T/re" --vcd "$T/re/waves.vcd" --timeline "$T/re/timeline.json" >"$T/stdout" 2>"$T/stderr"
 "$SVP" run --frames 1 --out "$T/re" >"$T/stdout" 2>"$T/stderr"
-if [ $? -ne 0 ] || ! grep -q "re: replaced the earlier run ([0-9]* files); not written by this run, so gone: timeline.json, waves.vcd$" "$T/stderr" ||
-   [ -e "$T/re/waves.vcd" ]; then
+if [ $? -ne 0 ] || ! grep -q "re: replaced the earlier run ([0-9]* files); not written by this run, so gone: timeline.json, waves.gtkw, waves.vcd$" "$T/stderr" ||
+   [ -e "$T/re/waves.vcd" ] || [ -e "$T/re/waves.gtkw" ]; then
     echo "FAIL: rerun into --out: $(head -c 300 "$T/stderr")"; fail=1
 else
     echo "ok   rerun into --out: $(grep 'replaced' "$T/stderr")"

@@ -37,7 +37,7 @@ for sig in INT TERM; do
     want=$([ $sig = INT ] && echo 130 || echo 143)
     after=$(cd o && sha256sum * | sha256sum)
     left=$(leftovers)
-    if [ $rc -eq $want ] && [ "$before" = "$after" ] && [ -z "$left" ] && [ ! -e w.vcd ] && [ ! -e t.json ] && [ "$(wc -l <"$T/err")" -eq 1 ]; then
+    if [ $rc -eq $want ] && [ "$before" = "$after" ] && [ -z "$left" ] && [ ! -e w.vcd ] && [ ! -e w.gtkw ] && [ ! -e t.json ] && [ "$(wc -l <"$T/err")" -eq 1 ]; then
         ok "run SIG$sig: exit $rc, --out unchanged, nothing left: $(cat "$T/err")"
     else
         bad "run SIG$sig: exit $rc (want $want), out same: $([ "$before" = "$after" ] && echo yes || echo no), left: $left, stderr: $(head -c 200 "$T/err")"
@@ -74,7 +74,7 @@ full() {  # KB WHAT ARGS...
     ( ulimit -f "$kb"; exec "$SVP" "$@" ) >/dev/null 2>"$T/err"
     local rc=$? left
     left=$(leftovers)
-    if [ $rc -eq 2 ] && [ "$(wc -l <"$T/err")" -eq 1 ] && [ ! -e f ] && [ ! -e f.vcd ] && [ -z "$left" ] && grep -q "$what" "$T/err"; then
+    if [ $rc -eq 2 ] && [ "$(wc -l <"$T/err")" -eq 1 ] && [ ! -e f ] && [ ! -e f.vcd ] && [ ! -e f.gtkw ] && [ -z "$left" ] && grep -q "$what" "$T/err"; then
         ok "full disk ($*): $(cat "$T/err")"
     else
         bad "full disk ($*): exit $rc, left: $left, out: $(ls f 2>/dev/null | tr '\n' ' '), stderr: $(head -c 300 "$T/err")"
