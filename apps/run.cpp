@@ -450,6 +450,12 @@ class TraceOutputs {
     void commit() {
         if (!vcd_tmp_.empty() && !vcd_staged_) {
             fs::rename(vcd_tmp_, vcd_);
+            // a save file that GTKWave wrote over ours (a layout saved from it) is replaced too, but said
+            std::ifstream old(gtkw_);
+            std::string first;
+            if (old && std::getline(old, first) && first.rfind(kGtkwMark, 0) != 0)
+                std::fprintf(stderr, "stereo-vp: note: %s: replaced a save file stereo-vp had not written (a layout saved "
+                                     "from GTKWave?); save layouts under another name\n", gtkw_.c_str());
             if (!gtkw_tmp_.empty()) fs::rename(gtkw_tmp_, gtkw_);
         }
         if (!timeline_tmp_.empty() && !timeline_staged_) fs::rename(timeline_tmp_, timeline_);
@@ -461,6 +467,7 @@ class TraceOutputs {
   private:
     static constexpr int kVcdStepUs = 10;        // the VCD's MB/s: per 10 us
     static constexpr int kTimelineStepUs = 100;  // the timeline's counters: per 100 us (a tenth of the events)
+    static constexpr const char* kGtkwMark = "[*] stereo-vp:";  // the save file's first line
 
     static std::string vcd_name(const std::string& v) {
         return v.size() >= 4 && v.compare(v.size() - 4, 4, ".vcd") == 0 ? v : v + ".vcd";
@@ -532,7 +539,7 @@ class TraceOutputs {
     // named with its bit range, as GTKWave lists it.
     void write_gtkw() const {
         std::string g;
-        g += "[*] stereo-vp: GTKWave save file for " + fs::path(vcd_).filename().string() +
+        g += std::string(kGtkwMark) + " GTKWave save file for " + fs::path(vcd_).filename().string() +
              " (gtkwave " + fs::path(gtkw_).filename().string() + "), signals grouped per block\n";
         g += "[dumpfile] \"" + fs::absolute(vcd_).lexically_normal().string() + "\"\n";
         g += "[savefile] \"" + fs::absolute(gtkw_).lexically_normal().string() + "\"\n";

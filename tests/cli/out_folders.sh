@@ -53,6 +53,19 @@ for bad in "--timeline $T/tr/report.json" "--vcd $T/tr/x.vcd --timeline $T/tr/x.
         echo "ok   refused: $(cat "$T/stderr")"
     fi
 done
+# the save file beside a VCD outside --out goes with it; one that stereo-vp did not write (a layout
+# GTKWave saved over it) is replaced too, and said on stderr
+small="--frames 1 --set image.width=320 --set image.height=240 -q"
+# shellcheck disable=SC2086
+"$SVP" run $small --vcd "$T/w.vcd" >"$T/stdout" 2>"$T/stderr" && first=$(head -1 "$T/w.gtkw") && [ ! -s "$T/stderr" ] &&
+    printf '[*]\n[*] GTKWave Analyzer\n[dumpfile] "%s"\n' "$T/w.vcd" >"$T/w.gtkw" &&
+    "$SVP" run $small --vcd "$T/w.vcd" >"$T/stdout" 2>"$T/stderr"
+if [ $? -ne 0 ] || [ "$(head -1 "$T/w.gtkw")" != "$first" ] || [ "$(wc -l <"$T/stderr")" -ne 1 ] ||
+   ! grep -qF "w.gtkw: replaced a save file stereo-vp had not written" "$T/stderr" || ls -a "$T" | grep -q partial; then
+    echo "FAIL: the save file beside an outside VCD: $(head -1 "$T/w.gtkw") $(head -c 300 "$T/stderr")"; fail=1
+else
+    echo "ok   save file beside an outside VCD: $(cat "$T/stderr")"
+fi
 # two runs into one --out at once (issue 21): both exited 0 and the first said "results in DIR"
 # while the second had replaced its files. Now the second is refused while the first holds the folder.
 "$SVP" run --frames 3 --out "$T/both" >"$T/a.out" 2>"$T/a.err" &
