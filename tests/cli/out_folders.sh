@@ -19,7 +19,8 @@ fi
 for pass in new again; do
     "$SVP" run --frames 2 --out "$T/tr" --vcd "$T/tr/waves.vcd" --timeline "$T/tr/timeline.json" >"$T/stdout" 2>"$T/stderr"
     rc=$?
-    if [ $rc -ne 0 ] || [ ! -s "$T/tr/waves.vcd" ] || [ ! -s "$T/tr/timeline.json" ] || [ ! -f "$T/tr/report.json" ] ||
+    if [ $rc -ne 0 ] || [ ! -s "$T/tr/waves.vcd" ] || [ ! -s "$T/tr/waves.gtkw" ] || [ ! -s "$T/tr/timeline.json" ] || [ ! -f "$T/tr/report.json" ] ||
+       ! grep -qxF "[dumpfile] \"$T/tr/waves.vcd\"" "$T/tr/waves.gtkw" ||
        ls -a "$T" | grep -q partial; then
         echo "FAIL: --vcd/--timeline inside --out ($pass): rc=$rc $(head -c 300 "$T/stderr")"; fail=1
     else
@@ -42,7 +43,7 @@ fi
 if [ $? -ne 0 ] || grep -q warning "$T/stderr"; then
     echo "FAIL: an untruncated timeline warned: $(head -c 300 "$T/stderr")"; fail=1
 fi
-for bad in "--timeline $T/tr/report.json" "--vcd $T/tr/x.vcd --timeline $T/tr/x.vcd"; do
+for bad in "--timeline $T/tr/report.json" "--vcd $T/tr/x.vcd --timeline $T/tr/x.vcd" "--vcd $T/tr/x.vcd --timeline $T/tr/x.gtkw"; do
     # shellcheck disable=SC2086
     "$SVP" run --frames 1 --out "$T/tr" $bad >"$T/stdout" 2>"$T/stderr"
     rc=$?
@@ -52,6 +53,19 @@ for bad in "--timeline $T/tr/report.json" "--vcd $T/tr/x.vcd --timeline $T/tr/x.
         echo "ok   refused: $(cat "$T/stderr")"
     fi
 done
+# the save file beside a VCD outside --out goes with it; one that stereo-vp did not write (a layout
+# GTKWave saved over it) is replaced too, and said on stderr
+small="--frames 1 --set image.width=320 --set image.height=240 -q"
+# shellcheck disable=SC2086
+"$SVP" run $small --vcd "$T/w.vcd" >"$T/stdout" 2>"$T/stderr" && first=$(head -1 "$T/w.gtkw") && [ ! -s "$T/stderr" ] &&
+    printf '[*]\n[*] GTKWave Analyzer\n[dumpfile] "%s"\n' "$T/w.vcd" >"$T/w.gtkw" &&
+    "$SVP" run $small --vcd "$T/w.vcd" >"$T/stdout" 2>"$T/stderr"
+if [ $? -ne 0 ] || [ "$(head -1 "$T/w.gtkw")" != "$first" ] || [ "$(wc -l <"$T/stderr")" -ne 1 ] ||
+   ! grep -qF "w.gtkw: replaced a save file stereo-vp had not written" "$T/stderr" || ls -a "$T" | grep -q partial; then
+    echo "FAIL: the save file beside an outside VCD: $(head -1 "$T/w.gtkw") $(head -c 300 "$T/stderr")"; fail=1
+else
+    echo "ok   save file beside an outside VCD: $(cat "$T/stderr")"
+fi
 # two runs into one --out at once (issue 21): both exited 0 and the first said "results in DIR"
 # while the second had replaced its files. Now the second is refused while the first holds the folder.
 "$SVP" run --frames 3 --out "$T/both" >"$T/a.out" 2>"$T/a.err" &
@@ -69,11 +83,11 @@ else
     echo "ok   concurrent runs into one --out: $(cat "$T/b.err"); the first kept its files"
 fi
 # a rerun into the folder says what it replaced, naming what this run did not write again (issue 24:
-# waves.vcd and timeline.json went silently)
+# waves.vcd and timeline.json went silently; the VCD's save file goes with it)
 "$SVP" run --frames 1 --out "$T/re" --vcd "$T/re/waves.vcd" --timeline "$T/re/timeline.json" >"$T/stdout" 2>"$T/stderr"
 "$SVP" run --frames 1 --out "$T/re" >"$T/stdout" 2>"$T/stderr"
-if [ $? -ne 0 ] || ! grep -q "re: replaced the earlier run ([0-9]* files); not written by this run, so gone: timeline.json, waves.vcd$" "$T/stderr" ||
-   [ -e "$T/re/waves.vcd" ]; then
+if [ $? -ne 0 ] || ! grep -q "re: replaced the earlier run ([0-9]* files); not written by this run, so gone: timeline.json, waves.gtkw, waves.vcd$" "$T/stderr" ||
+   [ -e "$T/re/waves.vcd" ] || [ -e "$T/re/waves.gtkw" ]; then
     echo "FAIL: rerun into --out: $(head -c 300 "$T/stderr")"; fail=1
 else
     echo "ok   rerun into --out: $(grep 'replaced' "$T/stderr")"
