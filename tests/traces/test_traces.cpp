@@ -292,7 +292,9 @@ TEST(Traces, SaveFilePortsCountersAndFlowsAgreeWithTheReport) {
         if (const auto b = name.find('['); b != std::string::npos) {
             const std::string range = name.substr(b);
             name.resize(b);
-            if (v.id_of.count(name)) EXPECT_EQ(range, "[" + std::to_string(v.width[v.id_of[name]] - 1) + ":0]") << line;
+            if (v.id_of.count(name)) {
+                EXPECT_EQ(range, "[" + std::to_string(v.width[v.id_of[name]] - 1) + ":0]") << line;
+            }
         }
         EXPECT_TRUE(v.id_of.count(name)) << "the save file names " << line << ", not in the VCD";
         EXPECT_FALSE(group.empty()) << line << " outside a group";
