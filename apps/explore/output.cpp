@@ -3,6 +3,7 @@
 #include <cmath>
 #include <set>
 #include "apps/explore/internal.h"
+#include "apps/plot_style.h"
 #include "svp/golden/image_io.h"
 
 namespace svp::explore_impl {
@@ -79,6 +80,8 @@ std::string explore_csv(const std::vector<Axis>& axes, const std::vector<Objecti
     return out;
 }
 
+// The front plots: every pair of objectives, PNG and SVG from one script (kept beside them as
+// front-plots.gp), in the Pareto style of apps/plot_style.h (the sweep's and the report's).
 std::vector<std::string> write_front_plots(const fs::path& dir, const std::vector<Axis>& axes, const std::vector<Objective>& objs,
                                            const std::vector<Evaluated>& evals, const std::string& subtitle,
                                            const sweep_impl::Signals& sig, sweep_impl::Leftovers& left) {
@@ -90,33 +93,38 @@ std::vector<std::string> write_front_plots(const fs::path& dir, const std::vecto
         std::fprintf(stderr, "stereo-vp: warning: gnuplot is not installed: no front plot (explore.csv and front.csv are written)\n");
         return {};
     }
+    // "Frame rate (frames/s), higher is better"
     auto label = [](const Objective& o) {
-        return o.name + " (" + o.unit + ", " + o.column + (o.maximise ? ", higher is better)" : ", lower is better)");
+        std::string w = plot::quantity_words(o.column);
+        if (w.empty()) w = o.name + " (" + o.unit + ")";
+        return w + (o.maximise ? ", higher is better" : ", lower is better");
     };
     size_t front_n = 0;
     for (const Evaluated& e : evals) front_n += e.pareto;
     const std::string tag = std::to_string(getpid());
     std::vector<std::pair<fs::path, fs::path>> outputs;  // temporary -> final
-    std::string script;
+    std::string script, user_script;  // the one run now (temporary outputs), the one kept (final names)
     for (size_t i = 0; i < objs.size(); ++i)
         for (size_t j = i + 1; j < objs.size(); ++j) {
             const std::string stem = i == 0 && j == 1 ? "front" : "front_" + objs[i].name + "_" + objs[j].name;
-            std::string feas, inf, front, labels;
+            std::string feas, inf, front;
+            std::map<plot::Side, std::string> labels;  // the front's labels' data, by side
             std::vector<std::pair<double, double>> fr;
             // labels that would not overlap one drawn already (greedy, in the order of the
-            // evaluations); the text box estimated from the plot's size (~800 x 560 px of
-            // graph, 8-pt labels ~6.5 px a character, 14 px a line): every front design is in front.csv anyway
-            double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+            // evaluations; ~800 x 520 px of graph): every front design is in front.csv anyway
+            double x1 = 0, y1 = 0;
             for (const Evaluated& e : evals) {
                 const double x = sweep_impl::value(e.row, objs[i].column), y = sweep_impl::value(e.row, objs[j].column);
                 if (!std::isfinite(x) || !std::isfinite(y)) continue;
-                x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+                x1 = std::max(x1, x), y1 = std::max(y1, y);
             }
-            const double xr = x1 > x0 ? (x1 - x0) * 1.1 : 1, yr = y1 > y0 ? (y1 - y0) * 1.16 : 1;
-            struct Box {
-                double x, y, w;
-            };
-            std::vector<Box> placed;
+            plot::LabelPlacer lp;  // the axes run from 0 (every objective is non-negative)
+            lp.x_span = x1 > 0 ? x1 * 1.05 : 1, lp.y_span = y1 > 0 ? y1 * 1.1 : 1, lp.graph_w = 800, lp.graph_h = 520;
+            lp.sides = plot::label_sides(objs[i].maximise);
+            for (const Evaluated& e : evals) {
+                const double x = sweep_impl::value(e.row, objs[i].column), y = sweep_impl::value(e.row, objs[j].column);
+                if (std::isfinite(x) && std::isfinite(y)) lp.points.push_back({x, y});
+            }
             size_t unlabelled = 0;
             for (const Evaluated& e : evals) {
                 const double x = sweep_impl::value(e.row, objs[i].column), y = sweep_impl::value(e.row, objs[j].column);
@@ -124,60 +132,71 @@ std::vector<std::string> write_front_plots(const fs::path& dir, const std::vecto
                 const std::string xy = num(x) + " " + num(y) + "\n";
                 if (e.pareto) {
                     fr.push_back({x, y});
-                    std::string l;
-                    for (const Axis& a : axes) l += (l.empty() ? "" : " ") + e.row.at("point").at(a.key).get<std::string>();
-                    const double w = double(l.size()) * 6.5 / 800.0 * xr, h = 14.0 / 560.0 * yr;
-                    bool clash = false;
-                    for (const Box& b : placed)
-                        clash |= std::abs(b.x - x) < (b.w + w) / 2 && std::abs(b.y - y) < h;
-                    if (clash) {
+                    std::vector<std::pair<std::string, std::string>> kv;
+                    for (const Axis& a : axes) kv.push_back({a.key, e.row.at("point").at(a.key).get<std::string>()});
+                    const std::string l = plot::point_label(kv);
+                    plot::Side side;
+                    if (lp.place(x, y, l, side))
+                        labels[side] += xy.substr(0, xy.size() - 1) + " " + gp_quote(l) + "\n";
+                    else
                         ++unlabelled;
-                    } else {
-                        placed.push_back({x, y, w});
-                        labels += num(x) + " " + num(y) + " " + gp_quote(l) + "\n";
-                    }
                 } else if (e.row.at("feasible").get<bool>()) {
                     feas += xy;
                 } else {
                     inf += xy;
                 }
             }
+            // two objectives: the front as a staircase; more: its points only (a pair's projection is no front)
+            if (objs.size() == 2)
+                for (const auto& [x, y] : plot::staircase(fr, objs[i].maximise, objs[j].maximise)) front += num(x) + " " + num(y) + "\n";
+            std::string points;
             std::sort(fr.begin(), fr.end());
-            for (const auto& [x, y] : fr) front += num(x) + " " + num(y) + "\n";
-            for (const char* ext : {".png", ".svg"}) {
-                const bool svg = std::string(ext) == ".svg";
-                const fs::path fin = dir / (stem + ext), tmp = dir / ("." + stem + ".tmp-" + tag + ext);
-                left.add(tmp);
-                outputs.push_back({tmp, fin});
-                std::string s = std::string(svg ? "set terminal svg noenhanced size 1000,700 font \"sans,11\" background rgb \"white\""
-                                                : "set terminal pngcairo noenhanced size 1000,700 font \"sans,11\"") +
-                                "\nset output " + gp_quote(tmp.string()) + "\n";
+            for (const auto& [x, y] : fr) points += num(x) + " " + num(y) + "\n";
+            auto make = [&](const std::string& out) {
+                const bool svg = out.size() > 4 && out.compare(out.size() - 4, 4, ".svg") == 0;
+                std::string s = std::string(svg ? "set terminal svg noenhanced size 1100,700 font \"sans,12\" background rgb \"white\""
+                                                : "set terminal pngcairo noenhanced size 1100,700 font \"sans,12\"") +
+                                "\nset output " + gp_quote(out) + "\n";
                 s += "set title " + gp_quote("Pareto front of " + std::to_string(evals.size()) + " designs evaluated: " +
                                              std::to_string(front_n) + " non-dominated (" + subtitle + ")") +
-                     "\nset grid\nset key outside bottom center horizontal\nset offsets graph 0.05, graph 0.05, graph 0.08, graph 0.08\n";
-                s += "set xlabel " + gp_quote(label(objs[i])) + "\nset ylabel " + gp_quote(label(objs[j])) + "\n";
+                     "\nset grid\nset key outside right top vertical Left reverse noautotitle spacing 1.3 font \",10\"\n"
+                     "set offsets 0, graph 0.05, graph 0.1, 0\n";  // (none left and bottom: the axes start at 0)
+                s += "set xlabel " + gp_quote(label(objs[i])) + "\nset ylabel " + gp_quote(label(objs[j])) +
+                     "\nset xrange [0:*]\nset yrange [0:*]\n";
                 std::string plots;
                 auto add = [&](const std::string& name, const std::string& data, const std::string& style) {
                     if (data.empty()) return;
                     s += "$" + name + " << EOD\n" + data + "EOD\n";
                     plots += (plots.empty() ? "" : ", ") + ("$" + name) + " using 1:2 " + style;
                 };
-                add("F", feas, "with points pt 7 ps 1.2 lc rgb \"#1f77b4\" title \"feasible, dominated\"");
-                add("INF", inf, "with points pt 2 ps 2 lw 2 lc rgb \"#d62728\" title \"infeasible (over the device, predicted)\"");
-                add("P", front,
-                    std::string(objs.size() == 2 ? "with linespoints lw 2" : "with points") +
-                        " pt 4 ps 2.2 lc rgb \"#2ca02c\" title " +
-                        gp_quote(objs.size() == 2 ? "Pareto front" : "non-dominated in all " + std::to_string(objs.size()) + " objectives"));
-                if (!labels.empty()) {
-                    std::string names;
-                    for (const Axis& a : axes) names += (names.empty() ? "" : " ") + a.key;
-                    if (unlabelled) names += " (" + std::to_string(unlabelled) + " not labelled where labels would overlap: front.csv lists all)";
-                    s += "$L << EOD\n" + labels + "EOD\nset label 1 " + gp_quote("front labels: " + names) +
-                         " at graph 0.01, graph 0.97 font \"sans,9\"\n";
-                    plots += ", $L using 1:2:3 with labels offset 0,1.2 font \"sans,8\" notitle";
+                add("F", feas, plot::gp_dominated_style() + " title " + gp_quote(plot::kDominatedTitle));
+                add("INF", inf, plot::gp_infeasible_style() + " title " + gp_quote(plot::kInfeasibleTitle));
+                add("ST", front, plot::gp_staircase_style() + " notitle");
+                add("P", points,
+                    plot::gp_front_style() + " title " +
+                        gp_quote(objs.size() == 2 ? std::string(plot::kFrontTitle)
+                                                  : "non-dominated in all " + std::to_string(objs.size()) + " objectives"));
+                for (const auto& [side, data] : labels) {
+                    const std::string v = "$L" + std::to_string(int(side));
+                    s += v + " << EOD\n" + data + "EOD\n";
+                    plots += ", " + v + " using 1:2:3 " + plot::gp_label_style(side);
                 }
-                if (plots.empty()) continue;
-                script += s + "plot " + plots + "\nset output\nunset label\n\n";
+                if (unlabelled)
+                    s += "set label 1 " +
+                         gp_quote(std::to_string(unlabelled) + (unlabelled == 1 ? " front design" : " front designs") +
+                                  " not labelled where labels would overlap (front.csv lists all)") +
+                         " at screen 0.99, screen 0.02 right font \",10\"\n";
+                if (plots.empty()) return std::string();
+                return s + "plot " + plots + "\nset output\nunset label\n\n";
+            };
+            for (const char* ext : {".png", ".svg"}) {
+                const fs::path fin = dir / (stem + ext), tmp = dir / ("." + stem + ".tmp-" + tag + ext);
+                const std::string s = make(tmp.string());
+                if (s.empty()) continue;
+                left.add(tmp);
+                outputs.push_back({tmp, fin});
+                script += s;
+                user_script += "# ---- " + stem + ext + "\n" + make(stem + ext);
             }
         }
     std::error_code ec;
@@ -188,6 +207,11 @@ std::vector<std::string> write_front_plots(const fs::path& dir, const std::vecto
         for (const auto& o : outputs) fs::remove(o.first, ec), left.release(o.first);
         return {};
     }
+    // the plotting script beside the data, to restyle and rerun: cd DIR && gnuplot front-plots.gp
+    write_text((dir / "front-plots.gp").string(),
+                           "# The front plots of this exploration (stereo-vp explore); the data is inline. Restyle and rerun:\n"
+                           "#   gnuplot front-plots.gp     (in this folder)\n\n" + user_script,
+                           true);
     std::vector<std::string> names;
     for (const auto& [tmp, fin] : outputs) {
         if (!fs::exists(tmp)) {

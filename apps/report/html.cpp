@@ -6,6 +6,7 @@
 #include <memory>
 #include <libxml/parser.h>
 #include <libxml/tree.h>
+#include "apps/plot_style.h"
 #include "svp/golden/error.h"
 
 namespace svp::page {
@@ -224,7 +225,8 @@ void range_of(const std::vector<double>& v, double& lo, double& hi) {
         lo -= d, hi += d;
     }
     const double pad = (hi - lo) * 0.06;
-    lo -= pad, hi += pad;
+    // quantities that cannot be negative (all the charts': fps, W, BRAM, %) start at 0, as in the gnuplot plots
+    lo = lo >= 0 ? 0 : lo - pad, hi += pad;
 }
 
 std::string n2(double v) {
@@ -280,22 +282,30 @@ std::string scatter_svg(const std::vector<ChartPoint>& pts, const std::string& t
         if (std::isfinite(p.x) && std::isfinite(p.y)) xs.push_back(p.x), ys.push_back(p.y);
     range_of(xs, f.x0, f.x1);
     range_of(ys, f.y0, f.y1);
-    const int lx = width - f.r - 300;
+    // the Pareto style of every plot (apps/plot_style.h): dominated points small blue dots, the
+    // front large green dots on a dashed green staircase, red crosses for what does not fit;
+    // inline styles, so the page's stylesheet cannot make them differ from the gnuplot plots'
+    // (colours only: the outline and its hover highlight stay the stylesheet's)
+    const std::string dom_style = std::string("fill:") + plot::kDominatedColour, front_style = std::string("fill:") + plot::kFrontColour,
+                      bad_style = std::string("stroke:") + plot::kInfeasibleColour,
+                      stair_style = std::string("fill:none;stroke:") + plot::kFrontColour + ";stroke-width:2;stroke-dasharray:6 4";
+    // the legend above the graph, under the title (never over the data or an axis label)
     const std::string legend =
-        "<g class=\"legend\" transform=\"translate(" + std::to_string(lx) + ",38)\">"
-        "<circle cx=\"0\" cy=\"0\" r=\"5\" class=\"p-ok\"/><text x=\"9\" y=\"4\">feasible</text>"
-        "<circle cx=\"82\" cy=\"0\" r=\"7\" class=\"p-front\"/><text x=\"93\" y=\"4\">Pareto front</text>"
-        "<path d=\"M196,-5 l10,10 m0,-10 l-10,10\" class=\"p-bad\"/><text x=\"212\" y=\"4\">does not fit</text></g>";
+        "<g class=\"legend\" transform=\"translate(" + std::to_string(f.l + 6) + ",38)\">"
+        "<circle cx=\"0\" cy=\"0\" r=\"4.5\" class=\"p-ok\" style=\"" + dom_style + "\"/><text x=\"9\" y=\"4\">" + esc(plot::kDominatedTitle) +
+        "</text><path d=\"M128,0 h16\" style=\"" + stair_style + "\"/><circle cx=\"136\" cy=\"0\" r=\"7\" class=\"p-front\" style=\"" +
+        front_style + "\"/><text x=\"150\" y=\"4\">" + esc(plot::kFrontTitle) + "</text><path d=\"M236,-5 l10,10 m0,-10 l-10,10\" class=\"p-bad\" style=\"" +
+        bad_style + "\"/><text x=\"252\" y=\"4\">" + esc(plot::kInfeasibleTitle) + "</text></g>";
     std::string s = f.draw(title, xlabel, ylabel, legend);
-    // the front as a staircase: from each front point right to the next one's x, then up
-    std::vector<const ChartPoint*> fr;
+    // the front as a staircase through the corners its neighbours both dominate (min x, max y)
+    std::vector<std::pair<double, double>> fr;
     for (const auto& p : pts)
-        if (p.front) fr.push_back(&p);
-    std::sort(fr.begin(), fr.end(), [](const ChartPoint* a, const ChartPoint* b) { return a->x < b->x; });
-    if (fr.size() >= 2) {
-        std::string d = "M" + n2(f.px(fr[0]->x)) + "," + n2(f.py(fr[0]->y));
-        for (size_t i = 1; i < fr.size(); ++i) d += " H" + n2(f.px(fr[i]->x)) + " V" + n2(f.py(fr[i]->y));
-        s += "<path d=\"" + d + "\" class=\"front-line\"/>";
+        if (p.front) fr.push_back({p.x, p.y});
+    const auto stair = plot::staircase(fr, false, true);
+    if (stair.size() >= 2) {
+        std::string d;
+        for (size_t i = 0; i < stair.size(); ++i) d += (i ? " L" : "M") + n2(f.px(stair[i].first)) + "," + n2(f.py(stair[i].second));
+        s += "<path d=\"" + d + "\" class=\"front-line\" style=\"" + stair_style + "\"/>";
     }
     // infeasible first, then feasible, the front on top
     for (int pass = 0; pass < 3; ++pass)
@@ -305,11 +315,11 @@ std::string scatter_svg(const std::vector<ChartPoint>& pts, const std::string& t
             if (kind != pass) continue;
             const std::string cx = n2(f.px(p.x)), cy = n2(f.py(p.y)), tip = "<title>" + esc(p.tip) + "</title>";
             if (kind == 0)
-                s += "<path d=\"M" + n2(f.px(p.x) - 5) + "," + n2(f.py(p.y) - 5) + " l10,10 m0,-10 l-10,10\" class=\"p-bad pt\">" + tip +
-                     "</path>";
+                s += "<path d=\"M" + n2(f.px(p.x) - 5) + "," + n2(f.py(p.y) - 5) + " l10,10 m0,-10 l-10,10\" class=\"p-bad pt\" style=\"" + bad_style +
+                     "\">" + tip + "</path>";
             else
-                s += "<circle cx=\"" + cx + "\" cy=\"" + cy + "\" r=\"" + (kind == 2 ? "7" : "5") + "\" class=\"" +
-                     (kind == 2 ? "p-front" : "p-ok") + " pt\">" + tip + "</circle>";
+                s += "<circle cx=\"" + cx + "\" cy=\"" + cy + "\" r=\"" + (kind == 2 ? "7" : "4.5") + "\" class=\"" + (kind == 2 ? "p-front" : "p-ok") +
+                     " pt\" style=\"" + (kind == 2 ? front_style : dom_style) + "\">" + tip + "</circle>";
         }
     return s + "</svg>";
 }

@@ -4,6 +4,7 @@
 // SVG, no script: each point's keys are in its <title>, shown on hover).
 #include <string>
 #include <vector>
+#include "apps/plot_style.h"  // the words, units and Pareto style the charts share with the gnuplot plots
 
 namespace svp::page {
 

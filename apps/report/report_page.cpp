@@ -912,10 +912,11 @@ void sweep_page(Page& pg, const Sweep& s, bool explore) {
     struct FrontSpec {
         std::string col, title, xlabel;
     };
-    std::vector<FrontSpec> specs = {{"power_w.total", "fps vs total power", "total power (W, power_w.total)"},
-                                    {"resources.bram36", "fps vs BRAM", "BRAM36 tiles (resources.bram36)"}};
+    // (axis labels: the words and units of every plot, apps/plot_style.h)
+    std::vector<FrontSpec> specs = {{"power_w.total", "fps vs total power", plot::quantity_label("power_w.total")},
+                                    {"resources.bram36", "fps vs BRAM", plot::quantity_label("resources.bram36")}};
     if (std::find(s.columns.begin(), s.columns.end(), "quality.bad5") != s.columns.end())
-        specs.push_back({"quality.bad5", "fps vs quality (bad 5)", "pixels off by more than 5 px (%, quality.bad5)"});
+        specs.push_back({"quality.bad5", "fps vs quality (bad 5)", plot::quantity_label("quality.bad5")});
     std::vector<std::set<size_t>> fronts;  // row indices on each front
     std::string charts;
     for (const auto& sp : specs) {
@@ -943,7 +944,7 @@ void sweep_page(Page& pg, const Sweep& s, bool explore) {
         if (plotted == 0) {
             charts += pg.note(sp.title + ": no point has both values");
         } else {
-            charts += page::scatter_svg(pts, sp.title, sp.xlabel, "throughput (fps)");
+            charts += page::scatter_svg(pts, sp.title, sp.xlabel, plot::quantity_label("fps"));
             pg.charts.push_back(sp.title);
             // the front's points, readable without hovering
             std::vector<size_t> on_sorted(on.begin(), on.end());

@@ -1,7 +1,9 @@
 // The gnuplot plots of a sweep: fps and a six-panel summary (fps with the camera
 // rate, power, energy per frame, latency, BRAM against capacity, LUTs) against
-// every swept key, PNG and SVG; the Pareto front; BRAM; the script kept beside them.
+// every swept key; the Pareto front; BRAM; each as PNG and SVG, the script kept
+// beside them. Words, series styles and the Pareto style: apps/plot_style.h.
 #include "apps/sweep/internal.h"
+#include "apps/plot_style.h"
 #include <fstream>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -43,17 +45,26 @@ std::string num(double d) {
 
 std::string axis_label(const std::string& key) {
     static const std::map<std::string, std::string> labels = {
-        {"sgm.blocks", "SGM blocks (sgm.blocks)"},
+        {"sgm.blocks", "SGM blocks (count, sgm.blocks)"},
         {"pl.clock_mhz", "PL clock FCLK0 (MHz, pl.clock_mhz)"},
-        {"sgm.disparities", "disparity range D (pixels, sgm.disparities)"},
-        {"sgm.window", "census window (pixels, sgm.window)"},
-        {"image.width", "image width (pixels)"},
-        {"image.height", "image height (pixels)"},
+        {"sgm.disparities", "Disparity range D (pixels, sgm.disparities)"},
+        {"sgm.window", "Census window (pixels, sgm.window)"},
+        {"image.width", "Image width (pixels, image.width)"},
+        {"image.height", "Image height (pixels, image.height)"},
         {"ddr.mt_s", "DDR transfer rate (MT/s, ddr.mt_s)"},
+        {"ddr.read_latency_ns", "DDR read latency (ns, ddr.read_latency_ns)"},
         {"ps.cpu_mhz", "CPU clock (MHz, ps.cpu_mhz)"}};
     auto it = labels.find(key);
-    return it != labels.end() ? it->second : key;
+    return it != labels.end() ? it->second : key + " (value)";
 }
+
+// Every plot: the legend outside the graph, at its right (never over the data or an axis
+// label), ranges of the quantities from 0 (all of them are non-negative: "[0:*]", and no
+// offset at the bottom, which would push gnuplot's axis below 0), room at the top for labels.
+const char* const kKey = "set key outside right top vertical Left reverse noautotitle spacing 1.3 width 2 font \",11\"\n";
+const char* const kOffsets = "set offsets graph 0.05, graph 0.05, graph 0.1, 0\n";
+// reference lines (camera rate, device capacity): red, dashed unlike any series (plot_style.h)
+const char* const kReference = "with lines dt (10,6) lw 2 lc rgb \"#d62728\"";
 
 struct Plotter {
     std::vector<Axis> axes;
@@ -71,19 +82,37 @@ struct Plotter {
         if (axis_numeric(k)) return parse_number(v, axes[k].key);
         return double(std::find(axes[k].values.begin(), axes[k].values.end(), v) - axes[k].values.begin());
     }
-    std::string xtics(size_t k) const {
-        if (axis_numeric(k)) return "";
-        std::string t = "set xtics (";
-        for (size_t i = 0; i < axes[k].values.size(); ++i) t += (i ? ", " : "") + gp_quote(axes[k].values[i]) + " " + std::to_string(i);
-        return t + ")\n";
+    // the x axis of key k: its label, ticks (every value of a short numeric axis, the values of a
+    // non-numeric one at their ordinals) and range (from 0 at the lowest for a numeric key)
+    std::string x_axis(size_t k) const {
+        std::string s = "set xlabel " + gp_quote(axis_label(axes[k].key)) + "\n";
+        if (!axis_numeric(k)) {
+            s += "set xtics (";
+            for (size_t i = 0; i < axes[k].values.size(); ++i) s += (i ? ", " : "") + gp_quote(axes[k].values[i]) + " " + std::to_string(i);
+            return s + ")\nset xrange [-0.5:" + num(double(axes[k].values.size()) - 0.5) + "]\n";
+        }
+        if (axes[k].values.size() <= 12) {
+            std::vector<double> v;
+            for (const std::string& x : axes[k].values) v.push_back(parse_number(x, axes[k].key));
+            std::sort(v.begin(), v.end());
+            s += "set xtics (";
+            for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + num(v[i]);
+            s += ")\n";
+        }
+        return s + "set xrange [0<*:*]\n";
+    }
+    // the point's keys but k (all of them for k = npos), as a label: "blocks=2, 150 MHz"
+    std::string label_of(const json& r, size_t k = std::string::npos) const {
+        std::vector<std::pair<std::string, std::string>> kv;
+        for (size_t a = 0; a < axes.size(); ++a)
+            if (a != k) kv.push_back({axes[a].key, r.at("point").at(axes[a].key).get<std::string>()});
+        return plot::point_label(kv);
     }
     // rows grouped by the values of every axis but k, in sweep order
     std::vector<std::pair<std::string, std::vector<const json*>>> series(size_t k) const {
         std::vector<std::pair<std::string, std::vector<const json*>>> out;
         for (const json& r : rows) {
-            std::string name;
-            for (size_t a = 0; a < axes.size(); ++a)
-                if (a != k) name += (name.empty() ? "" : " ") + axes[a].key + "=" + r.at("point").at(axes[a].key).get<std::string>();
+            const std::string name = label_of(r, k);
             auto it = std::find_if(out.begin(), out.end(), [&](const auto& s) { return s.first == name; });
             if (it == out.end()) out.push_back({name, {}}), it = out.end() - 1;
             it->second.push_back(&r);
@@ -95,7 +124,7 @@ struct Plotter {
     static std::string terminal(const std::string& out, int w, int h) {
         const bool svg = out.size() > 4 && out.compare(out.size() - 4, 4, ".svg") == 0;
         return std::string(svg ? "set terminal svg noenhanced size " : "set terminal pngcairo noenhanced size ") +
-               std::to_string(w) + "," + std::to_string(h) + " font \"sans,11\"" + (svg ? " background rgb \"white\"" : "") +
+               std::to_string(w) + "," + std::to_string(h) + " font \"sans,12\"" + (svg ? " background rgb \"white\"" : "") +
                "\nset output " + gp_quote(out) + "\n";
     }
     // "x y" lines of one series (its finite values of `ycol` against axis k), gnuplot inline data
@@ -107,75 +136,86 @@ struct Plotter {
         }
         return data;
     }
-    static std::string header(const std::string& png, const std::string& title) {
-        return terminal(png, 960, 640) + "set title " + gp_quote(title) +
-               "\nset grid\nset key outside bottom center horizontal\nset offsets graph 0.05, graph 0.05, graph 0.08, graph 0.08\n";
+    static std::string header(const std::string& out, const std::string& title) {
+        return terminal(out, 1200, 675) + "set title " + gp_quote(title) + "\nset grid\n" + kKey + kOffsets;
     }
 
-    // One panel of a summary: `ycol` against axis k, a line per combination of
-    // the other keys (up to 8 with a legend; more are drawn as points, no
-    // legend, so labels never pile up), an optional dashed reference line.
-    std::string panel(size_t k, const std::string& ycol, const std::string& title, const std::string& ylabel,
-                      const std::vector<std::pair<double, std::string>>& refs) const {
-        std::string s = "set title " + gp_quote(title) + "\nset xlabel " + gp_quote(axis_label(axes[k].key)) + "\nset ylabel " +
-                        gp_quote(ylabel) + "\n" + xtics(k);
-        if (axis_numeric(k) && axes[k].key == "sgm.blocks") s += "set xtics 1\n";
+    // One panel of a summary: `ycol` against axis k, a line per combination of the other keys
+    // (up to 8, in the figure's one legend; more are drawn as points, no legend, so labels never
+    // pile up), optional dashed reference lines named on the line itself. The first panel drawn
+    // places the legend, for all of them, at the bottom of the figure below every axis label.
+    std::string panel(size_t k, const std::string& ycol, const std::string& title, const std::vector<std::pair<double, std::string>>& refs,
+                      bool& key_drawn) const {
+        std::string s = "set title " + gp_quote(title) + "\n" + x_axis(k) + "set ylabel " + gp_quote(plot::quantity_label(ycol)) + "\n";
         const auto ser = series(k);
-        const bool legend = ser.size() <= 8;
-        s += legend ? "set key outside bottom center horizontal font \",9\"\nset bmargin 7\n" : "unset key\nset bmargin\n";
-        s += ycol == "power_w.total" ? "set yrange [*:*]\n" : "set yrange [0:*]\n";  // (power: its static part is most of it)
+        const bool cloud = ser.size() > size_t(plot::kSeriesCount);
+        s += "set yrange [0:*]\n";
         std::string plots;
         int n = 0;
         for (const auto& [name, rs] : ser) {
             const std::string data = xy_data(rs, k, ycol);
             if (data.empty()) continue;
-            const std::string v = "$P" + std::to_string(n++);
+            const std::string v = "$P" + std::to_string(n);
             s += v + " << EOD\n" + data + "EOD\n";
-            plots += std::string(plots.empty() ? "" : ", ") + v + (legend ? " using 1:2 with linespoints lw 2 pt 7 ps 1 title " +
-                                                                                 gp_quote(name.empty() ? ycol : name)
-                                                                           : " using 1:2 with points pt 7 ps 0.6 lc rgb \"#1f77b480\" notitle");
+            plots += std::string(plots.empty() ? "" : ", ") + v +
+                     (cloud ? " using 1:2 with points pt 7 ps 0.6 lc rgb \"#1f77b480\" notitle"
+                            : " using 1:2 with linespoints " + plot::gp_series_style(n) + " title " +
+                                  gp_quote(name.empty() ? plot::quantity_label(ycol) : name));
+            ++n;
         }
         if (plots.empty()) return "";
-        for (const auto& [y, what] : refs)
-            plots += ", " + num(y) + " with lines dt 2 lw 2 lc rgb \"#d62728\" title " + gp_quote(what);
-        if (!legend) s += "set label 1 " + gp_quote(std::to_string(ser.size()) + " combinations of the other keys (points)") +
-                          " at graph 0.02, graph 0.95 font \",9\"\n";
-        return s + "plot " + plots + "\nunset label 1\nset xtics autofreq\n";
+        const bool legend = !cloud && ser.size() > 1 && !key_drawn;
+        s += legend ? "set key at screen 0.5, screen 0.012 center bottom horizontal Left reverse maxrows 2 font \",11\"\n" : "unset key\n";
+        key_drawn |= legend;
+        int l = 2;
+        for (const auto& [y, what] : refs) {
+            plots += ", " + num(y) + " " + kReference + " notitle";
+            s += "set label " + std::to_string(l++) + " " + gp_quote(what) + " at graph 0.02, first " + num(y) +
+                 " left offset 0,0.7 textcolor rgb \"#d62728\" font \",10\"\n";
+        }
+        return s + "plot " + plots + "\nunset label\nset xtics autofreq\nset xrange [*:*]\n";
     }
 
-    // fps, power, energy per frame, latency and resources against one swept key, one figure
+    // fps, power, energy per frame, latency and resources against one swept key, one figure:
+    // fixed margins, the bottom 8 % for the shared legend (or the note of a cloud of points)
     std::string summary_plot(const std::string& out, size_t k, double camera_fps) const {
-        std::string s = terminal(out, 1500, 1000) + "set grid\nset offsets graph 0.05, graph 0.05, graph 0.1, graph 0.1\n" +
-                        "set multiplot layout 2,3 title " + gp_quote(axes[k].key + " swept (" + subtitle + ")") + "\n";
+        std::string s = terminal(out, 1500, 1000) + "set grid\n" + kOffsets + "set multiplot layout 2,3 title " +
+                        gp_quote(axes[k].key + " swept (" + subtitle + ")") + " margins 0.065, 0.985, 0.14, 0.92 spacing 0.075, 0.13\n";
+        const size_t n_series = series(k).size();
+        if (n_series > size_t(plot::kSeriesCount))
+            s += "set label 1 " + gp_quote(std::to_string(n_series) + " combinations of the other keys, drawn as points") +
+                 " at screen 0.5, screen 0.02 center font \",11\"\n";
         std::vector<std::pair<double, std::string>> cam;
         if (camera_fps > 0) cam.push_back({camera_fps, "camera rate"});
-        const std::string p[] = {
-            panel(k, "fps", "throughput", "frames/s (fps)", cam),
-            panel(k, "power_w.total", "total power", "W (power_w.total)", {}),
-            panel(k, "power_w.energy_per_frame_mj", "energy per frame", "mJ (power_w.energy_per_frame_mj)", {}),
-            panel(k, "latency_ms.mean", "latency, capture to display (mean)", "ms (latency_ms.mean)", {}),
-            panel(k, "resources.bram_pct", "BRAM used", "% of the device (resources.bram_pct)", {{100, "device capacity"}}),
-            panel(k, "resources.lut", "LUTs used", "LUT (resources.lut)", {})};
+        bool key = false;
+        const std::string p[] = {panel(k, "fps", "throughput", cam, key),
+                                 panel(k, "power_w.total", "total power", {}, key),
+                                 panel(k, "power_w.energy_per_frame_mj", "energy per frame", {}, key),
+                                 panel(k, "latency_ms.mean", "latency, capture to display (mean)", {}, key),
+                                 panel(k, "resources.bram_pct", "BRAM used", {{100, "device capacity"}}, key),
+                                 panel(k, "resources.lut", "LUTs used", {}, key)};
         std::string body;
         for (const std::string& x : p) body += x.empty() ? "set multiplot next\n" : x;
         return s + body + "unset multiplot\n";
     }
 
     // y against axis k; one line per combination of the other axes; infeasible points crossed
-    std::string line_plot(const std::string& png, size_t k, const std::string& ycol, const std::string& title,
-                          const std::string& ylabel, bool capacity) const {
-        std::string s = header(png, title + " (" + subtitle + ")");
-        s += "set xlabel " + gp_quote(axis_label(axes[k].key)) + "\nset ylabel " + gp_quote(ylabel) + "\n" + xtics(k);
-        if (axis_numeric(k) && axes[k].key == "sgm.blocks") s += "set xtics 1\n";
+    std::string line_plot(const std::string& out, size_t k, const std::string& ycol, const std::string& title, bool capacity) const {
+        std::string s = header(out, title + " (" + subtitle + ")");
+        s += x_axis(k) + "set ylabel " + gp_quote(plot::quantity_label(ycol)) + "\nset yrange [0:*]\n";
         std::string plots;
         const auto ser = series(k);
+        const bool cloud = ser.size() > size_t(plot::kSeriesCount);  // too many for a legend: points, one colour
         int n = 0;
         for (const auto& [name, rs] : ser) {
             const std::string data = xy_data(rs, k, ycol);
             if (data.empty()) continue;
             s += "$S" + std::to_string(n) + " << EOD\n" + data + "EOD\n";
             plots += std::string(plots.empty() ? "" : ", ") + "$S" + std::to_string(n) +
-                     " using 1:2 with linespoints lw 2 pt 7 ps 1.3 title " + gp_quote(name.empty() ? ycol : name);
+                     (cloud ? std::string(" using 1:2 with points pt 7 ps 0.8 lc rgb \"#1f77b480\"") +
+                                  (n ? " notitle" : " title " + gp_quote(std::to_string(ser.size()) + " combinations of the other keys"))
+                            : " using 1:2 with linespoints " + plot::gp_series_style(n) + " title " +
+                                  gp_quote(name.empty() ? plot::quantity_label(ycol) : name));
             ++n;
         }
         std::string inf;
@@ -184,77 +224,97 @@ struct Plotter {
                 inf += num(x_of(r, k)) + " " + num(value(r, ycol)) + "\n";
         if (!inf.empty()) {
             s += "$INF << EOD\n" + inf + "EOD\n";
-            plots += std::string(plots.empty() ? "" : ", ") + "$INF using 1:2 with points pt 2 ps 3 lw 3 lc rgb \"#d62728\" title " +
-                     gp_quote(capacity ? "does not fit the device" : "infeasible (model prediction)");
+            plots += std::string(plots.empty() ? "" : ", ") + "$INF using 1:2 " + plot::gp_infeasible_style() + " title " +
+                     gp_quote(capacity ? "does not fit the device" : "does not fit the device (model prediction)");
         }
         if (capacity) {
             std::map<double, double> cap;
             std::set<std::string> devs;
             for (const json& r : rows) {
                 cap[x_of(r, k)] = std::max(cap[x_of(r, k)], r.at("bram36_capacity").get<double>());
-                devs.insert(r.at("device").get<std::string>() + ": " + format_number(r.at("bram36_capacity")) + " BRAM36");
+                devs.insert(r.at("device").get<std::string>() + ": " + format_number(r.at("bram36_capacity")));
             }
             std::string data, dn;
             for (const auto& [x, c] : cap) data += num(x) + " " + num(c) + "\n";
             for (const std::string& d : devs) dn += (dn.empty() ? "" : ", ") + d;
             s += "$CAP << EOD\n" + data + "EOD\n";
-            plots += std::string(plots.empty() ? "" : ", ") + "$CAP using 1:2 with lines dt 2 lw 3 lc rgb \"#d62728\" title " +
-                     gp_quote("device capacity (" + dn + ")");
-            s += "set yrange [0:*]\nset offsets graph 0.05, graph 0.05, graph 0.08, 0\n";
+            plots += std::string(plots.empty() ? "" : ", ") + "$CAP using 1:2 " + kReference + " title " +
+                     gp_quote("capacity (" + dn + ")");
         }
         if (plots.empty()) return "";
         return s + "plot " + plots + "\n";
     }
 
-    std::string pareto_plot(const std::string& png) const {
-        std::string s = header(png, "Total power vs throughput, Pareto front (" + subtitle + ")");
-        s += "set xlabel \"throughput (frames/s)\"\nset ylabel \"total power (W, power_w.total)\"\n";
-        std::string feas, inf, labels;
-        std::vector<std::pair<double, double>> cand;
+    // power against fps: the feasible points dominated or on the front (max fps, min power,
+    // the front's staircase), the infeasible ones crossed; labels naming the keys where they fit
+    std::string pareto_plot(const std::string& out) const {
+        std::string s = header(out, "Total power vs throughput, Pareto front (" + subtitle + ")");
+        s += "set xlabel " + gp_quote(plot::quantity_label("fps")) + "\nset ylabel " + gp_quote(plot::quantity_label("power_w.total")) +
+             "\nset xrange [0:*]\nset yrange [0:*]\nset offsets 0, graph 0.05, graph 0.1, 0\n";
+        struct P {
+            double f, p;
+            const json* r;
+            bool front = false;
+        };
+        std::vector<P> pts;
         for (const json& r : rows) {
             const double f = value(r, "fps"), p = value(r, "power_w.total");
-            if (!std::isfinite(f) || !std::isfinite(p)) continue;
-            std::string lbl;
-            for (const Axis& a : axes) lbl += (lbl.empty() ? "" : " ") + r.at("point").at(a.key).get<std::string>();
-            labels += num(f) + " " + num(p) + " " + gp_quote(lbl) + "\n";
-            if (r.at("feasible").get<bool>()) {
-                feas += num(f) + " " + num(p) + "\n";
-                cand.push_back({f, p});
-            } else {
-                inf += num(f) + " " + num(p) + "\n";
-            }
+            if (std::isfinite(f) && std::isfinite(p)) pts.push_back({f, p, &r});
         }
-        if (feas.empty() && inf.empty()) return "";
-        // Pareto front: max fps, min power, over the feasible points
-        std::sort(cand.begin(), cand.end(), [](auto a, auto b) { return a.first != b.first ? a.first > b.first : a.second < b.second; });
+        if (pts.empty()) return "";
+        // the front: the feasible points no other feasible point beats on both (more fps, less power)
         std::vector<std::pair<double, double>> front;
-        double best = INFINITY;
-        for (const auto& c : cand)
-            if (c.second < best) front.push_back(c), best = c.second;
-        std::reverse(front.begin(), front.end());
+        for (P& a : pts) {
+            if (!a.r->at("feasible").get<bool>()) continue;
+            a.front = std::none_of(pts.begin(), pts.end(), [&](const P& b) {
+                return &b != &a && b.r->at("feasible").get<bool>() && b.f >= a.f && b.p <= a.p && (b.f > a.f || b.p < a.p);
+            });
+            if (a.front) front.push_back({a.f, a.p});
+        }
+        std::string dom, inf, fr, stair;
+        std::map<plot::Side, std::string> labels;  // the labels' data, by side
+        double fmax = 0, pmax = 0;
+        for (const P& a : pts) {
+            const std::string xy = num(a.f) + " " + num(a.p) + "\n";
+            (!a.r->at("feasible").get<bool>() ? inf : a.front ? fr : dom) += xy;
+            fmax = std::max(fmax, a.f), pmax = std::max(pmax, a.p);
+        }
+        for (const auto& [x, y] : plot::staircase(front, true, false)) stair += num(x) + " " + num(y) + "\n";
+        // labels: the front's first, then the others, each where it overlaps no label or point (1200 x 675 px, ~870 x 500 of graph)
+        plot::LabelPlacer lp;
+        lp.x_span = fmax * 1.05, lp.y_span = pmax * 1.1, lp.graph_w = 870, lp.graph_h = 500, lp.sides = plot::label_sides(true);
+        for (const P& a : pts) lp.points.push_back({a.f, a.p});
+        size_t unlabelled = 0;
+        for (int pass = 0; pass < 2; ++pass)
+            for (const P& a : pts) {
+                if (a.front != (pass == 0)) continue;
+                const std::string l = label_of(*a.r);
+                plot::Side side;
+                if (lp.place(a.f, a.p, l, side))
+                    labels[side] += num(a.f) + " " + num(a.p) + " " + gp_quote(l) + "\n";
+                else
+                    ++unlabelled;
+            }
         std::string plots;
-        if (!feas.empty()) {
-            s += "$F << EOD\n" + feas + "EOD\n";
-            plots += "$F using 1:2 with points pt 7 ps 1.6 lc rgb \"#1f77b4\" title \"feasible\"";
+        auto add = [&](const std::string& v, const std::string& data, const std::string& style) {
+            if (data.empty()) return;
+            s += "$" + v + " << EOD\n" + data + "EOD\n";
+            plots += (plots.empty() ? "$" : ", $") + v + " using 1:2 " + style;
+        };
+        add("F", dom, plot::gp_dominated_style() + " title " + gp_quote(plot::kDominatedTitle));
+        add("INF", inf, plot::gp_infeasible_style() + " title " + gp_quote(plot::kInfeasibleTitle));
+        add("ST", stair, plot::gp_staircase_style() + " notitle");
+        add("P", fr, plot::gp_front_style() + " title " + gp_quote(std::string(plot::kFrontTitle) + " (max fps, min power)"));
+        for (const auto& [side, data] : labels) {
+            const std::string v = "$L" + std::to_string(int(side));
+            s += v + " << EOD\n" + data + "EOD\n";
+            plots += ", " + v + " using 1:2:3 " + plot::gp_label_style(side);
         }
-        if (!inf.empty()) {
-            s += "$INF << EOD\n" + inf + "EOD\n";
-            plots += std::string(plots.empty() ? "" : ", ") +
-                     "$INF using 1:2 with points pt 2 ps 2.5 lw 3 lc rgb \"#d62728\" title \"infeasible on the device (predicted)\"";
-        }
-        if (!front.empty()) {
-            std::string d;
-            for (const auto& f : front) d += num(f.first) + " " + num(f.second) + "\n";
-            s += "$P << EOD\n" + d + "EOD\n";
-            plots += ", $P using 1:2 with linespoints lw 2 pt 4 ps 2.4 lc rgb \"#2ca02c\" title \"Pareto front (max fps, min power)\"";
-        }
-        if (rows.size() <= 40) {
-            std::string names;
-            for (const Axis& a : axes) names += (names.empty() ? "" : " ") + a.key;
-            s += "$L << EOD\n" + labels + "EOD\n";
-            plots += ", $L using 1:2:3 with labels offset 0,1.2 font \"sans,9\" notitle";
-            s += "set label 1 " + gp_quote("labels: " + names) + " at graph 0.01, graph 0.97 font \"sans,9\"\n";
-        }
+        if (unlabelled)
+            s += "set label 1 " +
+                 gp_quote(std::to_string(unlabelled) + (unlabelled == 1 ? " point" : " points") +
+                          " not labelled where labels would overlap (sweep.csv lists all)") +
+                 " at screen 0.99, screen 0.02 right font \",10\"\n";
         return s + "plot " + plots + "\n";
     }
 };
@@ -358,7 +418,7 @@ void write_plots(const fs::path& dir, const std::vector<Axis>& axes, const std::
         left.add(tmp);
         const std::string s = make(tmp.string());
         if (s.empty()) return;
-        const std::string reset = "set output\nunset label\nset xtics autofreq\nset autoscale\n\n";
+        const std::string reset = "set output\nunset label\nset xtics autofreq\nset autoscale\nset key default\n\n";
         script += s + reset;
         user_script += "# ---- " + name + "\n" + make(name) + reset;
         outputs.push_back({tmp, fin});
@@ -373,18 +433,19 @@ void write_plots(const fs::path& dir, const std::vector<Axis>& axes, const std::
     for (size_t k = 0; k < axes.size(); ++k) {
         std::string key = axes[k].key;
         std::replace(key.begin(), key.end(), '.', '_');
-        add("fps_vs_" + key + ".png", [&](const std::string& p) {
-            return pl.line_plot(p, k, "fps", "Throughput vs " + axes[k].key, "throughput (frames/s)", false);
-        });
+        // every plot as PNG and as SVG, from the same script
+        for (const char* ext : {".png", ".svg"})
+            add("fps_vs_" + key + ext, [&](const std::string& p) { return pl.line_plot(p, k, "fps", "Throughput vs " + axes[k].key, false); });
         for (const char* ext : {".png", ".svg"})
             add("summary_vs_" + key + ext, [&](const std::string& p) { return pl.summary_plot(p, k, camera_fps); });
     }
-    add("power_vs_fps.png", [&](const std::string& p) { return pl.pareto_plot(p); });
+    for (const char* ext : {".png", ".svg"}) add(std::string("power_vs_fps") + ext, [&](const std::string& p) { return pl.pareto_plot(p); });
     std::string first = axes[0].key;
     std::replace(first.begin(), first.end(), '.', '_');
-    add("bram36_vs_" + first + ".png", [&](const std::string& p) {
-        return pl.line_plot(p, 0, "resources.bram36", "BRAM36 used vs " + axes[0].key, "BRAM36 tiles (resources.bram36)", true);
-    });
+    for (const char* ext : {".png", ".svg"})
+        add("bram36_vs_" + first + ext, [&](const std::string& p) {
+            return pl.line_plot(p, 0, "resources.bram36", "BRAM used vs " + axes[0].key, true);
+        });
     if (outputs.empty()) return;
 
     const std::string err = run_gnuplot(gnuplot, dir, script, sig, left);
