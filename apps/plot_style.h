@@ -142,50 +142,76 @@ inline std::vector<std::pair<double, double>> staircase(std::vector<std::pair<do
 
 // ---------------------------------------------------------------- point labels
 
-// Where a point's label goes. A Pareto plot's first choice keeps the front's staircase off its
-// labels: right of the point when the staircase leaves its points vertically (x maximised),
-// above it when it leaves them horizontally; then the other sides in turn.
-enum class Side { right, below, above, left };
-inline std::vector<Side> label_sides(bool x_max) {
-    return x_max ? std::vector<Side>{Side::right, Side::below, Side::above} : std::vector<Side>{Side::above, Side::left, Side::below};
+// gnuplot: the note saying how many points have no label, in the legend's column (right of the
+// graph, at its foot), two lines; `what` e.g. "front designs", `where` the file listing them all
+inline std::string gp_unlabelled_note(size_t n, const std::string& what, const std::string& where) {
+    return "set label 1 \"" + std::to_string(n) + " " + what + " not labelled\\n(labels would overlap; " + where +
+           " lists all)\" at graph 1.03, graph 0.08 left font \",10\"\n";
 }
-// the gnuplot `with labels` options of a side
-inline std::string gp_label_style(Side side) {
-    switch (side) {
-        case Side::right: return "with labels left offset 1.2,0 font \",10\" notitle";
-        case Side::left: return "with labels right offset -1.2,0 font \",10\" notitle";
-        case Side::above: return "with labels center offset 0,1.1 font \",10\" notitle";
-        case Side::below: return "with labels center offset 0,-1.1 font \",10\" notitle";
+
+// Where a point's label goes: dx, dy in -1, 0, 1 (right of the point, centred on it, left; above,
+// centred, below). A Pareto plot's first choice is the front's better side, diagonally (towards
+// more of a maximised objective, less of a minimised one): nothing feasible lies beyond the
+// front there, and its staircase runs through the worse corners, so it never crosses a label.
+struct Side {
+    int dx = 0, dy = 1;
+    bool operator<(const Side& o) const { return dx != o.dx ? dx < o.dx : dy < o.dy; }
+};
+inline std::vector<Side> label_sides(bool x_max, bool y_max) {
+    const int bx = x_max ? 1 : -1, by = y_max ? 1 : -1;
+    return {{bx, by}, {bx, 0}, {0, by}, {0, -by}, {-bx, 0}};
+}
+// the gnuplot `with labels` options of a side (offsets in characters of the terminal's font)
+inline std::string gp_label_style(Side sd) {
+    const char* align = sd.dx > 0 ? "left" : sd.dx < 0 ? "right" : "center";
+    const double ox = sd.dx * 1.0, oy = sd.dy * (sd.dx ? 0.9 : 1.1);
+    char b[96];
+    std::snprintf(b, sizeof b, "with labels %s offset %.1f,%.1f font \",10\" notitle", align, ox, oy);
+    return b;
+}
+
+// The order in which to label n points sorted along a front: both ends, the middle, then the
+// quarters, the eighths..., so that the labels that fit spread along it.
+inline std::vector<size_t> spread_order(size_t n) {
+    std::vector<size_t> out;
+    if (n == 0) return out;
+    out.push_back(0);
+    if (n > 1) out.push_back(n - 1);
+    std::vector<std::pair<size_t, size_t>> q = {{0, n - 1}};
+    for (size_t k = 0; k < q.size(); ++k) {
+        const auto [a, b] = q[k];
+        if (b - a < 2) continue;
+        const size_t m = (a + b) / 2;
+        out.push_back(m);
+        q.push_back({a, m}), q.push_back({m, b});
     }
-    return "";
+    return out;
 }
 
 // Greedy placement of point labels where they overlap no label placed already and no point, the
 // text box estimated from the graph's size in pixels and the data ranges it spans (10-pt sans
-// ~7 px a character, 15 px a line). A label that fits on no side is left out (the CSV lists
-// every point).
+// ~7 px a character, 15 px a line; one character of offset ~9 px across, ~16 px up), inside the
+// graph. A label that fits on no side is left out (the CSV lists every point).
 struct LabelPlacer {
     double x_span = 1, y_span = 1;        // data units across / up the graph
     double graph_w = 780, graph_h = 480;  // px
-    std::vector<Side> sides = {Side::above};
+    std::vector<Side> sides = {{0, 1}};
     struct Box {
         double x0, x1, y0, y1;
     };
     std::vector<Box> placed;
     std::vector<std::pair<double, double>> points;  // every point drawn (add them all first)
+    double x_min = 0, y_min = 0;                    // the graph's lower ends (its upper ones: the spans above them)
     // the side the label of the point at (x, y) goes, or false when none is free
     bool place(double x, double y, const std::string& text, Side& side) {
         const double px = x_span / graph_w, py = y_span / graph_h, w = double(text.size()) * 7.0 * px, h = 15.0 * py;
-        const double gx = 11 * px, gy = 10 * py;  // the gap to the point (gnuplot's offsets of ~1 character)
         for (Side sd : sides) {
-            Box b = sd == Side::right   ? Box{x + gx, x + gx + w, y - h / 2, y + h / 2}
-                    : sd == Side::left  ? Box{x - gx - w, x - gx, y - h / 2, y + h / 2}
-                    : sd == Side::above ? Box{x - w / 2, x + w / 2, y + gy, y + gy + h}
-                                        : Box{x - w / 2, x + w / 2, y - gy - h, y - gy};
-            bool clash = false;
+            const double cx = x + sd.dx * 9 * px, cy = y + sd.dy * (sd.dx ? 0.9 : 1.1) * 16 * py;  // the text's anchor
+            Box b{sd.dx > 0 ? cx : sd.dx < 0 ? cx - w : cx - w / 2, sd.dx > 0 ? cx + w : sd.dx < 0 ? cx : cx + w / 2, cy - h / 2, cy + h / 2};
+            bool clash = b.x0 < x_min || b.x1 > x_min + x_span || b.y0 < y_min || b.y1 > y_min + y_span;  // inside the graph
             for (const Box& o : placed) clash |= b.x0 < o.x1 && o.x0 < b.x1 && b.y0 < o.y1 && o.y0 < b.y1;
-            for (const auto& [qx, qy] : points)  // a marker: ~8 px around its point
-                clash |= !(qx == x && qy == y) && qx + 8 * px > b.x0 && qx - 8 * px < b.x1 && qy + 8 * py > b.y0 && qy - 8 * py < b.y1;
+            for (const auto& [qx, qy] : points)  // a marker: ~7 px around its point
+                clash |= qx + 7 * px > b.x0 && qx - 7 * px < b.x1 && qy + 7 * py > b.y0 && qy - 7 * py < b.y1;
             if (clash) continue;
             placed.push_back(b);
             side = sd;

@@ -110,8 +110,7 @@ std::vector<std::string> write_front_plots(const fs::path& dir, const std::vecto
             std::string feas, inf, front;
             std::map<plot::Side, std::string> labels;  // the front's labels' data, by side
             std::vector<std::pair<double, double>> fr;
-            // labels that would not overlap one drawn already (greedy, in the order of the
-            // evaluations; ~800 x 520 px of graph): every front design is in front.csv anyway
+            // labels where they overlap no label or point (~850 x 490 px of graph): every front design is in front.csv anyway
             double x1 = 0, y1 = 0;
             for (const Evaluated& e : evals) {
                 const double x = sweep_impl::value(e.row, objs[i].column), y = sweep_impl::value(e.row, objs[j].column);
@@ -119,13 +118,18 @@ std::vector<std::string> write_front_plots(const fs::path& dir, const std::vecto
                 x1 = std::max(x1, x), y1 = std::max(y1, y);
             }
             plot::LabelPlacer lp;  // the axes run from 0 (every objective is non-negative)
-            lp.x_span = x1 > 0 ? x1 * 1.05 : 1, lp.y_span = y1 > 0 ? y1 * 1.1 : 1, lp.graph_w = 800, lp.graph_h = 520;
-            lp.sides = plot::label_sides(objs[i].maximise);
+            lp.x_span = x1 > 0 ? x1 * 1.05 : 1, lp.y_span = y1 > 0 ? y1 * 1.1 : 1, lp.graph_w = 850, lp.graph_h = 490;
+            lp.sides = plot::label_sides(objs[i].maximise, objs[j].maximise);
             for (const Evaluated& e : evals) {
                 const double x = sweep_impl::value(e.row, objs[i].column), y = sweep_impl::value(e.row, objs[j].column);
                 if (std::isfinite(x) && std::isfinite(y)) lp.points.push_back({x, y});
             }
             size_t unlabelled = 0;
+            struct Lbl {
+                double x, y;
+                std::string text;
+            };
+            std::vector<Lbl> to_label;
             for (const Evaluated& e : evals) {
                 const double x = sweep_impl::value(e.row, objs[i].column), y = sweep_impl::value(e.row, objs[j].column);
                 if (!std::isfinite(x) || !std::isfinite(y)) continue;
@@ -134,17 +138,22 @@ std::vector<std::string> write_front_plots(const fs::path& dir, const std::vecto
                     fr.push_back({x, y});
                     std::vector<std::pair<std::string, std::string>> kv;
                     for (const Axis& a : axes) kv.push_back({a.key, e.row.at("point").at(a.key).get<std::string>()});
-                    const std::string l = plot::point_label(kv);
-                    plot::Side side;
-                    if (lp.place(x, y, l, side))
-                        labels[side] += xy.substr(0, xy.size() - 1) + " " + gp_quote(l) + "\n";
-                    else
-                        ++unlabelled;
+                    to_label.push_back({x, y, plot::point_label(kv)});
                 } else if (e.row.at("feasible").get<bool>()) {
                     feas += xy;
                 } else {
                     inf += xy;
                 }
+            }
+            // the front's labels spread along it (plot::spread_order)
+            std::stable_sort(to_label.begin(), to_label.end(), [](const Lbl& a, const Lbl& b) { return a.x < b.x; });
+            for (size_t k : plot::spread_order(to_label.size())) {
+                const Lbl& l = to_label[k];
+                plot::Side side;
+                if (lp.place(l.x, l.y, l.text, side))
+                    labels[side] += num(l.x) + " " + num(l.y) + " " + gp_quote(l.text) + "\n";
+                else
+                    ++unlabelled;
             }
             // two objectives: the front as a staircase; more: its points only (a pair's projection is no front)
             if (objs.size() == 2)
@@ -154,11 +163,11 @@ std::vector<std::string> write_front_plots(const fs::path& dir, const std::vecto
             for (const auto& [x, y] : fr) points += num(x) + " " + num(y) + "\n";
             auto make = [&](const std::string& out) {
                 const bool svg = out.size() > 4 && out.compare(out.size() - 4, 4, ".svg") == 0;
-                std::string s = std::string(svg ? "set terminal svg noenhanced size 1100,700 font \"sans,12\" background rgb \"white\""
-                                                : "set terminal pngcairo noenhanced size 1100,700 font \"sans,12\"") +
+                std::string s = std::string(svg ? "set terminal svg noenhanced size 1200,675 font \"sans,12\" background rgb \"white\""
+                                                : "set terminal pngcairo noenhanced size 1200,675 font \"sans,12\"") +
                                 "\nset output " + gp_quote(out) + "\n";
                 s += "set title " + gp_quote("Pareto front of " + std::to_string(evals.size()) + " designs evaluated: " +
-                                             std::to_string(front_n) + " non-dominated (" + subtitle + ")") +
+                                             std::to_string(front_n) + " non-dominated\n" + subtitle) +
                      "\nset grid\nset key outside right top vertical Left reverse noautotitle spacing 1.3 font \",10\"\n"
                      "set offsets 0, graph 0.05, graph 0.1, 0\n";  // (none left and bottom: the axes start at 0)
                 s += "set xlabel " + gp_quote(label(objs[i])) + "\nset ylabel " + gp_quote(label(objs[j])) +
@@ -177,15 +186,11 @@ std::vector<std::string> write_front_plots(const fs::path& dir, const std::vecto
                         gp_quote(objs.size() == 2 ? std::string(plot::kFrontTitle)
                                                   : "non-dominated in all " + std::to_string(objs.size()) + " objectives"));
                 for (const auto& [side, data] : labels) {
-                    const std::string v = "$L" + std::to_string(int(side));
+                    const std::string v = "$L" + std::to_string(3 * (side.dx + 1) + side.dy + 1);
                     s += v + " << EOD\n" + data + "EOD\n";
                     plots += ", " + v + " using 1:2:3 " + plot::gp_label_style(side);
                 }
-                if (unlabelled)
-                    s += "set label 1 " +
-                         gp_quote(std::to_string(unlabelled) + (unlabelled == 1 ? " front design" : " front designs") +
-                                  " not labelled where labels would overlap (front.csv lists all)") +
-                         " at screen 0.99, screen 0.02 right font \",10\"\n";
+                if (unlabelled) s += plot::gp_unlabelled_note(unlabelled, unlabelled == 1 ? "front design" : "front designs", "front.csv");
                 if (plots.empty()) return std::string();
                 return s + "plot " + plots + "\nset output\nunset label\n\n";
             };

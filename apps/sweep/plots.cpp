@@ -31,6 +31,10 @@ double value(const json& row, const std::string& col) {
 std::string gp_quote(const std::string& s) {
     std::string q = "\"";
     for (char c : s) {
+        if (c == '\n') {  // a line break of a title
+            q += "\\n";
+            continue;
+        }
         if (c == '"' || c == '\\') q += '\\';
         q += c;
     }
@@ -280,14 +284,18 @@ struct Plotter {
             fmax = std::max(fmax, a.f), pmax = std::max(pmax, a.p);
         }
         for (const auto& [x, y] : plot::staircase(front, true, false)) stair += num(x) + " " + num(y) + "\n";
-        // labels: the front's first, then the others, each where it overlaps no label or point (1200 x 675 px, ~870 x 500 of graph)
+        // labels where they overlap no label or point (1200 x 675 px, ~870 x 500 of graph)
         plot::LabelPlacer lp;
-        lp.x_span = fmax * 1.05, lp.y_span = pmax * 1.1, lp.graph_w = 870, lp.graph_h = 500, lp.sides = plot::label_sides(true);
+        lp.x_span = fmax * 1.05, lp.y_span = pmax * 1.1, lp.graph_w = 870, lp.graph_h = 500, lp.sides = plot::label_sides(true, false);
         for (const P& a : pts) lp.points.push_back({a.f, a.p});
         size_t unlabelled = 0;
-        for (int pass = 0; pass < 2; ++pass)
-            for (const P& a : pts) {
-                if (a.front != (pass == 0)) continue;
+        for (int pass = 0; pass < 2; ++pass) {  // the front's, spread along it (plot::spread_order), then the others'
+            std::vector<const P*> these;
+            for (const P& a : pts)
+                if (a.front == (pass == 0)) these.push_back(&a);
+            std::sort(these.begin(), these.end(), [](const P* a, const P* b) { return a->f < b->f; });
+            for (size_t i : plot::spread_order(these.size())) {
+                const P& a = *these[i];
                 const std::string l = label_of(*a.r);
                 plot::Side side;
                 if (lp.place(a.f, a.p, l, side))
@@ -295,6 +303,7 @@ struct Plotter {
                 else
                     ++unlabelled;
             }
+        }
         std::string plots;
         auto add = [&](const std::string& v, const std::string& data, const std::string& style) {
             if (data.empty()) return;
@@ -306,15 +315,11 @@ struct Plotter {
         add("ST", stair, plot::gp_staircase_style() + " notitle");
         add("P", fr, plot::gp_front_style() + " title " + gp_quote(std::string(plot::kFrontTitle) + " (max fps, min power)"));
         for (const auto& [side, data] : labels) {
-            const std::string v = "$L" + std::to_string(int(side));
+            const std::string v = "$L" + std::to_string(3 * (side.dx + 1) + side.dy + 1);
             s += v + " << EOD\n" + data + "EOD\n";
             plots += ", " + v + " using 1:2:3 " + plot::gp_label_style(side);
         }
-        if (unlabelled)
-            s += "set label 1 " +
-                 gp_quote(std::to_string(unlabelled) + (unlabelled == 1 ? " point" : " points") +
-                          " not labelled where labels would overlap (sweep.csv lists all)") +
-                 " at screen 0.99, screen 0.02 right font \",10\"\n";
+        if (unlabelled) s += plot::gp_unlabelled_note(unlabelled, unlabelled == 1 ? "point" : "points", "sweep.csv");
         return s + "plot " + plots + "\n";
     }
 };
