@@ -15,3 +15,8 @@ set_tests_properties(cli_sweep_slurm PROPERTIES TIMEOUT 1200 RESOURCE_LOCK slurm
 # --quality: columns equal to eval of the same disparity, scored once per arithmetic, cached; refusals
 add_test(NAME cli_sweep_quality COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/quality.sh $<TARGET_FILE:stereo-vp>)
 set_tests_properties(cli_sweep_quality PROPERTIES ENVIRONMENT "SVP_SHARED_DIR=${SVP_SHARED_DIR}" TIMEOUT 300 COST 150)
+# the plots for a slide (issue 24 item 3): the rules read off sweep's and explore's gnuplot scripts
+# (check_plots.py; each check proved on a mutated script), an SVG beside every PNG, the report's
+# Pareto charts in the plots' style. 77: gnuplot is not installed
+add_test(NAME cli_sweep_plots COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plots.sh $<TARGET_FILE:stereo-vp> /usr/bin/python3)
+set_tests_properties(cli_sweep_plots PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 COST 10)
