@@ -293,9 +293,9 @@ std::string scatter_svg(const std::vector<ChartPoint>& pts, const std::string& t
     const std::string legend =
         "<g class=\"legend\" transform=\"translate(" + std::to_string(f.l + 6) + ",38)\">"
         "<circle cx=\"0\" cy=\"0\" r=\"4.5\" class=\"p-ok\" style=\"" + dom_style + "\"/><text x=\"9\" y=\"4\">" + esc(plot::kDominatedTitle) +
-        "</text><path d=\"M128,0 h16\" style=\"" + stair_style + "\"/><circle cx=\"136\" cy=\"0\" r=\"7\" class=\"p-front\" style=\"" +
-        front_style + "\"/><text x=\"150\" y=\"4\">" + esc(plot::kFrontTitle) + "</text><path d=\"M236,-5 l10,10 m0,-10 l-10,10\" class=\"p-bad\" style=\"" +
-        bad_style + "\"/><text x=\"252\" y=\"4\">" + esc(plot::kInfeasibleTitle) + "</text></g>";
+        "</text><path d=\"M140,0 h16\" style=\"" + stair_style + "\"/><circle cx=\"148\" cy=\"0\" r=\"7\" class=\"p-front\" style=\"" +
+        front_style + "\"/><text x=\"162\" y=\"4\">" + esc(plot::kFrontTitle) + "</text><path d=\"M250,-5 l10,10 m0,-10 l-10,10\" class=\"p-bad\" style=\"" +
+        bad_style + "\"/><text x=\"266\" y=\"4\">" + esc(plot::kInfeasibleTitle) + "</text></g>";
     std::string s = f.draw(title, xlabel, ylabel, legend);
     // the front as a staircase through the corners its neighbours both dominate (min x, max y)
     std::vector<std::pair<double, double>> fr;

@@ -162,7 +162,7 @@ struct Plotter {
             const std::string v = "$P" + std::to_string(n);
             s += v + " << EOD\n" + data + "EOD\n";
             plots += std::string(plots.empty() ? "" : ", ") + v +
-                     (cloud ? " using 1:2 with points pt 7 ps 0.6 lc rgb \"#1f77b480\" notitle"
+                     (cloud ? " using 1:2 with points pt 7 ps 1 lc rgb \"#801f77b4\" notitle"
                             : " using 1:2 with linespoints " + plot::gp_series_style(n) + " title " +
                                   gp_quote(name.empty() ? plot::quantity_label(ycol) : name));
             ++n;
@@ -216,7 +216,7 @@ struct Plotter {
             if (data.empty()) continue;
             s += "$S" + std::to_string(n) + " << EOD\n" + data + "EOD\n";
             plots += std::string(plots.empty() ? "" : ", ") + "$S" + std::to_string(n) +
-                     (cloud ? std::string(" using 1:2 with points pt 7 ps 0.8 lc rgb \"#1f77b480\"") +
+                     (cloud ? std::string(" using 1:2 with points pt 7 ps 1.2 lc rgb \"#801f77b4\"") +
                                   (n ? " notitle" : " title " + gp_quote(std::to_string(ser.size()) + " combinations of the other keys"))
                             : " using 1:2 with linespoints " + plot::gp_series_style(n) + " title " +
                                   gp_quote(name.empty() ? plot::quantity_label(ycol) : name));
