@@ -214,19 +214,23 @@ std::vector<double> ticks(double lo, double hi, int n) {
     return t;
 }
 
-// The range of `v` padded by 6 % (a single value: +-1 or +-10 %).
+// The range of `v` padded by 6 % (a single value: +-1 or +-10 %). Values that are all >= 0
+// (every chart's: fps, W, BRAM, %: quantities that cannot be negative) get a range from 0, as
+// the gnuplot plots do.
 void range_of(const std::vector<double>& v, double& lo, double& hi) {
     lo = INFINITY, hi = -INFINITY;
     for (double x : v)
         if (std::isfinite(x)) lo = std::min(lo, x), hi = std::max(hi, x);
     if (!std::isfinite(lo)) lo = 0, hi = 1;
+    const bool from0 = lo >= 0;
     if (hi - lo < 1e-12 * std::max(1.0, std::fabs(hi))) {
         const double d = lo != 0 ? std::fabs(lo) * 0.1 : 1;
         lo -= d, hi += d;
     }
+    if (from0) lo = 0;
     const double pad = (hi - lo) * 0.06;
-    // quantities that cannot be negative (all the charts': fps, W, BRAM, %) start at 0, as in the gnuplot plots
-    lo = lo >= 0 ? 0 : lo - pad, hi += pad;
+    if (!from0) lo -= pad;
+    hi += pad;
 }
 
 std::string n2(double v) {
