@@ -152,14 +152,16 @@ inline std::string gp_unlabelled_note(size_t n, const std::string& what, const s
 // Where a point's label goes: dx, dy in -1, 0, 1 (right of the point, centred on it, left; above,
 // centred, below). A Pareto plot's first choice is the front's better side, diagonally (towards
 // more of a maximised objective, less of a minimised one): nothing feasible lies beyond the
-// front there, and its staircase runs through the worse corners, so it never crosses a label.
+// front there, and its staircase runs through the worse corners, so it never crosses a label;
+// then beside it on that side, then diagonally on the other side.
 struct Side {
     int dx = 0, dy = 1;
     bool operator<(const Side& o) const { return dx != o.dx ? dx < o.dx : dy < o.dy; }
 };
 inline std::vector<Side> label_sides(bool x_max, bool y_max) {
     const int bx = x_max ? 1 : -1, by = y_max ? 1 : -1;
-    return {{bx, by}, {bx, 0}, {0, by}, {0, -by}, {-bx, 0}};
+    // (no label centred above or below its point: in a dense front it reads as its neighbour's)
+    return {{bx, by}, {bx, 0}, {-bx, by}};
 }
 // the gnuplot `with labels` options of a side (offsets in characters of the terminal's font)
 inline std::string gp_label_style(Side sd) {

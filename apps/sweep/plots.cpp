@@ -289,7 +289,9 @@ struct Plotter {
         lp.x_span = fmax * 1.05, lp.y_span = pmax * 1.1, lp.graph_w = 870, lp.graph_h = 500, lp.sides = plot::label_sides(true, false);
         for (const P& a : pts) lp.points.push_back({a.f, a.p});
         size_t unlabelled = 0;
-        for (int pass = 0; pass < 2; ++pass) {  // the front's, spread along it (plot::spread_order), then the others'
+        // the front's, spread along it (plot::spread_order), then, in a small sweep (12 points at
+        // most), the others' (in a larger one their labels would crowd the front's staircase)
+        for (int pass = 0; pass < (pts.size() <= 12 ? 2 : 1); ++pass) {
             std::vector<const P*> these;
             for (const P& a : pts)
                 if (a.front == (pass == 0)) these.push_back(&a);
@@ -319,7 +321,10 @@ struct Plotter {
             s += v + " << EOD\n" + data + "EOD\n";
             plots += ", " + v + " using 1:2:3 " + plot::gp_label_style(side);
         }
-        if (unlabelled) s += plot::gp_unlabelled_note(unlabelled, unlabelled == 1 ? "point" : "points", "sweep.csv");
+        if (unlabelled)
+            s += plot::gp_unlabelled_note(unlabelled, pts.size() <= 12 ? (unlabelled == 1 ? "point" : "points")
+                                                                       : (unlabelled == 1 ? "front point" : "front points"),
+                                          "sweep.csv");
         return s + "plot " + plots + "\n";
     }
 };
