@@ -4,6 +4,7 @@ add_subdirectory(golden)
 add_library(svp_models STATIC
   ddr/ddr.cpp interconnect/interconnect.cpp hls_ctrl/hls_ctrl.cpp
   sgm/sgm_block.cpp remap/remap_hls.cpp vga/vga_scanout.cpp
+  remap/remap_kind.cpp sgm/sgm_kind.cpp vga/vga_kind.cpp
   camera/camera.cpp camera/frame_source.cpp intc/gic.cpp cpu/arm_cpu.cpp cpu/remote_port.cpp
   common/src/timeline.cpp common/src/regbank.cpp common/src/tlm_check.cpp common/src/hazard.cpp ps7/zynq_ps.cpp)
 target_include_directories(svp_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} common/include)

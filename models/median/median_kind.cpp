@@ -21,9 +21,11 @@ const IpKind& median_kind() {
         k.vlnv = "xilinx.com:hls:median_filter:1.0";
         k.role = "disparity_filter";
         k.keys = MedianParams::params().specs();
-        k.build = [](const IpContext& c) -> std::unique_ptr<HlsIp> {
-            return std::make_unique<MedianHls>(c.name.c_str(), c.width, c.height, params_of(c), *c.clock, c.provenance);
+        k.build = [](const IpContext& c) {
+            // (no interrupt line: the firmware polls its ap_done)
+            return hls_model(std::make_unique<MedianHls>(c.name.c_str(), c.width, c.height, params_of(c), *c.clock, c.provenance), false);
         };
+        k.driver = [](XParameters& x, uint64_t base, int) { x.median_base.push_back(base); };
         k.golden = [](const IpContext& c, const uint8_t* in, uint8_t* out) {
             median_frame(in, c.width, c.height, params_of(c).window, out);
         };

@@ -3,10 +3,16 @@
 namespace svp {
 
 // The registration of each kind: its folder's entry function (models/<kind>/<kind>_kind.cpp).
+// The order is the placement order: the remaps, the SGM blocks, the VGA (in the
+// next slot after the SGM blocks), the median filter after them all; interrupt
+// lines are dealt in this order too.
+const IpKind& remap_kind();
+const IpKind& sgm_kind();
+const IpKind& vga_kind();
 const IpKind& median_kind();
 
 const std::vector<const IpKind*>& ip_kinds() {
-    static const std::vector<const IpKind*> kinds{&median_kind()};
+    static const std::vector<const IpKind*> kinds{&remap_kind(), &sgm_kind(), &vga_kind(), &median_kind()};
     return kinds;
 }
 
@@ -16,7 +22,22 @@ const IpKind* find_ip_kind(const std::string& n) {
     return nullptr;
 }
 
+const IpKind* find_ip_kind_by_vlnv(const std::string& vlnv) {
+    for (const IpKind* k : ip_kinds())
+        if (k->vlnv == vlnv) return k;
+    return nullptr;
+}
+
+const IpKind* find_ip_kind_by_role(const std::string& role) {
+    for (const IpKind* k : ip_kinds())
+        if (k->role == role) return k;
+    return nullptr;
+}
+
+std::string count_key(const IpKind& k) { return k.single ? "" : k.count_key.empty() ? k.prefix + ".count" : k.count_key; }
+
 std::vector<KeySpec> ip_group_keys(const IpKind& k) {
+    if (!k.group_keys.empty()) return k.group_keys;
     const std::string p = k.prefix + ".";
     return {
         {p + "count", KeySpec::Int, "0", 0, double(k.max_per_pipeline), {},

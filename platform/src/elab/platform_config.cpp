@@ -63,18 +63,14 @@ const std::vector<KeySpec>& key_registry() {
         std::vector<KeySpec> all;
         auto add = [&](const std::vector<KeySpec>& v) { all.insert(all.end(), v.begin(), v.end()); };
         add(BoardParams::params().specs());
-        add(sgm_params().specs());
         add(CpuTiming::params().specs());
         add(DdrTiming::params().specs());
         add(Topology::params().specs());
         add(InterconnectSpec::params().specs());  // the family, as interconnects.<name>.*
-        add(RemapFunction::params().specs());
-        add(RemapTiming::params().specs());
-        add(SgmTiming::params().specs());
-        add(VgaTiming::params().specs());
         add(CameraParams::params().specs());
         add(firmware_params().specs());
         add(SimParams::params().specs());
+        // every IP kind's placement keys and its own table (elab/ip_kind.h)
         for (const IpKind* k : ip_kinds()) {
             add(ip_group_keys(*k));
             add(k->keys);
@@ -155,10 +151,13 @@ namespace {
 // (place_instances' address map), 4 KiB for the PS peripherals (UG585
 // appendix B: USB0 at 0xE0002000, the camera's default).
 void check_alignment(const std::string& key, const std::string& v, const std::string& origin) {
-    static const std::map<std::string, uint64_t> slot = {
-        {"remap.base", 0x10000}, {"remap.stride", 0x10000}, {"sgm.base", 0x10000},
-        {"sgm.stride", 0x10000}, {"vga.base", 0x10000},     {"camera.base", 0x1000},
-    };
+    static const std::map<std::string, uint64_t> slot = [] {
+        std::map<std::string, uint64_t> m{{"camera.base", 0x1000}};
+        for (const IpKind* k : ip_kinds())  // every kind's base and stride
+            for (const KeySpec& g : ip_group_keys(*k))
+                if (g.key == k->prefix + ".base" || g.key == k->prefix + ".stride") m[g.key] = 0x10000;
+        return m;
+    }();
     const auto it = slot.find(key);
     if (it == slot.end()) return;
     const uint64_t a = uint64_t(param::to_number(v));
@@ -220,14 +219,17 @@ Platform PlatformConfig::platform() const {
     for (const IpKind* k : ip_kinds()) {
         KindGroup kg;
         kg.kind = k;
-        kg.group.count = int(integer(k->prefix + ".count"));
-        kg.group.base = uint64_t(integer(k->prefix + ".base"));
-        kg.group.master = text(k->prefix + ".master");
+        auto has = [this](const std::string& key) { return values_.count(key) > 0; };
+        const std::string ck = count_key(*k), pre = k->prefix + ".";
+        kg.group.count = ck.empty() ? 1 : int(integer(ck));
+        kg.group.base = uint64_t(integer(pre + "base"));
+        if (has(pre + "stride")) kg.group.stride = uint64_t(integer(pre + "stride"));
+        kg.group.master = text(pre + "master");
+        if (has(pre + "spread")) kg.group.spread = text(pre + "spread");
+        kg.group.irq = has(pre + "irq") ? text(pre + "irq") : "none";
         for (const KeySpec& ks : k->keys) kg.values[ks.key] = text(ks.key);
         p.topo.kinds.push_back(std::move(kg));
     }
-    p.topo.sgm.count = p.sgm.blocks;
-    p.topo.vga.count = 1;
     p.firmware.rectify = p.camera.raw;
     // the declared interconnects, by name
     std::vector<std::string> names;

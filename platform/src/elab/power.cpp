@@ -52,19 +52,14 @@ nlohmann::json power_report(const Soc& soc, const Resources& res, const Throughp
     for (const ModuleResources& m : res.modules) {
         double mhz = f_pl, a = 0;
         std::string from;
-        if (m.kind == "sgm" && size_t(m.index) < soc.sgms.size()) {
-            a = tp.block_activity(soc.sgms[m.index]->basename());
-            from = "busy cycles per run x runs per second";
-        } else if (m.kind == "remap" && size_t(m.index) < soc.remaps.size()) {
-            a = tp.block_activity(soc.remaps[m.index]->basename());
-            from = "busy cycles per run x runs per second";
-        } else if (find_ip_kind(m.kind)) {
-            a = tp.block_activity(m.name);
-            from = "busy cycles per run x runs per second";
-        } else if (m.kind == "vga") {
-            mhz = VgaTiming{}.pixel_mhz;  // scans out continuously in its pixel-clock domain
-            a = 1;
-            from = "continuous scanout (pixel clock)";
+        if (const IpKind* k = find_ip_kind(m.kind)) {  // an IP instance: its kind's activity
+            if (k->activity.continuous) {
+                if (k->activity.mhz > 0) mhz = k->activity.mhz;
+                a = 1;
+            } else {
+                a = tp.block_activity(m.name);
+            }
+            from = k->activity.from;
         } else if (m.kind == "smartconnect") {
             a = tp.interconnect_activity(m.name);
             from = "data path busy per frame x frame rate, + the VGA's per refresh";

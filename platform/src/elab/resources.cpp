@@ -4,12 +4,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <yaml-cpp/yaml.h>
-#include "remap/remap_hls.h"
-#include "sgm/sgm_timing.h"
 #include "svp/golden/error.h"
 #include "elab/ip_kind.h"
 #include "elab/soc.h"
-#include "vga/vga_scanout.h"
 #include "util/install_paths.h"
 
 namespace svp {
@@ -39,23 +36,10 @@ Device load_device(const std::string& name) {
 
 static double clog2(double v) { return v > 1 ? std::ceil(std::log2(v)) : 1; }
 
-std::map<std::string, double> resource_scales(const Platform& p, const std::string& kind, double masters, double slaves,
+std::map<std::string, double> resource_scales(const Platform& p, const std::string&, double masters, double slaves,
                                               double irq_sources) {
-    const double w = p.sgm.window, d = p.sgm.disparities, width = p.sgm.width;
-    std::map<std::string, double> s{{"one", 1}, {"addr_bits", clog2(width)}};
-    if (kind == "sgm") {
-        s["census_comparators"] = 2 * (w * w - 1);
-        s["census_bits"] = w * w - 1;
-        s["window_bits"] = 2 * w * w * 8;
-        const double b = p.sgm.cost_bits;
-        s["cost_vector_bits"] = d * b;
-        s["disp_bits"] = clog2(d);
-        // The d-loop (II=1) computes one d per cycle: per selected path one
-        // transition unit (SPEC 4: L(q,d), L(q,d+-1)+P1, M(q)+P2, 3 mins, - M(q)),
-        // B bits wide; the sum, clamp and running argmin once, B bits wide.
-        s["path_transition_bits"] = double(p.sgm.path_count()) * b;
-        s["cost_bits"] = b;
-    }
+    // (a kind's own scales come from its entry: IpKind::scales)
+    std::map<std::string, double> s{{"one", 1}, {"addr_bits", clog2(p.sgm.width)}};
     s["masters"] = masters;
     s["slaves"] = slaves;
     s["irq_sources"] = irq_sources;
@@ -140,26 +124,26 @@ Resources estimate_resources(const Platform& p, const Device& device, const std:
     std::map<std::string, double> masters_of;
     double slaves[2] = {0, 0};
     for (const IpInstance& ip : ips) {
-        if (ip.kind != "vga_scanout" && !ip.registered) ++irq_sources;
+        if (ip.registered->irq) ++irq_sources;
         if (!masters_of.count(ip.master)) ics.push_back(ip.master);
         masters_of[ip.master] += 1;
         slaves[ip.base >= 0x80000000 ? 1 : 0] += 1;
     }
+    // every instance: its kind's memories and terms, with its own keys' values
     for (const IpInstance& ip : ips) {
-        if (ip.kind == "remap_hls") add(ip.name, "remap", ip.index, remap_memories(sc.width), 0, 0, 0);
-        else if (ip.kind == "SGM_GreyCost") add(ip.name, "sgm", ip.index, sgm_memories(sc), 0, 0, 0);
-        else if (ip.registered) {
-            const KindGroup* kg = nullptr;
-            for (const KindGroup& g : p.topo.kinds)
-                if (g.kind == ip.registered) kg = &g;
-            IpContext c;
-            c.width = sc.width;
-            c.height = sc.height;
-            c.key = [kg](const std::string& key) -> const std::string& { return kg->values.at(key); };
-            add(ip.name, ip.registered->prefix, ip.index, ip.registered->memories(c), 0, 0, 0,
-                ip.registered->scales ? ip.registered->scales(c) : std::map<std::string, double>{});
-        }
-        else add(ip.name, "vga", 0, vga_memories(sc.width), 0, 0, 0);
+        const IpKind& k = *ip.registered;
+        const KindGroup* kg = p.topo.group(&k);
+        const int index = ip.index;
+        IpContext c;
+        c.width = sc.width;
+        c.height = sc.height;
+        c.key = [kg, index](const std::string& key) -> const std::string& { return kg->value(index, key); };
+        c.name = ip.name;
+        c.index = ip.index;
+        c.local = ip.local;
+        c.count = kg->group.count;
+        add(ip.name, k.prefix, ip.index, k.memories ? k.memories(c) : std::vector<OnChipMemory>{}, 0, 0, 0,
+            k.scales ? k.scales(c) : std::map<std::string, double>{});
     }
     // infrastructure (no BRAM: SmartConnect FIFOs are in registers at these depths)
     for (size_t i = 0; i < ics.size(); ++i) add(ics[i], "smartconnect", int(i), {}, masters_of[ics[i]], 0, 0);

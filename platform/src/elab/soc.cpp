@@ -33,8 +33,8 @@ std::vector<std::string> device_ports(const Device& d) {
 
 namespace {
 std::vector<IpInstance> place(const Platform& p, const Device& dev) {
-    return place_instances(p.topo, p.topo.remap.count, p.sgm.blocks, p.firmware.use_irq, dev.irq_f2p ? dev.irq_f2p : 16,
-                           device_ports(dev), p.board.device);
+    return place_instances(p.topo, p.sgm.height, p.firmware.use_irq, dev.irq_f2p ? dev.irq_f2p : 16, device_ports(dev),
+                           p.board.device);
 }
 }  // namespace
 
@@ -46,10 +46,10 @@ Design elaborate(const PlatformConfig& cfg) {
     d.platform = cfg.platform();
     const Platform& p = d.platform;
     p.sgm.validate();
-    if (p.camera.raw && p.topo.remap.count == 0)
-        throw Error("camera.mode = raw needs remap.count >= 2 (set camera.mode=rectified to run without remap)");
-    if (p.topo.remap.count > 2 && p.topo.remap.count / 2 > p.sgm.height)
-        throw Error("remap.count = " + std::to_string(p.topo.remap.count) + ": more image bands than rows");
+    if (p.camera.raw && p.topo.count_of("rectifier") == 0) {
+        const IpKind* r = find_ip_kind_by_role("rectifier");
+        throw Error("camera.mode = raw needs " + count_key(*r) + " >= 2 (set camera.mode=rectified to run without " + r->prefix + ")");
+    }
     d.device = load_device(p.board.device);
     d.instances = place(p, d.device);
     // (the estimate counts instances, not interrupt lines: the checked placement serves it)
@@ -122,31 +122,40 @@ Soc::Soc(sc_core::sc_module_name name, const Design& d, RunInputs in)
     };
     auto irq_id = [](const IpInstance& ip) { return ip.irq_line >= 0 ? kIrqF2P(ip.irq_line) : -1; };
     std::vector<bool> line_used(ZynqPs::kIrqF2P, false);
-    auto attach = [&](const IpInstance& ip, auto& control, auto& master, sc_core::sc_signal_in_if<bool>* irq) {
-        gp_of(ip.base).bind(control, {ip.name, ip.base, kSlot});
-        const_cast<Interconnect*>(interconnect(ip.master))->attach(master, ip.name);
-        if (irq && ip.irq_line >= 0) {
-            ps->irq_f2p[size_t(ip.irq_line)].bind(*irq);
+    const bool irqs = p_.firmware.use_irq;
+    // every instance built by its kind's factory, bound, and handed to the
+    // firmware by its kind's driver; what the SoC does with it is its role's
+    for (const IpInstance& ip : instances_) {
+        const IpKind& k = *ip.registered;
+        const KindGroup& kg = *p_.topo.group(&k);
+        const int index = ip.index;
+        IpContext c;
+        c.width = w;
+        c.height = h;
+        c.key = [&kg, index](const std::string& key) -> const std::string& { return kg.value(index, key); };
+        c.clock = &pl_clock;
+        c.provenance = &provenance;
+        c.name = ip.name;
+        c.index = ip.index;
+        c.local = ip.local;
+        c.count = kg.group.count;
+        IpModel m = k.build(c);
+        gp_of(ip.base).bind(*m.control, {ip.name, ip.base, kSlot});
+        const_cast<Interconnect*>(interconnect(ip.master))->attach(*m.master, ip.name);
+        if (m.interrupt && ip.irq_line >= 0) {
+            ps->irq_f2p[size_t(ip.irq_line)].bind(*m.interrupt);
             line_used[size_t(ip.irq_line)] = true;
         }
-    };
-    const bool irqs = p_.firmware.use_irq;
-    for (const IpInstance& ip : instances_) {
-        if (ip.kind == "remap_hls") {
-            // a pair per image band: each instance rectifies its band's rows
-            const int bands = p_.topo.remap.count / 2, band = ip.local / 2;
-            const int rows = int((int64_t(band + 1) * h) / bands) - int((int64_t(band) * h) / bands);
-            remaps.push_back(std::make_unique<RemapHls>(ip.name.c_str(), w, h, p_.remap, p_.remap_timing, pl_clock, &provenance, rows));
-            attach(ip, remaps.back()->ctrl.s_axi_control, remaps.back()->m_axi, &remaps.back()->ctrl.interrupt);
-            xpar_.remap_base.push_back(ip.base);
-            xpar_.remap_irq.push_back(irqs ? irq_id(ip) : -1);
-        } else if (ip.kind == "SGM_GreyCost") {
-            sgms.push_back(std::make_unique<SgmBlock>(ip.name.c_str(), ip.local, p_.sgm, p_.sgm_timing, pl_clock, &provenance));
-            attach(ip, sgms.back()->ctrl.s_axi_control, sgms.back()->m_axi, &sgms.back()->ctrl.interrupt);
-            xpar_.sgm_base.push_back(ip.base);
-            xpar_.sgm_irq.push_back(irqs ? irq_id(ip) : -1);
+        if (k.driver) k.driver(xpar_, ip.base, irqs ? irq_id(ip) : -1);
+        sc_core::sc_module* mod = m.module.get();
+        models_.push_back(std::move(m.module));
+        if (k.role == "rectifier") {
+            remaps.push_back(dynamic_cast<RemapHls*>(mod));
+        } else if (k.role == "matcher") {
+            SgmBlock* b = dynamic_cast<SgmBlock*>(mod);
+            sgms.push_back(b);
             const int pipeline = ip.pipeline, pipelines = p_.topo.pipelines;
-            sgms.back()->on_done = [this, pipeline, pipelines](int blk, uint64_t out, uint64_t run) {
+            b->on_done = [this, pipeline, pipelines](int blk, uint64_t out, uint64_t run) {
                 // pipeline p matches frames p, p + N, p + 2N, ...
                 const uint64_t frame = run * uint64_t(pipelines) + uint64_t(pipeline);
                 // the rows this block writes (the driver's geometry: sections overlap, outD at its first row)
@@ -167,30 +176,20 @@ Soc::Soc(sc_core::sc_module_name name, const Design& d, RunInputs in)
                     complete(frame);
                 }
             };
-        } else if (ip.registered) {
-            const IpKind& k = *ip.registered;
-            const std::map<std::string, std::string>* values = nullptr;
-            for (const KindGroup& kg : p_.topo.kinds)
-                if (kg.kind == &k) values = &kg.values;
-            IpContext c;
-            c.width = w;
-            c.height = h;
-            c.key = [values](const std::string& key) -> const std::string& { return values->at(key); };
-            c.clock = &pl_clock;
-            c.provenance = &provenance;
-            c.name = ip.name;
-            ips.push_back(k.build(c));
-            HlsIp& m = *ips.back();
-            attach(ip, m.ctrl.s_axi_control, m.m_axi, nullptr);
+        } else if (k.role == "display") {
+            vga = dynamic_cast<VgaScanout*>(mod);
+            vga_base_ = ip.base;
+        } else if (m.hls) {
+            HlsIp& hm = *m.hls;
+            ips.push_back(&hm);
             if (k.role == "disparity_filter") {
-                xpar_.median_base.push_back(ip.base);
-                filter_ = &m;
+                filter_ = &hm;
                 // the filter's output is the run's disparity frame (one pipeline: its n-th run is frame n)
-                m.on_run_end = [this, &m] {
+                hm.on_run_end = [this, &hm] {
                     const uint64_t frame = filter_runs_++;
                     auto it = pending_.find(frame);
                     if (it == pending_.end()) return;
-                    const uint64_t out = m.ctrl.arg("pout"), n = uint64_t(p_.sgm.width) * p_.sgm.height;
+                    const uint64_t out = hm.ctrl.arg("pout"), n = uint64_t(p_.sgm.width) * p_.sgm.height;
                     if (out + n <= Ddr::kSize) std::memcpy(it->second.image.data, ddr->data() + out, n);
                     DisparityFrame& f = frames_[frame];
                     f.done = sc_core::sc_time_stamp();
@@ -199,18 +198,12 @@ Soc::Soc(sc_core::sc_module_name name, const Design& d, RunInputs in)
                     complete(frame);
                 };
             }
-        } else {
-            VgaTiming vt = p_.vga;
-            vga_base_ = ip.base;
-            vga = std::make_unique<VgaScanout>("vga_scanout", vt, &provenance, vt.trace_lines);
-            attach(ip, vga->s_axi_control, vga->m_axi, nullptr);
         }
     }
     for (int n = 0; n < ZynqPs::kIrqF2P; ++n)
         if (!line_used[size_t(n)]) ps->irq_f2p[size_t(n)].bind(irq_tie_low_);
 
     // --- firmware ---
-    xpar_.vga_base = vga_base_;
     xpar_.camera_base = p_.camera.base;
     xpar_.camera_irq = kIrqUsb0;
     xpar_.width = w;

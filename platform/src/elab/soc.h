@@ -20,6 +20,7 @@
 #include "elab/topology.h"
 #include "elab/platform_config.h"
 #include "elab/resources.h"
+#include "hls_ctrl/ip_kind.h"
 #include "remap/remap_hls.h"
 #include "sgm/sgm_block.h"
 #include "svp/golden/remap.h"
@@ -94,10 +95,13 @@ class Soc : public sc_core::sc_module {
     Camera* camera = nullptr;
     std::unique_ptr<Interconnect> gp_periph[2];             // AXI-Lite decoders on M_AXI_GP0/1
     std::vector<std::unique_ptr<Interconnect>> interconnects;  // PL masters -> PS7 slave ports
-    std::vector<std::unique_ptr<RemapHls>> remaps;
-    std::vector<std::unique_ptr<SgmBlock>> sgms;
-    std::unique_ptr<VgaScanout> vga;
-    std::vector<std::unique_ptr<HlsIp>> ips;  // the registered kinds' instances (elab/ip_kind.h)
+    // The IP instances, each built by its kind's factory (elab/ip_kind.h) and
+    // owned by the SoC; the views below are by role, for the report and the
+    // statistics: the rectifiers, the matchers, the display and the rest.
+    std::vector<RemapHls*> remaps;
+    std::vector<SgmBlock*> sgms;
+    VgaScanout* vga = nullptr;
+    std::vector<HlsIp*> ips;  // instances of the other kinds (the median filter)
     const std::vector<IpInstance>& instances() const { return instances_; }
     const Interconnect* interconnect(const std::string& name) const;
 
@@ -113,6 +117,7 @@ class Soc : public sc_core::sc_module {
     AppConfig app_config() const { return app_; }
 
   private:
+    std::vector<std::unique_ptr<sc_core::sc_module>> models_;  // every IP instance, in placement order
     PlatformConfig cfg_;
     Platform p_;
     std::vector<IpInstance> instances_;

@@ -60,9 +60,9 @@ Throughput throughput(const Soc& soc) {
     std::map<std::string, int> pipeline_of;
     for (const IpInstance& ip : soc.instances()) pipeline_of[ip.name] = ip.pipeline;
     std::map<std::string, const HlsIp*> blocks;
-    for (const auto& b : soc.sgms) blocks[b->basename()] = b.get();
-    for (const auto& b : soc.remaps) blocks[b->basename()] = b.get();
-    for (const auto& b : soc.ips) blocks[b->basename()] = b.get();
+    for (const auto& b : soc.sgms) blocks[b->basename()] = b;
+    for (const auto& b : soc.remaps) blocks[b->basename()] = b;
+    for (const auto& b : soc.ips) blocks[b->basename()] = b;
     // the VGA reads from its first scanout on (the first frame), whatever the frame rate
     const double vga_span = soc.vga && !soc.vga->scanouts().empty() ? sim_s - soc.vga->scanouts().front().time.to_seconds() : 0;
 

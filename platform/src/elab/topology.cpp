@@ -1,5 +1,6 @@
 #include "elab/topology.h"
 #include "elab/ip_kind.h"
+#include "hls_ctrl/ip_kind.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -32,9 +33,6 @@ const ParamTable<InterconnectSpec>& InterconnectSpec::params() {
 const ParamTable<Topology>& Topology::params() {
     using T = Topology;
     using param::via;
-    static const char* kMaster = "interconnect its AXI master attaches to; a+b spreads the instances over several";
-    static const char* kSpread = "how a master list is dealt: instance k -> list[k % n], or pipeline p -> list[p % n]";
-    static const char* kIrq = "first IRQ_F2P line (instance k on line + k), auto (next free) or none";
     static const ParamTable<T> t{{
         via<T>("ps7.m_axi_gp0.enable", [](T& t) -> bool& { return t.gp_enable[0]; }, 0, 0,
                "M_AXI_GP0 [0x40000000, 0x80000000) carries IP registers"),
@@ -46,23 +44,29 @@ const ParamTable<Topology>& Topology::params() {
         via<T>("ps7.s_axi_hp3.data_bits", [](T& t) -> int& { return t.hp_data_bits[3]; }, 32, 64, "S_AXI_HP3 width", {"32", "64"}),
         via<T>("pipelines.count", [](T& t) -> int& { return t.pipelines; }, 1, 16,
                "whole pipelines (remaps + SGM blocks, each its own sections), the firmware deals frames to them in turn"),
-        via<T>("remap.count", [](T& t) -> int& { return t.remap.count; }, 0, 32,
-               "remap_hls instances per pipeline: 2 per image band (left, right), or 0 for a rectified camera"),
-        via<T>("remap.base", [](T& t) -> uint64_t& { return t.remap.base; }, 0x40000000, 0xBFFF0000, "remap_hls_0 base on M_AXI_GP", {}, true),
-        via<T>("remap.stride", [](T& t) -> uint64_t& { return t.remap.stride; }, 0x10000, 0x1000000, "address step between instances", {}, true),
-        via<T>("remap.master", [](T& t) -> std::string& { return t.remap.master; }, 0, 0, kMaster),
-        via<T>("remap.spread", [](T& t) -> std::string& { return t.remap.spread; }, 0, 0, kSpread, {"instance", "pipeline"}),
-        via<T>("remap.irq", [](T& t) -> std::string& { return t.remap.irq; }, 0, 0, kIrq),
-        via<T>("sgm.base", [](T& t) -> uint64_t& { return t.sgm.base; }, 0x40000000, 0xBFFF0000, "SGM_GreyCost_0 base", {}, true),
-        via<T>("sgm.stride", [](T& t) -> uint64_t& { return t.sgm.stride; }, 0x10000, 0x1000000, "address step between blocks", {}, true),
-        via<T>("sgm.master", [](T& t) -> std::string& { return t.sgm.master; }, 0, 0, kMaster),
-        via<T>("sgm.spread", [](T& t) -> std::string& { return t.sgm.spread; }, 0, 0, kSpread, {"instance", "pipeline"}),
-        via<T>("sgm.irq", [](T& t) -> std::string& { return t.sgm.irq; }, 0, 0, kIrq),
-        via<T>("vga.base", [](T& t) -> uint64_t& { return t.vga.base; }, 0, 0xBFFF0000,
-               "VGA scanout base (0 = next free 64 KiB slot after the SGM blocks)", {}, true),
-        via<T>("vga.master", [](T& t) -> std::string& { return t.vga.master; }, 0, 0, "interconnect of the scanout's AXI master"),
     }};
     return t;
+}
+
+const KindGroup* Topology::group(const IpKind* kind) const {
+    for (const KindGroup& g : kinds)
+        if (g.kind == kind) return &g;
+    return nullptr;
+}
+
+int Topology::count_of(const std::string& role) const {
+    for (const KindGroup& g : kinds)
+        if (g.kind->role == role) return g.group.count;
+    return 0;
+}
+
+const std::string& KindGroup::value(int index, const std::string& key) const {
+    const auto i = instance_values.find(index);
+    if (i != instance_values.end()) {
+        const auto v = i->second.find(key);
+        if (v != i->second.end()) return v->second;
+    }
+    return values.at(key);
 }
 
 const InterconnectSpec* Topology::find(const std::string& n) const {
@@ -95,7 +99,7 @@ constexpr uint64_t kGpBase[2] = {0x40000000, 0x80000000}, kGpSize = 0x40000000;
 
 }  // namespace
 
-std::vector<IpInstance> place_instances(const Topology& t, int remaps, int sgms, bool need_irqs, int irq_lines,
+std::vector<IpInstance> place_instances(const Topology& t, int height, bool need_irqs, int irq_lines,
                                         const std::vector<std::string>& device_ports, const std::string& device) {
     // interconnects: a known PS7 port each, one interconnect per port
     std::map<std::string, std::string> port_owner;
@@ -108,116 +112,99 @@ std::vector<IpInstance> place_instances(const Topology& t, int remaps, int sgms,
             throw Error("interconnects." + ic.name + ".drives = " + ic.drives + ": " + ic.drives + " is already driven by " +
                         it->second + " (an AXI slave port takes one master)");
     }
-    if (t.remap.count % 2)
-        throw Error("remap.count = " + std::to_string(t.remap.count) + " must be even (a left and a right remap per image band)");
+    for (const KindGroup& kg : t.kinds)
+        if (kg.kind->check_count) {
+            IpContext c;
+            c.height = height;
+            c.count = kg.group.count;
+            const std::string why = kg.kind->check_count(c);
+            if (!why.empty()) throw Error(why);
+        }
 
     std::vector<IpInstance> out;
-    auto check_master = [&](const IpGroup& g, const char* prefix) {
+    auto check_master = [&](const IpGroup& g, const std::string& prefix) {
         const auto list = g.master_list();
         for (const std::string& m : list) {
             const InterconnectSpec* ic = t.find(m);
             if (!ic) {
                 std::string all;
                 for (const auto& i : t.interconnects) all += (all.empty() ? "" : ", ") + i.name;
-                throw Error(std::string(prefix) + ".master: no interconnect '" + m + "' (declared: " + (all.empty() ? "none" : all) + ")");
+                throw Error(prefix + ".master: no interconnect '" + m + "' (declared: " + (all.empty() ? "none" : all) + ")");
             }
             if (ic->drives == "none")
-                throw Error(std::string(prefix) + ".master: interconnect '" + m + "' has no path to DDR (interconnects." + m +
+                throw Error(prefix + ".master: interconnect '" + m + "' has no path to DDR (interconnects." + m +
                             ".drives = none)");
         }
     };
-    auto add = [&](const IpGroup& g, const char* prefix, const char* kind, int per_pipeline) {
-        if (per_pipeline == 0) return;
-        check_master(g, prefix);
+    // every kind in registration order; a base of 0 is the next free slot
+    uint64_t after_previous = 0;
+    for (const KindGroup& kg : t.kinds) {
+        const IpKind& k = *kg.kind;
+        const IpGroup& g = kg.group;
+        const int per_pipeline = g.count, pipelines = k.single ? 1 : t.pipelines;
+        uint64_t next = 0;
+        for (const IpInstance& ip : out) next = std::max(next, ip.base + kSlot);
+        const uint64_t base = g.base ? g.base : k.auto_base == IpKind::AutoBase::AfterPrevious ? after_previous : next;
+        after_previous = base + uint64_t(pipelines) * uint64_t(per_pipeline) * g.stride;
+        if (per_pipeline == 0) continue;
+        if (k.role == "disparity_filter" && t.pipelines > 1)
+            throw Error(k.prefix + ".count = " + std::to_string(per_pipeline) + " with pipelines.count = " +
+                        std::to_string(t.pipelines) + ": the firmware filters the disparity of one pipeline only");
+        check_master(g, k.prefix);
         const auto list = g.master_list();
-        for (int p = 0; p < t.pipelines; ++p)
+        for (int p = 0; p < pipelines; ++p)
             for (int i = 0; i < per_pipeline; ++i) {
                 IpInstance ip;
-                ip.kind = kind;
+                ip.kind = k.ip_name;
+                ip.registered = &k;
                 ip.index = p * per_pipeline + i;
                 ip.pipeline = p;
                 ip.local = i;
-                ip.name = std::string(kind) + "_" + std::to_string(ip.index);
-                ip.base = g.base + uint64_t(ip.index) * g.stride;
+                ip.name = k.single ? k.ip_name : k.ip_name + "_" + std::to_string(ip.index);
+                ip.base = base + uint64_t(ip.index) * g.stride;
                 ip.master = list[size_t(g.spread == "pipeline" ? p : ip.index) % list.size()];
                 out.push_back(ip);
             }
-    };
-    add(t.remap, "remap", "remap_hls", remaps);
-    add(t.sgm, "sgm", "SGM_GreyCost", sgms);
-    {
-        check_master(t.vga, "vga");
-        IpInstance v;
-        v.kind = v.name = "vga_scanout";
-        v.base = t.vga.base ? t.vga.base : t.sgm.base + uint64_t(t.pipelines) * uint64_t(sgms) * t.sgm.stride;
-        v.master = t.vga.master_list()[0];
-        out.push_back(v);
     }
 
-    // the registered kinds, after the fixed design (their base 0: the next free slot)
-    for (const KindGroup& kg : t.kinds) {
-        if (kg.group.count == 0) continue;
-        const std::string& prefix = kg.kind->prefix;
-        if (kg.kind->role == "disparity_filter" && t.pipelines > 1)
-            throw Error(prefix + ".count = " + std::to_string(kg.group.count) + " with pipelines.count = " +
-                        std::to_string(t.pipelines) + ": the firmware filters the disparity of one pipeline only");
-        check_master(kg.group, prefix.c_str());
-        uint64_t next = 0;
-        for (const IpInstance& ip : out) next = std::max(next, ip.base + kSlot);
-        const uint64_t base = kg.group.base ? kg.group.base : next;
-        for (int p = 0; p < t.pipelines; ++p)
-            for (int i = 0; i < kg.group.count; ++i) {
-                IpInstance ip;
-                ip.kind = kg.kind->ip_name;
-                ip.registered = kg.kind;
-                ip.index = p * kg.group.count + i;
-                ip.pipeline = p;
-                ip.local = i;
-                ip.name = ip.kind + "_" + std::to_string(ip.index);
-                ip.base = base + uint64_t(ip.index) * kSlot;
-                ip.master = kg.group.master_list()[0];
-                out.push_back(ip);  // (no interrupt line: the firmware polls it)
-            }
-    }
-
-    // interrupt lines: explicit first lines, then auto in instance order
+    // interrupt lines (kinds with an interrupt output): explicit first lines,
+    // then auto in instance order
     std::map<int, std::string> line_owner;
-    auto take = [&](IpInstance& ip, int line, const char* prefix) {
+    auto take = [&](IpInstance& ip, int line, const std::string& prefix) {
         if (line >= irq_lines)
-            throw Error(std::string(prefix) + ".irq: " + ip.name + " on IRQ_F2P[" + std::to_string(line) + "] but the Zynq has " +
+            throw Error(prefix + ".irq: " + ip.name + " on IRQ_F2P[" + std::to_string(line) + "] but the Zynq has " +
                         std::to_string(irq_lines) + " PL-to-PS interrupts (IRQ_F2P); use firmware.wait=poll");
         auto [it, fresh] = line_owner.insert({line, ip.name});
         if (!fresh)
-            throw Error(std::string(prefix) + ".irq: " + ip.name + " and " + it->second + " on one interrupt line IRQ_F2P[" +
+            throw Error(prefix + ".irq: " + ip.name + " and " + it->second + " on one interrupt line IRQ_F2P[" +
                         std::to_string(line) + "]");
         ip.irq_line = line;
     };
-    auto explicit_irq = [&](const IpGroup& g, const char* prefix, const char* kind) {
-        if (g.irq == "auto" || g.irq == "none") return;
+    for (const KindGroup& kg : t.kinds) {
+        const IpGroup& g = kg.group;
+        if (!kg.kind->irq || g.irq == "auto" || g.irq == "none") continue;
         int first = -1;
         try {
             const double v = param::to_number(g.irq);
             if (v < 0 || v > 15 || v != int(v) || g.irq.find_first_not_of("0123456789") != std::string::npos) throw 0;
             first = int(v);
         } catch (...) {
-            throw Error(std::string(prefix) + ".irq = '" + g.irq + "' is not an IRQ_F2P line 0..15, auto or none");
+            throw Error(kg.kind->prefix + ".irq = '" + g.irq + "' is not an IRQ_F2P line 0..15, auto or none");
         }
         for (IpInstance& ip : out)
-            if (ip.kind == kind) take(ip, first + ip.index, prefix);
-    };
-    explicit_irq(t.remap, "remap", "remap_hls");
-    explicit_irq(t.sgm, "sgm", "SGM_GreyCost");
+            if (ip.registered == kg.kind) take(ip, first + ip.index, kg.kind->prefix);
+    }
     if (need_irqs) {
         int total = 0;
-        for (const IpInstance& ip : out) total += ip.kind != "vga_scanout" && !ip.registered;
+        for (const IpInstance& ip : out) total += ip.registered->irq;
         int next = 0;
-        for (const char* k : {"remap_hls", "SGM_GreyCost"}) {
-            const IpGroup& g = std::string(k) == "remap_hls" ? t.remap : t.sgm;
-            const char* prefix = std::string(k) == "remap_hls" ? "remap" : "sgm";
+        for (const KindGroup& kg : t.kinds) {
+            if (!kg.kind->irq) continue;
+            const std::string& prefix = kg.kind->prefix;
             for (IpInstance& ip : out) {
-                if (ip.kind != k || ip.irq_line >= 0) continue;
-                if (g.irq == "none")
-                    throw Error(std::string(prefix) + ".irq = none but firmware.wait = irq: " + ip.name +
+                if (ip.registered != kg.kind || ip.irq_line >= 0) continue;
+                if (kg.group.irq == "none")
+                    throw Error(prefix + ".irq = none but firmware.wait = irq: " + ip.name +
                                 " has no interrupt line (use firmware.wait=poll)");
                 while (line_owner.count(next)) ++next;
                 if (next >= irq_lines)

@@ -8,7 +8,7 @@
 //   ps7.s_axi_hp<n>.data_bits                         32 | 64, each HP port's width
 //   interconnects.<name>.drives                       S_AXI_HP0..3 | S_AXI_ACP | none
 //   interconnects.<name>.data_bits / .latency_cycles  the interconnect's data path and pipeline
-//   remap.* / sgm.* / vga.*: base, stride, master, spread, irq (see topology.cpp)
+//   <prefix>.count / .base / .stride / .master / .spread / .irq  each IP kind's group (its entry's group_keys)
 //   pipelines.count                                   whole pipelines (remaps + SGM blocks), frames dealt in turn
 #include <cstdint>
 #include <map>
@@ -49,26 +49,33 @@ struct IpKind;
 struct KindGroup {
     const IpKind* kind = nullptr;
     IpGroup group;  // count per pipeline, base (0: next free slot), master
-    std::map<std::string, std::string> values;  // <prefix>.* as text
+    std::map<std::string, std::string> values;  // its own keys (<prefix>.*) as text
+    // per-instance overrides (<prefix>.<k>.<key>): instance k's values that differ from `values`
+    std::map<int, std::map<std::string, std::string>> instance_values;
+    // the value of `key` for instance `index` (its override, else the kind's)
+    const std::string& value(int index, const std::string& key) const;
 };
 
 struct Topology {
     bool gp_enable[2] = {true, false};
     int hp_data_bits[4] = {64, 64, 64, 64};
     std::vector<InterconnectSpec> interconnects;  // declared (drives != none), sorted by name
-    // today's design: two remaps at 0x43C00000, the SGM blocks from 0x43C20000,
-    // the VGA in the next free slot, all on the one SmartConnect
-    IpGroup remap{2, 0x43C00000}, sgm{5, 0x43C20000}, vga{1, 0};
     int pipelines = 1;
-    std::vector<KindGroup> kinds;  // every registered kind, count 0 when absent
+    // every registered kind in registration order (today's design: two remaps
+    // at 0x43C00000, the SGM blocks from 0x43C20000, the VGA in the next free
+    // slot, all on the one SmartConnect), count 0 when absent
+    std::vector<KindGroup> kinds;
     static const ParamTable<Topology>& params();
     const InterconnectSpec* find(const std::string& name) const;
+    const KindGroup* group(const IpKind* kind) const;
+    // instances per pipeline of the first kind with that role (0: none)
+    int count_of(const std::string& role) const;
 };
 
 // One IP instance placed in the design: name, registers, master, interrupt.
 struct IpInstance {
-    std::string kind;      // remap_hls | SGM_GreyCost | vga_scanout | a registered kind's ip_name
-    const IpKind* registered = nullptr;  // that kind's entry
+    std::string kind;      // its kind's ip_name (remap_hls, SGM_GreyCost, ...)
+    const IpKind* registered = nullptr;  // that kind's entry (elab/ip_kind.h)
     std::string name;      // remap_hls_3, SGM_GreyCost_7, vga_scanout
     int index = 0;         // within its kind
     int pipeline = 0;
@@ -83,8 +90,8 @@ struct Device;
 // unknown interconnects or PS7 ports, interconnects with no path to DDR, two
 // on one port, two IPs on one interrupt line, address overlaps, slots outside
 // an enabled M_AXI_GP. Throws svp::Error in one line naming the element.
-std::vector<IpInstance> place_instances(const Topology& t, int remaps_per_pipeline, int sgms_per_pipeline,
-                                        bool need_irqs, int irq_lines, const std::vector<std::string>& device_ports,
-                                        const std::string& device);
+// `height`: the frame's rows (a kind's count check may need them).
+std::vector<IpInstance> place_instances(const Topology& t, int height, bool need_irqs, int irq_lines,
+                                        const std::vector<std::string>& device_ports, const std::string& device);
 
 }  // namespace svp
