@@ -157,6 +157,42 @@ TEST(Hwh, HandWrittenFileAndInterrupts) {
     fs::remove(p);
 }
 
+// Cells are matched to IP kinds by the registry's VLNV (vendor:library:name,
+// any version), not by instance or module name: a median_filter cell is the
+// median kind (count and base from the file), a cell named like an SGM block
+// from another vendor is no SGM block, and an SGM_GreyCost 1.1 still is one.
+TEST(Hwh, CellsAreMatchedToKindsByVlnv) {
+    std::ostringstream s;
+    s << "<?xml version=\"1.0\"?>\n<EDKSYSTEM><SYSTEMINFO ARCH=\"zynq\" DEVICE=\"7z020\"/><MODULES>\n";
+    const char* cells[][3] = {{"matcher_a", "blk", "xilinx.com:hls:SGM_GreyCost:1.0"},
+                              {"matcher_b", "blk", "xilinx.com:hls:SGM_GreyCost:1.1"},
+                              {"SGM_GreyCost_9", "SGM_GreyCost", "other.com:user:SGM_GreyCost:1.0"},
+                              {"filter", "flt", "xilinx.com:hls:median_filter:1.0"}};
+    for (const auto& c : cells) s << "<MODULE INSTANCE=\"" << c[0] << "\" MODTYPE=\"" << c[1] << "\" VLNV=\"" << c[2] << "\"/>\n";
+    s << "<MODULE INSTANCE=\"processing_system7_0\" MODTYPE=\"processing_system7\" VLNV=\"xilinx.com:ip:processing_system7:5.5\">"
+      << "<MEMORYMAP>\n";
+    const char* ranges[][2] = {{"matcher_a", "0x43C20000"}, {"matcher_b", "0x43C30000"}, {"SGM_GreyCost_9", "0x43C90000"},
+                               {"filter", "0x43CA0000"}};
+    for (const auto& r : ranges)
+        s << "<MEMRANGE BASEVALUE=\"" << r[1] << "\" HIGHVALUE=\"0x43CFFFFF\" INSTANCE=\"" << r[0]
+          << "\" MASTERBUSINTERFACE=\"M_AXI_GP0\" MEMTYPE=\"REGISTER\"/>\n";
+    s << "</MEMORYMAP></MODULE>\n</MODULES></EDKSYSTEM>\n";
+    const std::string p = write("vlnv.hwh", s.str());
+    const svp::HwhDesign h = svp::read_hwh(p);
+    ASSERT_EQ(h.sgms.size(), 2u);
+    EXPECT_EQ(h.sgms[0].instance, "matcher_a");
+    EXPECT_EQ(h.sgms[1].instance, "matcher_b");
+    ASSERT_EQ(h.ips.at("median").size(), 1u);
+    EXPECT_EQ(h.ips.at("median")[0].instance, "filter");
+    const PlatformConfig c = svp::load_platform(p, {});
+    EXPECT_EQ(c.integer("sgm.blocks"), 2);
+    EXPECT_EQ(c.integer("sgm.base"), 0x43C20000);
+    EXPECT_EQ(c.integer("median.count"), 1);
+    EXPECT_EQ(c.integer("median.base"), 0x43CA0000);
+    EXPECT_FALSE(has(c.defaulted(), "median.count"));
+    fs::remove(p);
+}
+
 TEST(Hwh, MasterConnectionsFromTheFile) {
     const std::string p = write("twoport.hwh", two_port_hwh());
     const PlatformConfig c = svp::load_platform(p, {});

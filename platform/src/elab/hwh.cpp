@@ -10,6 +10,7 @@
 #include <memory>
 #include <libxml/parser.h>
 #include <libxml/tree.h>
+#include "elab/ip_kind.h"
 #include "svp/golden/error.h"
 #include "svp/golden/input_limits.h"
 
@@ -152,6 +153,19 @@ bool of_type(const xmlNode* m, const std::string& type) {
     return attr(m, "MODTYPE") == type || vlnv_name(attr(m, "VLNV")) == type;
 }
 
+// vendor:library:name of a VLNV (the version apart: an IP repackaged as 1.1 is the same kind)
+std::string vln(const std::string& vlnv) {
+    const auto last = vlnv.rfind(':');
+    return last == std::string::npos ? vlnv : vlnv.substr(0, last);
+}
+
+// A cell of a registered kind: its VLNV's vendor:library:name is the kind's
+// (a cell without a VLNV: its MODTYPE is the kind's IP name).
+bool of_kind(const xmlNode* m, const IpKind& k) {
+    const std::string v = attr(m, "VLNV");
+    return v.empty() ? attr(m, "MODTYPE") == k.ip_name : vln(v) == vln(k.vlnv);
+}
+
 bool irq_connected(const xmlNode* module) {
     for (const xmlNode* p : grand(module, "PORTS", "PORT"))
         if (lower(attr(p, "SIGIS")) == "interrupt" && attr(p, "DIR") == "O")
@@ -167,13 +181,13 @@ double ap_clk_mhz(const std::string& path, const xmlNode* module) {
     return 0;
 }
 
-// Instances of `type`, with their M_AXI_GP0 ranges, sorted by address.
+// Instances of kind `k`, with their M_AXI_GP0 ranges, sorted by address.
 std::vector<HwhIp> find_ips(const std::string& path, const std::vector<const xmlNode*>& modules, const xmlNode* ps7,
-                            const std::string& type) {
+                            const IpKind& k) {
     std::vector<HwhIp> out;
     const auto ranges = grand(ps7, "MEMORYMAP", "MEMRANGE");
     for (const xmlNode* m : modules) {
-        if (!of_type(m, type) || attr(m, "IS_ENABLE") == "0") continue;
+        if (!of_kind(m, k) || attr(m, "IS_ENABLE") == "0") continue;
         HwhIp ip;
         ip.instance = attr(m, "INSTANCE");
         ip.modtype = attr(m, "MODTYPE");
@@ -202,8 +216,6 @@ std::vector<HwhIp> find_ips(const std::string& path, const std::vector<const xml
 // base and stride of evenly spaced instances; refuses anything else
 void address_keys(const std::string& path, const std::vector<HwhIp>& ips, const std::string& prefix, const std::string& type,
                   std::vector<std::pair<std::string, std::string>>& keys) {
-    if (ips.empty()) return;
-    keys.push_back({prefix + ".base", hex(ips[0].base)});
     if (ips.size() < 2) return;  // one instance: the stride is not in the file
     const uint64_t stride = ips[1].base - ips[0].base;
     bool even = stride > 0;
@@ -298,9 +310,17 @@ HwhDesign read_hwh(const std::string& path) {
     if (param("PCW_USE_S_AXI_HP0") == "1" && !param("C_S_AXI_HP0_DATA_WIDTH").empty())
         keys.push_back({"ps7.s_axi_hp0.data_bits", num(number(path, "C_S_AXI_HP0_DATA_WIDTH", param("C_S_AXI_HP0_DATA_WIDTH")))});
 
-    d.remaps = find_ips(path, modules, ps7, "remap_hls");
-    d.sgms = find_ips(path, modules, ps7, "SGM_GreyCost");
-    if (d.sgms.empty()) throw Error(path + ": no SGM_GreyCost instance (the model needs at least one SGM block)");
+    // the cells of every registered kind, by the kind's VLNV
+    std::vector<std::pair<const IpKind*, std::vector<HwhIp>>> found;
+    for (const IpKind* k : ip_kinds()) {
+        std::vector<HwhIp> v = find_ips(path, modules, ps7, *k);
+        if (!v.empty()) found.push_back({k, v});
+        if (k->role == "rectifier") d.remaps = v;
+        if (k->role == "matcher") d.sgms = v;
+        d.ips[k->prefix] = std::move(v);
+    }
+    const IpKind* matcher = find_ip_kind_by_role("matcher");
+    if (d.sgms.empty()) throw Error(path + ": no " + matcher->ip_name + " instance (the model needs at least one SGM block)");
 
     // Master connections: IP m_axi net -> an interconnect's slave interface;
     // that interconnect's master interface net -> the PS7's S_AXI_* port.
@@ -321,8 +341,8 @@ HwhDesign read_hwh(const std::string& path) {
             if (e.module != self && e.type == type) return &e;
         return nullptr;
     };
-    for (const auto* list : {&d.remaps, &d.sgms})
-        for (const HwhIp& ip : *list) {
+    for (const auto& [kind, list] : found)
+        for (const HwhIp& ip : list) {
             const xmlNode* mod = nullptr;
             for (const xmlNode* m : modules)
                 if (attr(m, "INSTANCE") == ip.instance) mod = m;
@@ -378,19 +398,19 @@ HwhDesign read_hwh(const std::string& path) {
                     for (size_t i = 1; i < m.size(); ++i) v += "+" + m[i];  // one per instance, in address order
                 keys.push_back({key, v});
             };
-            group_master(d.remaps, "remap.master");
-            group_master(d.sgms, "sgm.master");
-            // the file has no VGA scanout (the model adds one): on the SGM blocks' first interconnect
-            if (!d.sgms.empty() && d.master_path.count(d.sgms[0].instance))
-                keys.push_back({"vga.master", d.master_path[d.sgms[0].instance].interconnect});
+            for (const auto& [kind, list] : found) group_master(list, (kind->prefix + ".master").c_str());
+            // a one-per-design kind the file lacks (the VGA scanout: the model adds one) goes on the SGM blocks' first interconnect
+            for (const IpKind* k : ip_kinds())
+                if (k->single && d.ips[k->prefix].empty() && d.master_path.count(d.sgms[0].instance))
+                    keys.push_back({k->prefix + ".master", d.master_path[d.sgms[0].instance].interconnect});
         }
     }
 
     // PL clock: the accelerators' ap_clk (one clock in the model), else FCLK_CLK0
     double pl = 0;
     std::string pl_from;
-    for (const auto* list : {&d.remaps, &d.sgms})
-        for (const HwhIp& ip : *list)
+    for (const auto& [kind, list] : found)
+        for (const HwhIp& ip : list)
             for (const xmlNode* m : modules)
                 if (attr(m, "INSTANCE") == ip.instance) {
                     const double f = ap_clk_mhz(path, m);
@@ -411,17 +431,29 @@ HwhDesign read_hwh(const std::string& path) {
     }
     if (pl > 0) keys.push_back({"pl.clock_mhz", num(pl)});
 
-    keys.push_back({"remap.count", std::to_string(d.remaps.size())});
-    address_keys(path, d.remaps, "remap", "remap_hls", keys);
-    if (d.remaps.empty()) keys.push_back({"camera.mode", "rectified"});  // nothing to rectify raw frames
-    keys.push_back({"sgm.blocks", std::to_string(d.sgms.size())});
-    address_keys(path, d.sgms, "sgm", "SGM_GreyCost", keys);
+    // each kind's count and address slots
+    for (const IpKind* k : ip_kinds()) {
+        const std::vector<HwhIp>& list = d.ips[k->prefix];
+        // (a kind the file lacks keeps its defaults, but a rectifier: none, nothing rectifies raw frames)
+        if (!k->single && (!list.empty() || k->role == "rectifier")) keys.push_back({count_key(*k), std::to_string(list.size())});
+        if (!list.empty()) {
+            keys.push_back({k->prefix + ".base", hex(list[0].base)});
+            bool has_stride = false;
+            for (const KeySpec& g : ip_group_keys(*k)) has_stride |= g.key == k->prefix + ".stride";
+            if (has_stride) address_keys(path, list, k->prefix, k->ip_name, keys);
+            else if (list.size() > 1)
+                throw Error(path + ": " + std::to_string(list.size()) + " " + k->ip_name + " instances; the model places " +
+                            std::to_string(k->max_per_pipeline) + " per pipeline");
+        }
+        if (k->role == "rectifier" && list.empty()) keys.push_back({"camera.mode", "rectified"});  // nothing to rectify raw frames
+    }
 
     // Interrupts: the firmware waits for ap_done by interrupt only when every
     // accelerator's interrupt is wired and the PS7 takes fabric interrupts.
     bool all = param("PCW_USE_FABRIC_INTERRUPT") == "1";
-    for (const auto* list : {&d.remaps, &d.sgms})
-        for (const HwhIp& ip : *list) all &= ip.irq_connected;
+    for (const auto& [kind, list] : found)
+        if (kind->irq)
+            for (const HwhIp& ip : list) all &= ip.irq_connected;
     keys.push_back({"firmware.wait", all ? "irq" : "poll"});
     return d;
 }

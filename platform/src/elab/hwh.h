@@ -23,7 +23,9 @@ struct HwhDesign {
     std::string path;
     std::string board, device, part;   // "tul.com.tw:pynq-z2:part0:1.0", "xc7z020", "xc7z020clg400-1"
     std::string ps7_instance;
-    std::vector<HwhIp> remaps, sgms;   // sorted by base address
+    // the cells of each registered IP kind (matched by its VLNV), by key prefix, sorted by base address
+    std::map<std::string, std::vector<HwhIp>> ips;
+    std::vector<HwhIp> remaps, sgms;   // (those of the rectifier and the matcher kinds)
     // The master side: which interconnect each IP's m_axi reaches and which
     // PS7 slave port that interconnect drives (from the BUSINTERFACE nets).
     struct Path {
