@@ -37,6 +37,7 @@ struct IpContext {
     int index = 0;     // within its kind (instance k of <ip_name>_k)
     int local = 0;     // within its kind and pipeline
     int count = 0;     // instances of the kind per pipeline
+    bool overridden = false;  // the instance has keys of its own (the kind's values are checked with the platform's)
 };
 
 // A built model and the points the platform binds (control by address range on

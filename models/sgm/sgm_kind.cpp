@@ -10,6 +10,12 @@ namespace {
 SgmConfig config_of(const IpContext& c) {
     SgmConfig s;
     SgmConfig::params().apply(s, c.key);
+    // (the kind's values are checked with the platform's; an instance's own ones here)
+    if (c.overridden) try {
+        s.validate();
+    } catch (const Error& e) {
+        throw Error((c.name.empty() ? std::string() : c.name + ": ") + e.what());
+    }
     return s;
 }
 double clog2(double v) { return v > 1 ? std::ceil(std::log2(v)) : 1; }

@@ -115,6 +115,43 @@ TEST(Resources, MedianFilterRefusals) {
     EXPECT_THROW(estimate({"median.count=1", "median.master=nowhere"}), Error);
 }
 
+// A per-instance override (issue 22 item 1: sgm.3.window=5) changes that block
+// alone: SGM_GreyCost_3's memories and terms are those of a window-5 block,
+// every other module keeps the window-7 figures, and an instance the design
+// lacks is refused in one line.
+TEST(Resources, PerInstanceOverrideChangesOnlyThatBlock) {
+    const Resources base = estimate({});
+    const Resources one = estimate({"sgm.3.window=5"});
+    const Resources all5 = estimate({"sgm.window=5"});
+    ASSERT_EQ(one.modules.size(), base.modules.size());
+    int changed = 0;
+    for (size_t i = 0; i < one.modules.size(); ++i) {
+        const ModuleResources &o = one.modules[i], &b = base.modules[i], &f = all5.modules[i];
+        ASSERT_EQ(o.name, b.name);
+        const ModuleResources& want = o.name == "SGM_GreyCost_3" ? f : b;
+        EXPECT_EQ(o.bram18, want.bram18) << o.name;
+        EXPECT_DOUBLE_EQ(o.lut, want.lut) << o.name;
+        EXPECT_DOUBLE_EQ(o.ff, want.ff) << o.name;
+        changed += o.lut != b.lut || o.bram18 != b.bram18;
+    }
+    EXPECT_EQ(changed, 1);  // the window-5 block is smaller (fewer census comparators, narrower line buffers)
+    EXPECT_LT(one.lut, base.lut);
+    // one line naming the key and the instances there are
+    try {
+        estimate({"sgm.5.window=5"});
+        ADD_FAILURE() << "sgm.5.window accepted with 5 blocks";
+    } catch (const Error& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("sgm.5.window"), std::string::npos) << m;
+        EXPECT_NE(m.find("instances 0..4"), std::string::npos) << m;
+        EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+    }
+    EXPECT_NO_THROW(estimate({"sgm.blocks=6", "sgm.5.window=5"}));
+    EXPECT_THROW(estimate({"sgm.3.window=4"}), Error);    // the key's own checks (odd)
+    EXPECT_THROW(estimate({"sgm.3.blocks=2"}), Error);    // the count is the kind's
+    EXPECT_THROW(estimate({"sgm.3.nonsense=2"}), Error);  // not a key of the kind
+}
+
 TEST(Resources, InfeasibleBlockCountNamesTheResource) {
     const Resources r = estimate({"sgm.blocks=6"});
     EXPECT_FALSE(r.feasible);

@@ -57,10 +57,14 @@ double fps_of(std::vector<std::string> sets, int frames = 3) {
 // median_window > 0: the design has the median filter (median.count=1); the
 // frames are then the golden median (models/median, itself equal to
 // cv::medianBlur) of the golden disparity.
-void expect_bit_exact_builtin(const std::vector<std::string>& sets, int median_window = 0) {
+// block >= 0: that SGM block alone has census window `block_window` (the
+// per-instance override sgm.<block>.window); its rows are then the golden
+// disparity with that window, every other row the one with the design's.
+void expect_bit_exact_builtin(const std::vector<std::string>& sets, int median_window = 0, int block = -1, int block_window = 0) {
     const bool opencv = std::find(sets.begin(), sets.end(), "remap.arithmetic=opencv") != sets.end();
     RunRequest req;
     req.sets = sets;
+    if (block >= 0) req.sets.push_back("sgm." + std::to_string(block) + ".window=" + std::to_string(block_window));
     if (median_window) {
         req.sets.push_back("median.count=1");
         req.sets.push_back("median.window=" + std::to_string(median_window));
@@ -83,6 +87,15 @@ void expect_bit_exact_builtin(const std::vector<std::string>& sets, int median_w
     cfg.width = rect[0].cols;  // (image.* are the platform's keys, not SgmConfig::set's)
     cfg.height = rect[0].rows;
     cv::Mat want = svp::disparity(rect[0], rect[1], cfg);
+    if (block >= 0) {
+        svp::SgmConfig own = cfg;
+        own.window = block_window;
+        const cv::Mat theirs = svp::disparity(rect[0], rect[1], own);
+        const svp::RowRange rows = svp::block_rows(cfg, block).written;
+        const cv::Rect band(0, rows.begin, want.cols, rows.size());
+        ASSERT_GT(cv::countNonZero(theirs(band) != want(band)), 0);  // the window changes the rows (else the test proves nothing)
+        theirs(band).copyTo(want(band));
+    }
     if (median_window) {
         cv::Mat filtered(want.size(), CV_8UC1);
         svp::median_frame(want.data, want.cols, want.rows, median_window, filtered.data);
@@ -157,6 +170,11 @@ TEST(BitExact, BuiltinSceneMedianFilter3x3Small) {
 }
 TEST(BitExact, BuiltinSceneMedianFilter5x5Small) {
     expect_bit_exact_builtin({"image.width=320", "image.height=240", "sgm.blocks=2"}, 5);
+}
+
+// sgm.3.window=5: block 3 matches with a 5x5 census, the others with 7x7
+TEST(BitExact, BuiltinScenePerInstanceWindowSmall) {
+    expect_bit_exact_builtin({"image.width=320", "image.height=240"}, 0, 3, 5);
 }
 
 TEST(BitExact, BuiltinSceneOpenCvRemap) { expect_bit_exact_builtin({"remap.arithmetic=opencv"}); }

@@ -56,6 +56,28 @@ const KeySpec* family_spec(const std::string& field) {
 // The interconnect of today's design, declared in the built-in defaults.
 constexpr const char* kDefaultInterconnect = "smartconnect";
 
+// <prefix>.<k>.<key>: instance k's override of its kind's own key <prefix>.<key>
+// (sgm.3.window); the kind and k, or nullptr when `key` is not of that form.
+const IpKind* instance_key(const std::string& key, int* index = nullptr, std::string* kind_key = nullptr) {
+    const auto d1 = key.find('.');
+    if (d1 == std::string::npos) return nullptr;
+    const auto d2 = key.find('.', d1 + 1);
+    if (d2 == std::string::npos || d2 == d1 + 1 || d2 - d1 - 1 > 4) return nullptr;
+    const std::string digits = key.substr(d1 + 1, d2 - d1 - 1);
+    if (digits.find_first_not_of("0123456789") != std::string::npos || (digits.size() > 1 && digits[0] == '0')) return nullptr;
+    const std::string prefix = key.substr(0, d1), base = prefix + key.substr(d2);
+    for (const IpKind* k : ip_kinds()) {
+        if (k->prefix != prefix || base == count_key(*k)) continue;
+        for (const KeySpec& ks : k->keys)
+            if (ks.key == base) {
+                if (index) *index = std::stoi(digits);
+                if (kind_key) *kind_key = base;
+                return k;
+            }
+    }
+    return nullptr;
+}
+
 }  // namespace
 
 const std::vector<KeySpec>& key_registry() {
@@ -85,6 +107,11 @@ const KeySpec* find_key(const std::string& key) {
     if (!family_name(key, &field).empty()) return family_spec(field);
     for (const KeySpec& k : key_registry())
         if (k.key == key && k.key.find('<') == std::string::npos) return &k;
+    // a per-instance override: the kind's key's spec (type, range, meaning)
+    std::string base;
+    if (instance_key(key, nullptr, &base))
+        for (const KeySpec& k : key_registry())
+            if (k.key == base) return &k;
     return nullptr;
 }
 
@@ -228,6 +255,12 @@ Platform PlatformConfig::platform() const {
         if (has(pre + "spread")) kg.group.spread = text(pre + "spread");
         kg.group.irq = has(pre + "irq") ? text(pre + "irq") : "none";
         for (const KeySpec& ks : k->keys) kg.values[ks.key] = text(ks.key);
+        // per-instance overrides (sgm.3.window=5); an instance the design lacks is refused when it is placed
+        for (auto it = values_.lower_bound(pre); it != values_.end() && it->first.compare(0, pre.size(), pre) == 0; ++it) {
+            int index = 0;
+            std::string base;
+            if (instance_key(it->first, &index, &base) == k) kg.instance_values[index][base] = it->second;
+        }
         p.topo.kinds.push_back(std::move(kg));
     }
     p.firmware.rectify = p.camera.raw;

@@ -142,6 +142,7 @@ Resources estimate_resources(const Platform& p, const Device& device, const std:
         c.index = ip.index;
         c.local = ip.local;
         c.count = kg->group.count;
+        c.overridden = kg->instance_values.count(index) > 0;
         add(ip.name, k.prefix, ip.index, k.memories ? k.memories(c) : std::vector<OnChipMemory>{}, 0, 0, 0,
             k.scales ? k.scales(c) : std::map<std::string, double>{});
     }

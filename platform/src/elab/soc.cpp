@@ -139,6 +139,7 @@ Soc::Soc(sc_core::sc_module_name name, const Design& d, RunInputs in)
         c.index = ip.index;
         c.local = ip.local;
         c.count = kg.group.count;
+        c.overridden = kg.instance_values.count(index) > 0;
         IpModel m = k.build(c);
         gp_of(ip.base).bind(*m.control, {ip.name, ip.base, kSlot});
         const_cast<Interconnect*>(interconnect(ip.master))->attach(*m.master, ip.name);

@@ -167,6 +167,20 @@ std::vector<IpInstance> place_instances(const Topology& t, int height, bool need
             }
     }
 
+    // per-instance overrides name an instance the design has
+    for (const KindGroup& kg : t.kinds) {
+        const IpKind& k = *kg.kind;
+        const int total = k.single ? 1 : kg.group.count * t.pipelines;
+        for (const auto& [index, keys] : kg.instance_values) {
+            if (index < total) continue;
+            const std::string key = k.prefix + "." + std::to_string(index) + keys.begin()->first.substr(k.prefix.size());
+            const std::string ck = count_key(k);
+            throw Error(key + ": the design has no " + k.ip_name + "_" + std::to_string(index) + " (" + ck + " = " +
+                        std::to_string(kg.group.count) + (t.pipelines > 1 ? " x pipelines.count = " + std::to_string(t.pipelines) : "") +
+                        (total ? ": instances 0.." + std::to_string(total - 1) : ": none") + ")");
+        }
+    }
+
     // interrupt lines (kinds with an interrupt output): explicit first lines,
     // then auto in instance order
     std::map<int, std::string> line_owner;
