@@ -2,6 +2,7 @@
 #include "apps/sweep/internal.h"
 #include "apps/run.h"
 #include "elab/platform_config.h"
+#include "elab/soc.h"
 
 namespace svp::sweep_impl {
 
@@ -90,7 +91,9 @@ Point make_point(const SweepRequest& req, const PlatformConfig& base, const std:
     p.label = label_of(axes, p.values);
     p.config = config_json(c).dump();  // (as text: a few kB a point, not a tree of strings)
     try {
-        p.res = estimate_resources(c);
+        // the design as run elaborates it (elab/soc.h), kept whether or not its checks pass:
+        // the row shows its resources, the point's run its refusal
+        p.res = elaborate_unchecked(c).resources;
     } catch (const Error& e) {
         p.res.feasible = false;
         p.res.reason = flat_line(e.what());

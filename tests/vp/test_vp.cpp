@@ -20,6 +20,8 @@
 #include "svp/golden/sgm.h"
 #include "svp/golden/disparity.h"
 #include "elab/profile.h"
+#include "apps/run.h"
+#include "apps/sweep/internal.h"
 #include "median/median.h"
 
 namespace fs = std::filesystem;
@@ -112,6 +114,43 @@ void expect_bit_exact_builtin(const std::vector<std::string>& sets, int median_w
 }
 
 }  // namespace
+
+// Elaboration once (issue 22 item 3): a run turns its platform description
+// into a Platform once (elaborate(), shared by the checks, the estimate, the
+// SoC, power and the report); a sweep point's estimate is that same elaborate
+// (one Platform a point, no estimate path of its own), and so is estimate_resources.
+TEST(Elaboration, OnePlatformPerRun) {
+    RunRequest req;
+    req.sets = {"image.width=320", "image.height=240"};
+    req.frames = 1;
+    req.quiet = true;
+    req.write_images = false;
+    const uint64_t before = svp::PlatformConfig::platforms_made();
+    const json rep = svp::run_platform(req);
+    EXPECT_EQ(svp::PlatformConfig::platforms_made() - before, 1u);
+    EXPECT_EQ(rep.at("frames").get<int>(), 1);
+
+    const svp::PlatformConfig cfg = svp::load_platform("", {});
+    uint64_t n = svp::PlatformConfig::platforms_made();
+    const svp::Resources r = svp::estimate_resources(cfg);
+    EXPECT_EQ(svp::PlatformConfig::platforms_made() - n, 1u);
+    EXPECT_DOUBLE_EQ(r.bram36, svp::elaborate(cfg).resources.bram36);
+
+    svp::SweepRequest sreq;
+    const std::vector<svp::sweep_impl::Axis> axes{{"sgm.blocks", {"1", "3"}}};
+    const svp::PlatformConfig base = svp::sweep_impl::base_config(sreq);
+    n = svp::PlatformConfig::platforms_made();
+    const svp::sweep_impl::Point p = svp::sweep_impl::make_point(sreq, base, axes, 1);
+    EXPECT_EQ(svp::PlatformConfig::platforms_made() - n, 1u);
+    svp::PlatformConfig three = base;
+    three.set("sgm.blocks", "3", "test");
+    EXPECT_DOUBLE_EQ(p.res.bram36, svp::elaborate(three).resources.bram36);
+    // a point the interrupt check refuses keeps its estimate (the row shows it, the run the refusal)
+    const std::vector<svp::sweep_impl::Axis> many{{"sgm.blocks", {"20"}}};
+    const svp::sweep_impl::Point q = svp::sweep_impl::make_point(sreq, base, many, 0);
+    EXPECT_GT(q.res.bram36, p.res.bram36);
+    EXPECT_THROW(svp::elaborate(svp::load_platform("", {"sgm.blocks=20"})), svp::Error);
+}
 
 TEST(Figures, FiveBlocksNear10_5fps) {
     const double fps = fps_of({});

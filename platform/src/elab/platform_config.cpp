@@ -1,6 +1,7 @@
 #include "elab/platform_config.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -228,7 +229,14 @@ void PlatformConfig::set(const std::string& key, const std::string& value, const
     origin_[key] = origin;
 }
 
+namespace {
+std::atomic<uint64_t> g_platforms{0};
+}  // namespace
+
+uint64_t PlatformConfig::platforms_made() { return g_platforms.load(); }
+
 Platform PlatformConfig::platform() const {
+    g_platforms.fetch_add(1);
     Platform p;
     auto value_of = [this](const std::string& k) -> const std::string& { return text(k); };
     BoardParams::params().apply(p.board, value_of);

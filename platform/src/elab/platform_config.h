@@ -30,7 +30,10 @@ class PlatformConfig {
     static PlatformConfig load(const std::string& path, const std::vector<std::string>& sets);
     static PlatformConfig defaults();
     // The typed parameters of every block (what the SoC is built from).
+    // elaborate() makes the one Platform of a run.
     Platform platform() const;
+    // Platforms made in this process so far (issue 22 item 3: a run makes one).
+    static uint64_t platforms_made();
 
     void set(const std::string& key, const std::string& value, const std::string& origin);
     const std::string& text(const std::string& key) const;

@@ -80,13 +80,9 @@ const std::map<std::string, std::vector<Term>>& model() {
 }  // namespace
 
 Resources estimate_resources(const PlatformConfig& cfg) {
-    const Platform p = cfg.platform();
-    // the instances as placed, without the interrupt check (a design may be
-    // estimated before it is known whether its firmware polls)
-    Platform unchecked = p;
-    unchecked.firmware.use_irq = false;
-    const std::vector<IpInstance> ips = instances_of(unchecked);  // a design that cannot be placed has no estimate
-    return estimate_resources(p, load_device(p.board.device), ips);
+    // the design as elaborated (elab/soc.h): the estimate of the instances as
+    // placed, made whether or not the firmware's interrupts fit
+    return elaborate_unchecked(cfg).resources;
 }
 
 Resources estimate_resources(const Platform& p, const Device& device, const std::vector<IpInstance>& ips) {

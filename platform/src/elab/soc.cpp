@@ -40,20 +40,43 @@ std::vector<IpInstance> place(const Platform& p, const Device& dev) {
 
 std::vector<IpInstance> instances_of(const Platform& p) { return place(p, load_device(p.board.device)); }
 
-Design elaborate(const PlatformConfig& cfg) {
+Design elaborate_unchecked(const PlatformConfig& cfg) {
     Design d;
     d.cfg = cfg;
-    d.platform = cfg.platform();
+    d.platform = cfg.platform();  // (the one Platform of the run: PlatformConfig::platforms_made())
     const Platform& p = d.platform;
-    p.sgm.validate();
-    if (p.camera.raw && p.topo.count_of("rectifier") == 0) {
-        const IpKind* r = find_ip_kind_by_role("rectifier");
-        throw Error("camera.mode = raw needs " + count_key(*r) + " >= 2 (set camera.mode=rectified to run without " + r->prefix + ")");
-    }
     d.device = load_device(p.board.device);
-    d.instances = place(p, d.device);
-    // (the estimate counts instances, not interrupt lines: the checked placement serves it)
-    d.resources = estimate_resources(p, d.device, d.instances);
+    try {
+        p.sgm.validate();
+        if (p.camera.raw && p.topo.count_of("rectifier") == 0) {
+            const IpKind* r = find_ip_kind_by_role("rectifier");
+            throw Error("camera.mode = raw needs " + count_key(*r) + " >= 2 (set camera.mode=rectified to run without " + r->prefix + ")");
+        }
+        d.instances = place(p, d.device);
+    } catch (const Error& e) {
+        d.error = e.what();
+    }
+    // The estimate counts instances, not interrupt lines: when the checks
+    // refused the design, it is made from the placement without the interrupt
+    // check (a design may be estimated before it is known whether its firmware
+    // polls); a design that cannot be placed at all has none (its first refusal).
+    std::vector<IpInstance> placed = d.instances;
+    if (!d.error.empty()) {
+        Platform unchecked = p;
+        unchecked.firmware.use_irq = false;
+        try {
+            placed = place(unchecked, d.device);
+        } catch (const Error&) {
+            throw Error(d.error);
+        }
+    }
+    d.resources = estimate_resources(p, d.device, placed);
+    return d;
+}
+
+Design elaborate(const PlatformConfig& cfg) {
+    Design d = elaborate_unchecked(cfg);
+    if (!d.error.empty()) throw Error(d.error);
     return d;
 }
 

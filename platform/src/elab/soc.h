@@ -60,10 +60,16 @@ struct Design {
     Device device;
     std::vector<IpInstance> instances;
     Resources resources;
+    std::string error;  // elaborate_unchecked: what the checks refused ("" = none)
 };
 // Checks (as check_platform, but the capacity: see resources.feasible) and
-// places; throws svp::Error in one line naming the element.
+// places; throws svp::Error in one line naming the element. What run, sweep
+// points, explore and the estimate all elaborate a description with.
 Design elaborate(const PlatformConfig& cfg);
+// The same without throwing what the checks refused (Design::error, the first
+// refusal); the estimate then comes from the placement without the interrupt
+// check. Throws only when the design cannot be placed at all.
+Design elaborate_unchecked(const PlatformConfig& cfg);
 
 // The SoC: the Zynq PS (ZynqPs, with the PS7's ports) and the PL built from
 // the platform's topology: the register interconnects on M_AXI_GP0/1, the
