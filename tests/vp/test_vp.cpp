@@ -20,6 +20,8 @@
 #include "svp/golden/sgm.h"
 #include "svp/golden/disparity.h"
 #include "elab/profile.h"
+#include "apps/run.h"
+#include "apps/sweep/internal.h"
 #include "median/median.h"
 
 namespace fs = std::filesystem;
@@ -57,10 +59,14 @@ double fps_of(std::vector<std::string> sets, int frames = 3) {
 // median_window > 0: the design has the median filter (median.count=1); the
 // frames are then the golden median (models/median, itself equal to
 // cv::medianBlur) of the golden disparity.
-void expect_bit_exact_builtin(const std::vector<std::string>& sets, int median_window = 0) {
+// block >= 0: that SGM block alone has census window `block_window` (the
+// per-instance override sgm.<block>.window); its rows are then the golden
+// disparity with that window, every other row the one with the design's.
+void expect_bit_exact_builtin(const std::vector<std::string>& sets, int median_window = 0, int block = -1, int block_window = 0) {
     const bool opencv = std::find(sets.begin(), sets.end(), "remap.arithmetic=opencv") != sets.end();
     RunRequest req;
     req.sets = sets;
+    if (block >= 0) req.sets.push_back("sgm." + std::to_string(block) + ".window=" + std::to_string(block_window));
     if (median_window) {
         req.sets.push_back("median.count=1");
         req.sets.push_back("median.window=" + std::to_string(median_window));
@@ -83,6 +89,15 @@ void expect_bit_exact_builtin(const std::vector<std::string>& sets, int median_w
     cfg.width = rect[0].cols;  // (image.* are the platform's keys, not SgmConfig::set's)
     cfg.height = rect[0].rows;
     cv::Mat want = svp::disparity(rect[0], rect[1], cfg);
+    if (block >= 0) {
+        svp::SgmConfig own = cfg;
+        own.window = block_window;
+        const cv::Mat theirs = svp::disparity(rect[0], rect[1], own);
+        const svp::RowRange rows = svp::block_rows(cfg, block).written;
+        const cv::Rect band(0, rows.begin, want.cols, rows.size());
+        ASSERT_GT(cv::countNonZero(theirs(band) != want(band)), 0);  // the window changes the rows (else the test proves nothing)
+        theirs(band).copyTo(want(band));
+    }
     if (median_window) {
         cv::Mat filtered(want.size(), CV_8UC1);
         svp::median_frame(want.data, want.cols, want.rows, median_window, filtered.data);
@@ -99,6 +114,43 @@ void expect_bit_exact_builtin(const std::vector<std::string>& sets, int median_w
 }
 
 }  // namespace
+
+// Elaboration once (issue 22 item 3): a run turns its platform description
+// into a Platform once (elaborate(), shared by the checks, the estimate, the
+// SoC, power and the report); a sweep point's estimate is that same elaborate
+// (one Platform a point, no estimate path of its own), and so is estimate_resources.
+TEST(Elaboration, OnePlatformPerRun) {
+    RunRequest req;
+    req.sets = {"image.width=320", "image.height=240"};
+    req.frames = 1;
+    req.quiet = true;
+    req.write_images = false;
+    const uint64_t before = svp::PlatformConfig::platforms_made();
+    const json rep = svp::run_platform(req);
+    EXPECT_EQ(svp::PlatformConfig::platforms_made() - before, 1u);
+    EXPECT_EQ(rep.at("frames").get<int>(), 1);
+
+    const svp::PlatformConfig cfg = svp::load_platform("", {});
+    uint64_t n = svp::PlatformConfig::platforms_made();
+    const svp::Resources r = svp::estimate_resources(cfg);
+    EXPECT_EQ(svp::PlatformConfig::platforms_made() - n, 1u);
+    EXPECT_DOUBLE_EQ(r.bram36, svp::elaborate(cfg).resources.bram36);
+
+    svp::SweepRequest sreq;
+    const std::vector<svp::sweep_impl::Axis> axes{{"sgm.blocks", {"1", "3"}}};
+    const svp::PlatformConfig base = svp::sweep_impl::base_config(sreq);
+    n = svp::PlatformConfig::platforms_made();
+    const svp::sweep_impl::Point p = svp::sweep_impl::make_point(sreq, base, axes, 1);
+    EXPECT_EQ(svp::PlatformConfig::platforms_made() - n, 1u);
+    svp::PlatformConfig three = base;
+    three.set("sgm.blocks", "3", "test");
+    EXPECT_DOUBLE_EQ(p.res.bram36, svp::elaborate(three).resources.bram36);
+    // a point the interrupt check refuses keeps its estimate (the row shows it, the run the refusal)
+    const std::vector<svp::sweep_impl::Axis> many{{"sgm.blocks", {"20"}}};
+    const svp::sweep_impl::Point q = svp::sweep_impl::make_point(sreq, base, many, 0);
+    EXPECT_GT(q.res.bram36, p.res.bram36);
+    EXPECT_THROW(svp::elaborate(svp::load_platform("", {"sgm.blocks=20"})), svp::Error);
+}
 
 TEST(Figures, FiveBlocksNear10_5fps) {
     const double fps = fps_of({});
@@ -157,6 +209,11 @@ TEST(BitExact, BuiltinSceneMedianFilter3x3Small) {
 }
 TEST(BitExact, BuiltinSceneMedianFilter5x5Small) {
     expect_bit_exact_builtin({"image.width=320", "image.height=240", "sgm.blocks=2"}, 5);
+}
+
+// sgm.3.window=5: block 3 matches with a 5x5 census, the others with 7x7
+TEST(BitExact, BuiltinScenePerInstanceWindowSmall) {
+    expect_bit_exact_builtin({"image.width=320", "image.height=240"}, 0, 3, 5);
 }
 
 TEST(BitExact, BuiltinSceneOpenCvRemap) { expect_bit_exact_builtin({"remap.arithmetic=opencv"}); }

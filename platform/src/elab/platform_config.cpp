@@ -1,6 +1,7 @@
 #include "elab/platform_config.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -56,6 +57,28 @@ const KeySpec* family_spec(const std::string& field) {
 // The interconnect of today's design, declared in the built-in defaults.
 constexpr const char* kDefaultInterconnect = "smartconnect";
 
+// <prefix>.<k>.<key>: instance k's override of its kind's own key <prefix>.<key>
+// (sgm.3.window); the kind and k, or nullptr when `key` is not of that form.
+const IpKind* instance_key(const std::string& key, int* index = nullptr, std::string* kind_key = nullptr) {
+    const auto d1 = key.find('.');
+    if (d1 == std::string::npos) return nullptr;
+    const auto d2 = key.find('.', d1 + 1);
+    if (d2 == std::string::npos || d2 == d1 + 1 || d2 - d1 - 1 > 4) return nullptr;
+    const std::string digits = key.substr(d1 + 1, d2 - d1 - 1);
+    if (digits.find_first_not_of("0123456789") != std::string::npos || (digits.size() > 1 && digits[0] == '0')) return nullptr;
+    const std::string prefix = key.substr(0, d1), base = prefix + key.substr(d2);
+    for (const IpKind* k : ip_kinds()) {
+        if (k->prefix != prefix || base == count_key(*k)) continue;
+        for (const KeySpec& ks : k->keys)
+            if (ks.key == base) {
+                if (index) *index = std::stoi(digits);
+                if (kind_key) *kind_key = base;
+                return k;
+            }
+    }
+    return nullptr;
+}
+
 }  // namespace
 
 const std::vector<KeySpec>& key_registry() {
@@ -63,18 +86,14 @@ const std::vector<KeySpec>& key_registry() {
         std::vector<KeySpec> all;
         auto add = [&](const std::vector<KeySpec>& v) { all.insert(all.end(), v.begin(), v.end()); };
         add(BoardParams::params().specs());
-        add(sgm_params().specs());
         add(CpuTiming::params().specs());
         add(DdrTiming::params().specs());
         add(Topology::params().specs());
         add(InterconnectSpec::params().specs());  // the family, as interconnects.<name>.*
-        add(RemapFunction::params().specs());
-        add(RemapTiming::params().specs());
-        add(SgmTiming::params().specs());
-        add(VgaTiming::params().specs());
         add(CameraParams::params().specs());
         add(firmware_params().specs());
         add(SimParams::params().specs());
+        // every IP kind's placement keys and its own table (elab/ip_kind.h)
         for (const IpKind* k : ip_kinds()) {
             add(ip_group_keys(*k));
             add(k->keys);
@@ -89,6 +108,11 @@ const KeySpec* find_key(const std::string& key) {
     if (!family_name(key, &field).empty()) return family_spec(field);
     for (const KeySpec& k : key_registry())
         if (k.key == key && k.key.find('<') == std::string::npos) return &k;
+    // a per-instance override: the kind's key's spec (type, range, meaning)
+    std::string base;
+    if (instance_key(key, nullptr, &base))
+        for (const KeySpec& k : key_registry())
+            if (k.key == base) return &k;
     return nullptr;
 }
 
@@ -155,10 +179,13 @@ namespace {
 // (place_instances' address map), 4 KiB for the PS peripherals (UG585
 // appendix B: USB0 at 0xE0002000, the camera's default).
 void check_alignment(const std::string& key, const std::string& v, const std::string& origin) {
-    static const std::map<std::string, uint64_t> slot = {
-        {"remap.base", 0x10000}, {"remap.stride", 0x10000}, {"sgm.base", 0x10000},
-        {"sgm.stride", 0x10000}, {"vga.base", 0x10000},     {"camera.base", 0x1000},
-    };
+    static const std::map<std::string, uint64_t> slot = [] {
+        std::map<std::string, uint64_t> m{{"camera.base", 0x1000}};
+        for (const IpKind* k : ip_kinds())  // every kind's base and stride
+            for (const KeySpec& g : ip_group_keys(*k))
+                if (g.key == k->prefix + ".base" || g.key == k->prefix + ".stride") m[g.key] = 0x10000;
+        return m;
+    }();
     const auto it = slot.find(key);
     if (it == slot.end()) return;
     const uint64_t a = uint64_t(param::to_number(v));
@@ -202,7 +229,14 @@ void PlatformConfig::set(const std::string& key, const std::string& value, const
     origin_[key] = origin;
 }
 
+namespace {
+std::atomic<uint64_t> g_platforms{0};
+}  // namespace
+
+uint64_t PlatformConfig::platforms_made() { return g_platforms.load(); }
+
 Platform PlatformConfig::platform() const {
+    g_platforms.fetch_add(1);
     Platform p;
     auto value_of = [this](const std::string& k) -> const std::string& { return text(k); };
     BoardParams::params().apply(p.board, value_of);
@@ -220,14 +254,23 @@ Platform PlatformConfig::platform() const {
     for (const IpKind* k : ip_kinds()) {
         KindGroup kg;
         kg.kind = k;
-        kg.group.count = int(integer(k->prefix + ".count"));
-        kg.group.base = uint64_t(integer(k->prefix + ".base"));
-        kg.group.master = text(k->prefix + ".master");
+        auto has = [this](const std::string& key) { return values_.count(key) > 0; };
+        const std::string ck = count_key(*k), pre = k->prefix + ".";
+        kg.group.count = ck.empty() ? 1 : int(integer(ck));
+        kg.group.base = uint64_t(integer(pre + "base"));
+        if (has(pre + "stride")) kg.group.stride = uint64_t(integer(pre + "stride"));
+        kg.group.master = text(pre + "master");
+        if (has(pre + "spread")) kg.group.spread = text(pre + "spread");
+        kg.group.irq = has(pre + "irq") ? text(pre + "irq") : "none";
         for (const KeySpec& ks : k->keys) kg.values[ks.key] = text(ks.key);
+        // per-instance overrides (sgm.3.window=5); an instance the design lacks is refused when it is placed
+        for (auto it = values_.lower_bound(pre); it != values_.end() && it->first.compare(0, pre.size(), pre) == 0; ++it) {
+            int index = 0;
+            std::string base;
+            if (instance_key(it->first, &index, &base) == k) kg.instance_values[index][base] = it->second;
+        }
         p.topo.kinds.push_back(std::move(kg));
     }
-    p.topo.sgm.count = p.sgm.blocks;
-    p.topo.vga.count = 1;
     p.firmware.rectify = p.camera.raw;
     // the declared interconnects, by name
     std::vector<std::string> names;
