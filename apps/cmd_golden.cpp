@@ -40,6 +40,16 @@ void add_golden_commands(CLI::App& app) {
                             " but right " + *right + " is " + std::to_string(r.cols) + "x" + std::to_string(r.rows));
             std::vector<std::string> all = profile->empty() ? std::vector<std::string>{} : profile_sets(*profile);
             all.insert(all.end(), sets->begin(), sets->end());
+            // a key match does not take, named with the registry's nearest sgm.* key (issue 24 item 5;
+            // apps/match.cpp is the Python module's too, which has no key registry)
+            for (const std::string& kv : all) {
+                const std::string key = kv.substr(0, kv.find('='));
+                SgmConfig probe;
+                const std::string near = did_you_mean_key(key);
+                if (kv.find('=') != std::string::npos && !key.empty() && !probe.set(key, kv.substr(kv.find('=') + 1)) &&
+                    near.rfind(" (did you mean 'sgm.", 0) == 0)
+                    throw Error("unknown key '" + key + "'" + near);
+            }
             const cv::Mat d = match_disparity(l, r, all, *threads);
             write_image(*out, d);
             if (!colour->empty())

@@ -354,9 +354,9 @@ class TraceOutputs {
 
         // the HLS blocks (remap, registered kinds, SGM) and the ports of the report's "ports" list
         std::vector<HlsIp*> blocks;
-        for (auto& r : soc.remaps) blocks.push_back(r.get());
-        for (auto& m : soc.ips) blocks.push_back(m.get());
-        for (auto& s : soc.sgms) blocks.push_back(s.get());
+        for (auto& r : soc.remaps) blocks.push_back(r);
+        for (auto& m : soc.ips) blocks.push_back(m);
+        for (auto& s : soc.sgms) blocks.push_back(s);
         add_ports();
 
         if (!req.vcd.empty()) {

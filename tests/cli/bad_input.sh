@@ -85,6 +85,9 @@ expect_bad "mistyped subcommand"     "did you mean 'run'?"        "" rnu --frame
 expect_bad "mistyped --set key"      "unknown key 'sgm.blcks' (did you mean 'sgm.blocks'?)" "" run --frames 1 --set sgm.blcks=2 --out out/k
 expect_bad "mistyped --grid key"     "unknown key 'pl.clock_mz' (did you mean 'pl.clock_mhz'?)" "" sweep --grid pl.clock_mz=100 --out out/g
 expect_bad "mistyped explore key"    "(did you mean 'sgm.blocks'?)" "" explore --budget 2 --grid sgm.blokcs=1,2 --out out/e
+expect_bad "mistyped match key"      "unknown key 'sgm.windw' (did you mean 'sgm.window'?)" out/d.png $M --set sgm.windw=5
+# match offers only the sgm.* keys it takes: a platform key is no guess for it
+expect_bad "platform key to match"   "match takes the sgm.* keys" out/d.png $M --set pl.clock_mhz=100
 "$SVP" run --frames 1 --set zzzz.qqqq=1 > stdout.txt 2> stderr.txt
 if grep -q "did you mean" stderr.txt; then fail "a key near no key got a guess: $(cat stderr.txt)"; else echo "ok   no guess for a key near no key"; fi
 # --help: the defaults in words, not CLI11's "INT:INT in [1 - 100000]" (issue 24)
