@@ -186,10 +186,12 @@ sig() {
     rm -rf "$d"
     "$VP" sweep "${FULL[@]}" --grid sgm.blocks=1 --out "$d" 2> /dev/null || fail "first sweep failed"
     cp "$d/sweep.csv" "$T/int.csv.before"
-    local tmp_before
-    tmp_before=$(ls /tmp | grep -c '^svp-sweep-')
+    # its own TMPDIR: what it leaves there is its own (counting /tmp/svp-sweep-* saw the
+    # temporary files of sweeps other tests ran at the same time: a false failure under TSan)
+    local tmpd="$T/tmp_$s"
+    rm -rf "$tmpd" && mkdir -p "$tmpd"
     # (a background job of a script starts with SIGINT ignored: give it the default back)
-    env --default-signal=INT "$VP" sweep "${FULL[@]}" "${G6[@]}" --out "$d" > /dev/null 2> "$T/int.log" &
+    env --default-signal=INT TMPDIR="$tmpd" "$VP" sweep "${FULL[@]}" "${G6[@]}" --out "$d" > /dev/null 2> "$T/int.log" &
     SWEEP_PID=$!
     local kids=
     # until its children run, however long a loaded machine takes to get there (no
@@ -208,7 +210,7 @@ sig() {
     for k in $kids; do
         kill -0 "$k" 2> /dev/null && fail "$s: child $k still running after the sweep stopped"
     done
-    [ "$(ls /tmp | grep -c '^svp-sweep-')" -le "$tmp_before" ] || fail "$s: /tmp/svp-sweep-* left behind"
+    [ -z "$(ls -A "$tmpd")" ] || fail "$s: temporary files left behind in its TMPDIR: $(ls -A "$tmpd" | head -5 | tr '\n' ' ')"
     leftovers "$d" && fail "$s: temporary files left in $d: $(leftovers "$d")"
     cmp -s "$d/sweep.csv" "$T/int.csv.before" || fail "$s: sweep.csv changed by the interrupted sweep"
     python3 - "$d/$REC" <<'EOF' || fail "$s: $REC holds an incomplete record"
