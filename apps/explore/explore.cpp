@@ -91,6 +91,18 @@ class Explorer {
     std::function<void()> on_record_;
     std::unique_ptr<SlurmRunner> slurm_;  // --slurm
 
+    json def_;                  // the sweep definition of the space (its records' header)
+    bool whole_ = false;        // the budget covers the space: every design, no search
+    int population_ = 0;        // NSGA-II's
+    struct Earlier {            // the folder's records before this run
+        RecordFile old;
+        bool have = false, rewrite = false;
+        std::map<size_t, std::string> kept;
+    };
+
+    fs::path plan();
+    Earlier read_earlier(const fs::path& out);
+    void write_results(const fs::path& out, const std::string& stopped, unsigned generations, Signals& sig, Leftovers& left);
     std::vector<double> fitness(const Evaluated& e, double over) const;
     std::vector<size_t> evaluate(const std::vector<size_t>& indices);
     void recorded(const sweep_impl::Point& p, const json& row);
@@ -210,6 +222,85 @@ std::vector<size_t> Explorer::evaluate(const std::vector<size_t>& indices) {
 
 void Explorer::run() {
     t0_ = Clock::now();
+    const fs::path out = plan();
+    const Earlier earlier = read_earlier(out);
+    ::mallopt(M_MXFAST, 0);  // as the sweep: no fastbin consolidation over pages the children share
+    Signals sig;             // from here on a stop request is honoured
+    sig_ = &sig;
+    Leftovers left;
+    const bool created = !fs::exists(out);
+    {
+        std::error_code ec;
+        fs::create_directories(out, ec);
+        if (!fs::is_directory(out)) throw Error(out.string() + ": cannot create (" + ec.message() + ")");
+        if (created) left.add(out);  // removed again if nothing was recorded
+    }
+    const fs::path rec_path = out / sweep_impl::kRecords;
+    uint64_t valid = 0;
+    if (earlier.have && !earlier.rewrite) {
+        valid = earlier.old.valid_bytes;
+    } else {
+        std::string text = sweep_impl::header_line(def_, "").dump() + "\n";
+        for (const auto& [i, l] : earlier.kept) text += l;
+        write_text(rec_path.string(), text, true);
+        valid = text.size();
+    }
+    sweep_impl::RecordAppender records(rec_path, valid);
+    records_ = &records;
+    bool recorded = false;
+    on_record_ = [&] {
+        if (created && !recorded) left.release(out);
+        recorded = true;
+    };
+
+    std::fprintf(stderr, "explore: %zu designs in the space (%zu key(s)), budget %zu, %s, %d at a time%s\n", space_, axes_.size(),
+                 budget_, whole_ ? "every design (the budget covers the space)" : ("NSGA-II population " + std::to_string(population_) +
+                                                                                     ", seed " + std::to_string(req_.seed)).c_str(),
+                 jobs_, cache_.empty() ? "" : (", " + std::to_string(cache_.size()) + " in the records").c_str());
+
+    ev_.dims = axes_.size();
+    ev_.nobj = objs_.size();
+    for (const Axis& a : axes_) ev_.upper.push_back(double(a.values.size() - 1));
+    ev_.batch = [&](const std::vector<double>& dvs) {
+        const size_t n = dvs.size() / ev_.dims;
+        std::vector<size_t> indices(n);
+        for (size_t i = 0; i < n; ++i) {
+            size_t index = 0;
+            for (size_t k = 0; k < ev_.dims; ++k) {
+                const double x = std::clamp(std::round(dvs[i * ev_.dims + k]), 0.0, ev_.upper[k]);
+                index = index * axes_[k].values.size() + size_t(x);
+            }
+            indices[i] = index;
+        }
+        const std::vector<size_t> slot = evaluate(indices);
+        std::vector<double> f;
+        f.reserve(n * ev_.nobj);
+        for (size_t s : slot) {
+            if (s == kNone) f.insert(f.end(), ev_.nobj, kOverBudget);
+            else f.insert(f.end(), evals_[s].fitness.begin(), evals_[s].fitness.end());
+        }
+        return f;
+    };
+
+    std::string stopped;
+    unsigned generations = 0;
+    if (whole_) {
+        std::vector<size_t> all(space_);
+        for (size_t i = 0; i < space_; ++i) all[i] = i;
+        evaluate(all);
+        stopped = "the budget covers the space: every design evaluated, no search";
+    } else {
+        stopped = search(ev_, budget_, space_, population_, unsigned(req_.seed), [&] { return evals_.size(); }, generations);
+    }
+    records.close();
+    if (created && !recorded) left.release(out);
+
+    write_results(out, stopped, generations, sig, left);
+}
+
+// Everything validated before anything runs or is written: the space, the
+// objectives, the budget and population, the Slurm options; returns the folder.
+fs::path Explorer::plan() {
     // everything validated before anything runs or is written
     if (req_.budget < 1) throw Error("--budget " + std::to_string(req_.budget) + ": must be >= 1 (distinct designs evaluated)");
     if (req_.budget > long(sweep_impl::kMaxPoints)) throw Error("--budget " + std::to_string(req_.budget) + ": at most 100000");
@@ -248,23 +339,29 @@ void Explorer::run() {
         sreq_.grid.push_back(g);
     }
     budget_ = std::min(size_t(req_.budget), space_);
-    const bool whole = size_t(req_.budget) >= space_;
+    whole_ = size_t(req_.budget) >= space_;
     // population: about a quarter of the budget, a multiple of 4 of 8..100
-    const int population = req_.population ? req_.population : std::clamp(4 * int(std::lround(double(budget_) / 16)), 8, 100);
-    const json def = sweep_impl::sweep_definition(sreq_, axes_, space_);
+    population_ = req_.population ? req_.population : std::clamp(4 * int(std::lround(double(budget_) / 16)), 8, 100);
+    def_ = sweep_impl::sweep_definition(sreq_, axes_, space_);
     jobs_ = req_.jobs > 0 ? req_.jobs : req_.slurm ? 1 : std::max(1, int(std::thread::hardware_concurrency()));
-    if (req_.slurm) slurm_ = std::make_unique<SlurmRunner>(req_, sreq_, def, out);
+    if (req_.slurm) slurm_ = std::make_unique<SlurmRunner>(req_, sreq_, def_, out);
+    return out;
+}
 
-    // the records of earlier runs (explore or sweep over this space): the cache
-    RecordFile old;
-    const bool have_old = fs::is_directory(out) && sweep_impl::read_records(out, old, false);
-    const bool rewrite = have_old && (old.legacy || old.def != def || !old.shard.empty());
-    std::map<size_t, std::string> kept;  // their lines when the file is written afresh (another definition)
+// The records of earlier runs (explore or sweep over this space): the cache, and the
+// lines kept when the record file is written afresh (another definition).
+Explorer::Earlier Explorer::read_earlier(const fs::path& out) {
+    Earlier e;
+    e.have = fs::is_directory(out) && sweep_impl::read_records(out, e.old, false);
+    e.rewrite = e.have && (e.old.legacy || e.old.def != def_ || !e.old.shard.empty());
+    RecordFile& old = e.old;
+    const bool have_old = e.have, rewrite = e.rewrite;
+    std::map<size_t, std::string>& kept = e.kept;
     if (have_old) {
         size_t foreign = 0;
         for (const auto& [i, r] : old.records) {
-            const size_t idx = old.def == def ? i : index_of(r.config, sreq_, base_, axes_);
-            if (idx == kNone || (old.def == def && sweep_impl::make_point(sreq_, base_, axes_, idx).config != r.config)) {
+            const size_t idx = old.def == def_ ? i : index_of(r.config, sreq_, base_, axes_);
+            if (idx == kNone || (old.def == def_ && sweep_impl::make_point(sreq_, base_, axes_, idx).config != r.config)) {
                 ++foreign;
                 continue;
             }
@@ -287,79 +384,11 @@ void Explorer::run() {
             throw Error(old.path.string() + " holds " + std::to_string(foreign) +
                         " design(s) that are not in this space (other keys, values, --set, --platform or --frames); use another --out or remove it");
     }
+    return e;
+}
 
-    ::mallopt(M_MXFAST, 0);  // as the sweep: no fastbin consolidation over pages the children share
-    Signals sig;             // from here on a stop request is honoured
-    sig_ = &sig;
-    Leftovers left;
-    const bool created = !fs::exists(out);
-    {
-        std::error_code ec;
-        fs::create_directories(out, ec);
-        if (!fs::is_directory(out)) throw Error(out.string() + ": cannot create (" + ec.message() + ")");
-        if (created) left.add(out);  // removed again if nothing was recorded
-    }
-    const fs::path rec_path = out / sweep_impl::kRecords;
-    uint64_t valid = 0;
-    if (have_old && !rewrite) {
-        valid = old.valid_bytes;
-    } else {
-        std::string text = sweep_impl::header_line(def, "").dump() + "\n";
-        for (const auto& [i, l] : kept) text += l;
-        write_text(rec_path.string(), text, true);
-        valid = text.size();
-    }
-    sweep_impl::RecordAppender records(rec_path, valid);
-    records_ = &records;
-    bool recorded = false;
-    on_record_ = [&] {
-        if (created && !recorded) left.release(out);
-        recorded = true;
-    };
-
-    std::fprintf(stderr, "explore: %zu designs in the space (%zu key(s)), budget %zu, %s, %d at a time%s\n", space_, axes_.size(),
-                 budget_, whole ? "every design (the budget covers the space)" : ("NSGA-II population " + std::to_string(population) +
-                                                                                     ", seed " + std::to_string(req_.seed)).c_str(),
-                 jobs_, cache_.empty() ? "" : (", " + std::to_string(cache_.size()) + " in the records").c_str());
-
-    ev_.dims = axes_.size();
-    ev_.nobj = objs_.size();
-    for (const Axis& a : axes_) ev_.upper.push_back(double(a.values.size() - 1));
-    ev_.batch = [&](const std::vector<double>& dvs) {
-        const size_t n = dvs.size() / ev_.dims;
-        std::vector<size_t> indices(n);
-        for (size_t i = 0; i < n; ++i) {
-            size_t index = 0;
-            for (size_t k = 0; k < ev_.dims; ++k) {
-                const double x = std::clamp(std::round(dvs[i * ev_.dims + k]), 0.0, ev_.upper[k]);
-                index = index * axes_[k].values.size() + size_t(x);
-            }
-            indices[i] = index;
-        }
-        const std::vector<size_t> slot = evaluate(indices);
-        std::vector<double> f;
-        f.reserve(n * ev_.nobj);
-        for (size_t s : slot) {
-            if (s == kNone) f.insert(f.end(), ev_.nobj, kOverBudget);
-            else f.insert(f.end(), evals_[s].fitness.begin(), evals_[s].fitness.end());
-        }
-        return f;
-    };
-
-    std::string stopped;
-    unsigned generations = 0;
-    if (whole) {
-        std::vector<size_t> all(space_);
-        for (size_t i = 0; i < space_; ++i) all[i] = i;
-        evaluate(all);
-        stopped = "the budget covers the space: every design evaluated, no search";
-    } else {
-        stopped = search(ev_, budget_, space_, population, unsigned(req_.seed), [&] { return evals_.size(); }, generations);
-    }
-    records.close();
-    if (created && !recorded) left.release(out);
-
-    // outputs: explore's, then the sweep's over every ok record of the folder
+// explore's outputs, then the sweep's over every ok record of the folder, and the summary
+void Explorer::write_results(const fs::path& out, const std::string& stopped, unsigned generations, Signals& sig, Leftovers& left) {
     mark_pareto(evals_);
     sig.check();
     write_text((out / "explore.csv").string(), explore_csv(axes_, objs_, evals_, false), true);
@@ -372,11 +401,11 @@ void Explorer::run() {
     std::sort(rows.begin(), rows.end(), [](const json& a, const json& b) { return a.at("index") < b.at("index"); });
     const json first_config =
         rows.empty() ? json::object() : json::parse(sweep_impl::make_point(sreq_, base_, axes_, rows.front().at("index")).config);
-    sweep_impl::write_outputs(out, def, "", axes_, rows, first_config, sig, left);
+    sweep_impl::write_outputs(out, def_, "", axes_, rows, first_config, sig, left);
 
     std::string subtitle = base_.text("platform.name") + " " + base_.text("platform.device") + ", " + base_.text("image.width") + "x" +
                            base_.text("image.height") + ", budget " + std::to_string(budget_) + " of " + std::to_string(space_) +
-                           (whole ? "" : ", seed " + std::to_string(req_.seed));
+                           (whole_ ? "" : ", seed " + std::to_string(req_.seed));
     const std::vector<std::string> plots = write_front_plots(out, axes_, objs_, evals_, subtitle, sig, left);
 
     size_t ran_failed = 0, infeasible = 0, front_n = 0, from_records = 0;
@@ -404,7 +433,7 @@ void Explorer::run() {
         {"explore",
          {{"platform", req_.platform}, {"sets", req_.sets}, {"frames", req_.frames_set ? req_.frames : 0}, {"grid", grid},
           {"space", space_}, {"objectives", objectives}, {"budget", req_.budget}, {"seed", req_.seed},
-          {"algorithm", whole ? "none (every design)" : "NSGA-II (pagmo2)"}, {"population", whole ? 0 : population}}},
+          {"algorithm", whole_ ? "none (every design)" : "NSGA-II (pagmo2)"}, {"population", whole_ ? 0 : population_}}},
         {"out", out.string()},
         {"files",
          {{"explore", (out / "explore.csv").string()}, {"front", (out / "front.csv").string()},

@@ -16,6 +16,7 @@
 #include "drivers/xscugic_hw.h"
 #include "svp/golden/params.h"
 #include "svp/vp/clock.h"
+#include "ps7/ps7_facts.h"
 
 namespace svp {
 
@@ -25,7 +26,7 @@ struct CpuTiming {
     double gp_write_ns = 60;   // posted write (published)
     double ps_reg_ns = 100;    // PS peripheral register access (estimate)
     double wfi_wake_ns = 500;  // interrupt entry to the code after WFI (estimate)
-    uint64_t gp_base = 0x40000000, gp_size = 0x80000000;  // M_AXI_GP0 and GP1
+    uint64_t gp_base = ps7::kGpBase[0], gp_size = 2 * ps7::kGpSize;  // M_AXI_GP0 and GP1 (ps7/ps7_facts.h)
     static const ParamTable<CpuTiming>& params();  // keys ps.* (arm_cpu.cpp)
 };
 

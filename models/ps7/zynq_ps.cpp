@@ -1,4 +1,5 @@
 #include "ps7/zynq_ps.h"
+#include "ps7/ps7_facts.h"
 
 #include <algorithm>
 #include "drivers/camera_hw.h"
@@ -7,8 +8,8 @@
 namespace svp {
 
 namespace {
-constexpr const char* kSlave[5] = {"S_AXI_HP0", "S_AXI_HP1", "S_AXI_HP2", "S_AXI_HP3", "S_AXI_ACP"};
-constexpr int kDdrcPort[5] = {1, 1, 2, 2, 0};  // UG585 ch. 10 (memory switch: HP0/HP1 share port 1, HP2/HP3 port 2)
+using ps7::kSlavePorts;
+using ps7::kDdrcPortOfSlave;
 }  // namespace
 
 ZynqPs::ZynqPs(sc_core::sc_module_name name, const Ps7Config& cfg, std::unique_ptr<FrameSource> frames,
@@ -24,9 +25,9 @@ ZynqPs::ZynqPs(sc_core::sc_module_name name, const Ps7Config& cfg, std::unique_p
     std::vector<std::string> names;
     std::vector<int> ddrc;
     for (int i = 0; i < 5; ++i)
-        if (ddr_interface(kSlave[i]) >= 0) {
-            names.push_back(kSlave[i]);
-            ddrc.push_back(kDdrcPort[i]);
+        if (ddr_interface(kSlavePorts[i]) >= 0) {
+            names.push_back(kSlavePorts[i]);
+            ddrc.push_back(kDdrcPortOfSlave[i]);
         }
     names.push_back("L2");
     ddrc.push_back(0);
@@ -41,10 +42,10 @@ ZynqPs::ZynqPs(sc_core::sc_module_name name, const Ps7Config& cfg, std::unique_p
     s_axi_acp.register_b_transport(this, &ZynqPs::hp_b_transport, 4);
     s_axi_acp.register_transport_dbg(this, &ZynqPs::hp_transport_dbg, 4);
     for (int i = 0; i < 5; ++i) {
-        const int k = ddr_interface(kSlave[i]);
+        const int k = ddr_interface(kSlavePorts[i]);
         if (k < 0) continue;
         to_ddr_[size_t(i)] = std::make_unique<tlm_utils::simple_initiator_socket_tagged<ZynqPs>>(
-            (std::string("to_ddr_") + kSlave[i]).c_str());
+            (std::string("to_ddr_") + kSlavePorts[i]).c_str());
         to_ddr_[size_t(i)]->bind(*ddr->ports[size_t(k)]);
     }
 
@@ -65,7 +66,7 @@ ZynqPs::ZynqPs(sc_core::sc_module_name name, const Ps7Config& cfg, std::unique_p
             (std::string("gp_in") + char('0' + g)).c_str());
         gp_in_[size_t(g)]->register_b_transport(this, &ZynqPs::gp_b_transport, g);
         gp_in_[size_t(g)]->register_transport_dbg(this, &ZynqPs::gp_transport_dbg, g);
-        central->bind(*gp_in_[size_t(g)], {g ? "M_AXI_GP1" : "M_AXI_GP0", kGpBase[g], kGpSize, 0, false});
+        central->bind(*gp_in_[size_t(g)], {g ? "M_AXI_GP1" : "M_AXI_GP0", ps7::kGpBase[g], ps7::kGpSize, 0, false});
     }
     central->bind(camera->s_axi, {"camera", cfg.camera.base, camera_hw::SPAN});
     central->bind(gic->s_axi, {"gic", xscugic_hw::DIST_BASEADDR, xscugic_hw::SPAN});
@@ -83,8 +84,8 @@ ZynqPs::~ZynqPs() = default;
 int ZynqPs::ddr_interface(const std::string& p) const {
     int k = 0;
     for (int i = 0; i < 5; ++i) {
-        const bool used = std::find(slave_ports_.begin(), slave_ports_.end(), kSlave[i]) != slave_ports_.end();
-        if (used && p == kSlave[i]) return k;
+        const bool used = std::find(slave_ports_.begin(), slave_ports_.end(), kSlavePorts[i]) != slave_ports_.end();
+        if (used && p == kSlavePorts[i]) return k;
         k += used;
     }
     return -1;

@@ -40,8 +40,7 @@ struct Ps7Config {
 class ZynqPs : public sc_core::sc_module {
   public:
     static constexpr int kIrqF2P = 16;
-    static constexpr uint64_t kGpBase[2] = {0x40000000, 0x80000000};
-    static constexpr uint64_t kGpSize = 0x40000000;
+    // (the M_AXI_GP windows: ps7::kGpBase, ps7::kGpSize in ps7/ps7_facts.h)
 
     // --- the PS7's ports ---
     sc_core::sc_vector<tlm_utils::simple_initiator_socket_tagged_optional<ZynqPs>> m_axi_gp;

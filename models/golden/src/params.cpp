@@ -1,5 +1,6 @@
 #include "svp/golden/params.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 
@@ -12,9 +13,9 @@ std::string fmt(double v) {
     return b;
 }
 
-std::string hex(uint64_t v) {
-    char b[24];
-    std::snprintf(b, sizeof b, "0x%llX", (unsigned long long)v);
+std::string hex(uint64_t v, int digits) {
+    char b[32];
+    std::snprintf(b, sizeof b, "0x%0*llX", std::clamp(digits, 0, 16), (unsigned long long)v);
     return b;
 }
 

@@ -13,6 +13,7 @@
 #include "elab/ip_kind.h"
 #include "svp/golden/error.h"
 #include "svp/golden/input_limits.h"
+#include "svp/golden/params.h"  // param::hex
 
 namespace fs = std::filesystem;
 
@@ -73,11 +74,6 @@ std::string num(double v) {
     return b;
 }
 
-std::string hex(uint64_t v) {
-    char b[32];
-    std::snprintf(b, sizeof b, "0x%08llX", static_cast<unsigned long long>(v));
-    return b;
-}
 
 // A number in the file ("650.000000", "0x43C00000", "100000000"): the file's
 // own value, so a bad one names the file, the element and the attribute.
@@ -199,7 +195,7 @@ std::vector<HwhIp> find_ips(const std::string& path, const std::vector<const xml
             const uint64_t b = whole(path, ip.instance + " BASEVALUE", attr(r, "BASEVALUE"), 0, kMaxAddress);
             const uint64_t h = whole(path, ip.instance + " HIGHVALUE", attr(r, "HIGHVALUE"), 0, kMaxAddress);
             if (h < b)
-                throw Error(path + ": " + ip.instance + " HIGHVALUE " + hex(h) + " is below its BASEVALUE " + hex(b));
+                throw Error(path + ": " + ip.instance + " HIGHVALUE " + param::hex(h, 8) + " is below its BASEVALUE " + param::hex(b, 8));
             if (!mapped || b < ip.base) {
                 ip.base = b;
                 ip.high = h;
@@ -222,108 +218,93 @@ void address_keys(const std::string& path, const std::vector<HwhIp>& ips, const 
     for (size_t k = 1; k < ips.size(); ++k) even &= ips[k].base - ips[k - 1].base == stride;
     if (!even) {
         std::string all;
-        for (const HwhIp& ip : ips) all += (all.empty() ? "" : ", ") + ip.instance + " " + hex(ip.base);
+        for (const HwhIp& ip : ips) all += (all.empty() ? "" : ", ") + ip.instance + " " + param::hex(ip.base, 8);
         throw Error(path + ": " + type + " instances are not evenly spaced on M_AXI_GP0 (" + all +
                     "); the model places instance k at base + k*stride");
     }
-    keys.push_back({prefix + ".stride", hex(stride)});
+    keys.push_back({prefix + ".stride", param::hex(stride, 8)});
 }
 
 }  // namespace
 
 bool is_hwh_path(const std::string& path) { return lower(fs::path(path).extension().string()) == ".hwh"; }
 
-HwhDesign read_hwh(const std::string& path) {
-    Doc doc = parse(path);
-    const xmlNode* root = xmlDocGetRootElement(doc.get());
-    if (!is(root, "EDKSYSTEM"))
-        throw Error(path + ": not a Vivado hardware handoff (root element <" +
-                    (root ? std::string(reinterpret_cast<const char*>(root->name)) : std::string("none")) + ">, expected <EDKSYSTEM>)");
-    HwhDesign d;
-    d.path = path;
-    auto& keys = d.keys;
+namespace {
 
-    const std::string stem = fs::path(path).stem().string();
-    if (!stem.empty()) keys.push_back({"platform.name", stem});
-
-    if (const xmlNode* si = child(root, "SYSTEMINFO")) {
-        const std::string arch = attr(si, "ARCH");
-        if (!arch.empty() && arch != "zynq")
-            throw Error(path + ": ARCH is '" + arch + "', not a Zynq-7000 design (stereo-vp models the Zynq-7000 PS7)");
-        d.board = attr(si, "BOARD");
-        std::string dev = lower(attr(si, "DEVICE"));
-        if (!dev.empty()) {
-            if (dev.rfind("xc", 0) != 0) dev = "xc" + dev;
-            d.device = dev;
-            d.part = dev + lower(attr(si, "PACKAGE")) + attr(si, "SPEEDGRADE");
-            keys.push_back({"platform.device", dev});
-        }
-    }
-
-    const std::vector<const xmlNode*> modules = grand(root, "MODULES", "MODULE");
-    const xmlNode* ps7 = nullptr;
-    for (const xmlNode* m : modules)
-        if (of_type(m, "processing_system7")) {
-            ps7 = m;
-            break;
-        }
-    if (!ps7) throw Error(path + ": no processing_system7 instance (stereo-vp models a Zynq-7000 PS7 design)");
-    d.ps7_instance = attr(ps7, "INSTANCE");
-
+// The PS7 cell's parameters (PCW_*, C_*), by name.
+struct Ps7Params {
+    std::string path;
     std::map<std::string, std::string> p;
-    for (const xmlNode* n : grand(ps7, "PARAMETERS", "PARAMETER")) p[attr(n, "NAME")] = attr(n, "VALUE");
-    auto param = [&](const char* name) -> std::string {
+
+    Ps7Params(const std::string& file, const xmlNode* ps7) : path(file) {
+        for (const xmlNode* n : grand(ps7, "PARAMETERS", "PARAMETER")) p[attr(n, "NAME")] = attr(n, "VALUE");
+    }
+    std::string param(const char* name) const {
         auto it = p.find(name);
         return it == p.end() ? "" : it->second;
-    };
+    }
     // A parameter the file names but leaves empty (VALUE="") is not an absent
     // one: taking the default for it would model a board the file does not
     // describe (an empty DDR width became 32 bits), so it is refused.
-    auto given = [&](const char* name) -> std::string {
+    std::string given(const char* name) const {
         const std::string v = param(name);
         if (p.count(name) && v.find_first_not_of(" \t") == std::string::npos)
             throw Error(path + ": " + name + " = '" + v + "' is empty (the PS7's parameter has no value)");
         return v;
-    };
-    auto first_param = [&](std::initializer_list<const char*> names, std::string& which) -> std::string {
+    }
+    // The first of `names` the file gives (which one in `which`), "" when none.
+    std::string first(std::initializer_list<const char*> names, std::string& which) const {
         for (const char* n : names)
             if (!param(n).empty()) {
                 which = n;
                 return param(n);
             }
         return "";
-    };
+    }
+};
 
+using Found = std::vector<std::pair<const IpKind*, std::vector<HwhIp>>>;
+
+// Board, device and part from <SYSTEMINFO>; a design that is not a Zynq-7000's is refused.
+void read_system_info(const std::string& path, const xmlNode* root, HwhDesign& d) {
+    const xmlNode* si = child(root, "SYSTEMINFO");
+    if (!si) return;
+    const std::string arch = attr(si, "ARCH");
+    if (!arch.empty() && arch != "zynq")
+        throw Error(path + ": ARCH is '" + arch + "', not a Zynq-7000 design (stereo-vp models the Zynq-7000 PS7)");
+    d.board = attr(si, "BOARD");
+    std::string dev = lower(attr(si, "DEVICE"));
+    if (!dev.empty()) {
+        if (dev.rfind("xc", 0) != 0) dev = "xc" + dev;
+        d.device = dev;
+        d.part = dev + lower(attr(si, "PACKAGE")) + attr(si, "SPEEDGRADE");
+        d.keys.push_back({"platform.device", dev});
+    }
+}
+
+// The CPU clock, the DDR's width and rate, S_AXI_HP0's width.
+void read_ps7_keys(const Ps7Params& ps, std::vector<std::pair<std::string, std::string>>& keys) {
+    const std::string& path = ps.path;
     // CPU: the frequency Vivado achieved, else the one requested
     std::string which;
-    std::string v = first_param({"PCW_ACT_APU_PERIPHERAL_FREQMHZ", "PCW_APU_PERIPHERAL_FREQMHZ"}, which);
+    std::string v = ps.first({"PCW_ACT_APU_PERIPHERAL_FREQMHZ", "PCW_APU_PERIPHERAL_FREQMHZ"}, which);
     if (!v.empty()) keys.push_back({"ps.cpu_mhz", num(frequency(path, which, v, 1))});
-
     // DDR: "16 Bit" -> 16; DDR is double data rate, MT/s = 2 x the clock
-    v = given("PCW_UIPARAM_DDR_BUS_WIDTH");
+    v = ps.given("PCW_UIPARAM_DDR_BUS_WIDTH");
     if (!v.empty()) {
         const std::string bits = v.substr(0, v.find(' '));
         keys.push_back({"ddr.bus_bits", num(number(path, "PCW_UIPARAM_DDR_BUS_WIDTH", bits))});
     }
-    v = given("PCW_UIPARAM_DDR_FREQ_MHZ");
+    v = ps.given("PCW_UIPARAM_DDR_FREQ_MHZ");
     if (!v.empty()) keys.push_back({"ddr.mt_s", num(2 * frequency(path, "PCW_UIPARAM_DDR_FREQ_MHZ", v, 1))});
-    if (param("PCW_USE_S_AXI_HP0") == "1" && !param("C_S_AXI_HP0_DATA_WIDTH").empty())
-        keys.push_back({"ps7.s_axi_hp0.data_bits", num(number(path, "C_S_AXI_HP0_DATA_WIDTH", param("C_S_AXI_HP0_DATA_WIDTH")))});
+    if (ps.param("PCW_USE_S_AXI_HP0") == "1" && !ps.param("C_S_AXI_HP0_DATA_WIDTH").empty())
+        keys.push_back({"ps7.s_axi_hp0.data_bits", num(number(path, "C_S_AXI_HP0_DATA_WIDTH", ps.param("C_S_AXI_HP0_DATA_WIDTH")))});
+}
 
-    // the cells of every registered kind, by the kind's VLNV
-    std::vector<std::pair<const IpKind*, std::vector<HwhIp>>> found;
-    for (const IpKind* k : ip_kinds()) {
-        std::vector<HwhIp> v = find_ips(path, modules, ps7, *k);
-        if (!v.empty()) found.push_back({k, v});
-        if (k->role == "rectifier") d.remaps = v;
-        if (k->role == "matcher") d.sgms = v;
-        d.ips[k->prefix] = std::move(v);
-    }
-    const IpKind* matcher = find_ip_kind_by_role("matcher");
-    if (d.sgms.empty()) throw Error(path + ": no " + matcher->ip_name + " instance (the model needs at least one SGM block)");
-
-    // Master connections: IP m_axi net -> an interconnect's slave interface;
-    // that interconnect's master interface net -> the PS7's S_AXI_* port.
+// Master connections: IP m_axi net -> an interconnect's slave interface; that
+// interconnect's master interface net -> the PS7's S_AXI_* port (d.master_path).
+void read_master_paths(const std::string& path, const std::vector<const xmlNode*>& modules, const xmlNode* ps7, const Found& found,
+                       HwhDesign& d) {
     struct End {
         const xmlNode* module;
         std::string iface, type;
@@ -374,39 +355,45 @@ HwhDesign read_hwh(const std::string& path) {
             }
             d.master_path[ip.instance] = pth;
         }
-    {
-        // interconnects as the file has them; the instances of each group by address
-        std::map<std::string, HwhDesign::Path> ics;
-        for (const auto& [ip, pth] : d.master_path) ics[pth.interconnect] = pth;
-        if (!ics.empty()) {
-            bool default_kept = false;
-            for (const auto& [name, pth] : ics) {
-                keys.push_back({"interconnects." + name + ".drives", pth.ps7_port});
-                keys.push_back({"interconnects." + name + ".data_bits", std::to_string(pth.data_bits)});
-                default_kept |= name == "smartconnect";
-            }
-            if (!default_kept) keys.push_back({"interconnects.smartconnect.drives", "none"});
-            auto group_master = [&](const std::vector<HwhIp>& ips, const char* key) {
-                std::vector<std::string> m;
-                for (const HwhIp& ip : ips)
-                    if (d.master_path.count(ip.instance)) m.push_back(d.master_path[ip.instance].interconnect);
-                if (m.size() != ips.size() || m.empty()) return;
-                bool same = true;
-                for (const auto& x : m) same &= x == m[0];
-                std::string v = m[0];
-                if (!same)
-                    for (size_t i = 1; i < m.size(); ++i) v += "+" + m[i];  // one per instance, in address order
-                keys.push_back({key, v});
-            };
-            for (const auto& [kind, list] : found) group_master(list, (kind->prefix + ".master").c_str());
-            // a one-per-design kind the file lacks (the VGA scanout: the model adds one) goes on the SGM blocks' first interconnect
-            for (const IpKind* k : ip_kinds())
-                if (k->single && d.ips[k->prefix].empty() && d.master_path.count(d.sgms[0].instance))
-                    keys.push_back({k->prefix + ".master", d.master_path[d.sgms[0].instance].interconnect});
-        }
-    }
+}
 
-    // PL clock: the accelerators' ap_clk (one clock in the model), else FCLK_CLK0
+// The interconnects as the file has them, and each group's master key (instances by address).
+void interconnect_keys(const Found& found, HwhDesign& d) {
+    auto& keys = d.keys;
+    std::map<std::string, HwhDesign::Path> ics;
+    for (const auto& [ip, pth] : d.master_path) ics[pth.interconnect] = pth;
+    if (!ics.empty()) {
+        bool default_kept = false;
+        for (const auto& [name, pth] : ics) {
+            keys.push_back({"interconnects." + name + ".drives", pth.ps7_port});
+            keys.push_back({"interconnects." + name + ".data_bits", std::to_string(pth.data_bits)});
+            default_kept |= name == "smartconnect";
+        }
+        if (!default_kept) keys.push_back({"interconnects.smartconnect.drives", "none"});
+        auto group_master = [&](const std::vector<HwhIp>& ips, const char* key) {
+            std::vector<std::string> m;
+            for (const HwhIp& ip : ips)
+                if (d.master_path.count(ip.instance)) m.push_back(d.master_path[ip.instance].interconnect);
+            if (m.size() != ips.size() || m.empty()) return;
+            bool same = true;
+            for (const auto& x : m) same &= x == m[0];
+            std::string v = m[0];
+            if (!same)
+                for (size_t i = 1; i < m.size(); ++i) v += "+" + m[i];  // one per instance, in address order
+            keys.push_back({key, v});
+        };
+        for (const auto& [kind, list] : found) group_master(list, (kind->prefix + ".master").c_str());
+        // a one-per-design kind the file lacks (the VGA scanout: the model adds one) goes on the SGM blocks' first interconnect
+        for (const IpKind* k : ip_kinds())
+            if (k->single && d.ips[k->prefix].empty() && d.master_path.count(d.sgms[0].instance))
+                keys.push_back({k->prefix + ".master", d.master_path[d.sgms[0].instance].interconnect});
+    }
+}
+
+// The PL clock: the accelerators' ap_clk (one clock in the model), else FCLK_CLK0, else the
+// PS7's FPGA0 parameter; 0 when the file has none.
+double pl_clock_mhz(const std::string& path, const std::vector<const xmlNode*>& modules, const xmlNode* ps7, const Found& found,
+                    const Ps7Params& ps) {
     double pl = 0;
     std::string pl_from;
     for (const auto& [kind, list] : found)
@@ -426,18 +413,23 @@ HwhDesign read_hwh(const std::string& path) {
             if (attr(port, "NAME") == "FCLK_CLK0" && !attr(port, "CLKFREQUENCY").empty())
                 pl = frequency(path, "FCLK_CLK0 CLKFREQUENCY", attr(port, "CLKFREQUENCY"), 1e6);
     if (pl <= 0) {
-        v = first_param({"PCW_ACT_FPGA0_PERIPHERAL_FREQMHZ", "PCW_FPGA0_PERIPHERAL_FREQMHZ"}, which);
+        std::string which;
+        const std::string v = ps.first({"PCW_ACT_FPGA0_PERIPHERAL_FREQMHZ", "PCW_FPGA0_PERIPHERAL_FREQMHZ"}, which);
         if (!v.empty()) pl = frequency(path, which, v, 1);
     }
-    if (pl > 0) keys.push_back({"pl.clock_mhz", num(pl)});
+    return pl;
 
-    // each kind's count and address slots
+}
+
+// Each kind's count and address slots.
+void kind_keys(const std::string& path, HwhDesign& d) {
+    auto& keys = d.keys;
     for (const IpKind* k : ip_kinds()) {
         const std::vector<HwhIp>& list = d.ips[k->prefix];
         // (a kind the file lacks keeps its defaults, but a rectifier: none, nothing rectifies raw frames)
         if (!k->single && (!list.empty() || k->role == "rectifier")) keys.push_back({count_key(*k), std::to_string(list.size())});
         if (!list.empty()) {
-            keys.push_back({k->prefix + ".base", hex(list[0].base)});
+            keys.push_back({k->prefix + ".base", param::hex(list[0].base, 8)});
             bool has_stride = false;
             for (const KeySpec& g : ip_group_keys(*k)) has_stride |= g.key == k->prefix + ".stride";
             if (has_stride) address_keys(path, list, k->prefix, k->ip_name, keys);
@@ -448,9 +440,57 @@ HwhDesign read_hwh(const std::string& path) {
         if (k->role == "rectifier" && list.empty()) keys.push_back({"camera.mode", "rectified"});  // nothing to rectify raw frames
     }
 
+}
+
+}  // namespace
+
+HwhDesign read_hwh(const std::string& path) {
+    Doc doc = parse(path);
+    const xmlNode* root = xmlDocGetRootElement(doc.get());
+    if (!is(root, "EDKSYSTEM"))
+        throw Error(path + ": not a Vivado hardware handoff (root element <" +
+                    (root ? std::string(reinterpret_cast<const char*>(root->name)) : std::string("none")) + ">, expected <EDKSYSTEM>)");
+    HwhDesign d;
+    d.path = path;
+    auto& keys = d.keys;
+
+    const std::string stem = fs::path(path).stem().string();
+    if (!stem.empty()) keys.push_back({"platform.name", stem});
+    read_system_info(path, root, d);
+
+    const std::vector<const xmlNode*> modules = grand(root, "MODULES", "MODULE");
+    const xmlNode* ps7 = nullptr;
+    for (const xmlNode* m : modules)
+        if (of_type(m, "processing_system7")) {
+            ps7 = m;
+            break;
+        }
+    if (!ps7) throw Error(path + ": no processing_system7 instance (stereo-vp models a Zynq-7000 PS7 design)");
+    d.ps7_instance = attr(ps7, "INSTANCE");
+    const Ps7Params ps(path, ps7);
+    read_ps7_keys(ps, keys);
+
+    // the cells of every registered kind, by the kind's VLNV
+    Found found;
+    for (const IpKind* k : ip_kinds()) {
+        std::vector<HwhIp> v = find_ips(path, modules, ps7, *k);
+        if (!v.empty()) found.push_back({k, v});
+        if (k->role == "rectifier") d.remaps = v;
+        if (k->role == "matcher") d.sgms = v;
+        d.ips[k->prefix] = std::move(v);
+    }
+    const IpKind* matcher = find_ip_kind_by_role("matcher");
+    if (d.sgms.empty()) throw Error(path + ": no " + matcher->ip_name + " instance (the model needs at least one SGM block)");
+
+    read_master_paths(path, modules, ps7, found, d);
+    interconnect_keys(found, d);
+    const double pl = pl_clock_mhz(path, modules, ps7, found, ps);
+    if (pl > 0) keys.push_back({"pl.clock_mhz", num(pl)});
+    kind_keys(path, d);
+
     // Interrupts: the firmware waits for ap_done by interrupt only when every
     // accelerator's interrupt is wired and the PS7 takes fabric interrupts.
-    bool all = param("PCW_USE_FABRIC_INTERRUPT") == "1";
+    bool all = ps.param("PCW_USE_FABRIC_INTERRUPT") == "1";
     for (const auto& [kind, list] : found)
         if (kind->irq)
             for (const HwhIp& ip : list) all &= ip.irq_connected;

@@ -1,6 +1,7 @@
 #include "elab/resources.h"
 
 #include <cmath>
+#include "ps7/ps7_facts.h"  // the M_AXI_GP windows
 #include <cstdio>
 #include <filesystem>
 #include <yaml-cpp/yaml.h>
@@ -123,7 +124,7 @@ Resources estimate_resources(const Platform& p, const Device& device, const std:
         if (ip.registered->irq) ++irq_sources;
         if (!masters_of.count(ip.master)) ics.push_back(ip.master);
         masters_of[ip.master] += 1;
-        slaves[ip.base >= 0x80000000 ? 1 : 0] += 1;
+        slaves[ip.base >= ps7::kGpBase[1] ? 1 : 0] += 1;
     }
     // every instance: its kind's memories and terms, with its own keys' values
     for (const IpInstance& ip : ips) {

@@ -7,6 +7,8 @@
 #include "util/signals.h"
 #include "svp/golden/error.h"
 #include "svp/golden/disparity.h"
+#include "svp/golden/params.h"  // param::hex
+#include "ps7/ps7_facts.h"
 
 namespace svp {
 
@@ -17,16 +19,11 @@ namespace {
 
 constexpr uint64_t kSlot = 0x10000;
 
-std::string hex(uint64_t v) {
-    char b[24];
-    std::snprintf(b, sizeof b, "0x%08llx", (unsigned long long)v);
-    return b;
-}
 
 // The PS7 ports and interrupt lines a device has (platform/devices/*.yml).
 std::vector<std::string> device_ports(const Device& d) {
     if (!d.ps7_ports.empty()) return d.ps7_ports;
-    return {"S_AXI_HP0", "S_AXI_HP1", "S_AXI_HP2", "S_AXI_HP3", "S_AXI_ACP"};
+    return {std::begin(ps7::kSlavePorts), std::end(ps7::kSlavePorts)};
 }
 
 }  // namespace
@@ -141,7 +138,7 @@ Soc::Soc(sc_core::sc_module_name name, const Design& d, RunInputs in)
         else ic.bind(ps->s_axi_acp, {"DDR", 0, Ddr::kSize});
     }
     auto gp_of = [&](uint64_t base) -> Interconnect& {
-        return *gp_periph[base >= ZynqPs::kGpBase[1] ? 1 : 0];
+        return *gp_periph[base >= ps7::kGpBase[1] ? 1 : 0];
     };
     auto irq_id = [](const IpInstance& ip) { return ip.irq_line >= 0 ? kIrqF2P(ip.irq_line) : -1; };
     std::vector<bool> line_used(ZynqPs::kIrqF2P, false);
@@ -237,7 +234,7 @@ Soc::Soc(sc_core::sc_module_name name, const Design& d, RunInputs in)
     if (p_.sgm.sections == SgmConfig::Sections::Driver) app_.sgm_section_rows = driver_section_rows(p_.sgm);
     const BufferLayout layout = buffer_layout(xpar_, app_);
     if (layout.end > Ddr::kSize)
-        throw Error("firmware.buffer_base = " + hex(app_.buffer_base) + " leaves too little DDR for the buffers");
+        throw Error("firmware.buffer_base = " + param::hex(app_.buffer_base, 8) + " leaves too little DDR for the buffers");
     {
         const uint64_t frame = uint64_t(w) * h;
         for (size_t i = 0; i < layout.raw_left.size(); ++i) {

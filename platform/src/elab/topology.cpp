@@ -1,6 +1,8 @@
 #include "elab/topology.h"
 #include "elab/ip_kind.h"
 #include "hls_ctrl/ip_kind.h"
+#include "svp/golden/params.h"  // param::hex
+#include "ps7/ps7_facts.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -9,18 +11,11 @@
 
 namespace svp {
 
-int ps7_ddrc_port(const std::string& p) {
-    if (p == "S_AXI_HP0" || p == "S_AXI_HP1") return 1;
-    if (p == "S_AXI_HP2" || p == "S_AXI_HP3") return 2;
-    if (p == "S_AXI_ACP") return 0;
-    return 3;  // the central interconnect (S_AXI_GP*, PS masters such as USB)
-}
-
 const ParamTable<InterconnectSpec>& InterconnectSpec::params() {
     using T = InterconnectSpec;
     static const ParamTable<T> t{{
         param::text("interconnects.<name>.drives", &T::drives,
-                    {"none", "S_AXI_HP0", "S_AXI_HP1", "S_AXI_HP2", "S_AXI_HP3", "S_AXI_ACP"},
+                    {"none", ps7::kSlavePorts[0], ps7::kSlavePorts[1], ps7::kSlavePorts[2], ps7::kSlavePorts[3], ps7::kSlavePorts[4]},
                     "the PS7 slave port this PL interconnect drives (declares the interconnect)"),
         param::integer("interconnects.<name>.data_bits", &T::data_bits, 32, 1024, "data path width (the HP port's width caps it)",
                        {"32", "64", "128", "256", "512", "1024"}),
@@ -88,14 +83,10 @@ std::vector<std::string> IpGroup::master_list() const {
 
 namespace {
 
-std::string hex(uint64_t v) {
-    char b[24];
-    std::snprintf(b, sizeof b, "0x%08llx", (unsigned long long)v);
-    return b;
-}
 
 constexpr uint64_t kSlot = 0x10000;
-constexpr uint64_t kGpBase[2] = {0x40000000, 0x80000000}, kGpSize = 0x40000000;
+using ps7::kGpBase;
+using ps7::kGpSize;
 
 }  // namespace
 
@@ -244,13 +235,13 @@ std::vector<IpInstance> place_instances(const Topology& t, int height, bool need
                                   (unsigned long long)kGpBase[g], (unsigned long long)(kGpBase[g] + kGpSize));
                     ports += b;
                 }
-            throw Error(a.name + " at " + hex(a.base) + " is outside " + (ports.empty() ? "every M_AXI_GP port (none enabled)" : ports) +
+            throw Error(a.name + " at " + param::hex(a.base, 8) + " is outside " + (ports.empty() ? "every M_AXI_GP port (none enabled)" : ports) +
                         (gp >= 0 ? " (ps7.m_axi_gp" + std::to_string(gp) + ".enable is false)" : ""));
         }
-        if (a.base % kSlot) throw Error(a.name + " at " + hex(a.base) + " is not 64 KiB aligned");
+        if (a.base % kSlot) throw Error(a.name + " at " + param::hex(a.base, 8) + " is not 64 KiB aligned");
         for (size_t j = 0; j < i; ++j)
             if (a.base < out[j].base + kSlot && out[j].base < a.base + kSlot)
-                throw Error("address map: " + a.name + " at " + hex(a.base) + " overlaps " + out[j].name + " at " + hex(out[j].base));
+                throw Error("address map: " + a.name + " at " + param::hex(a.base, 8) + " overlaps " + out[j].name + " at " + param::hex(out[j].base, 8));
     }
     return out;
 }

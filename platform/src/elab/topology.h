@@ -18,11 +18,8 @@
 
 namespace svp {
 
-// The PS7's AXI slave ports a PL master can reach DDR through (UG585 ch. 5).
-constexpr const char* kPs7SlavePorts[] = {"S_AXI_HP0", "S_AXI_HP1", "S_AXI_HP2", "S_AXI_HP3", "S_AXI_ACP"};
-// Their DDR controller ports (UG585 ch. 10: HP0/HP1 share DDRC port 1 through
-// the memory switch, HP2/HP3 port 2; ACP goes with the L2/CPUs on port 0).
-int ps7_ddrc_port(const std::string& slave_port);
+// (the PS7's slave ports, their DDR controller ports and the M_AXI_GP windows:
+// ps7/ps7_facts.h)
 
 struct InterconnectSpec {
     std::string name;

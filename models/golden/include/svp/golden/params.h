@@ -73,7 +73,9 @@ namespace param {
 // The default of every field is its struct's own member initializer (read
 // from a value-initialised S): written once, where the field is declared.
 std::string fmt(double v);
-std::string hex(uint64_t v);
+// "0x" and upper-case hex digits, at least `digits` of them (8: an AXI address as Vivado's
+// address editor writes it); the one hex() of the project's messages and key values
+std::string hex(uint64_t v, int digits = 0);
 double to_number(const std::string& text);  // decimal, 0x hex, exponent (checked text)
 
 template <typename S, typename T>
