@@ -16,7 +16,6 @@
 #   TSAN_TARGETS             the executables the TSan tree builds (those TSAN_TESTS run)
 #   ASAN_EXCLUDE             ctest -E regex of the ASan run (timed tests)
 #   JOBS                     build and ctest parallelism (default: cores)
-#   SANITIZE_OVERLAP         1 (default): the TSan tree builds (nice 19) beside the ASan suite; 0: after it
 #
 # Run-time options and suppressions are compiled into the executables
 # (sanitizers/defaults.cpp, sanitizers/*.supp), so `ctest` in either tree
@@ -82,48 +81,13 @@ if [ "$mode" = configure ]; then
   exit 0
 fi
 
-tsan_build() {
-  # shellcheck disable=SC2086  # (a list of target names)
-  cmake --build "$BT" -j "$JOBS" --target $TSAN_TARGETS -- --no-print-directory
-}
-tsan_pid=""
 if [ "$mode" = all ] || [ "$mode" = asan ]; then
   step "ASan+UBSan build ($BA)" cmake --build "$BA" -j "$JOBS" -- --no-print-directory
-  if [ "$mode" = all ] && [ "${SANITIZE_OVERLAP:-1}" = 1 ]; then
-    # The TSan tree builds beside the ASan suite at the lowest priority: the suite's tests
-    # wait for Slurm jobs, child processes and sleeps (on 2 cores it kept them busy 1.67 of
-    # 2 on average), and the compiler takes what they leave. The suite keeps its cores (nice
-    # 19 against 0 gets ~1.5 % of a contended core); only idle time is filled. Its output
-    # goes to a log, printed if the build fails. SANITIZE_OVERLAP=0: one after the other.
-    configure "$BT" thread
-    t_tsan=$SECONDS
-    (nice -n 19 bash -c "$(declare -f tsan_build); BT='$BT' JOBS='$JOBS' TSAN_TARGETS='$TSAN_TARGETS' tsan_build" \
-       > "$BT/overlap-build.log" 2>&1; echo $? > "$BT/overlap-build.rc") &
-    tsan_pid=$!
-    echo "sanitize: TSan build ($BT: $TSAN_TARGETS) started beside the ASan suite (nice 19; log $BT/overlap-build.log)"
-  fi
-  asan_rc=0
-  (cd "$BA" && step "ASan+UBSan: whole suite" ctest --output-on-failure -j "$JOBS" -E "$ASAN_EXCLUDE") || asan_rc=$?
-  if [ "$asan_rc" != 0 ]; then
-    [ -n "$tsan_pid" ] && { kill -- "$tsan_pid" 2>/dev/null; wait "$tsan_pid" 2>/dev/null; }
-    exit "$asan_rc"
-  fi
+  (cd "$BA" && step "ASan+UBSan: whole suite" ctest --output-on-failure -j "$JOBS" -E "$ASAN_EXCLUDE")
 fi
 if [ "$mode" = all ] || [ "$mode" = tsan ]; then
   configure "$BT" thread
-  if [ -n "$tsan_pid" ]; then
-    wait "$tsan_pid" || true
-    rc=$(cat "$BT/overlap-build.rc" 2>/dev/null || echo 1)
-    if [ "$rc" != 0 ]; then
-      tail -50 "$BT/overlap-build.log" >&2
-      echo "sanitize: TSan build failed (exit $rc; $BT/overlap-build.log)" >&2
-      exit 1
-    fi
-    echo "sanitize: TSan build ($BT, beside the ASan suite): done $((SECONDS - t_tsan)) s after it started"
-    # (a no-op unless the build above missed something: make checks every target once more)
-    step "TSan build ($BT: $TSAN_TARGETS), the rest" tsan_build
-  else
-    step "TSan build ($BT: $TSAN_TARGETS)" tsan_build
-  fi
+  # shellcheck disable=SC2086  # (a list of target names)
+  step "TSan build ($BT: $TSAN_TARGETS)" cmake --build "$BT" -j "$JOBS" --target $TSAN_TARGETS -- --no-print-directory
   (cd "$BT" && step "TSan: threaded tests" ctest --output-on-failure -j "$JOBS" -R "$TSAN_TESTS")
 fi
