@@ -43,12 +43,13 @@ void add_golden_commands(CLI::App& app) {
             // a key match does not take, named with the registry's nearest sgm.* key (issue 24 item 5;
             // apps/match.cpp is the Python module's too, which has no key registry)
             for (const std::string& kv : all) {
-                const std::string key = kv.substr(0, kv.find('='));
+                const size_t eq = kv.find('=');
+                if (eq == std::string::npos || eq == 0) continue;  // (match_disparity says what is wrong with it)
+                const std::string key = kv.substr(0, eq);
                 SgmConfig probe;
+                if (probe.set(key, kv.substr(eq + 1))) continue;
                 const std::string near = did_you_mean_key(key);
-                if (kv.find('=') != std::string::npos && !key.empty() && !probe.set(key, kv.substr(kv.find('=') + 1)) &&
-                    near.rfind(" (did you mean 'sgm.", 0) == 0)
-                    throw Error("unknown key '" + key + "'" + near);
+                if (near.rfind(" (did you mean 'sgm.", 0) == 0) throw Error("unknown key '" + key + "'" + near);
             }
             const cv::Mat d = match_disparity(l, r, all, *threads);
             write_image(*out, d);

@@ -228,13 +228,7 @@ void Explorer::run() {
     Signals sig;             // from here on a stop request is honoured
     sig_ = &sig;
     Leftovers left;
-    const bool created = !fs::exists(out);
-    {
-        std::error_code ec;
-        fs::create_directories(out, ec);
-        if (!fs::is_directory(out)) throw Error(out.string() + ": cannot create (" + ec.message() + ")");
-        if (created) left.add(out);  // removed again if nothing was recorded
-    }
+    const bool created = sweep_impl::create_out(out, left);
     const fs::path rec_path = out / sweep_impl::kRecords;
     uint64_t valid = 0;
     if (earlier.have && !earlier.rewrite) {

@@ -162,6 +162,9 @@ struct RecordFile {
 void run_slurm(const SweepRequest& req);
 // sweep.cpp
 fs::path prepare_out(const std::string& out);
+// Creates the output folder (and its parents); true when it did not exist, and it is
+// then in `left` (removed again unless released: nothing was recorded).
+bool create_out(const fs::path& out, Leftovers& left);
 void parse_shard(const std::string& s, size_t& k, size_t& n);
 void warm_builtin_inputs(const std::vector<Point>& points, const std::vector<size_t>& todo);
 // --quality: the scores of the distinct arithmetics among points[todo], by arithmetic_key (DIR/quality.jsonl as a cache)

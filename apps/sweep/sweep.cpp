@@ -88,6 +88,15 @@ void parse_shard(const std::string& s, size_t& k, size_t& n) {
     }
 }
 
+bool create_out(const fs::path& out, Leftovers& left) {
+    const bool created = !fs::exists(out);
+    std::error_code ec;
+    fs::create_directories(out, ec);
+    if (!fs::is_directory(out)) throw Error(out.string() + ": cannot create (" + ec.message() + ")");
+    if (created) left.add(out);  // removed again if nothing was recorded
+    return created;
+}
+
 fs::path prepare_out(const std::string& out) {
     if (out.empty()) throw Error("sweep: --out DIR is required");
     const fs::path p = fs::absolute(out);
@@ -336,13 +345,7 @@ void run_points(const SweepRequest& req) {
     ::mallopt(M_MXFAST, 0);
     Signals sig;  // from here on a stop request is honoured
     Leftovers left;
-    const bool created = !fs::exists(out);
-    {
-        std::error_code ec;
-        fs::create_directories(out, ec);
-        if (!fs::is_directory(out)) throw Error(out.string() + ": cannot create (" + ec.message() + ")");
-        if (created) left.add(out);  // removed again if nothing was recorded
-    }
+    const bool created = create_out(out, left);
     // the record file: appended to, or (new header, earlier format) written afresh with the kept records
     const fs::path rec_path = out / kRecords;
     uint64_t valid = 0;
