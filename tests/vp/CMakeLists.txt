@@ -1,4 +1,4 @@
-add_executable(vp_tests test_vp.cpp test_reuse.cpp test_throughput.cpp)
+add_executable(vp_tests test_vp.cpp test_reuse.cpp test_throughput.cpp test_process_pool.cpp)
 target_link_libraries(vp_tests PRIVATE svp_apps GTest::gtest_main)
 target_compile_definitions(vp_tests PRIVATE SVP_SHARED_DIR="${SVP_SHARED_DIR}")
 gtest_discover_tests(vp_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -8,7 +8,9 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <sstream>
 #include "svp/golden/error.h"
 
@@ -69,7 +71,29 @@ bool ProcessPool::write_output(int out_fd, const std::string& s) {
 
 ProcessPool::ProcessPool(int jobs, size_t max_output) : jobs_(jobs < 1 ? 1 : jobs), max_output_(max_output), parent_(::getpid()) {}
 
-ProcessPool::~ProcessPool() { stop_all(SIGKILL); }
+ProcessPool::~ProcessPool() {
+    stop_all(SIGKILL);
+    // after the reaping: what the children left in their TMPDIR goes with it
+    if (!tmp_dir_.empty()) {
+        std::error_code ec;
+        std::filesystem::remove_all(tmp_dir_, ec);
+    }
+}
+
+const std::string& ProcessPool::tmp_dir() {
+    if (tmp_dir_.empty()) {
+        namespace fs = std::filesystem;
+        std::error_code ec;
+        const fs::path base = fs::temp_directory_path(ec);
+        if (ec) throw Error("TMPDIR is not a usable folder: " + ec.message());
+        std::string t = (base / "svp-children-XXXXXX").string();
+        if (!::mkdtemp(t.data()))
+            throw Error("cannot create a folder for the child processes' temporary files in " + base.string() + ": " +
+                        std::strerror(errno));
+        tmp_dir_ = t;
+    }
+    return tmp_dir_;
+}
 
 void ProcessPool::start(size_t tag, Body body) {
     Kid k{tag, make_memfd("svp-child-output"), -1, std::chrono::steady_clock::now()};
@@ -81,6 +105,14 @@ void ProcessPool::start(size_t tag, Body body) {
     }
     // the log is kept to 1 MB: a runaway child cannot fill memory with messages
     if (::ftruncate(k.log_fd, kLogBytes) == 0) ::fcntl(k.log_fd, F_ADD_SEALS, F_SEAL_GROW | F_SEAL_SHRINK);
+    const std::string* tmp = nullptr;
+    try {
+        tmp = &tmp_dir();
+    } catch (...) {
+        ::close(k.out_fd);
+        ::close(k.log_fd);
+        throw;
+    }
     std::fflush(nullptr);
     k.t0 = std::chrono::steady_clock::now();
     const pid_t pid = ::fork();
@@ -92,6 +124,7 @@ void ProcessPool::start(size_t tag, Body body) {
     }
     if (pid == 0) {
         if (setup_) setup_();
+        ::setenv("TMPDIR", tmp->c_str(), 1);  // the pool's folder (see tmp_dir)
         ::prctl(PR_SET_PDEATHSIG, SIGKILL);
         if (::getppid() != parent_) _exit(1);  // the parent died before the line above
         ::dup2(k.log_fd, 1);

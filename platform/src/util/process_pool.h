@@ -8,7 +8,11 @@
 // writes to `out_fd`) and its log (its stdout and stderr, the first 1 MB).
 // The child dies with the parent (PR_SET_PDEATHSIG). At most `jobs` children
 // run; a pool that is destroyed (an exception, a stop request) kills and
-// reaps every child it still has, so none outlives the command.
+// reaps every child it still has, so none outlives the command. Children
+// run with TMPDIR set to a folder of the pool's own (tmp_dir), which the
+// pool removes once they are reaped: a child killed with SIGKILL cannot
+// remove its temporary files itself (a stopped sweep left the built-in
+// scene's calibration file behind, issue 23).
 #include <sys/types.h>
 
 #include <csignal>
@@ -64,6 +68,10 @@ class ProcessPool {
     // Sends `sig` to every child, reaps them all and forgets them.
     void stop_all(int sig = SIGKILL);
 
+    // The children's TMPDIR: made (mkdtemp in this process's TMPDIR) at the first
+    // start, removed with everything in it when the pool is destroyed.
+    const std::string& tmp_dir();
+
     // Writes all of `s` to a child's out_fd (EINTR retried); false when it could not.
     static bool write_output(int out_fd, const std::string& s);
 
@@ -81,6 +89,7 @@ class ProcessPool {
     int jobs_;
     size_t max_output_;
     pid_t parent_;
+    std::string tmp_dir_;
     std::map<pid_t, Kid> kids_;
     std::function<void(int)> waiter_;
     std::function<void()> on_eintr_, setup_;
