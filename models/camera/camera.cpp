@@ -59,14 +59,10 @@ Camera::Camera(sc_core::sc_module_name name, std::unique_ptr<FrameSource> source
         right_.push_back(std::make_unique<Register>(bank_, "SLOT_RIGHT" + std::to_string(i),
                                                     camera_hw::SLOT_RIGHT + 8 * i, 0, Access::RW));
     }
-    s_axi.register_b_transport(this, &Camera::b_transport);
-    s_axi.register_transport_dbg(this, &Camera::transport_dbg);
+    bank_.serve(s_axi);
     SC_HAS_PROCESS(Camera);
     SC_THREAD(thread);
 }
-
-void Camera::b_transport(tlm::tlm_generic_payload& gp, sc_time&) { bank_.access(gp, true); }
-unsigned Camera::transport_dbg(tlm::tlm_generic_payload& gp) { return bank_.debug(gp); }
 
 void Camera::thread() {
     while (!ctrl_) wait(started_);

@@ -36,7 +36,7 @@ struct CameraParams {
 
 class Camera : public sc_core::sc_module {
   public:
-    tlm_utils::simple_target_socket<Camera> s_axi;
+    RegisterBank::Socket s_axi;  // answered by bank_ (RegisterBank::serve)
     tlm_utils::simple_initiator_socket<Camera> m_axi;
     sc_core::sc_signal<bool, sc_core::SC_MANY_WRITERS> irq;
 
@@ -50,8 +50,6 @@ class Camera : public sc_core::sc_module {
 
   private:
     void thread();
-    void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
-    unsigned transport_dbg(tlm::tlm_generic_payload& gp);
 
     std::unique_ptr<FrameSource> source_;
     double fps_;

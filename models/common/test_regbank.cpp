@@ -215,3 +215,70 @@ TEST(RegisterBank, DeclarationErrors) {
 }
 
 }  // namespace
+
+// RegisterBank::serve: the device's socket is answered by the bank (b_transport
+// with side effects, transport_dbg without), through a real binding and a
+// simulation (in a child: SystemC elaborates once per process).
+#include <systemc>
+#include <tlm_utils/simple_initiator_socket.h>
+#include "tests/fork_child.h"
+
+namespace {
+
+struct ServedDevice : sc_core::sc_module {
+    RegisterBank bank;
+    Register isr;
+    RegisterBank::Socket s_axi;
+    explicit ServedDevice(sc_core::sc_module_name n)
+        : sc_module(n), bank(std::string(name()), 0x100), isr(bank, "ISR", 0x8, 0, Access::COR), s_axi("s_axi") {
+        bank.serve(s_axi);
+    }
+};
+
+struct Master : sc_core::sc_module {
+    tlm_utils::simple_initiator_socket<Master> m_axi{"m_axi"};
+    ServedDevice* dev = nullptr;
+    std::string log;
+    SC_HAS_PROCESS(Master);
+    explicit Master(sc_core::sc_module_name n) : sc_module(n) { SC_THREAD(run); }
+    static void fill(tlm::tlm_generic_payload& p, tlm::tlm_command c, uint64_t a, uint32_t& v) {
+        p.set_command(c);
+        p.set_address(a);
+        p.set_data_ptr(reinterpret_cast<unsigned char*>(&v));
+        p.set_data_length(4);
+        p.set_streaming_width(4);
+        p.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+    }
+    void run() {
+        sc_core::sc_time t = sc_core::SC_ZERO_TIME;
+        dev->isr.set(0x5);
+        uint32_t v = 0;
+        tlm::tlm_generic_payload p;
+        fill(p, tlm::TLM_READ_COMMAND, 0x8, v);
+        const unsigned n = m_axi->transport_dbg(p);  // a debug read: no clearing
+        log += "dbg " + std::to_string(n) + " " + std::to_string(v) + " isr " + std::to_string(dev->isr.get()) + ";";
+        v = 0;
+        fill(p, tlm::TLM_READ_COMMAND, 0x8, v);
+        m_axi->b_transport(p, t);  // the bus read: clear on read
+        log += std::string(" bus ") + (p.is_response_ok() ? "ok " : "error ") + std::to_string(v) + " isr " +
+               std::to_string(dev->isr.get()) + ";";
+        fill(p, tlm::TLM_READ_COMMAND, 0x100, v);
+        m_axi->b_transport(p, t);  // outside its slot
+        log += std::string(" outside ") + (p.get_response_status() == tlm::TLM_ADDRESS_ERROR_RESPONSE ? "DECERR" : "other");
+    }
+};
+
+}  // namespace
+
+TEST(RegisterBank, ServesTheDeviceSocket) {
+    const auto out = svp::test::in_fork([] {
+        ServedDevice dev("dev");
+        Master m("cpu");
+        m.dev = &dev;
+        m.m_axi.bind(dev.s_axi);
+        sc_core::sc_start();
+        return m.log;
+    });
+    ASSERT_TRUE(out);
+    EXPECT_EQ(*out, "dbg 4 5 isr 5; bus ok 5 isr 0; outside DECERR");
+}

@@ -17,8 +17,7 @@ HlsCtrl::HlsCtrl(sc_core::sc_module_name name, const std::vector<std::pair<std::
       gier_(bank_, "GIER", ADDR_GIE, 0, Access::RW, 1),
       ier_(bank_, "IP_IER", ADDR_IER, 0, Access::RW, IRQ_DONE | IRQ_READY),
       isr_(bank_, "IP_ISR", ADDR_ISR, 0, Access::TOW, IRQ_DONE | IRQ_READY) {
-    s_axi_control.register_b_transport(this, &HlsCtrl::b_transport);
-    s_axi_control.register_transport_dbg(this, &HlsCtrl::transport_dbg);
+    bank_.serve(s_axi_control);
     ctrl_.with(Access::W1S, AP_START).with(Access::COR, AP_DONE | AP_READY).with(Access::RW, AUTO_RESTART);
     ctrl_.on_write([this](uint32_t, uint32_t, uint32_t data) {
         if (data & AP_START) {
@@ -46,10 +45,6 @@ uint32_t HlsCtrl::arg(const std::string& n) const {
 }
 
 void HlsCtrl::update_irq() { interrupt.write(gier_.bit(0) && (isr_.get() & (IRQ_DONE | IRQ_READY))); }
-
-void HlsCtrl::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time&) { bank_.access(gp, true); }
-
-unsigned HlsCtrl::transport_dbg(tlm::tlm_generic_payload& gp) { return bank_.debug(gp); }
 
 void HlsCtrl::wait_start() {
     while (!ctrl_.bit(0)) sc_core::wait(start_event_);

@@ -24,7 +24,7 @@ namespace svp {
 
 class HlsCtrl : public sc_core::sc_module {
   public:
-    tlm_utils::simple_target_socket<HlsCtrl> s_axi_control;
+    RegisterBank::Socket s_axi_control;  // answered by bank_ (RegisterBank::serve)
     sc_core::sc_signal<bool, sc_core::SC_MANY_WRITERS> interrupt, ap_start, ap_done, ap_idle, ap_ready;
 
     static constexpr uint32_t CTRL = xhls_hw::ADDR_AP_CTRL, GIER = xhls_hw::ADDR_GIE, IP_IER = xhls_hw::ADDR_IER,
@@ -41,8 +41,6 @@ class HlsCtrl : public sc_core::sc_module {
     const RegisterBank& registers() const { return bank_; }
 
   private:
-    void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
-    unsigned transport_dbg(tlm::tlm_generic_payload& gp);
     void update_irq();
 
     RegisterBank bank_;

@@ -8,8 +8,7 @@ namespace svp {
 using namespace xscugic_hw;
 
 Gic::Gic(sc_core::sc_module_name name) : sc_module(name), s_axi("s_axi"), nirq("nirq"), bank_(std::string(this->name()), SPAN) {
-    s_axi.register_b_transport(this, &Gic::b_transport);
-    s_axi.register_transport_dbg(this, &Gic::transport_dbg);
+    bank_.serve(s_axi);
     // A write to any distributor register re-evaluates nIRQ (a delta later).
     auto changed = [this] { changed_.notify(sc_core::SC_ZERO_TIME); };
     for (int w = 0; w < kIds / 32; ++w) {
@@ -64,8 +63,5 @@ bool Gic::pending_enabled() const {
         if (pending_[i] & set_enable_[size_t(i)]->get()) return true;
     return false;
 }
-
-void Gic::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time&) { bank_.access(gp, true); }
-unsigned Gic::transport_dbg(tlm::tlm_generic_payload& gp) { return bank_.debug(gp); }
 
 }  // namespace svp

@@ -23,7 +23,7 @@ constexpr int kIrqUsb0 = xscugic_hw::USB0_INTR;
 class Gic : public sc_core::sc_module {
   public:
     static constexpr int kIds = xscugic_hw::MAX_IDS;
-    tlm_utils::simple_target_socket<Gic> s_axi;
+    RegisterBank::Socket s_axi;  // answered by bank_ (RegisterBank::serve)
     sc_core::sc_signal<bool> nirq;  // to the CPU
 
     explicit Gic(sc_core::sc_module_name name);
@@ -35,8 +35,6 @@ class Gic : public sc_core::sc_module {
 
   private:
     void update();
-    void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
-    unsigned transport_dbg(tlm::tlm_generic_payload& gp);
 
     std::vector<std::pair<int, sc_core::sc_signal_in_if<bool>*>> lines_;
     std::vector<std::pair<int, sc_core::sc_in<bool>*>> ports_;

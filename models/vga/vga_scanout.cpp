@@ -34,14 +34,10 @@ VgaScanout::VgaScanout(sc_core::sc_module_name name, const VgaTiming& timing, Pr
       line_key_(size_t(timing.v_active), NOT_SHOWN) {
     status_.on_read([this] { return uint32_t(vblank_) | uint32_t(frames_ & 0xFFFF) << 16; });
     underflow_reg_.on_read([this] { return uint32_t(std::min<uint64_t>(underflow_, 0xFFFFFFFF)); });
-    s_axi_control.register_b_transport(this, &VgaScanout::b_transport);
-    s_axi_control.register_transport_dbg(this, &VgaScanout::transport_dbg);
+    bank_.serve(s_axi_control);
     SC_HAS_PROCESS(VgaScanout);
     SC_THREAD(thread);
 }
-
-void VgaScanout::b_transport(tlm::tlm_generic_payload& gp, sc_time&) { bank_.access(gp, true); }
-unsigned VgaScanout::transport_dbg(tlm::tlm_generic_payload& gp) { return bank_.debug(gp); }
 
 // The colour of one 8-bit disparity value through the gain and the map.
 cv::Vec3b VgaScanout::colour_of(uint8_t v, uint32_t gain, bool jet) {

@@ -48,7 +48,7 @@ inline std::vector<OnChipMemory> vga_memories(int width) {
 
 class VgaScanout : public sc_core::sc_module {
   public:
-    tlm_utils::simple_target_socket<VgaScanout> s_axi_control;
+    RegisterBank::Socket s_axi_control;  // answered by bank_ (RegisterBank::serve)
     tlm_utils::simple_initiator_socket<VgaScanout> m_axi;
     sc_core::sc_signal<bool> hsync, vsync;
 
@@ -64,8 +64,6 @@ class VgaScanout : public sc_core::sc_module {
 
   private:
     void thread();
-    void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
-    unsigned transport_dbg(tlm::tlm_generic_payload& gp);
     static cv::Vec3b colour_of(uint8_t v, uint32_t gain, bool jet);
 
     VgaTiming timing_;

@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 #include <tlm>
+#include <tlm_utils/simple_target_socket.h>
 #include "svp/vp/regs.h"
 
 namespace svp {
@@ -93,6 +94,15 @@ class RegisterBank {
     RegisterBank(const RegisterBank&) = delete;
     RegisterBank& operator=(const RegisterBank&) = delete;
 
+    // A device's AXI-Lite slave port, answered by the bank: serve(socket) in the
+    // device's constructor registers b_transport (access with side effects) and
+    // transport_dbg (debug), so no device forwards its bus calls by hand (issue 22 item 6).
+    using Socket = tlm_utils::simple_target_socket<RegisterBank>;
+    void serve(Socket& socket) {
+        socket.register_b_transport(this, &RegisterBank::b_transport);
+        socket.register_transport_dbg(this, &RegisterBank::transport_dbg);
+    }
+
     // One AXI-Lite transaction (b_transport: side effects; transport_dbg:
     // none), answered as svp/vp/regs.h says (ignore command, bursts,
     // streaming, byte enables); true for an OK response.
@@ -107,6 +117,8 @@ class RegisterBank {
   private:
     friend class Register;
     void add(Register* r);
+    void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time&) { access(gp, true); }
+    unsigned transport_dbg(tlm::tlm_generic_payload& gp) { return debug(gp); }
     std::string owner_;
     uint64_t span_;
     std::vector<Register*> regs_;
