@@ -934,11 +934,10 @@ void sweep_page(Page& pg, const Sweep& s, bool explore) {
     const std::vector<std::string> files = folder_files(pg.dir);
     pg.kind = explore ? "explore" : "sweep";
     pg.title = std::string(explore ? "stereo-vp explore: " : "stereo-vp sweep: ") + pg.dir.filename().string();
-    size_t ok = 0, infeasible = 0;
+    size_t infeasible = 0;
     std::map<std::string, size_t> status;
     for (const Row& r : s.rows) {
         status[r.status]++;
-        ok += r.status == "ok";
         infeasible += !r.feasible;
     }
     std::string keys;
@@ -1000,23 +999,30 @@ void sweep_page(Page& pg, const Sweep& s, bool explore) {
         fronts.push_back(on);
         size_t plotted = 0;
         for (const auto& p : pts) plotted += std::isfinite(p.x) && std::isfinite(p.y);
-        charts += "<div>";
+        // one chart and its front (templates/sweep_front.html)
+        mdata d;
         if (plotted == 0) {
-            charts += pg.note(sp.title + ": no point has both values");
+            d.set("note", pg.note(sp.title + ": no point has both values"));
         } else {
-            charts += page::scatter_svg(pts, sp.title, sp.xlabel, plot::quantity_label("fps"));
+            d.set("chart", true);
+            d.set("svg", page::scatter_svg(pts, sp.title, sp.xlabel, plot::quantity_label("fps")));
             pg.charts.push_back(sp.title);
             // the front's points, readable without hovering
             std::vector<size_t> on_sorted(on.begin(), on.end());
             std::sort(on_sorted.begin(), on_sorted.end(), [&](size_t a, size_t b) { return rv(s.rows[a], sp.col) < rv(s.rows[b], sp.col); });
-            charts += "<table><tr><th>on the front (" + std::to_string(on.size()) + ")</th><th class=\"n\">fps</th><th class=\"n\">" + esc(sp.col) +
-                      "</th></tr>\n";
-            for (size_t i : on_sorted)
-                charts += "<tr><td>" + esc(label_of(s, s.rows[i])) + "</td><td class=\"n\">" + cell(rv(s.rows[i], "fps")) +
-                          "</td><td class=\"n\">" + cell(rv(s.rows[i], sp.col)) + "</td></tr>\n";
-            charts += "</table>";
+            mdata front = list();
+            for (size_t i : on_sorted) {
+                mdata row;
+                row.set("label", label_of(s, s.rows[i]));
+                row.set("fps", cell(rv(s.rows[i], "fps")));
+                row.set("x", cell(rv(s.rows[i], sp.col)));
+                front.push_back(row);
+            }
+            d.set("count", std::to_string(on.size()));
+            d.set("col", sp.col);
+            d.set("front", front);
         }
-        charts += "</div>\n";
+        charts += render("sweep_front.html", d);
     }
 
     // -- summary
@@ -1074,44 +1080,63 @@ void sweep_page(Page& pg, const Sweep& s, bool explore) {
             if (!(c == "fps" || starts_with(c, "latency_ms.") || starts_with(c, "power_w.") || starts_with(c, "resources.") || c == "index" ||
                   c == "wall_s" || starts_with(c, "energy")))
                 extra.push_back(c);
-        std::string h = "<div class=\"scroll\"><table class=\"points\"><tr>";
-        for (const auto& k : s.keys) h += "<th>" + esc(k) + "</th>";
-        for (const auto& [c, name] : cols) h += "<th class=\"n\" title=\"" + esc(c) + "\">" + esc(name) + "</th>";
-        for (const char* r : {"BRAM36", "LUT", "FF", "DSP"}) h += std::string("<th class=\"n\">") + r + "</th><th>% of device</th>";
-
-        for (const auto& c : extra) h += "<th class=\"n\">" + esc(c) + "</th>";
-        if (s.has_front_column) h += "<th>front (file)</th>";
-        h += "<th>fits</th><th>status / reason</th></tr>\n";
+        // (templates/sweep_points.html: the resources' columns are BRAM36, LUT, FF, DSP, in this order)
+        mdata d, keys = list(), heads = list(), extras = list(), rows = list();
+        for (const auto& k : s.keys) keys.push_back(k);
+        for (const auto& [c, name] : cols) {
+            mdata h;
+            h.set("column", c);
+            h.set("name", name);
+            heads.push_back(h);
+        }
+        for (const auto& c : extra) extras.push_back(c);
         for (size_t i = 0; i < s.rows.size(); ++i) {
             const Row& r = s.rows[i];
             const bool front = s.has_front_column ? r.front_marked : fronts[0].count(i) > 0;
-            h += std::string("<tr") + (!r.feasible ? " class=\"bad\"" : front ? " class=\"front\"" : "") + ">";
-            for (const auto& k : s.keys) h += "<td>" + esc(r.point.count(k) ? r.point.at(k) : "") + "</td>";
-            for (const auto& [c, name] : cols) h += "<td class=\"n\">" + cell(rv(r, c)) + "</td>";
+            mdata row, point = list(), values = list(), res = list(), extra_values = list();
+            row.set("bad", !r.feasible);
+            row.set("front", r.feasible && front);  // a point that does not fit is red, whatever its front
+            for (const auto& k : s.keys) point.push_back(r.point.count(k) ? r.point.at(k) : std::string());
+            for (const auto& [c, name] : cols) values.push_back(cell(rv(r, c)));
             for (const char* c : {"resources.bram36", "resources.lut", "resources.ff", "resources.dsp"}) {
                 const double p = pct_of(r, c);
-                h += "<td class=\"n\">" + cell(rv(r, c), 6) + "</td><td class=\"pc\">" + page::pct_bar(p) + (std::isfinite(p) ? fmt(p, 3) + " %" : "") +
-                     "</td>";
+                mdata e;
+                e.set("used", cell(rv(r, c), 6));
+                e.set("bar", page::pct_bar(p));
+                e.set("pct", std::isfinite(p) ? fmt(p, 3) + " %" : std::string());
+                res.push_back(e);
             }
             for (const auto& c : extra) {
                 auto it = r.values.find(c);
-                const std::string v = it == r.values.end() || it->second.is_null() ? "" : it->second.is_number() ? fmt(it->second.get<double>())
-                                                                        : it->second.is_string() ? it->second.get<std::string>() : it->second.dump();
-                h += "<td class=\"n\">" + esc(v) + "</td>";
+                extra_values.push_back(it == r.values.end() || it->second.is_null() ? std::string()
+                                       : it->second.is_number()                     ? fmt(it->second.get<double>())
+                                       : it->second.is_string()                     ? it->second.get<std::string>()
+                                                                                    : it->second.dump());
             }
-            if (s.has_front_column) h += std::string("<td>") + (r.front_marked ? "front" : "") + "</td>";
-            h += std::string("<td>") + (r.feasible ? "yes" : "<b>no</b>") + "</td><td>" + esc(r.status) + (r.reason.empty() ? "" : ": " + esc(r.reason)) +
-                 "</td></tr>\n";
+            row.set("point", point);
+            row.set("values", values);
+            row.set("resources", res);
+            row.set("extra_values", extra_values);
+            row.set("front_marked", r.front_marked);
+            row.set("feasible", r.feasible);
+            row.set("status", r.status);
+            if (!r.reason.empty()) row.set("reason", r.reason);  // (an empty string would be a true section)
+            rows.push_back(row);
         }
-        h += "</table></div>\n<p>" +
-             std::string(s.has_front_column ? "Green rows: the points the folder marks as its front (its <code>front</code> column). "
-                                            : "Green rows: the fps-vs-power Pareto front. ") +
-             "Red rows do not fit the device. Every column: " + pg.link(s.source) + ".</p>\n";
-        pg.section("points", "Points, and their resources against the device's capacity", h);
+        d.set("keys", keys);
+        d.set("cols", heads);
+        d.set("extra", extras);
+        d.set("has_front_column", s.has_front_column);
+        d.set("rows", rows);
+        d.set("source_link", pg.link(s.source));
+        pg.section("points", "Points, and their resources against the device's capacity", render("sweep_points.html", d));
     }
-    pg.section("pareto", "Pareto fronts",
-               "<p>Each dot is a point (hover for its keys); green: not beaten by any other feasible point on both throughput and "
-               "the cost; crosses do not fit the device.</p>\n<div class=\"charts\">\n" + charts + "</div>\n");
+    // (templates/sweep_pareto.html)
+    {
+        mdata d;
+        d.set("charts", charts);
+        pg.section("pareto", "Pareto fronts", render("sweep_pareto.html", d));
+    }
     // -- the folder's plots
     {
         std::string h = pg.plots_html(files);
