@@ -69,6 +69,9 @@ struct IpKind {
     // "display" (scans the disparity frame out), "disparity_filter" (reads the
     // disparity frame, writes the one the run shows).
     std::string role;
+    // What the reports call one instance ("SGM block", "remap IP", "median filter"):
+    // the throughput table's stage kind (elab/throughput.cpp).
+    std::string title;
     int max_per_pipeline = 1;
     // The key giving its instances per pipeline (default <prefix>.count) ...
     std::string count_key;

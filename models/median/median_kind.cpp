@@ -20,6 +20,7 @@ const IpKind& median_kind() {
         k.ip_name = "median_filter";
         k.vlnv = "xilinx.com:hls:median_filter:1.0";
         k.role = "disparity_filter";
+        k.title = "median filter";
         k.keys = MedianParams::params().specs();
         k.build = [](const IpContext& c) {
             // (no interrupt line: the firmware polls its ap_done)

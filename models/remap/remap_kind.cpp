@@ -11,6 +11,7 @@ const IpKind& remap_kind() {
         k.ip_name = "remap_hls";
         k.vlnv = "xilinx.com:hls:remap_hls:1.0";  // as reference/board/pynq-z1-5sections.hwh has it
         k.role = "rectifier";
+        k.title = "remap IP";
         k.max_per_pipeline = 32;
         k.count_key = "remap.count";
         k.group_keys = {

@@ -28,6 +28,7 @@ const IpKind& sgm_kind() {
         k.ip_name = "SGM_GreyCost";
         k.vlnv = "xilinx.com:hls:SGM_GreyCost:1.0";  // as reference/board/pynq-z1-5sections.hwh has it
         k.role = "matcher";
+        k.title = "SGM block";
         k.max_per_pipeline = 64;
         k.count_key = "sgm.blocks";  // (the golden model's key: its sections)
         k.group_keys = {

@@ -12,6 +12,7 @@ const IpKind& vga_kind() {
         k.ip_name = "vga_scanout";
         k.vlnv = "stereo-vp:user:vga_scanout:1.0";
         k.role = "display";
+        k.title = "VGA scanout";
         k.single = true;  // one scanout in the design
         k.group_keys = {
             group_key::base("vga", 0, 0, "VGA scanout base (0 = next free 64 KiB slot after the SGM blocks)"),

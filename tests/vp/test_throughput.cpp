@@ -7,6 +7,8 @@
 // every 10 s), not taken from the model.
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <algorithm>
 #include <string>
 #include <vector>
@@ -71,6 +73,17 @@ TEST(Throughput, OneFrameIsTheBoundOfEveryStage) {
     // power from the same rate: a frame or three give the same watts (2.28 against 2.42 W before)
     EXPECT_NEAR(one.at("power_w").at("total").get<double>(), three.at("power_w").at("total").get<double>(), 0.015);
     EXPECT_NEAR(one.at("power_w").at("pl").get<double>(), three.at("power_w").at("pl").get<double>(), 0.005);
+}
+
+// A stage's kind is its IP kind's title (IpKind::title), whatever the kind:
+// the median filter is named as such, not guessed from its instance name.
+TEST(Throughput, EveryKindsStageIsNamedByItsKind) {
+    const json r = run({"median.count=1"}, 3);
+    std::map<std::string, std::string> kind_of;
+    for (const json& s : r.at("throughput").at("stages")) kind_of[s.at("stage").get<std::string>()] = s.at("kind").get<std::string>();
+    EXPECT_EQ(kind_of["median_filter_0"], "median filter");  // ("IP block" before)
+    EXPECT_EQ(kind_of["SGM_GreyCost_0"], "SGM block");
+    EXPECT_EQ(kind_of["remap_hls_0"], "remap IP");
 }
 
 // Slow remaps: 1000 cycles per pixel, 307200 pixels at 100 MHz = 3.072 s a frame.

@@ -170,6 +170,7 @@ Soc::Soc(sc_core::sc_module_name name, const Design& d, RunInputs in)
         if (k.driver) k.driver(xpar_, ip.base, irqs ? irq_id(ip) : -1);
         sc_core::sc_module* mod = m.module.get();
         models_.push_back(std::move(m.module));
+        if (m.hls) hls_blocks.push_back({&ip, m.hls});
         if (k.role == "rectifier") {
             remaps.push_back(dynamic_cast<RemapHls*>(mod));
         } else if (k.role == "matcher") {

@@ -108,6 +108,13 @@ class Soc : public sc_core::sc_module {
     std::vector<SgmBlock*> sgms;
     VgaScanout* vga = nullptr;
     std::vector<HlsIp*> ips;  // instances of the other kinds (the median filter)
+    // Every ap_ctrl_hs HLS instance of any kind, in placement order, with its
+    // placement (and so its kind: ip->registered): what needs no role.
+    struct HlsBlock {
+        const IpInstance* ip;
+        HlsIp* hls;
+    };
+    std::vector<HlsBlock> hls_blocks;
     const std::vector<IpInstance>& instances() const { return instances_; }
     const Interconnect* interconnect(const std::string& name) const;
 

@@ -59,10 +59,10 @@ Throughput throughput(const Soc& soc) {
     // --- the masters: frame-driven blocks (per run), the VGA (per refresh) ---
     std::map<std::string, int> pipeline_of;
     for (const IpInstance& ip : soc.instances()) pipeline_of[ip.name] = ip.pipeline;
-    std::map<std::string, const HlsIp*> blocks;
-    for (const auto& b : soc.sgms) blocks[b->basename()] = b;
-    for (const auto& b : soc.remaps) blocks[b->basename()] = b;
-    for (const auto& b : soc.ips) blocks[b->basename()] = b;
+    // the HLS blocks of every kind, by instance name, with what their kind calls one
+    std::map<std::string, std::pair<const HlsIp*, std::string>> blocks;
+    for (const Soc::HlsBlock& b : soc.hls_blocks)
+        blocks[b.hls->basename()] = {b.hls, b.ip->registered && !b.ip->registered->title.empty() ? b.ip->registered->title : "IP block"};
     // the VGA reads from its first scanout on (the first frame), whatever the frame rate
     const double vga_span = soc.vga && !soc.vga->scanouts().empty() ? sim_s - soc.vga->scanouts().front().time.to_seconds() : 0;
 
@@ -95,7 +95,7 @@ Throughput throughput(const Soc& soc) {
             s.units = vga_span;
             s.unit_rate = 1;
         } else if (auto it = blocks.find(name); it != blocks.end()) {
-            s.units = double(it->second->runs());
+            s.units = double(it->second.first->runs());
             s.pipeline = pipeline_of.count(name) ? pipeline_of[name] : 0;
         } else {
             s.units = double(std::max<size_t>(1, t.frames));  // anything else: per frame
@@ -109,12 +109,15 @@ Throughput throughput(const Soc& soc) {
         Load load;
         double t_run = 0;  // blocks: seconds per run
         int pipeline = -1;
+        bool block = false;  // an HLS block: busy for t_run per run
     };
     std::vector<Stage> stages;
-    for (const auto& [name, b] : blocks) {
+    for (const auto& [name, bk] : blocks) {
+        const HlsIp* b = bk.first;
         Stage s;
         s.b.stage = name;
-        s.b.kind = name.rfind("SGM", 0) == 0 ? "SGM block" : name.rfind("remap", 0) == 0 ? "remap IP" : "IP block";
+        s.b.kind = bk.second;
+        s.block = true;
         s.t_run = b->runs() ? b->busy_cycles() / hz / double(b->runs()) : 0;
         s.pipeline = pipeline_of.count(name) ? pipeline_of[name] : 0;
         s.b.fps = s.t_run > 0 ? P / s.t_run : kInf;
@@ -237,7 +240,7 @@ Throughput throughput(const Soc& soc) {
     };
     for (Stage& s : stages) {
         double a = 0, bytes_s = 0;
-        if (s.b.kind == "SGM block" || s.b.kind == "remap IP" || s.b.kind == "IP block") a = s.t_run * rate[size_t(s.pipeline)];
+        if (s.block) a = s.t_run * rate[size_t(s.pipeline)];
         else if (s.b.kind == "camera") a = std::isfinite(s.b.fps) && s.b.fps > 0 ? t.fps / s.b.fps : 0;
         else if (s.b.kind == "firmware (ARM)") a = s.load.frame_s * t.fps;
         else a = busy_at(s.load, bytes_s);
@@ -248,7 +251,7 @@ Throughput throughput(const Soc& soc) {
         s.b.busy_pct = 100 * a;
         if (s.b.kind == "firmware (ARM)") t.cpu_active = std::min(1.0, a);
         if (s.b.kind == "interconnect") t.activity_.push_back({"ic:" + s.b.stage, std::min(1.0, a)});
-        else if (s.b.kind == "SGM block" || s.b.kind == "remap IP" || s.b.kind == "IP block") t.activity_.push_back({s.b.stage, std::min(1.0, a)});
+        else if (s.block) t.activity_.push_back({s.b.stage, std::min(1.0, a)});
     }
     std::stable_sort(stages.begin(), stages.end(), [](const Stage& a, const Stage& b) { return a.b.fps < b.b.fps; });
     for (const Stage& s : stages) t.stages.push_back(s.b);

@@ -24,7 +24,7 @@ namespace svp {
 
 struct StageBound {
     std::string stage;   // SGM_GreyCost_3, remap_hls_0, camera, firmware, smartconnect, ddr
-    std::string kind;    // "SGM block", "remap IP", "camera", "firmware (ARM)", "interconnect", "DDR"
+    std::string kind;    // an IP kind's title ("SGM block", "remap IP", "median filter"), "camera", "firmware (ARM)", "interconnect", "DDR"
     double fps = 0;      // the design's frame rate at which this stage would be 100 % busy (inf: no frame work)
     double busy_pct = 0; // how busy it is at the design's fps (DDR: bytes/s of peak x burst efficiency)
 };
