@@ -13,15 +13,20 @@ using svp::Access;
 using svp::Register;
 using svp::RegisterBank;
 
-tlm::tlm_response_status access(RegisterBank& b, bool write, uint64_t addr, uint32_t& v, bool side_effects = true,
-                                unsigned len = 4) {
-    tlm::tlm_generic_payload gp;
+// A single-word (or `len`-byte) access to `addr`, on `v`, not yet answered.
+void fill(tlm::tlm_generic_payload& gp, bool write, uint64_t addr, uint32_t& v, unsigned len = 4) {
     gp.set_command(write ? tlm::TLM_WRITE_COMMAND : tlm::TLM_READ_COMMAND);
     gp.set_address(addr);
     gp.set_data_ptr(reinterpret_cast<unsigned char*>(&v));
     gp.set_data_length(len);
     gp.set_streaming_width(len);
     gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+}
+
+tlm::tlm_response_status access(RegisterBank& b, bool write, uint64_t addr, uint32_t& v, bool side_effects = true,
+                                unsigned len = 4) {
+    tlm::tlm_generic_payload gp;
+    fill(gp, write, addr, v, len);
     b.access(gp, side_effects);
     return gp.get_response_status();
 }
@@ -241,28 +246,20 @@ struct Master : sc_core::sc_module {
     std::string log;
     SC_HAS_PROCESS(Master);
     explicit Master(sc_core::sc_module_name n) : sc_module(n) { SC_THREAD(run); }
-    static void fill(tlm::tlm_generic_payload& p, tlm::tlm_command c, uint64_t a, uint32_t& v) {
-        p.set_command(c);
-        p.set_address(a);
-        p.set_data_ptr(reinterpret_cast<unsigned char*>(&v));
-        p.set_data_length(4);
-        p.set_streaming_width(4);
-        p.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
-    }
     void run() {
         sc_core::sc_time t = sc_core::SC_ZERO_TIME;
         dev->isr.set(0x5);
         uint32_t v = 0;
         tlm::tlm_generic_payload p;
-        fill(p, tlm::TLM_READ_COMMAND, 0x8, v);
+        fill(p, false, 0x8, v);
         const unsigned n = m_axi->transport_dbg(p);  // a debug read: no clearing
         log += "dbg " + std::to_string(n) + " " + std::to_string(v) + " isr " + std::to_string(dev->isr.get()) + ";";
         v = 0;
-        fill(p, tlm::TLM_READ_COMMAND, 0x8, v);
+        fill(p, false, 0x8, v);
         m_axi->b_transport(p, t);  // the bus read: clear on read
         log += std::string(" bus ") + (p.is_response_ok() ? "ok " : "error ") + std::to_string(v) + " isr " +
                std::to_string(dev->isr.get()) + ";";
-        fill(p, tlm::TLM_READ_COMMAND, 0x100, v);
+        fill(p, false, 0x100, v);
         m_axi->b_transport(p, t);  // outside its slot
         log += std::string(" outside ") + (p.get_response_status() == tlm::TLM_ADDRESS_ERROR_RESPONSE ? "DECERR" : "other");
     }

@@ -71,7 +71,7 @@ struct IpKind {
     std::string role;
     // What the reports call one instance ("SGM block", "remap IP", "median filter"):
     // the throughput table's stage kind (elab/throughput.cpp).
-    std::string title;
+    std::string title = "IP block";
     int max_per_pipeline = 1;
     // The key giving its instances per pipeline (default <prefix>.count) ...
     std::string count_key;

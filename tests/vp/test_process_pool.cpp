@@ -22,14 +22,35 @@ namespace {
 
 bool empty_dir(const fs::path& d) { return fs::is_directory(d) && fs::directory_iterator(d) == fs::directory_iterator(); }
 
+// TMPDIR set to a fresh folder of the test's own for its scope, then the
+// caller's again and the folder removed (also when an ASSERT returns early).
+class ScopedTmpdir {
+  public:
+    explicit ScopedTmpdir(const std::string& stem)
+        : base_(fs::temp_directory_path() / (stem + std::to_string(::getpid()))), had_(std::getenv("TMPDIR") != nullptr),
+          saved_(had_ ? std::getenv("TMPDIR") : "") {
+        fs::create_directories(base_);
+        ::setenv("TMPDIR", base_.c_str(), 1);
+    }
+    ~ScopedTmpdir() {
+        if (had_) ::setenv("TMPDIR", saved_.c_str(), 1);
+        else ::unsetenv("TMPDIR");
+        std::error_code ec;
+        fs::remove_all(base_, ec);
+    }
+    const fs::path& base() const { return base_; }
+
+  private:
+    fs::path base_;
+    bool had_;
+    std::string saved_;
+};
+
 }  // namespace
 
 TEST(ProcessPool, ChildrenTemporaryFilesGoWithThePoolEvenWhenKilled) {
-    const fs::path base = fs::temp_directory_path() / ("svp-pool-test-" + std::to_string(::getpid()));
-    fs::create_directories(base);
-    const char* old = std::getenv("TMPDIR");
-    const std::string saved = old ? old : "";
-    ::setenv("TMPDIR", base.c_str(), 1);
+    const ScopedTmpdir tmpdir("svp-pool-test-");
+    const fs::path& base = tmpdir.base();
     fs::path dir;
     {
         ProcessPool pool(1);
@@ -52,17 +73,11 @@ TEST(ProcessPool, ChildrenTemporaryFilesGoWithThePoolEvenWhenKilled) {
     }  // destroyed: the child is SIGKILLed (its TempFile never unwinds) and reaped
     EXPECT_FALSE(fs::exists(dir)) << dir << " was left behind";
     EXPECT_TRUE(empty_dir(base)) << "nothing else in the caller's TMPDIR";
-    if (old) ::setenv("TMPDIR", saved.c_str(), 1);
-    else ::unsetenv("TMPDIR");
-    fs::remove_all(base);
 }
 
 TEST(ProcessPool, ChildSeesThePoolsTmpdirAndAnEndedPoolLeavesNothing) {
-    const fs::path base = fs::temp_directory_path() / ("svp-pool-test2-" + std::to_string(::getpid()));
-    fs::create_directories(base);
-    const char* old = std::getenv("TMPDIR");
-    const std::string saved = old ? old : "";
-    ::setenv("TMPDIR", base.c_str(), 1);
+    const ScopedTmpdir tmpdir("svp-pool-test2-");
+    const fs::path& base = tmpdir.base();
     std::string seen, dir;
     {
         ProcessPool pool(2);
@@ -85,7 +100,4 @@ TEST(ProcessPool, ChildSeesThePoolsTmpdirAndAnEndedPoolLeavesNothing) {
         EXPECT_THROW(pool.start(0, [](int) { return 0; }), svp::Error) << "an unusable TMPDIR is an error, not /tmp";
         EXPECT_EQ(pool.running(), 0u);
     }
-    if (old) ::setenv("TMPDIR", saved.c_str(), 1);
-    else ::unsetenv("TMPDIR");
-    fs::remove_all(base);
 }

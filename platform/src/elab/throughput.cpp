@@ -59,10 +59,9 @@ Throughput throughput(const Soc& soc) {
     // --- the masters: frame-driven blocks (per run), the VGA (per refresh) ---
     std::map<std::string, int> pipeline_of;
     for (const IpInstance& ip : soc.instances()) pipeline_of[ip.name] = ip.pipeline;
-    // the HLS blocks of every kind, by instance name, with what their kind calls one
-    std::map<std::string, std::pair<const HlsIp*, std::string>> blocks;
-    for (const Soc::HlsBlock& b : soc.hls_blocks)
-        blocks[b.hls->basename()] = {b.hls, b.ip->registered && !b.ip->registered->title.empty() ? b.ip->registered->title : "IP block"};
+    // the HLS blocks of every kind, by instance name
+    std::map<std::string, const Soc::HlsBlock*> blocks;
+    for (const Soc::HlsBlock& b : soc.hls_blocks) blocks[b.hls->basename()] = &b;
     // the VGA reads from its first scanout on (the first frame), whatever the frame rate
     const double vga_span = soc.vga && !soc.vga->scanouts().empty() ? sim_s - soc.vga->scanouts().front().time.to_seconds() : 0;
 
@@ -95,7 +94,7 @@ Throughput throughput(const Soc& soc) {
             s.units = vga_span;
             s.unit_rate = 1;
         } else if (auto it = blocks.find(name); it != blocks.end()) {
-            s.units = double(it->second.first->runs());
+            s.units = double(it->second->hls->runs());
             s.pipeline = pipeline_of.count(name) ? pipeline_of[name] : 0;
         } else {
             s.units = double(std::max<size_t>(1, t.frames));  // anything else: per frame
@@ -113,10 +112,10 @@ Throughput throughput(const Soc& soc) {
     };
     std::vector<Stage> stages;
     for (const auto& [name, bk] : blocks) {
-        const HlsIp* b = bk.first;
+        const HlsIp* b = bk->hls;
         Stage s;
         s.b.stage = name;
-        s.b.kind = bk.second;
+        s.b.kind = bk->ip->registered->title;  // what its kind calls one
         s.block = true;
         s.t_run = b->runs() ? b->busy_cycles() / hz / double(b->runs()) : 0;
         s.pipeline = pipeline_of.count(name) ? pipeline_of[name] : 0;

@@ -96,6 +96,7 @@ const std::string& ProcessPool::tmp_dir() {
 }
 
 void ProcessPool::start(size_t tag, Body body) {
+    const std::string& tmp = tmp_dir();  // (first: nothing to undo when it throws)
     Kid k{tag, make_memfd("svp-child-output"), -1, std::chrono::steady_clock::now()};
     try {
         k.log_fd = make_memfd("svp-child-log");
@@ -105,14 +106,6 @@ void ProcessPool::start(size_t tag, Body body) {
     }
     // the log is kept to 1 MB: a runaway child cannot fill memory with messages
     if (::ftruncate(k.log_fd, kLogBytes) == 0) ::fcntl(k.log_fd, F_ADD_SEALS, F_SEAL_GROW | F_SEAL_SHRINK);
-    const std::string* tmp = nullptr;
-    try {
-        tmp = &tmp_dir();
-    } catch (...) {
-        ::close(k.out_fd);
-        ::close(k.log_fd);
-        throw;
-    }
     std::fflush(nullptr);
     k.t0 = std::chrono::steady_clock::now();
     const pid_t pid = ::fork();
@@ -124,7 +117,7 @@ void ProcessPool::start(size_t tag, Body body) {
     }
     if (pid == 0) {
         if (setup_) setup_();
-        ::setenv("TMPDIR", tmp->c_str(), 1);  // the pool's folder (see tmp_dir)
+        ::setenv("TMPDIR", tmp.c_str(), 1);  // the pool's folder (see tmp_dir)
         ::prctl(PR_SET_PDEATHSIG, SIGKILL);
         if (::getppid() != parent_) _exit(1);  // the parent died before the line above
         ::dup2(k.log_fd, 1);
