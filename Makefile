@@ -2,6 +2,13 @@
 BUILD ?= build
 JOBS  ?= $(shell nproc)
 OUT   ?= out/run
+# A new build tree uses Ninja when the machine has it (scripts/install-deps.sh installs it):
+# it starts a target's compiles before the libraries it links are done, where the Makefile
+# generator waits for them, so both cores stay busy (issue 23 item 3). CMake takes the
+# variable for new trees only: an existing tree keeps the generator it was made with.
+ifneq ($(shell command -v ninja),)
+export CMAKE_GENERATOR ?= Ninja
+endif
 
 .PHONY: deps configure build run test bench accuracy sanitize fuzz deb clean
 
@@ -12,7 +19,7 @@ configure: deps
 	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release >/dev/null
 
 build: configure
-	@cmake --build $(BUILD) -j $(JOBS) -- --no-print-directory
+	@cmake --build $(BUILD) -j $(JOBS)
 
 run: build
 	@$(BUILD)/stereo-vp run --out $(OUT)

@@ -36,8 +36,11 @@ if(NOT SVP_SANITIZE STREQUAL "")
   if(SVP_FUZZ AND "thread" IN_LIST _svp_san_list)
     message(FATAL_ERROR "SVP_FUZZ=ON runs under ASan+UBSan, not TSan")
   endif()
-  # -g and frame pointers: readable reports; -O stays as CMAKE_BUILD_TYPE says.
-  add_compile_options(-fsanitize=${SVP_SANITIZE} -fno-omit-frame-pointer -g)
+  # Line tables and frame pointers: a report's frames name function, file and line, which is
+  # all a sanitizer report prints; full -g (types, variables for a debugger) took 10-15 % more
+  # compile time per file (sgm_kernel.cpp 117 -> 107 s, report_page.cpp 63 -> 55 s, clang 14,
+  # issue 23 item 3). -O stays as CMAKE_BUILD_TYPE says.
+  add_compile_options(-fsanitize=${SVP_SANITIZE} -fno-omit-frame-pointer -gline-tables-only)
   add_link_options(-fsanitize=${SVP_SANITIZE})
   if("undefined" IN_LIST _svp_san_list)
     # a UBSan report is a failure, not a warning that scrolls by

@@ -41,7 +41,7 @@ JOBS=${JOBS:-$(nproc)}
 SHARED=${SVP_SHARED_DIR:-../shared}
 
 bash scripts/sanitize.sh --configure-only || exit 1
-cmake --build "$B" -j "$JOBS" --target svp-fuzz-all -- --no-print-directory >/dev/null || {
+cmake --build "$B" -j "$JOBS" --target svp-fuzz-all >/dev/null || {
   echo "fuzz: build failed" >&2; exit 1; }
 
 F=$B/fuzz

@@ -5,7 +5,7 @@
 #   scripts/install-deps.sh --sanitizers  also clang 14 with its sanitizer runtimes
 #                                         and libFuzzer (`make sanitize`, `make fuzz`)
 set -euo pipefail
-PKGS=(build-essential cmake pkg-config libsystemc-dev libopencv-dev libyaml-cpp-dev
+PKGS=(build-essential cmake ninja-build pkg-config libsystemc-dev libopencv-dev libyaml-cpp-dev
       nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev gnuplot-nox libssl-dev libxml2-dev
       libhwy-dev g++-aarch64-linux-gnu parallel libpagmo-dev
       libkainjow-mustache-dev  # the report page's templates (apps/report/templates/)

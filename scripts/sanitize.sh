@@ -15,7 +15,8 @@
 #   TSAN_TESTS               ctest -R regex of the TSan run
 #   TSAN_TARGETS             the executables the TSan tree builds (those TSAN_TESTS run)
 #   ASAN_EXCLUDE             ctest -E regex of the ASan run (timed tests)
-#   JOBS                     build and ctest parallelism (default: cores)
+#   JOBS                     build parallelism (default: cores)
+#   CTEST_JOBS               tests at once (default: JOBS + 1, below)
 #
 # Run-time options and suppressions are compiled into the executables
 # (sanitizers/defaults.cpp, sanitizers/*.supp), so `ctest` in either tree
@@ -25,7 +26,14 @@ cd "$(dirname "$0")/.."
 BA=${BUILD_ASAN:-build-asan}
 BT=${BUILD_TSAN:-build-tsan}
 JOBS=${JOBS:-$(nproc)}
+# ctest runs one test more than there are cores: the suites' long tests wait much of their
+# time (the Slurm tests on slurmctld and their polls, sweeps on their children, tests on
+# a stopped process), and with one test per core a core sat idle meanwhile (the ASan suite
+# used 72 % of 2 cores: 937 s at -j2, 787 s at -j3, every test passed; issue 23 item 3)
+CTEST_JOBS=${CTEST_JOBS:-$((JOBS + 1))}
 CXX14=${SVP_CLANG:-clang++-14}
+# new trees with Ninja when there is one (the Makefile's reason: both cores busy); a tree keeps its generator
+if [ -z "${CMAKE_GENERATOR:-}" ] && command -v ninja >/dev/null; then export CMAKE_GENERATOR=Ninja; fi
 # Threads in the project: the golden model's sections (parallel_for in
 # models/golden/src/sgm.cpp: Targets/Sgm*, Sgm*, Scene.GoldenSgm*), the SGM
 # blocks' workers beside the SystemC kernel (models/sgm/sgm_block.cpp: every
@@ -82,12 +90,12 @@ if [ "$mode" = configure ]; then
 fi
 
 if [ "$mode" = all ] || [ "$mode" = asan ]; then
-  step "ASan+UBSan build ($BA)" cmake --build "$BA" -j "$JOBS" -- --no-print-directory
-  (cd "$BA" && step "ASan+UBSan: whole suite" ctest --output-on-failure -j "$JOBS" -E "$ASAN_EXCLUDE")
+  step "ASan+UBSan build ($BA)" cmake --build "$BA" -j "$JOBS"
+  (cd "$BA" && step "ASan+UBSan: whole suite" ctest --output-on-failure -j "$CTEST_JOBS" -E "$ASAN_EXCLUDE")
 fi
 if [ "$mode" = all ] || [ "$mode" = tsan ]; then
   configure "$BT" thread
   # shellcheck disable=SC2086  # (a list of target names)
-  step "TSan build ($BT: $TSAN_TARGETS)" cmake --build "$BT" -j "$JOBS" --target $TSAN_TARGETS -- --no-print-directory
-  (cd "$BT" && step "TSan: threaded tests" ctest --output-on-failure -j "$JOBS" -R "$TSAN_TESTS")
+  step "TSan build ($BT: $TSAN_TARGETS)" cmake --build "$BT" -j "$JOBS" --target $TSAN_TARGETS
+  (cd "$BT" && step "TSan: threaded tests" ctest --output-on-failure -j "$CTEST_JOBS" -R "$TSAN_TESTS")
 fi

@@ -7,3 +7,5 @@ target_compile_definitions(svp_reference_tests PRIVATE SVP_SHARED_DIR="${SVP_SHA
 add_dependencies(svp_reference_tests stereo-vp)
 include(GoogleTest)
 gtest_discover_tests(svp_reference_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+# their COST (tests/CMakeLists.txt), read by ctest after the discovered list
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/cost.cmake)

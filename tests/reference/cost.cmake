@@ -1,0 +1,10 @@
+# COST of the tests gtest_discover_tests finds here (seconds under ASan+UBSan, as in
+# tests/CMakeLists.txt), so that `ctest -j` starts the long ones first. Without it the
+# accuracy test (the suite's longest under ASan: two `accuracy` calls, five board-profile
+# matches each, the second with --set also the defaults') started last and ran alone on
+# one core for the suite's last ~100 s (issue 23 item 3). Included by ctest after the
+# discovered tests' own file (TEST_INCLUDE_FILES, tests/reference/CMakeLists.txt). ctest
+# ignores a name that is no test (checked): a renamed test only loses its place in the queue.
+set_tests_properties(ReferenceCommands.AccuracySearchJsonAndSetKeepsTheProtocol PROPERTIES COST 110)
+set_tests_properties(ReferenceCommands.AgreementBoardRowIsMatchWithItsKeys PROPERTIES COST 23)
+set_tests_properties(ReferenceCommands.AgreementTeddyJsonAndDifferenceImage PROPERTIES COST 9)
