@@ -45,3 +45,16 @@ set_source_files_properties(main.cpp PROPERTIES COMPILE_DEFINITIONS "SVP_VERSION
 target_link_libraries(stereo-vp PRIVATE svp_explore svp_apps svp_golden CLI11::CLI11)
 # build/stereo-vp, where SPEC section 12 says it is
 set_target_properties(stereo-vp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# Unity builds (issue 23 item 3): the apps' files each instantiate the same nlohmann::json,
+# CLI11, std::filesystem and OpenCV templates; compiled a few files per translation unit they
+# are instantiated once per batch. -DSVP_UNITY=OFF: one translation unit per file.
+option(SVP_UNITY "unity builds of the apps' targets (svp_apps, svp_explore, stereo-vp)" ON)
+# The sources other targets add to every target linking them (sc_main's stub, the sanitizer
+# defaults) stay files of their own: in a library's batch, sc_main would come twice.
+if(SVP_UNITY)
+  set_target_properties(svp_apps svp_explore stereo-vp PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 4)
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/models/common/src/sc_main_stub.cpp
+    ${PROJECT_SOURCE_DIR}/sanitizers/defaults.cpp ${PROJECT_SOURCE_DIR}/sanitizers/systemc_asan.cpp
+    PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+endif()
+

@@ -140,12 +140,6 @@ cv::Mat run_sgbm(const cv::Mat& l, const cv::Mat& r, int bs) {
     return d;
 }
 
-std::string fmt(double v, int prec = 2) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%.*f", prec, v);
-    return b;
-}
-
 // The algorithms compared, in column order.
 enum Algo { kSpec, kBoard, kDump, kSgbm, kAlgos };
 const char* kAlgoName[kAlgos] = {"golden SPEC", "golden --profile board", "board's own dump", "OpenCV SGBM"};

@@ -138,12 +138,6 @@ cv::Mat difference_image(const cv::Mat& board, const cv::Mat& model, const std::
     return out;
 }
 
-std::string fmt(double v, int prec = 2) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%.*f", prec, v);
-    return b;
-}
-
 }  // namespace
 
 void add_agreement_command(CLI::App& app) {

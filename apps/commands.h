@@ -1,4 +1,5 @@
 #pragma once
+#include <cstdio>
 #include <string>
 #include <vector>
 #include <CLI/CLI.hpp>
@@ -16,6 +17,12 @@ inline std::string frames_default() {
     return "the platform's firmware.frames, " + (k ? k->fallback : std::string("?")) + " unless its file sets it";
 }
 void add_agreement_command(CLI::App& app);
+// a figure with `prec` decimals, for the tables of accuracy and agreement (one copy: each had its own)
+inline std::string fmt(double v, int prec = 2) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.*f", prec, v);
+    return b;
+}
 
 // Options written once for the commands that take them (issue 22 item 6: run, sweep and explore
 // each declared them). `each` names what the option applies to ("point", "design").

@@ -20,7 +20,7 @@
 namespace svp {
 namespace explore_impl {
 
-using sweep_impl::Clock;
+using sweep_impl::WallClock;
 using sweep_impl::Leftovers;
 using sweep_impl::RecordFile;
 using sweep_impl::Signals;
@@ -84,7 +84,7 @@ class Explorer {
     std::vector<Evaluated> evals_;
     std::vector<double> overshoot_;      // per evals_ entry
     size_t ran_ = 0, complete_ = 0;
-    Clock::time_point t0_;
+    WallClock::time_point t0_;
     Evaluator ev_;
     Signals* sig_ = nullptr;
     sweep_impl::RecordAppender* records_ = nullptr;
@@ -147,7 +147,7 @@ void Explorer::recorded(const sweep_impl::Point& p, const json& row) {
     e.row = sweep_impl::lean(row);
     ++ran_;
     ++complete_;
-    const double el = std::chrono::duration<double>(Clock::now() - t0_).count();
+    const double el = std::chrono::duration<double>(WallClock::now() - t0_).count();
     char eta[64] = "";
     if (complete_ < budget_)  // for the whole budget: the search may stop sooner
         std::snprintf(eta, sizeof eta, ", ETA <= %.0f s", el / double(ran_) * double(budget_ - complete_));
@@ -221,7 +221,7 @@ std::vector<size_t> Explorer::evaluate(const std::vector<size_t>& indices) {
 }
 
 void Explorer::run() {
-    t0_ = Clock::now();
+    t0_ = WallClock::now();
     const fs::path out = plan();
     const Earlier earlier = read_earlier(out);
     ::mallopt(M_MXFAST, 0);  // as the sweep: no fastbin consolidation over pages the children share
@@ -422,7 +422,7 @@ void Explorer::write_results(const fs::path& out, const std::string& stopped, un
     for (const Objective& o : objs_)
         objectives.push_back({{"name", o.name}, {"column", o.column}, {"direction", o.maximise ? "max" : "min"}});
     for (const Axis& a : axes_) grid.push_back({{"key", a.key}, {"values", a.values}});
-    const double wall = std::chrono::duration<double>(Clock::now() - t0_).count();
+    const double wall = std::chrono::duration<double>(WallClock::now() - t0_).count();
     const json doc = {
         {"explore",
          {{"platform", req_.platform}, {"sets", req_.sets}, {"frames", req_.frames_set ? req_.frames : 0}, {"grid", grid},

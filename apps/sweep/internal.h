@@ -36,7 +36,7 @@ namespace svp::sweep_impl {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-using Clock = std::chrono::steady_clock;
+using WallClock = std::chrono::steady_clock;  // not svp::Clock, the models' clock
 
 // Limits on what a record file may hold (bounded time and memory on any input).
 constexpr size_t kMaxPoints = 100000;       // as --grid

@@ -147,8 +147,8 @@ void nap(int ms, const std::function<void()>& check) {
 
 // quick while things move, then at most every tenth of the time so far (1..30 s): a
 // long run does not keep slurmctld busy
-int next_poll(int poll, bool changed, Clock::time_point t0) {
-    const double el_ms = 1e3 * std::chrono::duration<double>(Clock::now() - t0).count();
+int next_poll(int poll, bool changed, WallClock::time_point t0) {
+    const double el_ms = 1e3 * std::chrono::duration<double>(WallClock::now() - t0).count();
     return changed ? 250 : std::min(poll * 2, int(std::clamp(el_ms / 10, 1000.0, 30000.0)));
 }
 
@@ -318,7 +318,7 @@ size_t records_written(const fs::path& dir) {
 }
 
 std::vector<std::string> follow_array(const Watch& w) {
-    const auto t0 = Clock::now();
+    const auto t0 = WallClock::now();
     std::map<int, std::string> seen;  // final state printed per task
     size_t last_points = size_t(-1), finished = w.finished_before;
     int failures_in_a_row = 0, poll = 250;
@@ -350,7 +350,7 @@ std::vector<std::string> follow_array(const Watch& w) {
             seen[k] = s.state;
             changed = true;
             ++finished;
-            const double el = std::chrono::duration<double>(Clock::now() - t0).count();
+            const double el = std::chrono::duration<double>(WallClock::now() - t0).count();
             std::string what = s.state;
             if (s.state != "COMPLETED") {
                 const fs::path log = w.log(k);
@@ -366,7 +366,7 @@ std::vector<std::string> follow_array(const Watch& w) {
         }
         points_now = std::min(points_now, w.points);
         if (points_now != last_points) {
-            const double el = std::chrono::duration<double>(Clock::now() - t0).count();
+            const double el = std::chrono::duration<double>(WallClock::now() - t0).count();
             char eta[48] = "";
             const size_t ran = points_now - w.points_before, left_n = w.points - points_now;
             if (ran > 0 && left_n > 0) std::snprintf(eta, sizeof eta, ", ETA %.0f s", el / double(ran) * double(left_n));
@@ -383,7 +383,7 @@ std::vector<std::string> follow_array(const Watch& w) {
 
 JobState follow_job(const std::string& who, const std::string& id, const std::function<void()>& check,
                     const std::function<std::string()>& gone) {
-    const auto t0 = Clock::now();
+    const auto t0 = WallClock::now();
     int failures_in_a_row = 0, poll = 250;
     while (true) {
         std::map<int, JobState> none;
@@ -728,9 +728,9 @@ void run_slurm(const SweepRequest& req_in) {
                          missing.size(), p.tasks, p.points - already, p.jobs, s.array_id.c_str(), s.merge_id.c_str());
     }
 
-    const auto t0 = Clock::now();
+    const auto t0 = WallClock::now();
     follow_submission(p, s, mine, already);
-    const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+    const double wall = std::chrono::duration<double>(WallClock::now() - t0).count();
     std::fprintf(stderr, "sweep: %zu point(s) through Slurm in %.1f s (%d shards, %zu submitted); results in %s\n", p.points, wall,
                  p.tasks, s.shards.size(), (p.out / "sweep.csv").string().c_str());
     if (req.json) print_json(p, s, p.points - already, already, wall);

@@ -49,7 +49,7 @@ int point_main(const SweepRequest& req, const Point& p, int out_fd) {
     // nothing: the points already run --jobs at a time (results are the same)
     cv::setNumThreads(0);
     json out;
-    const auto t0 = Clock::now();
+    const auto t0 = WallClock::now();
     try {
         RunRequest rr;
         rr.platform = req.platform;
@@ -64,7 +64,7 @@ int point_main(const SweepRequest& req, const Point& p, int out_fd) {
     } catch (...) {
         out["error"] = "unknown error";
     }
-    out["wall_s"] = std::chrono::duration<double>(Clock::now() - t0).count();
+    out["wall_s"] = std::chrono::duration<double>(WallClock::now() - t0).count();
     std::fflush(nullptr);
     try {
         return ProcessPool::write_output(out_fd, out.dump()) ? 0 : 3;
@@ -145,7 +145,7 @@ void warm_builtin_inputs(const std::vector<Point>& points, const std::vector<siz
 // set files), else computed now and added there.
 std::map<std::string, json> score_points(const QualitySet& set, const std::vector<Point>& points, const std::vector<size_t>& todo,
                                          const fs::path& out, int jobs, const Signals& sig, const char* who) {
-    const auto t0 = Clock::now();
+    const auto t0 = WallClock::now();
     const fs::path cache_path = out / "quality.jsonl";
     std::map<std::string, json> cache, result;
     std::string text;
@@ -196,7 +196,7 @@ std::map<std::string, json> score_points(const QualitySet& set, const std::vecto
         write_text(cache_path.string(), keep + added, true);
     }
     std::fprintf(stderr, "%s: quality on %s: %zu distinct arithmetic(s), %zu scored in %.2f s, %zu from %s\n", who, set.spec.c_str(),
-                 computed + reused, computed, std::chrono::duration<double>(Clock::now() - t0).count(), reused,
+                 computed + reused, computed, std::chrono::duration<double>(WallClock::now() - t0).count(), reused,
                  cache_path.filename().c_str());
     return result;
 }
@@ -365,19 +365,19 @@ void run_points(const SweepRequest& req) {
     std::fprintf(stderr, "sweep: %zu point(s) to run%s, %d at a time\n", todo.size(),
                  shard_n > 1 ? (" (shard " + req.shard + " of " + std::to_string(points.size()) + ")").c_str() : "", jobs);
 
-    const auto t_start = Clock::now();
+    const auto t_start = WallClock::now();
     // --quality: the golden model once per distinct arithmetic among the points to run,
     // remembered in DIR/quality.jsonl for the points a later run adds
     std::map<std::string, json> quality;
     if (qset) quality = score_points(*qset, points, todo, out, jobs, sig);
     warm_builtin_inputs(points, todo);
-    const double warm_s = std::chrono::duration<double>(Clock::now() - t_start).count();
+    const double warm_s = std::chrono::duration<double>(WallClock::now() - t_start).count();
     size_t finished = skipped;
     double child_wall = 0, child_run = 0, child_sim = 0, record_s = 0;
     std::vector<const Point*> batch;
     for (size_t i : todo) batch.push_back(&points[i]);
     run_in_pool(req, axes, batch, jobs, sig, [&](const Point& p, const json& row, const json& result) {
-        const auto t_rec = Clock::now();
+        const auto t_rec = WallClock::now();
         const double wall = row.at("wall_s").get<double>();
         const std::string error = row.at("status") == "ok" ? "" : row.at("reason").get<std::string>();
         const json* report = row.contains("report") ? &result.at("report") : nullptr;
@@ -390,7 +390,7 @@ void run_points(const SweepRequest& req) {
         if (report && report->contains("sim") && report->at("sim").is_object() && report->at("sim").contains("wall_s") &&
             report->at("sim").at("wall_s").is_number())
             child_sim += report->at("sim").at("wall_s").get<double>();
-        record_s += std::chrono::duration<double>(Clock::now() - t_rec).count();
+        record_s += std::chrono::duration<double>(WallClock::now() - t_rec).count();
 
         ++finished;
         std::string what;
@@ -403,7 +403,7 @@ void run_points(const SweepRequest& req) {
         if (!error.empty()) what += (what.empty() ? "" : " ") + std::string("failed: ") + error;
         else if (!row.at("feasible").get<bool>()) what += " (infeasible: " + row.at("reason").get<std::string>() + ")";
         // progress: elapsed and an ETA from this run's rate (skipped points excluded)
-        const double el = std::chrono::duration<double>(Clock::now() - t_start).count();
+        const double el = std::chrono::duration<double>(WallClock::now() - t_start).count();
         const size_t ran = finished - skipped, left_n = mine - finished;
         char eta[64] = "";
         if (ran > 0 && left_n > 0) std::snprintf(eta, sizeof eta, ", ETA %.0f s", el / double(ran) * double(left_n));
@@ -414,7 +414,7 @@ void run_points(const SweepRequest& req) {
     });
     records.close();
     if (created && !recorded) left.release(out);
-    const double wall = std::chrono::duration<double>(Clock::now() - t_start).count();
+    const double wall = std::chrono::duration<double>(WallClock::now() - t_start).count();
     std::vector<json> rows;
     for (auto& [i, r] : done) rows.push_back(r);
     const json first_config = rows.empty() ? json::object() : json::parse(points[rows.front().at("index").get<size_t>()].config);
