@@ -21,12 +21,18 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
-run: build
+# only what the command needs (stereo-vp and the libraries it links): a fresh clone's first
+# run does not wait for the tests, benchmarks, fuzz replay and Python module (issue 23 item 3)
+run: configure
+	@cmake --build $(BUILD) -j $(JOBS) --target stereo-vp
 	@$(BUILD)/stereo-vp run --out $(OUT)
 	@echo "results: $(OUT)/report.json, $(OUT)/disparity_*.png"
 
+# one test more than there are cores: many tests wait on child processes, Slurm or a stopped
+# process part of their time (scripts/sanitize.sh: CTEST_JOBS)
+CTEST_JOBS ?= $(shell echo $$(( $(JOBS) + 1 )))
 test: build
-	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+	@cd $(BUILD) && ctest --output-on-failure -j $(CTEST_JOBS)
 
 # the Debian package (CPack's DEB generator, cmake/Install.cmake): $(BUILD)/stereo-vp_VERSION_ARCH.deb,
 # then `apt install ./$(BUILD)/stereo-vp_*.deb` (docs/install.md)
