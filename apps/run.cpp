@@ -354,9 +354,7 @@ class TraceOutputs {
 
         // the HLS blocks (remap, registered kinds, SGM) and the ports of the report's "ports" list
         std::vector<HlsIp*> blocks;
-        for (auto& r : soc.remaps) blocks.push_back(r);
-        for (auto& m : soc.ips) blocks.push_back(m);
-        for (auto& s : soc.sgms) blocks.push_back(s);
+        for (const Soc::HlsBlock& b : soc.hls_blocks) blocks.push_back(b.hls);  // (placement order)
         add_ports();
 
         if (!req.vcd.empty()) {
@@ -378,10 +376,7 @@ class TraceOutputs {
                 trace(b->ctrl.ap_ready, n + ".ap_ready", g);
                 trace(b->ctrl.interrupt, n + ".interrupt", g);
                 trace(b->busy, n + ".busy", g);
-                if (auto* s = dynamic_cast<SgmBlock*>(b)) {
-                    s->trace_rows(true);
-                    trace(s->row, n + ".row", g, Look::dec);  // input rows read in this run
-                }
+                if (auto* row = b->trace_row_signal()) trace(*row, n + ".row", g, Look::dec);  // input rows read in this run
             }
             const std::string vn = soc.vga->name(), vg = soc.vga->basename();
             trace(soc.vga->hsync, vn + ".hsync", vg);
@@ -825,13 +820,17 @@ nlohmann::json run_platform(const RunRequest& req) {
         sets.insert(sets.begin(), "camera.mode=rectified");
         sets.insert(sets.begin(), "remap.count=0");
     }
-    PlatformConfig cfg = load_platform(req.platform, sets);
+    if (req.design && (!req.sets.empty() || req.frames > 0 || have_inputs || remote || !req.vcd.empty() || given_maps || !req.calib.empty()))
+        throw Error("run: a request with an elaborated design takes no --set, --frames, inputs, --vcd or --remote-port");
     // Everything that needs no input is checked before any input is read or
     // made (issue 11: a 4096x4096 design that does not fit was refused only
     // after 19 s and 735 MB of scene generation).
     // The design is elaborated once (typed parameters, placement, checks,
     // resource estimate) and shared by everything below.
-    const Design design = elaborate(cfg);
+    std::shared_ptr<const Design> elaborated = req.design;
+    if (!elaborated) elaborated = std::make_shared<const Design>(elaborate(load_platform(req.platform, sets)));
+    else if (!elaborated->error.empty()) throw Error(elaborated->error);
+    const Design& design = *elaborated;
     if (!req.ignore_capacity) check_capacity(design);
     const Platform& plat = design.platform;
     const int w = plat.sgm.width, h = plat.sgm.height;
@@ -972,11 +971,10 @@ nlohmann::json run_platform(const RunRequest& req) {
         server->set_info(info.dump());
         server->set_stop_check([] { return stop_signal() != 0; });
         Soc* s = &soc;
+        // (any kind's block: a client polling a running median filter is waiting, not stalled)
         server->set_activity([s] {
-            for (const auto& r : s->remaps)
-                if (!r->ctrl.idle()) return true;
-            for (const auto& b : s->sgms)
-                if (!b->ctrl.idle()) return true;
+            for (const Soc::HlsBlock& b : s->hls_blocks)
+                if (!b.hls->ctrl.idle()) return true;
             return false;
         });
         cpu->set_firmware([cpu, server] { return server->serve(*cpu); });

@@ -1,6 +1,7 @@
 #pragma once
 // One simulation run: inputs resolved, platform checked, SoC simulated,
 // outputs written all-or-nothing.
+#include <memory>
 #include <string>
 #include <vector>
 #include <nlohmann/json.hpp>
@@ -8,6 +9,8 @@
 #include "svp/vp/timeline.h"
 
 namespace svp {
+
+struct Design;  // elab/soc.h
 
 struct RunRequest {
     std::string platform;              // YAML (or .hwh) file, empty = built-in Zedboard defaults
@@ -39,6 +42,14 @@ struct RunRequest {
     // shared file the DDR is mapped from; no camera input, no firmware.
     std::string remote_port, ddr_file;
     double max_sim_s = 0;              // remote port: simulated seconds a program may run (0 = 3600)
+    // The design already elaborated from the platform and sets (a sweep or
+    // explore point's: its parent elaborated it and the forked child shares
+    // it): used as it is, with its checks' refusal (Design::error) thrown as
+    // elaborate() would, instead of elaborating the same description again
+    // (issue 22 item 3). `sets` and `frames` must then be empty: they are in
+    // the design (`platform` only names its file in the report); so must the
+    // inputs, the VCD and the remote port, which would change its keys.
+    std::shared_ptr<const Design> design;
 };
 
 // Runs and returns the report; throws svp::Error (bad input, AXI errors).

@@ -175,6 +175,7 @@ std::vector<size_t> Explorer::evaluate(const std::vector<size_t>& indices) {
         e.order = evals_.size() + 1;
         e.generation = ev_.generation;
         sweep_impl::Point p = sweep_impl::make_point(sreq_, base_, axes_, e.index);
+        sweep_impl::elaborate_point(base_, axes_, p);  // (the search's resources; a run uses this design)
         overshoot_.push_back(overshoot(p.res));
         const auto c = cache_.find(p.config);
         if (c != cache_.end()) {
@@ -183,6 +184,7 @@ std::vector<size_t> Explorer::evaluate(const std::vector<size_t>& indices) {
             ++cached;
             ++complete_;
         } else {
+            if (slurm_) p.design.reset();  // (a Slurm task elaborates its own)
             to_run.push_back(std::move(p));
         }
         slot[i] = visited_[e.index] = evals_.size();
@@ -195,15 +197,15 @@ std::vector<size_t> Explorer::evaluate(const std::vector<size_t>& indices) {
             recorded(p, json::parse(line));
         }, on_record_);
     } else if (!to_run.empty()) {
-        std::vector<const sweep_impl::Point*> todo;
-        for (const sweep_impl::Point& p : to_run) todo.push_back(&p);
+        std::vector<sweep_impl::Point*> todo;
+        for (sweep_impl::Point& p : to_run) todo.push_back(&p);
         {
             std::vector<size_t> all(to_run.size());
             for (size_t k = 0; k < all.size(); ++k) all[k] = k;
             sweep_impl::warm_builtin_inputs(to_run, all);
             if (qset_) quality_ = sweep_impl::score_points(*qset_, to_run, all, fs::absolute(req_.out), jobs_, *sig_, "explore");
         }
-        sweep_impl::run_in_pool(sreq_, axes_, todo, jobs_, *sig_, [&](const sweep_impl::Point& p, const json& row, const json&) {
+        sweep_impl::run_in_pool(sreq_, base_, axes_, todo, jobs_, *sig_, [&](const sweep_impl::Point& p, const json& row, const json&) {
             records_->append(row.dump() + "\n");
             recorded(p, row);
         }, [&](const sweep_impl::Point& p, json& result) {

@@ -77,7 +77,8 @@ PlatformConfig base_config(const SweepRequest& req) {
 }
 
 // Point `index` of the grid: its values set on `base` (already checked one by
-// one), its resolved configuration and its resources.
+// one) and its resolved configuration, its identity. Not elaborated here: a
+// sweep's points are elaborated once each, as they run (elaborate_point).
 Point make_point(const SweepRequest& req, const PlatformConfig& base, const std::vector<Axis>& axes, size_t index) {
     Point p;
     p.index = index;
@@ -90,20 +91,27 @@ Point make_point(const SweepRequest& req, const PlatformConfig& base, const std:
     }
     p.label = label_of(axes, p.values);
     p.config = config_json(c).dump();  // (as text: a few kB a point, not a tree of strings)
-    try {
-        // the design as run elaborates it (elab/soc.h), kept whether or not its checks pass:
-        // the row shows its resources, the point's run its refusal
-        p.res = elaborate_unchecked(c).resources;
-    } catch (const Error& e) {
-        p.res.feasible = false;
-        p.res.reason = flat_line(e.what());
-    }
     return p;
 }
 
+// The design as run elaborates it (elab/soc.h), kept whether or not its
+// checks pass: the row shows its resources, the point's run its refusal.
+void elaborate_point(const PlatformConfig& base, const std::vector<Axis>& axes, Point& p) {
+    if (p.elaborated) return;
+    PlatformConfig c = base;
+    for (size_t k = 0; k < axes.size(); ++k) c.set(axes[k].key, p.values[k], "--grid");
+    try {
+        p.design = std::make_shared<const Design>(elaborate_unchecked(c));
+        p.res = p.design->resources;
+    } catch (const Error& e) {  // not even placed: no design, its first refusal
+        p.res.feasible = false;
+        p.res.reason = flat_line(e.what());
+    }
+    p.elaborated = true;
+}
+
 // Every point of the grid, validated: throws before anything runs.
-std::vector<Point> expand(const SweepRequest& req, const std::vector<Axis>& axes) {
-    const PlatformConfig base = base_config(req);
+std::vector<Point> expand(const SweepRequest& req, const PlatformConfig& base, const std::vector<Axis>& axes) {
     // each value alone first, so the message names the grid entry
     for (const Axis& a : axes)
         for (const std::string& v : a.values) {

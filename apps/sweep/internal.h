@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <memory>
 #include <set>
 #include <sstream>
 #include <string>
@@ -30,6 +31,10 @@
 #include "elab/resources.h"
 #include "svp/golden/error.h"
 #include "svp/golden/image_io.h"  // write_text: the one atomic writer (durable for the sweep's files)
+
+namespace svp {
+struct Design;  // elab/soc.h
+}
 
 namespace svp::sweep_impl {
 
@@ -55,8 +60,14 @@ struct Point {
     std::vector<std::string> values;  // one per axis
     std::vector<std::string> sets;    // base --set then the grid values
     std::string config;               // the resolved platform (JSON text): identity of the point
-    Resources res;
     std::string label;                // "sgm.blocks=3 pl.clock_mhz=150"
+    // Its design (elab/soc.h), elaborated once (elaborate_point) when the point
+    // is about to run, and shared with the process that runs it (forked: no
+    // copy, no second elaboration; issue 22 item 3); `res` its resources,
+    // or infeasible with the reason when it could not be placed at all.
+    std::shared_ptr<const Design> design;
+    Resources res;
+    bool elaborated = false;
 };
 
 // ---------------------------------------------------------------- signals, leftovers, children
@@ -170,7 +181,7 @@ void warm_builtin_inputs(const std::vector<Point>& points, const std::vector<siz
 // --quality: the scores of the distinct arithmetics among points[todo], by arithmetic_key (DIR/quality.jsonl as a cache)
 std::map<std::string, json> score_points(const QualitySet& set, const std::vector<Point>& points, const std::vector<size_t>& todo,
                                          const fs::path& out, int jobs, const Signals& sig, const char* who = "sweep");
-void run_in_pool(const SweepRequest& req, const std::vector<Axis>& axes, const std::vector<const Point*>& todo, int jobs,
+void run_in_pool(const SweepRequest& req, const PlatformConfig& base, const std::vector<Axis>& axes, const std::vector<Point*>& todo, int jobs,
                  const Signals& sig, const std::function<void(const Point&, const json& row, const json& result)>& done,
                  const std::function<void(const Point&, json& result)>& amend = {});
 // table.cpp: what `sweep --json` prints (the folder, the files, the points by status)
@@ -183,8 +194,10 @@ json config_json(const PlatformConfig& c);
 std::vector<std::string> values_at(const std::vector<Axis>& axes, size_t index);
 std::string label_of(const std::vector<Axis>& axes, const std::vector<std::string>& v);
 PlatformConfig base_config(const SweepRequest& req);
+// Point `index` of the grid (validated; not elaborated: that is elaborate_point's, once, for the points that run).
 Point make_point(const SweepRequest& req, const PlatformConfig& base, const std::vector<Axis>& axes, size_t index);
-std::vector<Point> expand(const SweepRequest& req, const std::vector<Axis>& axes);
+void elaborate_point(const PlatformConfig& base, const std::vector<Axis>& axes, Point& p);
+std::vector<Point> expand(const SweepRequest& req, const PlatformConfig& base, const std::vector<Axis>& axes);
 json sweep_definition(const SweepRequest& req, const std::vector<Axis>& axes, size_t points);
 std::vector<Axis> axes_of(const json& def);
 // table.cpp

@@ -509,7 +509,7 @@ Plan plan_of(SweepRequest& req) {
     p.dir = p.out / "slurm";
     p.logs = p.dir / "logs";
     const std::vector<Axis> axes = parse_grid(req.grid);
-    p.pts = expand(req, axes);
+    p.pts = expand(req, base_config(req), axes);
     p.points = p.pts.size();
     p.def = sweep_definition(req, axes, p.points);
     const size_t max_tasks = std::min<size_t>(p.points, kMaxTasks);

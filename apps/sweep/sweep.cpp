@@ -53,8 +53,13 @@ int point_main(const SweepRequest& req, const Point& p, int out_fd) {
     try {
         RunRequest rr;
         rr.platform = req.platform;
-        rr.sets = p.sets;
-        rr.frames = req.frames_set ? req.frames : 0;
+        if (p.design) {
+            rr.design = p.design;  // the parent's elaboration (elaborate_point), shared through the fork
+        } else {
+            // not placed: the same first refusal, from the run's own checks
+            rr.sets = p.sets;
+            rr.frames = req.frames_set ? req.frames : 0;
+        }
         rr.quiet = true;
         rr.write_images = false;
         rr.ignore_capacity = true;  // simulate what would not fit: the row still says infeasible
@@ -206,7 +211,7 @@ std::map<std::string, json> score_points(const QualitySet& set, const std::vecto
 // its result ({report} or {error}) as it finishes, in the order they finish.
 // A stop request (SIGINT/SIGTERM through `sig`) throws Stopped: the children
 // are killed and reaped, and what ended meanwhile is not handed to `done`.
-void run_in_pool(const SweepRequest& req, const std::vector<Axis>& axes, const std::vector<const Point*>& todo, int jobs,
+void run_in_pool(const SweepRequest& req, const PlatformConfig& base, const std::vector<Axis>& axes, const std::vector<Point*>& todo, int jobs,
                  const Signals& sig, const std::function<void(const Point&, const json& row, const json& result)>& done,
                  const std::function<void(const Point&, json& result)>& amend) {
     // the points' processes: at most --jobs at once; killed and reaped if the sweep stops or fails
@@ -220,8 +225,10 @@ void run_in_pool(const SweepRequest& req, const std::vector<Axis>& axes, const s
     while (next < todo.size() || pool.running() > 0) {
         sig.check();
         while (next < todo.size() && !pool.full()) {
-            const Point& p = *todo[next];
+            Point& p = *todo[next];
+            elaborate_point(base, axes, p);  // (once: the child runs this design)
             pool.start(next++, [&req, &p](int out_fd) { return point_main(req, p, out_fd); });
+            p.design.reset();  // the child has its copy; the row needs only p.res
         }
         // a child that ended, or a stop request
         const ChildResult r = *pool.wait_one();
@@ -281,7 +288,8 @@ void run_points(const SweepRequest& req) {
 
     // everything validated before anything runs or is written
     const std::vector<Axis> axes = parse_grid(req.grid);
-    const std::vector<Point> points = expand(req, axes);
+    const PlatformConfig base = base_config(req);
+    std::vector<Point> points = expand(req, base, axes);
     const json def = sweep_definition(req, axes, points.size());
     const std::string shard = shard_n > 1 ? req.shard : "";
     // --points: a subset of the same sweep (its records are the sweep's: a plain sweep completes them)
@@ -374,9 +382,9 @@ void run_points(const SweepRequest& req) {
     const double warm_s = std::chrono::duration<double>(WallClock::now() - t_start).count();
     size_t finished = skipped;
     double child_wall = 0, child_run = 0, child_sim = 0, record_s = 0;
-    std::vector<const Point*> batch;
+    std::vector<Point*> batch;
     for (size_t i : todo) batch.push_back(&points[i]);
-    run_in_pool(req, axes, batch, jobs, sig, [&](const Point& p, const json& row, const json& result) {
+    run_in_pool(req, base, axes, batch, jobs, sig, [&](const Point& p, const json& row, const json& result) {
         const auto t_rec = WallClock::now();
         const double wall = row.at("wall_s").get<double>();
         const std::string error = row.at("status") == "ok" ? "" : row.at("reason").get<std::string>();

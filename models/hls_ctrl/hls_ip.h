@@ -29,6 +29,21 @@ class HlsIp : public sc_core::sc_module {
     uint64_t runs() const { return runs_; }
     double busy_cycles() const { return busy_cycles_; }
 
+    // What the report and the waveforms show of any kind's block, without
+    // naming the kind (issue 22): the rows it processed (its own count: input
+    // rows read for the SGM block and the median filter, output rows written
+    // for the remap), its kind's further counters in the order the report
+    // lists them, and a per-run progress signal for the VCD.
+    virtual uint64_t rows_processed() const = 0;
+    struct Counter {
+        const char* key;  // the report's key: input_races, recomputes
+        uint64_t value;
+    };
+    virtual std::vector<Counter> counters() const { return {}; }
+    // The signal to trace as <name>.row (input rows read in this run), started
+    // by the call: nullptr when the kind has none.
+    virtual sc_core::sc_signal<uint32_t>* trace_row_signal() { return nullptr; }
+
   protected:
     HlsIp(sc_core::sc_module_name name, const std::vector<std::pair<std::string, uint32_t>>& args, const Clock& clock,
           const char* activity)

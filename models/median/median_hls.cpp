@@ -36,7 +36,10 @@ void MedianHls::run() {
     // input row y is read in; output row y - r can then be computed (rows below
     // the frame are the last row repeated: the loop runs r more times)
     for (int y = 0; y < h + r; ++y) {
-        if (y < h) axi_transport(m_axi, name(), tlm::TLM_READ_COMMAND, pin + uint64_t(y) * w, in.data() + size_t(y) * w, uint32_t(w), t);
+        if (y < h) {
+            axi_transport(m_axi, name(), tlm::TLM_READ_COMMAND, pin + uint64_t(y) * w, in.data() + size_t(y) * w, uint32_t(w), t);
+            ++rows_;
+        }
         t += loop;
         const int oy = y - r;
         if (oy < 0) continue;

@@ -40,6 +40,7 @@ class MedianHls : public HlsIp {
     MedianHls(sc_core::sc_module_name name, int width, int height, const MedianParams& params, const Clock& clock,
               Provenance* provenance);
     std::vector<OnChipMemory> memories() const { return median_memories(width_, params_.window); }
+    uint64_t rows_processed() const override { return rows_; }  // input rows read
 
   private:
     void run() override;
@@ -48,6 +49,7 @@ class MedianHls : public HlsIp {
     MedianParams params_;
     Provenance* provenance_;
     tlm_utils::tlm_quantumkeeper qk_;
+    uint64_t rows_ = 0;
 };
 
 }  // namespace svp

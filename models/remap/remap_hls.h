@@ -56,10 +56,11 @@ class RemapHls : public HlsIp {
              const Clock& clock, Provenance* provenance, int rows = 0);
 
     std::vector<OnChipMemory> memories() const { return remap_memories(width_); }
-    uint64_t rows_processed() const { return rows_; }
+    uint64_t rows_processed() const override { return rows_; }  // output rows written
     // Source-row reads that returned other bytes than the raw frame taken at
     // ap_start (something wrote the frame during the run): the frame is taken again.
     uint64_t input_races() const { return races_; }
+    std::vector<Counter> counters() const override { return {{"input_races", races_}}; }
 
   private:
     void run() override;

@@ -40,16 +40,21 @@ class SgmBlock : public HlsIp {
     std::vector<OnChipMemory> memories() const { return sgm_memories(cfg_); }
 
     // statistics for the report
-    uint64_t rows_processed() const { return rows_; }
+    uint64_t rows_processed() const override { return rows_; }  // input rows read
     const std::vector<sc_core::sc_time>& done_times() const { return done_times_; }
     // Row reads that returned other bytes than the block's input copy (a
     // writer changed the rows after ap_start), and the recomputations they caused.
     uint64_t input_races() const { return races_; }
     uint64_t recomputes() const { return recomputes_; }
+    std::vector<Counter> counters() const override { return {{"input_races", races_}, {"recomputes", recomputes_}}; }
     // Input rows read in the current run (a bus value for waveforms; written
     // only after trace_rows(true), so an untraced run has no such events).
     sc_core::sc_signal<uint32_t> row;
     void trace_rows(bool on) { trace_rows_ = on; }
+    sc_core::sc_signal<uint32_t>* trace_row_signal() override {
+        trace_rows(true);
+        return &row;
+    }
     // Golden computations of all blocks that may run at once (sim.threads; 0 = all cores).
     static void set_worker_limit(int threads);
     // Runs whose input rows were those of the run before: its output reused, not computed.

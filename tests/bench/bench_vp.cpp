@@ -15,6 +15,8 @@
 #include <random>
 #include <unistd.h>
 #include "../vp/child.h"
+#include "apps/sweep/internal.h"
+#include "elab/soc.h"
 #include "svp/golden/image_io.h"
 #include "svp/vp/link.h"
 #include "tests/plain_link.h"
@@ -217,5 +219,35 @@ static void BM_CalendarFramePlainMap(benchmark::State& state) {
     replay_frame<svp::test::PlainLink>(state, [](svp::test::PlainLink& l, auto... a) { return l.book_spread(a...); });
 }
 BENCHMARK(BM_CalendarFramePlainMap)->Unit(benchmark::kMillisecond);
+
+// A sweep's grid before anything runs: expand (every point's identity,
+// validated: what the sweep's parent and each Slurm task do) and one point's
+// elaboration (placement, checks, resource estimate), now made once per
+// point that runs, in the parent, and shared with the point's forked child
+// (issue 22 item 3; before, expand elaborated every point of the grid and
+// the child elaborated its point again).
+static void BM_SweepExpand(benchmark::State& state) {
+    svp::SweepRequest req;
+    std::vector<std::string> p1, p2, mhz;
+    for (int i = 1; i <= 10; ++i) p1.push_back(std::to_string(i)), p2.push_back(std::to_string(10 * i));
+    for (int i = 0; i < int(state.range(0)) / 100; ++i) mhz.push_back(std::to_string(50 + i));
+    const std::vector<svp::sweep_impl::Axis> axes{{"sgm.p1", p1}, {"sgm.p2", p2}, {"pl.clock_mhz", mhz}};
+    const svp::PlatformConfig base = svp::sweep_impl::base_config(req);
+    for (auto _ : state) benchmark::DoNotOptimize(svp::sweep_impl::expand(req, base, axes).size());
+    state.counters["points"] = double(p1.size() * p2.size() * mhz.size());
+}
+BENCHMARK(BM_SweepExpand)->Arg(1000)->Unit(benchmark::kMillisecond);
+
+static void BM_ElaboratePoint(benchmark::State& state) {
+    svp::SweepRequest req;
+    const std::vector<svp::sweep_impl::Axis> axes{{"sgm.blocks", {"3"}}};
+    const svp::PlatformConfig base = svp::sweep_impl::base_config(req);
+    for (auto _ : state) {
+        svp::sweep_impl::Point p = svp::sweep_impl::make_point(req, base, axes, 0);
+        svp::sweep_impl::elaborate_point(base, axes, p);
+        benchmark::DoNotOptimize(p.res.bram36);
+    }
+}
+BENCHMARK(BM_ElaboratePoint)->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();

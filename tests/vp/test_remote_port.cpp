@@ -16,6 +16,7 @@
 #include <vector>
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 #include "cpu/remote_port_client.h"
 #include "svp/golden/disparity.h"
 #include "svp/golden/scene.h"
@@ -239,4 +240,57 @@ TEST(RemotePort, TwoRunsOfOneProgramAreIdentical) {
     EXPECT_EQ(traces[0], traces[1]);
     EXPECT_EQ(times[0], times[1]);
     EXPECT_EQ(cv::countNonZero(out[0] != out[1]), 0);
+}
+
+// The stall rule waits while any kind's block runs, not only the remaps and
+// SGM blocks: a program polling the median filter's ap_done (the filter has
+// no interrupt: polling is how its driver waits) over more than kStallReads
+// reads and kStallPs of simulated time is served to the end of the run, and
+// gets the filter's output. Once nothing runs, the same polling of a register
+// that cannot change is refused as a stall, in one line that names it.
+TEST(RemotePort, PollingARunningMedianFilterIsNotAStall) {
+    // 160 x 120 pixels at 100 cycles each, 100 MHz: 19.2 ms, past kStallPs (10 ms)
+    Client cpu(SVP_EXE, small_platform({"--set", "median.count=1", "--set", "median.cycles_per_pixel=100"}));
+    std::smatch m;
+    static const std::regex id(R"re("base":(\d+),"gic_id":-1,"kind":"[a-z_]+","name":"median_filter_0")re");
+    const std::string info = cpu.info();
+    ASSERT_TRUE(std::regex_search(info, m, id)) << info;
+    const uint64_t med = std::stoull(m[1].str());
+    cv::Mat in(kH, kW, CV_8UC1);
+    cv::randu(in, 0, kD);
+    std::memcpy(cpu.ddr() + kBuf, in.data, size_t(kW) * kH);
+    cpu.write32(med + 0x10, uint32_t(kBuf));            // pin
+    cpu.write32(med + 0x18, uint32_t(kBuf + kW * kH));  // pout
+    const uint64_t start = cpu.time_ps();
+    cpu.write32(med, 1);  // ap_start
+    int polls = 0;
+    try {
+        while (!(cpu.read32(med) & 2)) {  // ap_done (clear on read)
+            ++polls;
+            cpu.sleep_ps(2'000'000);  // 2 us between polls
+        }
+    } catch (const RequestError& e) {
+        FAIL() << "polling the running filter was refused after " << polls << " polls: " << e.what();
+    }
+    EXPECT_GT(polls, 1000);                                  // more reads than kStallReads ...
+    EXPECT_GT(cpu.time_ps() - start, 19'200'000'000u);       // ... over more than kStallPs
+    cv::Mat want;
+    cv::medianBlur(in, want, 3);
+    const cv::Mat got(kH, kW, CV_8UC1, cpu.ddr() + kBuf + kW * kH);
+    EXPECT_EQ(cv::countNonZero(got != want), 0);
+    // nothing runs now: CTRL reads ap_idle for ever, and that is a stall
+    try {
+        for (int i = 0; i < 100000; ++i) {
+            cpu.read32(med);
+            cpu.sleep_ps(2'000'000);
+        }
+        ADD_FAILURE() << "polling an idle filter for 0.2 s of simulated time was not refused";
+    } catch (const RequestError& e) {
+        EXPECT_EQ(e.status, svp::remote_port::kStalled);
+        char addr[24];
+        std::snprintf(addr, sizeof addr, "0x%08llx", (unsigned long long)med);
+        EXPECT_NE(std::string(e.what()).find(addr), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("while no IP runs"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(cpu.quit(), 0);
 }

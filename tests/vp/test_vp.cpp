@@ -125,10 +125,18 @@ TEST(Elaboration, OnePlatformPerRun) {
     req.frames = 1;
     req.quiet = true;
     req.write_images = false;
-    const uint64_t before = svp::PlatformConfig::platforms_made();
-    const json rep = svp::run_platform(req);
-    EXPECT_EQ(svp::PlatformConfig::platforms_made() - before, 1u);
-    EXPECT_EQ(rep.at("frames").get<int>(), 1);
+    // (every run in a child: one SystemC elaboration per process)
+    auto counted = [](const RunRequest& r) {
+        return svp::test::in_child([&r] {
+            const uint64_t before = svp::PlatformConfig::platforms_made();
+            json rep = svp::run_platform(r);
+            return json{{"platforms_made", svp::PlatformConfig::platforms_made() - before}, {"report", rep}};
+        });
+    };
+    const json run = counted(req);
+    ASSERT_TRUE(run.at("ok").get<bool>()) << run.dump();
+    EXPECT_EQ(run.at("report").at("platforms_made").get<uint64_t>(), 1u);
+    EXPECT_EQ(run.at("report").at("report").at("frames").get<int>(), 1);
 
     const svp::PlatformConfig cfg = svp::load_platform("", {});
     uint64_t n = svp::PlatformConfig::platforms_made();
@@ -139,17 +147,46 @@ TEST(Elaboration, OnePlatformPerRun) {
     svp::SweepRequest sreq;
     const std::vector<svp::sweep_impl::Axis> axes{{"sgm.blocks", {"1", "3"}}};
     const svp::PlatformConfig base = svp::sweep_impl::base_config(sreq);
+    // a sweep point: its identity without elaborating (the grid's every point has
+    // one; Slurm's tasks each expand the whole grid), then elaborated once ...
     n = svp::PlatformConfig::platforms_made();
-    const svp::sweep_impl::Point p = svp::sweep_impl::make_point(sreq, base, axes, 1);
+    svp::sweep_impl::Point p = svp::sweep_impl::make_point(sreq, base, axes, 1);
+    EXPECT_EQ(svp::PlatformConfig::platforms_made() - n, 0u);
+    svp::sweep_impl::elaborate_point(base, axes, p);
+    svp::sweep_impl::elaborate_point(base, axes, p);  // (a second call: nothing)
     EXPECT_EQ(svp::PlatformConfig::platforms_made() - n, 1u);
+    ASSERT_TRUE(p.design);
     svp::PlatformConfig three = base;
     three.set("sgm.blocks", "3", "test");
     EXPECT_DOUBLE_EQ(p.res.bram36, svp::elaborate(three).resources.bram36);
+    // ... and its run (point_main's request, in the forked child) simulates that design, not another
+    RunRequest pr;
+    pr.design = p.design;
+    pr.quiet = true;
+    pr.write_images = false;
+    const json child = counted(pr);
+    ASSERT_TRUE(child.at("ok").get<bool>()) << child.dump();
+    EXPECT_EQ(child.at("report").at("platforms_made").get<uint64_t>(), 0u);
+    const json& prep = child.at("report").at("report");
+    EXPECT_EQ(prep.at("config").at("sgm.blocks"), "3");
+    EXPECT_EQ(prep.at("blocks").size(), 2u + 3u);  // two remaps, three SGM blocks
+    EXPECT_DOUBLE_EQ(prep.at("resources").at("bram36").get<double>(), p.res.bram36);
+    pr.sets = {"sgm.blocks=2"};  // a design and keys that would change it: refused, not mixed
+    EXPECT_THROW(svp::run_platform(pr), svp::Error);
     // a point the interrupt check refuses keeps its estimate (the row shows it, the run the refusal)
     const std::vector<svp::sweep_impl::Axis> many{{"sgm.blocks", {"20"}}};
-    const svp::sweep_impl::Point q = svp::sweep_impl::make_point(sreq, base, many, 0);
+    svp::sweep_impl::Point q = svp::sweep_impl::make_point(sreq, base, many, 0);
+    svp::sweep_impl::elaborate_point(base, many, q);
+    ASSERT_TRUE(q.design);
     EXPECT_GT(q.res.bram36, p.res.bram36);
     EXPECT_THROW(svp::elaborate(svp::load_platform("", {"sgm.blocks=20"})), svp::Error);
+    RunRequest qr;
+    qr.design = q.design;
+    qr.quiet = true;
+    qr.write_images = false;
+    const json refused = svp::test::run_child(qr);
+    EXPECT_FALSE(refused.at("ok").get<bool>()) << "a design its checks refused was run";
+    EXPECT_EQ(refused.value("error", ""), q.design->error);
 }
 
 TEST(Figures, FiveBlocksNear10_5fps) {

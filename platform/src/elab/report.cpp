@@ -71,19 +71,12 @@ json make_report(const Soc& soc, const Resources& res, const RunStats& stats) {
                     {"runs", b.runs()},
                     {"cycles_per_pixel", px > 0 ? b.busy_cycles() / px : 0}};
     };
-    for (const auto& b : soc.sgms) {
-        json j = block(*b, b->rows_processed());
-        j["input_races"] = b->input_races();
-        j["recomputes"] = b->recomputes();
+    // every HLS block of any kind, in placement order (the pipeline's: remaps, SGM blocks, filters)
+    for (const Soc::HlsBlock& hb : soc.hls_blocks) {
+        json j = block(*hb.hls, hb.hls->rows_processed());
+        for (const HlsIp::Counter& c : hb.hls->counters()) j[c.key] = c.value;
         blocks.push_back(j);
     }
-    for (const auto& b : soc.remaps) {
-        json j = block(*b, b->rows_processed());
-        j["input_races"] = b->input_races();
-        blocks.push_back(j);
-    }
-    // the registered kinds' instances (whole frames per run)
-    for (const auto& b : soc.ips) blocks.push_back(block(*b, b->runs() * uint64_t(soc.sgm_config().height)));
     r["blocks"] = blocks;
 
     // read-after-write hazards between the masters, per reader's frame (svp/vp/hazard.h)

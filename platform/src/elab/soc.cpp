@@ -171,11 +171,8 @@ Soc::Soc(sc_core::sc_module_name name, const Design& d, RunInputs in)
         sc_core::sc_module* mod = m.module.get();
         models_.push_back(std::move(m.module));
         if (m.hls) hls_blocks.push_back({&ip, m.hls});
-        if (k.role == "rectifier") {
-            remaps.push_back(dynamic_cast<RemapHls*>(mod));
-        } else if (k.role == "matcher") {
+        if (k.role == "matcher") {
             SgmBlock* b = dynamic_cast<SgmBlock*>(mod);
-            sgms.push_back(b);
             const int pipeline = ip.pipeline, pipelines = p_.topo.pipelines;
             b->on_done = [this, pipeline, pipelines](int blk, uint64_t out, uint64_t run) {
                 // pipeline p matches frames p, p + N, p + 2N, ...
@@ -203,7 +200,6 @@ Soc::Soc(sc_core::sc_module_name name, const Design& d, RunInputs in)
             vga_base_ = ip.base;
         } else if (m.hls) {
             HlsIp& hm = *m.hls;
-            ips.push_back(&hm);
             if (k.role == "disparity_filter") {
                 filter_ = &hm;
                 // the filter's output is the run's disparity frame (one pipeline: its n-th run is frame n)
@@ -285,10 +281,12 @@ Soc::~Soc() {
 
 void Soc::warn_hazards() const {
     for (auto [reader, line] : hazards.summaries()) {
-        for (const auto& b : sgms)
-            if (reader == b->name() && b->recomputes())
-                line += "; " + std::to_string(b->recomputes()) + " recompute" + (b->recomputes() == 1 ? "" : "s") +
-                        " from the rows as read";
+        for (const HlsBlock& b : hls_blocks) {
+            if (reader != b.hls->name()) continue;
+            for (const HlsIp::Counter& c : b.hls->counters())
+                if (std::string(c.key) == "recomputes" && c.value)
+                    line += "; " + std::to_string(c.value) + " recompute" + (c.value == 1 ? "" : "s") + " from the rows as read";
+        }
         SC_REPORT_WARNING("svp/hazard", line.c_str());
     }
 }

@@ -21,7 +21,6 @@
 #include "elab/platform_config.h"
 #include "elab/resources.h"
 #include "hls_ctrl/ip_kind.h"
-#include "remap/remap_hls.h"
 #include "sgm/sgm_block.h"
 #include "svp/golden/remap.h"
 #include "svp/vp/hazard.h"
@@ -102,19 +101,16 @@ class Soc : public sc_core::sc_module {
     std::unique_ptr<Interconnect> gp_periph[2];             // AXI-Lite decoders on M_AXI_GP0/1
     std::vector<std::unique_ptr<Interconnect>> interconnects;  // PL masters -> PS7 slave ports
     // The IP instances, each built by its kind's factory (elab/ip_kind.h) and
-    // owned by the SoC; the views below are by role, for the report and the
-    // statistics: the rectifiers, the matchers, the display and the rest.
-    std::vector<RemapHls*> remaps;
-    std::vector<SgmBlock*> sgms;
-    VgaScanout* vga = nullptr;
-    std::vector<HlsIp*> ips;  // instances of the other kinds (the median filter)
-    // Every ap_ctrl_hs HLS instance of any kind, in placement order, with its
-    // placement (and so its kind: ip->registered): what needs no role.
+    // owned by the SoC. Every ap_ctrl_hs HLS instance of any kind, in
+    // placement order, with its placement (and so its kind: ip->registered):
+    // the report, the waveforms and the remote port's stall rule see them
+    // through HlsIp alone (issue 22: nothing outside a kind's folder names it).
     struct HlsBlock {
         const IpInstance* ip;
         HlsIp* hls;
     };
     std::vector<HlsBlock> hls_blocks;
+    VgaScanout* vga = nullptr;  // the display (role "display"): its screen and scanouts
     const std::vector<IpInstance>& instances() const { return instances_; }
     const Interconnect* interconnect(const std::string& name) const;
 
