@@ -15,6 +15,7 @@
 #include <unistd.h>
 #include <systemc>
 #include "cpu/arm_cpu.h"
+#include "svp/vp/axi.h"
 #include "svp/golden/error.h"
 
 namespace svp::remote_port {
@@ -36,12 +37,6 @@ long futex(uint32_t* addr, int op, uint32_t val, const timespec* timeout) {
 }
 
 uint64_t now_ps() { return uint64_t(sc_core::sc_time_stamp().value() / (sc_core::sc_time(1, sc_core::SC_PS).value())); }
-
-std::string hex32(uint64_t a) {
-    char b[24];
-    std::snprintf(b, sizeof b, "0x%08llx", (unsigned long long)a);
-    return b;
-}
 
 }  // namespace
 
@@ -131,7 +126,7 @@ bool Server::stalled(uint64_t addr, uint32_t value, std::string& text) {
     if (++same_count_ < kStallReads || t - same_since_ps_ < kStallPs) return false;
     char b[200];
     std::snprintf(b, sizeof b, "reading %s returns 0x%08x unchanged (%llu reads over %.1f ms) while no IP runs",
-                  hex32(addr).c_str(), unsigned(value), (unsigned long long)same_count_,
+                  addr_hex(addr).c_str(), unsigned(value), (unsigned long long)same_count_,
                   double(t - same_since_ps_) * 1e-9);
     text = b;
     polled_.clear();
@@ -168,7 +163,7 @@ int Server::serve(ArmCpu& cpu) {
             switch (op) {
                 case kRead32:
                     if (past) {
-                        limit("reading " + hex32(a0));
+                        limit("reading " + addr_hex(a0));
                         break;
                     }
                     r0 = cpu.read32(a0);
@@ -179,7 +174,7 @@ int Server::serve(ArmCpu& cpu) {
                         status = kBadRequest;
                         text = "a 32-bit register write of " + std::to_string(a1);
                     } else if (past) {
-                        limit("writing " + hex32(a0));
+                        limit("writing " + addr_hex(a0));
                     } else {
                         cpu.write32(a0, uint32_t(a1));
                     }

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <numeric>
 #include "elab/power.h"
+#include "svp/vp/axi.h"
 #include "elab/throughput.h"
 
 namespace svp {
@@ -82,11 +83,6 @@ json make_report(const Soc& soc, const Resources& res, const RunStats& stats) {
     // read-after-write hazards between the masters, per reader's frame (svp/vp/hazard.h)
     json hz = json::array();
     const HazardTracker& ht = soc.hazards;
-    auto hexs = [](uint64_t v) {
-        char b[24];
-        std::snprintf(b, sizeof b, "0x%08llx", (unsigned long long)v);
-        return std::string(b);
-    };
     for (const Hazard& h : ht.hazards()) {
         const auto [first, last] = ht.rows(h);
         json e{{"reader", h.reader},
@@ -95,7 +91,7 @@ json make_report(const Soc& soc, const Resources& res, const RunStats& stats) {
                {"reader_run", h.run},
                {"order", h.read_before_write ? "read_before_write" : "write_before_read"},
                {"buffer", ht.buffer_name(h)},
-               {"address", {hexs(h.begin), hexs(h.end)}},
+               {"address", {addr_hex(h.begin), addr_hex(h.end)}},
                {"bytes", h.end - h.begin},
                {"read_ms", {h.read_first.to_seconds() * 1e3, h.read_last.to_seconds() * 1e3}},
                {"write_ms", {h.write_first.to_seconds() * 1e3, h.write_last.to_seconds() * 1e3}}};

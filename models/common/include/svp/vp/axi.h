@@ -3,12 +3,21 @@
 // move on the bus. Interconnect and DDR read it to price the transaction;
 // without it a transaction is one sequential burst.
 #include <cstdint>
+#include <cstdio>
 #include <string>
 #include <systemc>
 #include <tlm>
 #include "svp/vp/tlm_check.h"
 
 namespace svp {
+
+// An address as every bus message, the report's hazards and the remote port
+// print it: 0x%08llx, lower case (key values are param::hex's, upper case).
+inline std::string addr_hex(uint64_t a) {
+    char b[24];
+    std::snprintf(b, sizeof b, "0x%08llx", (unsigned long long)a);
+    return b;
+}
 
 enum class AxiPattern {
     burst,      // INCR bursts of consecutive beats (DMA, line fetch)
