@@ -423,171 +423,45 @@ void check_run_figures(const json& r, const std::string& file) {
     }
 }
 
-void run_page(Page& pg, const json& r) {
-    const std::vector<std::string> files = folder_files(pg.dir);
-    auto has = [&](const std::string& n) { return std::find(files.begin(), files.end(), n) != files.end(); };
-    const json& cfg = r.contains("config") && r.at("config").is_object() ? r.at("config") : json::object();
-    auto key = [&](const char* k) { return str(cfg, {k}); };
-    auto obj = [&](const json& j, const char* k) -> const json& {
+// The run page (a run folder's report.json and files), one section per
+// method, each filling its template (templates/run_*.html) in page order.
+struct RunPage {
+    Page& pg;
+    const json& r;
+    const json& cfg;                 // the run's resolved keys
+    const std::vector<std::string> files;  // the folder's files
+    const int D;                     // sgm.disparities (the colour scale)
+    std::string timeline, vcd;       // the folder's timeline (trace events) and VCD ("" = none)
+
+    RunPage(Page& page, const json& report);
+    bool has(const std::string& n) const { return std::find(files.begin(), files.end(), n) != files.end(); }
+    std::string key(const char* k) const { return str(cfg, {k}); }
+    static const json& obj(const json& j, const char* k) {
         static const json none = json::object();
         return j.contains(k) && j.at(k).is_object() ? j.at(k) : none;
-    };
-    auto arr = [&](const json& j, const char* k) -> const json& {
+    }
+    static const json& arr(const json& j, const char* k) {
         static const json none = json::array();
         return j.contains(k) && j.at(k).is_array() ? j.at(k) : none;
-    };
-    const int D = std::atoi(key("sgm.disparities").c_str());
-    pg.kind = "run";
-    pg.title = "stereo-vp run: " + pg.dir.filename().string();
-    pg.subtitle = esc(key("platform.name").empty() ? "platform" : key("platform.name")) + ", " + esc(str(r, {"resources", "device"})) +
-                  ", " + esc(key("sgm.blocks")) + " SGM blocks, D=" + esc(key("sgm.disparities")) + ", " + esc(key("image.width")) + "x" +
-                  esc(key("image.height")) + ", " + esc(key("pl.clock_mhz")) + " MHz PL, " + esc(str(r, {"frames"})) + " frames";
+    }
+    void summary();
+    void resources();
+    void frames();
+    void latency();
+    void activity();
+    void power();
+    void files_list();
+    void config();
+};
 
-    // -- summary (templates/run_summary.html)
-    {
-        mdata d;
-        d.set("fps", cell(num(r, {"fps"})));
-        d.set("frame_period_ms", cell(num(r, {"frame_period_ms"})));
-        if (obj(r, "throughput").contains("basis")) d.set("basis", str(r, {"throughput", "basis"}));
-        d.set("limited_by", limited_by_text(r));
-        d.set("latency_min", cell(num(r, {"latency_ms", "min"})));
-        d.set("latency_mean", cell(num(r, {"latency_ms", "mean"})));
-        d.set("latency_max", cell(num(r, {"latency_ms", "max"})));
-        d.set("latency_samples", str(r, {"latency_ms", "samples"}));
-        d.set("power_total", cell(num(r, {"power_w", "total"}), 3));
-        d.set("power_pl", cell(num(r, {"power_w", "pl"}), 3));
-        d.set("power_ps", cell(num(r, {"power_w", "ps"}), 3));
-        d.set("energy_mj", cell(num(r, {"power_w", "energy_per_frame_mj"})));
-        d.set("bram36", cell(num(r, {"resources", "bram36"})));
-        d.set("bram_pct", cell(num(r, {"resources", "bram_pct"}), 3));
-        d.set("lut", cell(num(r, {"resources", "lut"}), 6));
-        d.set("ff", cell(num(r, {"resources", "ff"}), 6));
-        d.set("dsp", cell(num(r, {"resources", "dsp"}), 6));
-        d.set("feasible", obj(r, "resources").value("feasible", true) != false);
-        d.set("reason", str(r, {"resources", "reason"}));
-        d.set("ddr_mb_s", cell(num(r, {"ddr", "mb_s"})));
-        d.set("ddr_peak_mb_s", cell(num(r, {"ddr", "peak_mb_s"})));
-        d.set("ddr_pct", cell(num(r, {"ddr", "utilisation_pct"}), 3));
-        d.set("camera_frames", str(r, {"camera", "frames"}));
-        d.set("camera_dropped", str(r, {"camera", "dropped"}));
-        d.set("camera_fps", cell(num(r, {"camera", "fps"})));
-        d.set("vga_shown", str(r, {"vga", "frames_shown"}));
-        d.set("vga_underflows", str(r, {"vga", "underflows"}));
-        d.set("simulated_s", cell(num(r, {"sim", "simulated_s"})));
-        d.set("wall_s", cell(num(r, {"sim", "wall_s"}), 3));
-        d.set("config_source", str(r, {"config_source"}));
-        pg.section("summary", "Summary", render("run_summary.html", d));
-    }
-    // -- resources against capacity (templates/run_resources.html)
-    {
-        const json& res = obj(r, "resources");
-        Device dev;
-        bool known = false;
-        try {
-            dev = load_device(str(res, {"device"}));
-            known = true;
-        } catch (const Error&) {
-        }
-        mdata d, mods = list();
-        d.set("table", resources_table(res, known ? &dev : nullptr));
-        d.set("has_modules", res.contains("modules") && res.at("modules").is_array());
-        for (const json& m : arr(res, "modules")) {
-            mdata row;
-            row.set("name", str(m, {"name"}));
-            for (const char* k : {"bram18", "lut", "ff", "dsp"}) row.set(k, cell(num(m, {k}), 6));
-            mods.push_back(row);
-        }
-        d.set("modules", mods);
-        pg.section("resources", "Resources against the device's capacity", render("run_resources.html", d));
-    }
-    // -- frames: input, ground truth, disparity, VGA (templates/run_frames.html)
-    {
-        std::vector<std::string> disp;  // disparity_NNNN.png (values)
-        for (const auto& f : files)
-            if (starts_with(f, "disparity_") && ends_with(f, ".png") && !ends_with(f, "_colour.png")) disp.push_back(f);
-        constexpr int kShow = 420;  // px: two inputs in a row, ground truth | disparity | VGA in the next
-        mdata d, inputs = list();
-        const std::string mode = key("camera.mode");
-        for (const char* side : {"left", "right"}) {
-            const std::string n = std::string("camera_") + side + "_0000.png";
-            if (!has(n)) continue;
-            mdata in;
-            in.set("figure", pg.figure(pg.image_file(n, n, kShow), std::string(side) + " camera, first frame (" + esc(n) + ")" +
-                                                                   (mode == "raw" ? ": raw, distorted; the remap IPs rectify it" : "")));
-            inputs.push_back(in);
-        }
-        d.set("inputs", inputs);
-        if (!has("camera_left_0000.png")) d.set("input_note", pg.note("no input frames in this folder (camera_left_0000.png)"));
-        cv::Mat gt;
-        std::string gt_html;
-        if (has("builtin_gt_x256.png")) {
-            try {
-                gt = read_unchanged((pg.dir / "builtin_gt_x256.png").string());
-            } catch (const Error& e) {
-                gt_html += pg.note(e.what());
-            }
-            if (!gt.empty()) {
-                cv::Mat g8;
-                gt.convertTo(g8, CV_8U, gt.depth() == CV_16U ? 1.0 / 256 : 1.0);
-                gt_html += pg.figure(pg.image_mat(colour_disparity(g8, std::max(1, D - 1)), "builtin_gt_x256.png", "ground truth", kShow),
-                                     "ground truth, exact (builtin_gt_x256.png = disparity &times; 256), in the disparity's colours");
-            }
-        } else {
-            gt_html = pg.note("no ground truth in this folder: the built-in scene writes builtin_gt_x256.png; for --left/--right inputs "
-                              "compare with stereo-vp eval --gt");
-        }
-        d.set("ground_truth", gt_html);
-        if (!disp.empty()) {
-            const std::string last = disp.back();
-            const std::string colour = last.substr(0, last.size() - 4) + "_colour.png";
-            d.set("disparity", pg.figure(has(colour) ? pg.image_file(colour, colour, kShow) : pg.image_file(last, last, kShow),
-                                         "disparity, last frame (" + esc(has(colour) ? colour : last) +
-                                             "; jet colours, near = red, 0 = invalid)"));
-        } else {
-            d.set("disparity", pg.note("no disparity frames in this folder (disparity_NNNN.png)"));
-        }
-        d.set("vga", has("vga.png") ? pg.figure(pg.image_file("vga.png", "vga.png", kShow), "what the VGA monitor shows at the end (vga.png, RGB444)")
-                                    : pg.note("no vga.png in this folder"));
-        if (!disp.empty() && !gt.empty()) {
-            try {
-                const cv::Mat dm = read_unchanged((pg.dir / disp.back()).string());
-                EvalOptions o;
-                o.gt_scale = gt.depth() == CV_16U ? 256 : 1;
-                o.x_min = std::clamp(D, 0, gt.cols - 1);
-                const EvalResult e = evaluate(dm, gt, o);
-                mdata a;
-                a.set("file", disp.back());
-                a.set("x_min", std::to_string(o.x_min));
-                a.set("rmse", fmt(e.rmse, 3));
-                a.set("bad1", fmt(e.bad_pct[0], 3));
-                a.set("bad5", fmt(e.bad_pct[1], 3));
-                a.set("invalid_pct", fmt(e.pixels ? 100.0 * e.invalid / e.pixels : 0, 3));
-                d.set("accuracy", render("run_accuracy.html", a));
-            } catch (const Error& e) {
-                d.set("accuracy", pg.note(std::string("accuracy not computed: ") + e.what()));
-            }
-        }
-        if (disp.size() > 1) {
-            mdata every, thumbs = list();
-            std::vector<size_t> pick;
-            for (size_t i = 0; i < std::min(disp.size(), kMaxFrameImages); ++i)
-                pick.push_back(disp.size() <= kMaxFrameImages ? i : i * (disp.size() - 1) / (kMaxFrameImages - 1));
-            for (size_t i : pick) {
-                const std::string n = disp[i], colour = n.substr(0, n.size() - 4) + "_colour.png";
-                mdata t;
-                t.set("figure", pg.figure(pg.image_file(has(colour) ? colour : n, n, 240), pg.link(n)));
-                thumbs.push_back(t);
-            }
-            every.set("thumbs", thumbs);
-            every.set("more", disp.size() > kMaxFrameImages);
-            every.set("shown", std::to_string(kMaxFrameImages));
-            every.set("total", std::to_string(disp.size()));
-            d.set("every", every);
-        }
-        pg.section("frames", "Frames: input, ground truth, disparity, VGA", render("run_frames.html", d));
-    }
-    // -- latency histogram (per frame, from the timeline; templates/run_latency.html)
-    std::string timeline;
+const json& config_of(const json& r) {
+    static const json none = json::object();
+    return r.contains("config") && r.at("config").is_object() ? r.at("config") : none;
+}
+
+RunPage::RunPage(Page& page, const json& report)
+    : pg(page), r(report), cfg(config_of(report)), files(folder_files(page.dir)), D(std::atoi(str(cfg, {"sgm.disparities"}).c_str())) {
+    // the timeline: the first .json but report.json whose start is a trace-event file
     for (const auto& f : files) {
         if (!ends_with(f, ".json") || f == "report.json") continue;
         std::string head(4096, '\0');
@@ -599,149 +473,319 @@ void run_page(Page& pg, const json& r) {
             break;
         }
     }
-    std::string vcd;
     for (const auto& f : files)
         if (ends_with(f, ".vcd")) {
             vcd = f;
             break;
         }
-    {
-        mdata d;
-        if (timeline.empty()) {
-            d.set("note", pg.note("report.json has only the latency's min / mean / max (" + fmt(num(r, {"latency_ms", "min"})) + " / " +
-                                  fmt(num(r, {"latency_ms", "mean"})) + " / " + fmt(num(r, {"latency_ms", "max"})) +
-                                  " ms); the per-frame latencies are in a timeline: stereo-vp run --out DIR --timeline DIR/timeline.json"));
+}
+
+// summary (templates/run_summary.html)
+void RunPage::summary() {
+    mdata d;
+    d.set("fps", cell(num(r, {"fps"})));
+    d.set("frame_period_ms", cell(num(r, {"frame_period_ms"})));
+    if (obj(r, "throughput").contains("basis")) d.set("basis", str(r, {"throughput", "basis"}));
+    d.set("limited_by", limited_by_text(r));
+    d.set("latency_min", cell(num(r, {"latency_ms", "min"})));
+    d.set("latency_mean", cell(num(r, {"latency_ms", "mean"})));
+    d.set("latency_max", cell(num(r, {"latency_ms", "max"})));
+    d.set("latency_samples", str(r, {"latency_ms", "samples"}));
+    d.set("power_total", cell(num(r, {"power_w", "total"}), 3));
+    d.set("power_pl", cell(num(r, {"power_w", "pl"}), 3));
+    d.set("power_ps", cell(num(r, {"power_w", "ps"}), 3));
+    d.set("energy_mj", cell(num(r, {"power_w", "energy_per_frame_mj"})));
+    d.set("bram36", cell(num(r, {"resources", "bram36"})));
+    d.set("bram_pct", cell(num(r, {"resources", "bram_pct"}), 3));
+    d.set("lut", cell(num(r, {"resources", "lut"}), 6));
+    d.set("ff", cell(num(r, {"resources", "ff"}), 6));
+    d.set("dsp", cell(num(r, {"resources", "dsp"}), 6));
+    d.set("feasible", obj(r, "resources").value("feasible", true) != false);
+    d.set("reason", str(r, {"resources", "reason"}));
+    d.set("ddr_mb_s", cell(num(r, {"ddr", "mb_s"})));
+    d.set("ddr_peak_mb_s", cell(num(r, {"ddr", "peak_mb_s"})));
+    d.set("ddr_pct", cell(num(r, {"ddr", "utilisation_pct"}), 3));
+    d.set("camera_frames", str(r, {"camera", "frames"}));
+    d.set("camera_dropped", str(r, {"camera", "dropped"}));
+    d.set("camera_fps", cell(num(r, {"camera", "fps"})));
+    d.set("vga_shown", str(r, {"vga", "frames_shown"}));
+    d.set("vga_underflows", str(r, {"vga", "underflows"}));
+    d.set("simulated_s", cell(num(r, {"sim", "simulated_s"})));
+    d.set("wall_s", cell(num(r, {"sim", "wall_s"}), 3));
+    d.set("config_source", str(r, {"config_source"}));
+    pg.section("summary", "Summary", render("run_summary.html", d));
+}
+
+// resources against capacity (templates/run_resources.html)
+void RunPage::resources() {
+    const json& res = obj(r, "resources");
+    Device dev;
+    bool known = false;
+    try {
+        dev = load_device(str(res, {"device"}));
+        known = true;
+    } catch (const Error&) {
+    }
+    mdata d, mods = list();
+    d.set("table", resources_table(res, known ? &dev : nullptr));
+    d.set("has_modules", res.contains("modules") && res.at("modules").is_array());
+    for (const json& m : arr(res, "modules")) {
+        mdata row;
+        row.set("name", str(m, {"name"}));
+        for (const char* k : {"bram18", "lut", "ff", "dsp"}) row.set(k, cell(num(m, {k}), 6));
+        mods.push_back(row);
+    }
+    d.set("modules", mods);
+    pg.section("resources", "Resources against the device's capacity", render("run_resources.html", d));
+}
+
+// frames: input, ground truth, disparity, VGA (templates/run_frames.html)
+void RunPage::frames() {
+    std::vector<std::string> disp;  // disparity_NNNN.png (values)
+    for (const auto& f : files)
+        if (starts_with(f, "disparity_") && ends_with(f, ".png") && !ends_with(f, "_colour.png")) disp.push_back(f);
+    constexpr int kShow = 420;  // px: two inputs in a row, ground truth | disparity | VGA in the next
+    mdata d, inputs = list();
+    const std::string mode = key("camera.mode");
+    for (const char* side : {"left", "right"}) {
+        const std::string n = std::string("camera_") + side + "_0000.png";
+        if (!has(n)) continue;
+        mdata in;
+        in.set("figure", pg.figure(pg.image_file(n, n, kShow), std::string(side) + " camera, first frame (" + esc(n) + ")" +
+                                                               (mode == "raw" ? ": raw, distorted; the remap IPs rectify it" : "")));
+        inputs.push_back(in);
+    }
+    d.set("inputs", inputs);
+    if (!has("camera_left_0000.png")) d.set("input_note", pg.note("no input frames in this folder (camera_left_0000.png)"));
+    cv::Mat gt;
+    std::string gt_html;
+    if (has("builtin_gt_x256.png")) {
+        try {
+            gt = read_unchanged((pg.dir / "builtin_gt_x256.png").string());
+        } catch (const Error& e) {
+            gt_html += pg.note(e.what());
+        }
+        if (!gt.empty()) {
+            cv::Mat g8;
+            gt.convertTo(g8, CV_8U, gt.depth() == CV_16U ? 1.0 / 256 : 1.0);
+            gt_html += pg.figure(pg.image_mat(colour_disparity(g8, std::max(1, D - 1)), "builtin_gt_x256.png", "ground truth", kShow),
+                                 "ground truth, exact (builtin_gt_x256.png = disparity &times; 256), in the disparity's colours");
+        }
+    } else {
+        gt_html = pg.note("no ground truth in this folder: the built-in scene writes builtin_gt_x256.png; for --left/--right inputs "
+                          "compare with stereo-vp eval --gt");
+    }
+    d.set("ground_truth", gt_html);
+    if (!disp.empty()) {
+        const std::string last = disp.back();
+        const std::string colour = last.substr(0, last.size() - 4) + "_colour.png";
+        d.set("disparity", pg.figure(has(colour) ? pg.image_file(colour, colour, kShow) : pg.image_file(last, last, kShow),
+                                     "disparity, last frame (" + esc(has(colour) ? colour : last) +
+                                         "; jet colours, near = red, 0 = invalid)"));
+    } else {
+        d.set("disparity", pg.note("no disparity frames in this folder (disparity_NNNN.png)"));
+    }
+    d.set("vga", has("vga.png") ? pg.figure(pg.image_file("vga.png", "vga.png", kShow), "what the VGA monitor shows at the end (vga.png, RGB444)")
+                                : pg.note("no vga.png in this folder"));
+    if (!disp.empty() && !gt.empty()) {
+        try {
+            const cv::Mat dm = read_unchanged((pg.dir / disp.back()).string());
+            EvalOptions o;
+            o.gt_scale = gt.depth() == CV_16U ? 256 : 1;
+            o.x_min = std::clamp(D, 0, gt.cols - 1);
+            const EvalResult e = evaluate(dm, gt, o);
+            mdata a;
+            a.set("file", disp.back());
+            a.set("x_min", std::to_string(o.x_min));
+            a.set("rmse", fmt(e.rmse, 3));
+            a.set("bad1", fmt(e.bad_pct[0], 3));
+            a.set("bad5", fmt(e.bad_pct[1], 3));
+            a.set("invalid_pct", fmt(e.pixels ? 100.0 * e.invalid / e.pixels : 0, 3));
+            d.set("accuracy", render("run_accuracy.html", a));
+        } catch (const Error& e) {
+            d.set("accuracy", pg.note(std::string("accuracy not computed: ") + e.what()));
+        }
+    }
+    if (disp.size() > 1) {
+        mdata every, thumbs = list();
+        std::vector<size_t> pick;
+        for (size_t i = 0; i < std::min(disp.size(), kMaxFrameImages); ++i)
+            pick.push_back(disp.size() <= kMaxFrameImages ? i : i * (disp.size() - 1) / (kMaxFrameImages - 1));
+        for (size_t i : pick) {
+            const std::string n = disp[i], colour = n.substr(0, n.size() - 4) + "_colour.png";
+            mdata t;
+            t.set("figure", pg.figure(pg.image_file(has(colour) ? colour : n, n, 240), pg.link(n)));
+            thumbs.push_back(t);
+        }
+        every.set("thumbs", thumbs);
+        every.set("more", disp.size() > kMaxFrameImages);
+        every.set("shown", std::to_string(kMaxFrameImages));
+        every.set("total", std::to_string(disp.size()));
+        d.set("every", every);
+    }
+    pg.section("frames", "Frames: input, ground truth, disparity, VGA", render("run_frames.html", d));
+}
+
+// latency histogram (per frame, from the timeline; templates/run_latency.html)
+void RunPage::latency() {
+    mdata d;
+    if (timeline.empty()) {
+        d.set("note", pg.note("report.json has only the latency's min / mean / max (" + fmt(num(r, {"latency_ms", "min"})) + " / " +
+                              fmt(num(r, {"latency_ms", "mean"})) + " / " + fmt(num(r, {"latency_ms", "max"})) +
+                              " ms); the per-frame latencies are in a timeline: stereo-vp run --out DIR --timeline DIR/timeline.json"));
+    } else {
+        Latencies lat;
+        std::string bad;
+        try {
+            lat = timeline_latencies(pg.dir / timeline);
+        } catch (const Error& e) {
+            bad = e.what();
+        }
+        if (!bad.empty()) {
+            d.set("note", pg.note(bad + "; no latency histogram"));
+        } else if (lat.ms.empty()) {
+            d.set("note", pg.note(timeline + ": no frame was both captured and shown in it"));
         } else {
-            Latencies lat;
-            std::string bad;
-            try {
-                lat = timeline_latencies(pg.dir / timeline);
-            } catch (const Error& e) {
-                bad = e.what();
+            d.set("chart", true);
+            d.set("svg", page::histogram_svg(lat.ms, "Latency per frame (capture in DDR \u2192 first scanout)", "latency (ms)"));
+            pg.charts.push_back("latency histogram");
+            mdata frames = list();
+            for (const auto& [seq, ms] : lat.frames) {
+                mdata f;
+                f.set("seq", std::to_string(seq));
+                f.set("ms", fmt(ms, 5));
+                frames.push_back(f);
             }
-            if (!bad.empty()) {
-                d.set("note", pg.note(bad + "; no latency histogram"));
-            } else if (lat.ms.empty()) {
-                d.set("note", pg.note(timeline + ": no frame was both captured and shown in it"));
-            } else {
-                d.set("chart", true);
-                d.set("svg", page::histogram_svg(lat.ms, "Latency per frame (capture in DDR \u2192 first scanout)", "latency (ms)"));
-                pg.charts.push_back("latency histogram");
-                mdata frames = list();
-                for (const auto& [seq, ms] : lat.frames) {
-                    mdata f;
-                    f.set("seq", std::to_string(seq));
-                    f.set("ms", fmt(ms, 5));
-                    frames.push_back(f);
-                }
-                d.set("frames", frames);
-                d.set("timeline_link", pg.link(timeline));
-                std::string checks;
-                double mean = 0;
-                for (double v : lat.ms) mean += v;
-                mean /= double(lat.ms.size());
-                const double rep = num(r, {"latency_ms", "mean"});
-                if (std::isfinite(rep) && std::fabs(mean - rep) > 1e-3 * std::max(1.0, std::fabs(rep)))
-                    checks += pg.note(timeline + ": its latencies (mean " + fmt(mean) + " ms) differ from report.json's (" + fmt(rep) +
-                                      " ms): the timeline may be of another run");
-                if (lat.truncated) checks += pg.note(timeline + ": the timeline was truncated (max_events); frames may be missing");
-                d.set("checks", checks);
-            }
+            d.set("frames", frames);
+            d.set("timeline_link", pg.link(timeline));
+            std::string checks;
+            double mean = 0;
+            for (double v : lat.ms) mean += v;
+            mean /= double(lat.ms.size());
+            const double rep = num(r, {"latency_ms", "mean"});
+            if (std::isfinite(rep) && std::fabs(mean - rep) > 1e-3 * std::max(1.0, std::fabs(rep)))
+                checks += pg.note(timeline + ": its latencies (mean " + fmt(mean) + " ms) differ from report.json's (" + fmt(rep) +
+                                  " ms): the timeline may be of another run");
+            if (lat.truncated) checks += pg.note(timeline + ": the timeline was truncated (max_events); frames may be missing");
+            d.set("checks", checks);
         }
-        pg.section("latency", "Latency", render("run_latency.html", d));
     }
-    // -- activity: blocks and ports (templates/run_activity.html)
-    {
-        mdata d, blocks = list(), ports = list();
-        for (const json& b : arr(r, "blocks")) {
-            mdata row;
-            row.set("name", str(b, {"name"}));
-            row.set("busy_pct", cell(num(b, {"busy_pct"}), 3));
-            row.set("cycles_per_pixel", cell(num(b, {"cycles_per_pixel"})));
-            row.set("rows", cell(num(b, {"rows"}), 8));
-            row.set("runs", cell(num(b, {"runs"}), 8));
-            row.set("bar", page::pct_bar(num(b, {"busy_pct"})));
-            blocks.push_back(row);
-        }
-        for (const json& p : arr(r, "ports")) {
-            mdata row;
-            row.set("name", str(p, {"name"}));
-            row.set("mb_s", cell(num(p, {"mb_s"})));
-            row.set("capacity_mb_s", cell(num(p, {"capacity_mb_s"})));
-            row.set("utilisation_pct", cell(num(p, {"utilisation_pct"}), 3));
-            row.set("bar", page::pct_bar(num(p, {"utilisation_pct"})));
-            ports.push_back(row);
-        }
-        d.set("blocks", blocks);
-        d.set("ports", ports);
-        pg.section("activity", "Blocks and ports", render("run_activity.html", d));
+    pg.section("latency", "Latency", render("run_latency.html", d));
+}
+
+// activity: blocks and ports (templates/run_activity.html)
+void RunPage::activity() {
+    mdata d, blocks = list(), ports = list();
+    for (const json& b : arr(r, "blocks")) {
+        mdata row;
+        row.set("name", str(b, {"name"}));
+        row.set("busy_pct", cell(num(b, {"busy_pct"}), 3));
+        row.set("cycles_per_pixel", cell(num(b, {"cycles_per_pixel"})));
+        row.set("rows", cell(num(b, {"rows"}), 8));
+        row.set("runs", cell(num(b, {"runs"}), 8));
+        row.set("bar", page::pct_bar(num(b, {"busy_pct"})));
+        blocks.push_back(row);
     }
-    // -- power (templates/run_power.html)
-    {
-        const json& pw = obj(r, "power_w");
-        mdata d, rows = list(), mods = list();
-        for (const char* k : {"pl_static", "pl_dynamic", "pl", "ps_static", "ps_cpu", "ddr", "camera", "ps", "total"}) {
-            if (!pw.contains(k)) continue;
-            mdata row;
-            row.set("key", k);
-            row.set("watts", cell(num(pw, {k}), 3));
-            rows.push_back(row);
-        }
-        d.set("rows", rows);
-        d.set("has_modules", pw.contains("modules") && pw.at("modules").is_array());
-        for (const json& m : arr(pw, "modules")) {
-            mdata row;
-            row.set("name", str(m, {"name"}));
-            row.set("dynamic_w", cell(num(m, {"dynamic_w"}), 3));
-            row.set("activity", cell(num(m, {"activity"}), 3));
-            row.set("activity_from", str(m, {"activity_from"}));
-            mods.push_back(row);
-        }
-        d.set("modules", mods);
-        if (pw.contains("model")) d.set("model", str(pw, {"model"}));
-        pg.section("power", "Power", render("run_power.html", d));
+    for (const json& p : arr(r, "ports")) {
+        mdata row;
+        row.set("name", str(p, {"name"}));
+        row.set("mb_s", cell(num(p, {"mb_s"})));
+        row.set("capacity_mb_s", cell(num(p, {"capacity_mb_s"})));
+        row.set("utilisation_pct", cell(num(p, {"utilisation_pct"}), 3));
+        row.set("bar", page::pct_bar(num(p, {"utilisation_pct"})));
+        ports.push_back(row);
     }
-    // -- files: the VCD, the timeline and the rest (templates/run_files.html)
-    {
-        mdata d;
-        if (vcd.empty()) d.set("vcd_note", pg.note("no VCD in this folder: stereo-vp run --out DIR --vcd DIR/waves.vcd"));
-        else d.set("vcd_link", pg.link(vcd));
-        if (timeline.empty()) d.set("timeline_note", pg.note("no timeline in this folder: stereo-vp run --out DIR --timeline DIR/timeline.json"));
-        else d.set("timeline_link", pg.link(timeline));
-        std::map<std::string, std::string> what = {
-            {"report.json", "the run's report"},
-            {"register_trace.txt", "firmware register accesses: time ns, R/W, address, value"},
-            {"vga.png", "the VGA monitor's last frame"},
-            {"builtin_gt_x256.png", "ground truth of the built-in scene, disparity x 256"},
-            {"builtin_calibration.yml", "the built-in scene's stereo calibration"},
-            {"camera_*", "the camera's first frame"},
-            {"disparity_*", "disparity frame (values, SPEC 1)"},
-            {"*_colour.png", "disparity frame, colour-mapped"},
-            {"remap_*", "the rectification map the remap IP decoded"},
-            {"*.vcd", "waveforms (VCD)"},
-            {"report.html", "this page"}};
-        if (!timeline.empty()) what[timeline] = "timeline (trace events)";
-        d.set("count", std::to_string(files.size()));
-        d.set("table", pg.files_table(files, what));
-        pg.section("files", "Files", render("run_files.html", d));
+    d.set("blocks", blocks);
+    d.set("ports", ports);
+    pg.section("activity", "Blocks and ports", render("run_activity.html", d));
+}
+
+// power (templates/run_power.html)
+void RunPage::power() {
+    const json& pw = obj(r, "power_w");
+    mdata d, rows = list(), mods = list();
+    for (const char* k : {"pl_static", "pl_dynamic", "pl", "ps_static", "ps_cpu", "ddr", "camera", "ps", "total"}) {
+        if (!pw.contains(k)) continue;
+        mdata row;
+        row.set("key", k);
+        row.set("watts", cell(num(pw, {k}), 3));
+        rows.push_back(row);
     }
-    // -- configuration (templates/run_config.html)
-    {
-        std::set<std::string> defaulted;
-        for (const json& k : arr(r, "defaults_used"))
-            if (k.is_string()) defaulted.insert(k.get<std::string>());
-        mdata d, keys = list();
-        for (const auto& [k, v] : cfg.items()) {
-            mdata row;
-            row.set("key", k);
-            row.set("value", v.is_string() ? v.get<std::string>() : v.dump());
-            row.set("defaulted", defaulted.count(k) > 0);
-            keys.push_back(row);
-        }
-        d.set("count", std::to_string(cfg.size()));
-        d.set("keys", keys);
-        pg.section("config", "Configuration", render("run_config.html", d));
+    d.set("rows", rows);
+    d.set("has_modules", pw.contains("modules") && pw.at("modules").is_array());
+    for (const json& m : arr(pw, "modules")) {
+        mdata row;
+        row.set("name", str(m, {"name"}));
+        row.set("dynamic_w", cell(num(m, {"dynamic_w"}), 3));
+        row.set("activity", cell(num(m, {"activity"}), 3));
+        row.set("activity_from", str(m, {"activity_from"}));
+        mods.push_back(row);
     }
+    d.set("modules", mods);
+    if (pw.contains("model")) d.set("model", str(pw, {"model"}));
+    pg.section("power", "Power", render("run_power.html", d));
+}
+
+// files: the VCD, the timeline and the rest (templates/run_files.html)
+void RunPage::files_list() {
+    mdata d;
+    if (vcd.empty()) d.set("vcd_note", pg.note("no VCD in this folder: stereo-vp run --out DIR --vcd DIR/waves.vcd"));
+    else d.set("vcd_link", pg.link(vcd));
+    if (timeline.empty()) d.set("timeline_note", pg.note("no timeline in this folder: stereo-vp run --out DIR --timeline DIR/timeline.json"));
+    else d.set("timeline_link", pg.link(timeline));
+    std::map<std::string, std::string> what = {
+        {"report.json", "the run's report"},
+        {"register_trace.txt", "firmware register accesses: time ns, R/W, address, value"},
+        {"vga.png", "the VGA monitor's last frame"},
+        {"builtin_gt_x256.png", "ground truth of the built-in scene, disparity x 256"},
+        {"builtin_calibration.yml", "the built-in scene's stereo calibration"},
+        {"camera_*", "the camera's first frame"},
+        {"disparity_*", "disparity frame (values, SPEC 1)"},
+        {"*_colour.png", "disparity frame, colour-mapped"},
+        {"remap_*", "the rectification map the remap IP decoded"},
+        {"*.vcd", "waveforms (VCD)"},
+        {"report.html", "this page"}};
+    if (!timeline.empty()) what[timeline] = "timeline (trace events)";
+    d.set("count", std::to_string(files.size()));
+    d.set("table", pg.files_table(files, what));
+    pg.section("files", "Files", render("run_files.html", d));
+}
+
+// configuration (templates/run_config.html)
+void RunPage::config() {
+    std::set<std::string> defaulted;
+    for (const json& k : arr(r, "defaults_used"))
+        if (k.is_string()) defaulted.insert(k.get<std::string>());
+    mdata d, keys = list();
+    for (const auto& [k, v] : cfg.items()) {
+        mdata row;
+        row.set("key", k);
+        row.set("value", v.is_string() ? v.get<std::string>() : v.dump());
+        row.set("defaulted", defaulted.count(k) > 0);
+        keys.push_back(row);
+    }
+    d.set("count", std::to_string(cfg.size()));
+    d.set("keys", keys);
+    pg.section("config", "Configuration", render("run_config.html", d));
+}
+
+void run_page(Page& pg, const json& r) {
+    RunPage p(pg, r);
+    auto key = [&](const char* k) { return p.key(k); };
+    pg.kind = "run";
+    pg.title = "stereo-vp run: " + pg.dir.filename().string();
+    pg.subtitle = esc(key("platform.name").empty() ? "platform" : key("platform.name")) + ", " + esc(str(r, {"resources", "device"})) +
+                  ", " + esc(key("sgm.blocks")) + " SGM blocks, D=" + esc(key("sgm.disparities")) + ", " + esc(key("image.width")) + "x" +
+                  esc(key("image.height")) + ", " + esc(key("pl.clock_mhz")) + " MHz PL, " + esc(str(r, {"frames"})) + " frames";
+    // the sections in page order
+    p.summary();
+    p.resources();
+    p.frames();
+    p.latency();
+    p.activity();
+    p.power();
+    p.files_list();
+    p.config();
 }
 
 // ---------------------------------------------------------------- a sweep (or an explore)
