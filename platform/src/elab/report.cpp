@@ -258,16 +258,23 @@ std::string summary_table(const json& r) {
                       q["pairs"].size());
         s += b;
     }
-    s += "  block              busy %     cycles/px    rows     runs\n";
+    // the name columns as wide as the longest name (soc.median_filter_0 is 19), at least the usual 18 / 28
+    auto widest = [&](const char* list, size_t least) {
+        size_t w = least;
+        for (const auto& e : r[list]) w = std::max(w, e["name"].get<std::string>().size());
+        return w;
+    };
+    const size_t wb = widest("blocks", 18), wp = widest("ports", 28);
+    s += "  block" + std::string(wb - 18, ' ') + "              busy %     cycles/px    rows     runs\n";
     for (const auto& blk : r["blocks"]) {
-        std::snprintf(b, sizeof b, "  %-18s %6.1f %12.1f %8llu %8llu\n", blk["name"].get<std::string>().c_str(), num(blk["busy_pct"]),
+        std::snprintf(b, sizeof b, "  %-*s %6.1f %12.1f %8llu %8llu\n", int(wb), blk["name"].get<std::string>().c_str(), num(blk["busy_pct"]),
                       num(blk["cycles_per_pixel"]), (unsigned long long)blk["rows"].get<uint64_t>(),
                       (unsigned long long)blk["runs"].get<uint64_t>());
         s += b;
     }
-    s += "  port                            MB/s     util %\n";
+    s += "  port" + std::string(wp - 28, ' ') + "                            MB/s     util %\n";
     for (const auto& p : r["ports"]) {
-        std::snprintf(b, sizeof b, "  %-28s %8.2f %8.2f\n", p["name"].get<std::string>().c_str(), num(p["mb_s"]), num(p["utilisation_pct"]));
+        std::snprintf(b, sizeof b, "  %-*s %8.2f %8.2f\n", int(wp), p["name"].get<std::string>().c_str(), num(p["mb_s"]), num(p["utilisation_pct"]));
         s += b;
     }
     std::snprintf(b, sizeof b, "  DDR            %8.1f MB/s of %.0f peak (%.2f %% busy)\n", num(r["ddr"]["mb_s"]), num(r["ddr"]["peak_mb_s"]),
