@@ -55,6 +55,7 @@ class VgaScanout : public sc_core::sc_module {
     VgaScanout(sc_core::sc_module_name name, const VgaTiming& timing, Provenance* provenance, bool trace_lines);
 
     std::vector<OnChipMemory> memories() const { return vga_memories(timing_.h_active); }
+    const VgaTiming& timing() const { return timing_; }
     uint64_t underflows() const { return underflow_; }
     uint64_t frames_shown() const { return frames_; }
     const std::vector<ScanoutEvent>& scanouts() const { return scanouts_; }

@@ -244,10 +244,6 @@ Platform PlatformConfig::platform() const {
     CpuTiming::params().apply(p.cpu, value_of);
     DdrTiming::params().apply(p.ddr, value_of);
     Topology::params().apply(p.topo, value_of);
-    RemapFunction::params().apply(p.remap, value_of);
-    RemapTiming::params().apply(p.remap_timing, value_of);
-    SgmTiming::params().apply(p.sgm_timing, value_of);
-    VgaTiming::params().apply(p.vga, value_of);
     CameraParams::params().apply(p.camera, value_of);
     firmware_params().apply(p.firmware, value_of);
     SimParams::params().apply(p.sim, value_of);

@@ -9,12 +9,9 @@
 #include "camera/camera.h"
 #include "cpu/arm_cpu.h"
 #include "ddr/ddr.h"
-#include "remap/remap_hls.h"
-#include "sgm/sgm_timing.h"
 #include "svp/golden/config.h"
 #include "svp/golden/params.h"
 #include "elab/topology.h"
-#include "vga/vga_scanout.h"
 
 namespace svp {
 
@@ -39,16 +36,15 @@ const ParamTable<SgmConfig>& sgm_params();
 
 struct Platform {
     BoardParams board;
-    SgmConfig sgm;
-    SgmTiming sgm_timing;
-    RemapFunction remap;
-    RemapTiming remap_timing;
+    SgmConfig sgm;  // the golden model's (image.*, sgm.*): the frame, the sections, the arithmetic
     DdrTiming ddr;
     CpuTiming cpu;
     CameraParams camera;
-    VgaTiming vga;
     AppConfig firmware;
     SimParams sim;
+    // The IP groups of every registered kind, with each kind's own keys (a
+    // kind's timing and function keys, remap.* / sgm.* timing / vga.*, are
+    // read by its factory from there, not typed here: elab/ip_kind.h).
     Topology topo;
 };
 

@@ -310,7 +310,7 @@ void Soc::simulate(const sc_time& limit) {
         [this] {
             sc_core::wait(cpu->finished_event());
             // let the scanout start showing the last frame (latency ends there)
-            const VgaTiming vt;
+            const VgaTiming vt = vga ? vga->timing() : VgaTiming{};
             sc_core::wait(sc_time(2.0 * vt.h_total() * vt.v_total() / vt.pixel_mhz, sc_core::SC_US));
             sc_core::sc_stop();
         },
