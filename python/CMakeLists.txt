@@ -120,6 +120,8 @@ function(svp_python_tests prefix module timeout)
   endforeach()
 endfunction()
 svp_python_tests(python test_stereo_vp 120 Match HandWorked Mgm Stubs Docs Eval Remap Files Run Errors)
+# the board's inputs for the Middlebury dumps: which resize its OpenCV ran (python/tests/test_board_inputs.py)
+svp_python_tests(python test_board_inputs 300 BoardInputs)
 # stereo_vp.pynq: PYNQ scripts in the authors' style run unmodified against the platform (python/tests/test_pynq.py)
 svp_python_tests(pynq test_pynq 600 FiveBlocks RemapSgm StartedTogether CameraLoop Allocate InertIp Refusals)
 # The README's notebook-style example runs end to end (into the build tree).
