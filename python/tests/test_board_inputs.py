@@ -10,8 +10,8 @@ here, deliberately plainly, from its own algorithm, and scored against the board
 the dump's own build keys (agreement --json's board_keys):
 
 - cv2.INTER_LINEAR: OpenCV's fixed-point path (11-bit weights, the vertical pass as its SIMD
-  code computes it, ((b0 * (R0 >> 4)) >> 16) + ((b1 * (R1 >> 4)) >> 16) + 2 >> 2), on x86 and
-  on ARM NEON builds alike: what `agreement` uses;
+  code computes it, ((b0 * (R0 >> 4)) >> 16) + ((b1 * (R1 >> 4)) >> 16) + 2 >> 2; universal
+  intrinsics, the same arithmetic on x86 and on NEON): what `agreement` uses;
 - the same weights with the scalar vertical pass, (b0 * R0 + b1 * R1 + 2^21) >> 22 (an OpenCV
   built without SIMD);
 - cv2.INTER_LINEAR_EXACT (bit-exact rounding);
