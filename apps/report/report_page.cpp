@@ -454,13 +454,8 @@ struct RunPage {
     void config();
 };
 
-const json& config_of(const json& r) {
-    static const json none = json::object();
-    return r.contains("config") && r.at("config").is_object() ? r.at("config") : none;
-}
-
 RunPage::RunPage(Page& page, const json& report)
-    : pg(page), r(report), cfg(config_of(report)), files(folder_files(page.dir)), D(std::atoi(str(cfg, {"sgm.disparities"}).c_str())) {
+    : pg(page), r(report), cfg(obj(report, "config")), files(folder_files(page.dir)), D(std::atoi(str(cfg, {"sgm.disparities"}).c_str())) {
     // the timeline: the first .json but report.json whose start is a trace-event file
     for (const auto& f : files) {
         if (!ends_with(f, ".json") || f == "report.json") continue;
@@ -771,7 +766,7 @@ void RunPage::config() {
 
 void run_page(Page& pg, const json& r) {
     RunPage p(pg, r);
-    auto key = [&](const char* k) { return p.key(k); };
+    auto key = [&p](const char* k) { return p.key(k); };
     pg.kind = "run";
     pg.title = "stereo-vp run: " + pg.dir.filename().string();
     pg.subtitle = esc(key("platform.name").empty() ? "platform" : key("platform.name")) + ", " + esc(str(r, {"resources", "device"})) +

@@ -32,16 +32,7 @@ import unittest
 
 import numpy as np
 
-try:
-    import cv2
-except ImportError:  # python3-opencv (scripts/install-deps.sh installs it)
-    cv2 = None
-
-import stereo_vp
-
-EXE = os.environ.get("SVP_TEST_STEREO_VP") or stereo_vp.executable()
-SHARED_DIR = os.environ.get("SVP_SHARED_DIR") or os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..",
-                                                              "shared")
+from svp_env import EXE, SHARED_DIR, cv2
 REF = os.path.join(SHARED_DIR, "reference")
 # scene -> the board's dump of it (the P1 = 2, P2 = 20 builds: docs/fidelity.md 7.2)
 DUMPS = {"Books": "disp_im_buffer_books_7sr.png", "Dolls": "disp_im_buffer_Dolls.png"}

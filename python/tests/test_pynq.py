@@ -18,16 +18,8 @@ import unittest
 
 import numpy as np
 
-try:
-    import cv2
-except ImportError:
-    cv2 = None
-
 import stereo_vp
-
-EXE = os.environ.get("SVP_TEST_STEREO_VP") or stereo_vp.executable()
-SHARED = os.environ.get("SVP_SHARED_DIR") or os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..",
-                                                          "shared")
+from svp_env import EXE, SHARED_DIR as SHARED, cv2
 REF = os.path.join(SHARED, "reference")
 HWH = os.path.join(REF, "board", "pynq-z1-5sections.hwh")
 BIT = "/home/xilinx/sgm_pynq_ver/census_mgm_multi_bit/design_1.bit"

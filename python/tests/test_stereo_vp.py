@@ -23,15 +23,7 @@ import numpy as np
 
 import stereo_vp
 
-try:
-    import cv2
-except ImportError:  # python3-opencv (scripts/install-deps.sh installs it)
-    cv2 = None
-
-EXE = os.environ.get("SVP_TEST_STEREO_VP") or stereo_vp.executable()
-# the shared/ folder with reference/ (the board's maps and captures); tests that need it skip without it
-SHARED_DIR = os.environ.get("SVP_SHARED_DIR") or os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..",
-                                                              "shared")
+from svp_env import EXE, SHARED_DIR, cv2  # the binary under test, shared/ (reference/), OpenCV if installed
 
 
 # --- files the command line reads and writes, without the module or OpenCV ---------------------

@@ -63,19 +63,18 @@ json make_report(const Soc& soc, const Resources& res, const RunStats& stats) {
 
     const double cycles_total = sim_s * soc.pl_clock.mhz() * 1e6;
     json blocks = json::array();
-    auto block = [&](const HlsIp& b, uint64_t rows) {
-        const double px = double(rows) * soc.sgm_config().width;
-        return json{{"name", b.name()},
-                    {"busy_pct", cycles_total > 0 ? 100.0 * b.busy_cycles() / cycles_total : 0},
-                    {"cycles", b.busy_cycles()},
-                    {"rows", rows},
-                    {"runs", b.runs()},
-                    {"cycles_per_pixel", px > 0 ? b.busy_cycles() / px : 0}};
-    };
     // every HLS block of any kind, in placement order (the pipeline's: remaps, SGM blocks, filters)
     for (const Soc::HlsBlock& hb : soc.hls_blocks) {
-        json j = block(*hb.hls, hb.hls->rows_processed());
-        for (const HlsIp::Counter& c : hb.hls->counters()) j[c.key] = c.value;
+        const HlsIp& b = *hb.hls;
+        const uint64_t rows = b.rows_processed();
+        const double px = double(rows) * soc.sgm_config().width;
+        json j{{"name", b.name()},
+               {"busy_pct", cycles_total > 0 ? 100.0 * b.busy_cycles() / cycles_total : 0},
+               {"cycles", b.busy_cycles()},
+               {"rows", rows},
+               {"runs", b.runs()},
+               {"cycles_per_pixel", px > 0 ? b.busy_cycles() / px : 0}};
+        for (const HlsIp::Counter& c : b.counters()) j[c.key] = c.value;
         blocks.push_back(j);
     }
     r["blocks"] = blocks;
