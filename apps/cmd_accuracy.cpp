@@ -253,6 +253,11 @@ void add_accuracy_command(CLI::App& app) {
         const Tried& best = tried.front();
         const Algo best_algo = best.dist[kBoard] <= best.dist[kSpec] ? kBoard : kSpec;
         const Protocol readme;  // the README's earlier protocol: everything counted, gt at 640
+        // `--quality`'s protocol (apps/quality.cpp: x >= D, valid only, every pixel of known
+        // ground truth, gt at 640 columns: a folder set has no occlusion mask), whichever wins
+        Protocol quality;
+        quality.band = true;
+        quality.valid_only = true;
 
         json j;
         j["paper"] = json::array();
@@ -262,6 +267,7 @@ void add_accuracy_command(CLI::App& app) {
         j["best"] = {{"protocol", best.p.to_json()}, {"name", best.p.name()}, {"model", kAlgoName[best_algo]},
                      {"distance_pct", best.dist[best_algo]}};
         j["readme_protocol"] = readme.to_json();
+        j["quality_protocol"] = {{"name", quality.name()}, {"protocol", quality.to_json()}};
         j["scenes"] = json::array();
         std::ostringstream md;
         md << "## Accuracy: the paper's table reproduced\n\n"
@@ -299,6 +305,10 @@ void add_accuracy_command(CLI::App& app) {
             for (Algo a : {kSpec, kBoard}) {
                 const Score g = score(r.disp[a], r.data, best.p, band_d);
                 sj[a == kSpec ? "golden_spec" : "golden_board"] = {{"rmse", g.rmse}, {"bad5_pct", g.bad5}, {"bad1_pct", g.bad1}};
+            }
+            {
+                const Score q = score(r.disp[kBoard], r.data, quality, band_d);
+                sj["quality_protocol_board"] = {{"rmse", q.rmse}, {"bad5_pct", q.bad5}, {"bad1_pct", q.bad1}};
             }
             if (pr) sj["paper"] = {{"rmse", pr->rmse}, {"bad5_pct", pr->bad5}};
             if (!r.disp[kDump].empty()) sj["dump"] = {{"file", r.dump_file}, {"rmse", du.rmse}, {"bad5_pct", du.bad5}};

@@ -89,31 +89,39 @@ const std::vector<Dump>& dumps() {
     // D = 92 builds, D-2 for the others: sgm.d_skip_top) and their zero rows
     // (2r). Penalties: fitted on each dump with the board profile, the figure
     // behind each value in its note (% equal, `agreement --only DUMP --set
-    // sgm.p1=..`, stop 20, sgm.argmin_visible on); the file names are hints
+    // sgm.p1=..`, stop 31, sgm.top_pad = wrap); the file names are hints
     // only (docs/fidelity.md section 7).
     static const std::vector<Dump> d = {
-        {"disp_im_buffer_teddy_7sr_7ws.png", "Teddy", "teddy_left.ppm", "teddy_right.ppm", 92, 7, 4, 72, 2,
+        {"disp_im_buffer_teddy_7sr_7ws.png", "Teddy", "teddy_left.ppm", "teddy_right.ppm", 92, 7, 4, 80, 2,
          "D=92, 7x7 (max 89, 6 zero rows)",
-         "fitted: P1=1..6 at P2=96: 64.03 73.66 80.49 84.09 80.43 76.90; P2 at P1=4: 16 82.17, 32 83.87, 48 84.28, "
-         "64 84.43, 72 84.46, 80 84.43, 96 84.09"},
+         "fitted: P1=1..6 at P2=80: 64.03 74.03 81.41 85.90 81.84 77.82; P2 at P1=4: 16 82.95, 32 84.96, 48 85.60, "
+         "64 85.84, 72 85.89, 80 85.90, 96 85.56"},
         {"disp_im_buffer_teddy_7sr_7ws_p1_1_8bit.png", "Teddy", "teddy_left.ppm", "teddy_right.ppm", 92, 7, 1, 40, 2,
          "D=92, 7x7, P1=1",
-         "fitted (the name's P1=1 agrees): P1=1..6 at P2=96: 83.71 73.41 66.79 62.62 59.76 57.69; P2 at P1=1: 8 82.40, "
-         "20 83.91, 32 84.13, 40 84.16, 48 84.05, 64 83.80, 96 83.71"},
+         "fitted (the name's P1=1 agrees): P1=1..6 at P2=40: 84.22 73.92 67.60 63.69 60.95 59.01; P2 at P1=1: 8 82.46, "
+         "20 83.97, 32 84.19, 40 84.22, 48 84.11, 64 83.86, 96 83.77"},
         {"disp_im_buffer_books_7sr.png", "Books", nullptr, nullptr, 92, 7, 2, 20, 2, "D=92, 7x7 (max 89)",
-         "fitted: P1=1..6 at P2=20: 68.60 77.33 71.36 67.02 64.19 62.15; P2 20 77.33, 96 72.15"},
+         "fitted: P1=1..6 at P2=20: 69.23 79.67 72.61 67.65 64.33 62.01; P2 at P1=2: 16 79.60, 20 79.67, 24 79.11, "
+         "96 75.96"},
         {"disp_im_buffer_Dolls.png", "Dolls", nullptr, nullptr, 92, 7, 2, 20, 2, "D=92, 7x7 (max 89, 6 zero rows)",
-         "fitted: P1=1..6 at P2=20: 70.13 80.23 73.08 67.54 63.56 60.64; P2 20 80.23, 96 76.94"},
-        {"disp_im_buffer_books_7sr_5wins.png", "Books", nullptr, nullptr, 92, 5, 4, 20, 2, "D=92, 5x5 (4 zero rows)",
-         "fitted: P1=1..6 at P2=20: 49.11 59.55 65.93 69.03 66.16 63.72; P2 20 69.03, 96 66.14"},
-        {"disp_im_buffer_books_80sr.png", "Books", nullptr, nullptr, 80, 7, 4, 20, 1, "D=80 (max 78)",
-         "fitted: P1=4 (scan 1..8), P2=20 (of 20, 96)"},
-        {"disp_im_buffer_books.png", "Books", nullptr, nullptr, 128, 9, 4, 96, 1, "earlier build: D=128 (max 126), 9x9",
-         "the profile's (P1 scan 1..8 peaks at 4)"},
-        {"disp_im_buffer_cones.png", "Cones", "cones_left.bmp", "cones_right.bmp", 64, 9, 4, 96, 1,
-         "earlier build: D=64 (max 62), 9x9", "the profile's (P1 scan 1..8 peaks at 4)"},
-        {"disp_im_buffer_art.png", "Art", "art_left.bmp", "art_right.bmp", 64, 9, 4, 96, 1,
-         "earlier build: D=64 (max 62), 9x9", "the profile's (P1 scan 1..8 peaks at 4)"},
+         "fitted: P1=1..6 at P2=20: 71.30 83.14 74.86 68.65 64.21 60.92; P2 at P1=2: 16 82.97, 20 83.14, 24 82.64, "
+         "96 79.58"},
+        {"disp_im_buffer_books_7sr_5wins.png", "Books", nullptr, nullptr, 92, 5, 4, 72, 2, "D=92, 5x5 (4 zero rows)",
+         "fitted: P1=1..6 at P2=72: 48.51 60.18 69.76 77.64 71.63 67.10; P2 at P1=4: 20 75.26, 48 77.24, 64 77.46, "
+         "72 77.64, 80 77.58, 96 77.50"},
+        {"disp_im_buffer_books_80sr.png", "Books", nullptr, nullptr, 80, 7, 3, 24, 1, "D=80 (max 78)",
+         "fitted: P1=1..6 at P2=24: 46.58 55.18 58.79 58.37 56.70 54.68; P2 at P1=3: 20 58.46, 24 58.79, 32 58.79"},
+        {"disp_im_buffer_books.png", "Books", nullptr, nullptr, 128, 9, 4, 80, 1, "earlier build: D=128 (max 126), 9x9",
+         "fitted: P1=1..6 at P2=80: 60.84 69.76 76.26 80.49 76.68 72.80; P2 at P1=4: 48 80.07, 64 80.34, 72 80.47, "
+         "80 80.49, 96 80.10"},
+        {"disp_im_buffer_cones.png", "Cones", "cones_left.bmp", "cones_right.bmp", 64, 9, 4, 48, 1,
+         "earlier build: D=64 (max 62), 9x9",
+         "fitted: P1=1..6 at P2=48: 67.04 73.63 78.27 80.55 77.11 73.47; P2 at P1=4: 32 79.57, 40 80.47, 48 80.55, "
+         "64 80.14, 96 78.82"},
+        {"disp_im_buffer_art.png", "Art", "art_left.bmp", "art_right.bmp", 64, 9, 4, 48, 1,
+         "earlier build: D=64 (max 62), 9x9",
+         "fitted: P1=1..6 at P2=48: 48.92 56.27 61.90 64.32 60.87 56.66; P2 at P1=4: 32 63.20, 40 64.10, 48 64.32, "
+         "64 63.57, 96 61.76"},
     };
     return d;
 }

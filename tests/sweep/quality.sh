@@ -67,7 +67,7 @@ f_rmse=$(python3 -c 'import json; print(json.load(open("f.json"))["quality"]["rm
 [ "$f_rmse" = "$q_rmse" ] || fail "folder set rmse $f_rmse != builtin's $q_rmse"
 echo "ok: a folder of NAME_left/right/gt.png"
 
-# --- Middlebury, against `accuracy`'s own scoring (its best protocol is this one)
+# --- Middlebury, against `accuracy`'s own scoring of the board profile under this protocol
 if [ -n "$SHARED" ] && [ -d "$SHARED/reference/middlebury" ]; then
     "$VP" run --profile board --frames 1 --quality middlebury --shared "$SHARED" --json > mb.json 2> mb.err || fail "middlebury: $(cat mb.err)"
     "$VP" accuracy --shared "$SHARED" --json > acc.json 2> /dev/null || fail "accuracy failed"
@@ -75,9 +75,9 @@ if [ -n "$SHARED" ] && [ -d "$SHARED/reference/middlebury" ]; then
 import json
 q = {p["name"]: p for p in json.load(open("mb.json"))["quality"]["pairs"]}
 a = json.load(open("acc.json"))
-assert a["best"]["name"] == "x>=D, valid only, all known gt, gt x640/w", a["best"]["name"]
+assert a["quality_protocol"]["name"] == "x>=D, valid only, all known gt, gt x640/w", a["quality_protocol"]
 for s in a["scenes"]:
-    m, p = s["model"], q[s["scene"]]
+    m, p = s["quality_protocol_board"], q[s["scene"]]
     for k, kk in (("rmse", "rmse"), ("bad5", "bad5_pct"), ("bad1", "bad1_pct")):
         assert abs(p[k] - m[kk]) < 1e-9, (s["scene"], k, p[k], m[kk])
 print("ok: middlebury quality = accuracy's figures per scene")

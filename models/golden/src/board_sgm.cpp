@@ -133,6 +133,7 @@ void board_block(const cv::Mat& left, const cv::Mat& right, const SgmConfig& cfg
     const int lmax = cfg.cost_max();
     const bool path_l = cfg.paths & SgmConfig::PathL, path_tl = cfg.paths & SgmConfig::PathTL;
     const bool path_t = cfg.paths & SgmConfig::PathT, path_tr = cfg.paths & SgmConfig::PathTR;
+    const bool top_wrap = cfg.top_pad == SgmConfig::TopPad::Wrap;
 
     // L(q, .) of the row above and of the current row, one vector per column;
     // entries outside [d0, d1] stay lmax (never computed, like SPEC 4's pads).
@@ -179,7 +180,14 @@ void board_block(const cv::Mat& left, const cv::Mat& right, const SgmConfig& cfg
                     if (d > d0) t = std::min(t, lq[d - 1] + cfg.p1);
                     if (d < d1) t = std::min(t, lq[d + 1] + cfg.p1);
                     t = std::min(t, mq + cfg.p2);
-                    sum[d] += t - mq;
+                    if (d == d1 && top_wrap) {
+                        // sgm.top_pad = wrap: the unsearched entry above d_last is
+                        // still lmax, and pad + P1 and T are B-bit (lmax = 2^B - 1)
+                        t = std::min(t, (lmax + cfg.p1) & lmax);
+                        sum[d] += (t - mq) & lmax;
+                    } else {
+                        sum[d] += t - mq;
+                    }
                 }
             };
             if (path_l && c > 0) add(&cur[size_t(c - 1) * nd], cur_min[c - 1]);  // left

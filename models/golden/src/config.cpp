@@ -44,6 +44,11 @@ const ParamTable<SgmConfig>& SgmConfig::params() {
         param::flag("sgm.drop_last_rows", &T::drop_last_rows, "rows y >= H - 2r are never written (0), as on the board"),
         param::flag("sgm.argmin_visible", &T::argmin_visible,
                     "the output argmin only over d <= x (right centre inside the image); L and M(p) over all (the board)"),
+        choice<T, TopPad>("sgm.top_pad", &T::top_pad, {"spec", "wrap"},
+                          [](const std::string& v) { return v == "wrap" ? TopPad::Wrap : TopPad::Spec; },
+                          [](TopPad t) { return std::string(t == TopPad::Wrap ? "wrap" : "spec"); },
+                          "the d+1 term at the last searched d: the pad never wins (SPEC 4), or pad + P1 and T "
+                          "wrap in sgm.cost_bits bits (the board)"),
         choice<T, Salt>("sgm.salt", &T::salt, {"off", "stat"},
                         [](const std::string& v) { return v == "stat" ? Salt::Stat : Salt::Off; },
                         [](Salt s) { return std::string(s == Salt::Stat ? "stat" : "off"); },
@@ -150,7 +155,8 @@ void SgmConfig::validate() const {
     }
     if (board_path() && section_overlap != 0)
         throw Error("sgm.section_overlap cannot be combined with the board options (sgm.edges, sgm.shift_scope, "
-                    "sgm.d_first, sgm.d_skip_top, sgm.sections, sgm.drop_last_rows, sgm.argmin_visible, sgm.salt)");
+                    "sgm.d_first, sgm.d_skip_top, sgm.sections, sgm.drop_last_rows, sgm.argmin_visible, sgm.top_pad, "
+                    "sgm.salt)");
     check_range("sgm.cost_bits", cost_bits, 5, 8);
     if (salt_seed < 0) throw Error("sgm.salt_seed = " + std::to_string(salt_seed) + " is out of range [0, 2147483647]");
     if ((paths & kAllPaths) == 0 || (paths & ~kAllPaths) != 0)
@@ -185,6 +191,7 @@ bool SgmConfig::set(const std::string& key, const std::string& value) {
         else throw Error(key + ": '" + value + "' is not true or false");
         return true;
     }
+    if (key == "sgm.top_pad") { top_pad = choose("spec", "wrap") ? TopPad::Wrap : TopPad::Spec; return true; }
     if (key == "sgm.salt") { salt = choose("off", "stat") ? Salt::Stat : Salt::Off; return true; }
     if (key == "sgm.paths") { paths = parse_paths(value); return true; }
     int* field = nullptr;

@@ -32,6 +32,7 @@ struct Options {
     int filter_size = 9;
     bool drop_last_rows = false;
     bool argmin_visible = false;  // the output's argmin over d <= x (centre column) only
+    bool top_wrap = false;        // sgm.top_pad = wrap: pad + P1 and T wrap modulo 2^cost_bits at the last d
     int out_col_shift = 0;
     int cost_bits = 8;          // sgm.cost_bits: L <= 2^cost_bits - 1 where the README says 255
     unsigned paths = 0xF;       // sgm.paths: bit n = the n-th neighbour (left, top-left, top, top-right) is summed
@@ -139,6 +140,14 @@ std::vector<int> block(const Options& o, const Image& left, const Image& right, 
                     if (d > lo) t = std::min(t, at(qc[n], qy[n], d - 1) + o.p1);
                     if (d < hi) t = std::min(t, at(qc[n], qy[n], d + 1) + o.p1);
                     t = std::min(t, M + o.p2);
+                    if (d == hi && o.top_wrap) {
+                        // the entry above the range holds the cap; the sum and the
+                        // difference are taken modulo 2^cost_bits, i.e. cap + 1
+                        const int modulus = cap + 1;
+                        t = std::min(t, (cap + o.p1) % modulus);
+                        S[d] += ((t - M) % modulus + modulus) % modulus;
+                        continue;
+                    }
                     S[d] += t - M;
                 }
             }
@@ -223,6 +232,7 @@ svp::SgmConfig to_config(const bref::Options& o) {
     c.filter_size = o.filter_size;
     c.drop_last_rows = o.drop_last_rows;
     c.argmin_visible = o.argmin_visible;
+    c.top_pad = o.top_wrap ? svp::SgmConfig::TopPad::Wrap : svp::SgmConfig::TopPad::Spec;
     c.out_col_shift = o.out_col_shift;
     c.cost_bits = o.cost_bits;
     c.paths = o.paths;
@@ -234,7 +244,7 @@ std::string describe(const bref::Options& o) {
     s << o.width << "x" << o.height << " D=" << o.disparities << " w=" << o.window << " P1=" << o.p1 << " P2=" << o.p2
       << " N=" << o.blocks << (o.le ? " le" : "") << (o.stream ? " stream" : "") << (o.total ? " total" : "")
       << " d=[" << o.d_first << ", D-1-" << o.d_skip_top << "]" << (o.driver ? " driver F=" + std::to_string(o.filter_size) : "")
-      << (o.drop_last_rows ? " drop" : "") << (o.argmin_visible ? " argmin_visible" : "") << " shift=" << o.out_col_shift << " bits=" << o.cost_bits
+      << (o.drop_last_rows ? " drop" : "") << (o.argmin_visible ? " argmin_visible" : "") << (o.top_wrap ? " top_wrap" : "") << " shift=" << o.out_col_shift << " bits=" << o.cost_bits
       << " paths=" << svp::paths_text(o.paths);
     return s.str();
 }
@@ -273,6 +283,7 @@ TEST(BoardReference, RandomCasesBitExact) {
         if (o.driver && o.height - 2 * (o.filter_size / 2) < o.blocks) o.filter_size = 3;
         o.drop_last_rows = i % 5 != 4;
         o.argmin_visible = i % 3 == 1;  // (no draw: the other options' cases stay as they were)
+        o.top_wrap = i % 4 != 1;        // (no draw either)
         o.out_col_shift = i % 7 == 0 ? uniform(rng, -3, 3) : 0;
         SCOPED_TRACE("case " + std::to_string(i) + ": " + describe(o));
         bref::Image l, r;
@@ -280,7 +291,7 @@ TEST(BoardReference, RandomCasesBitExact) {
         const svp::SgmConfig cfg = to_config(o);
         ASSERT_NO_THROW(cfg.validate());
         ASSERT_TRUE(cfg.board_path() || (!o.stream && !o.total && !o.d_first && !o.d_skip_top && !o.driver && !o.drop_last_rows &&
-                                         !o.argmin_visible));
+                                         !o.argmin_visible && !o.top_wrap));
         const cv::Mat got = svp::disparity(to_mat(l, o.width, o.height), to_mat(r, o.width, o.height), cfg, unsigned(i % 3));
         EXPECT_EQ(differing(got, bref::frame(o, l, r), o.width, o.height), 0);
     }
@@ -312,6 +323,7 @@ TEST(BoardReference, ArithmeticKnobsBitExact) {
         if (o.driver && o.height - 2 * (o.filter_size / 2) < o.blocks) o.filter_size = 3;
         o.drop_last_rows = board && i % 7 == 2;
         o.argmin_visible = board && i % 4 == 3;
+        o.top_wrap = board && i % 2 == 1;  // with every cost_bits: the modulus is 2^cost_bits
         SCOPED_TRACE("case " + std::to_string(i) + ": " + describe(o));
         bref::Image l, r;
         make_pair(rng, o.width, o.height, uniform(rng, 0, o.disparities - 1), l, r);

@@ -80,6 +80,19 @@ struct SgmConfig {
     // neighbours' T use, stays the minimum over all of them. Fits every D = 92
     // dump of the board (docs/fidelity.md section 7). Key sgm.argmin_visible.
     bool argmin_visible = false;
+    // The d+1 term of T_q at the last searched disparity d_last = D-1-d_skip_top.
+    // Spec: the entry above the searched range holds Lmax and never wins (SPEC 4's
+    // pad). Wrap: the board's: that entry still holds Lmax = 2^B - 1 (B =
+    // sgm.cost_bits; cost_row is set to its maximum at the frame start and only
+    // the searched slots are written), and the term adds P1 to it in the stored
+    // width B: (Lmax + P1) mod 2^B = P1 - 1; T_q(d_last) = (min(...) - M(q)) mod 2^B
+    // as well. So a neighbour with M(q) <= P1 - 1 pulls d_last down to
+    // T_q = P1 - 1 - M(q) (the board's isolated salt at the top of the range), and
+    // one with M(q) >= P1 makes T_q(d_last) about 2^B (d_last is never chosen
+    // there). Only the top end: the same rule at d_first loses on every dump.
+    // docs/fidelity.md 7.11. Key sgm.top_pad = spec | wrap.
+    enum class TopPad { Spec, Wrap };
+    TopPad top_pad = TopPad::Spec;
     // A statistical stand-in for the board's salt (docs/fidelity.md 7.5, 7.8):
     // no rule found reproduces where the board's outputs jump to the ends of
     // the searched range, so Stat draws them per pixel from a seeded hash at
@@ -121,7 +134,8 @@ struct SgmConfig {
     // True when any board-faithful option above differs from the SPEC.
     bool board_path() const {
         return edges != Edges::Spec || shift_scope != ShiftScope::Smooth || d_first != 0 || d_skip_top != 0 ||
-               sections != Sections::Spec || drop_last_rows || argmin_visible || salt != Salt::Off;
+               sections != Sections::Spec || drop_last_rows || argmin_visible || top_pad != TopPad::Spec ||
+               salt != Salt::Off;
     }
     int d_last() const { return disparities - 1 - d_skip_top; }
 
