@@ -70,21 +70,23 @@ uint64_t mix(uint64_t z) {
 
 }  // namespace
 
-// The measured curves (docs/fidelity.md 7.8): % of the interior pixels
-// (x 100..619, y 12..439) the board outputs as top salt (d_last-2..d_last,
-// more than 8 from the model) against the margin M(p) - (C(d_last) >> 2), and
-// as bottom salt (d_first, d_first+1) among the others against M(p) -
-// (C(d_first) >> 2); the mean of the five D = 92 dumps with their build keys.
-// Index 0 is margin <= -8, index 15 >= 7; from margin 5 on (under 1 % of the
-// pixels, a few hundred per dump) the curves are held at margin 5's value.
+// The measured curves (docs/fidelity.md 7.8, re-measured at stop 31 with
+// sgm.top_pad = wrap, which makes part of the top salt itself): % of the
+// interior pixels (x 100..619, y 12..439) the board outputs as top salt
+// (d_last-2..d_last, more than 8 from the model) against the margin M(p) -
+// (C(d_last) >> 2), and as bottom salt (d_first, d_first+1) among the others
+// against M(p) - (C(d_first) >> 2); the mean of the five D = 92 dumps with their
+// build keys. Index 0 is margin <= -8, index 15 >= 7; from margin 4 on (about
+// 1 % of the pixels, a few hundred per dump) the curves hold the pooled value
+// of margins >= 4.
 namespace {
-constexpr double kTopRate[16] = {0.03, 0.04,  0.06,  0.12,  0.18,  0.39,  0.81,  1.70,
-                                 4.86, 15.64, 24.59, 30.60, 34.61, 37.93, 37.93, 37.93};
-constexpr double kBottomRate[16] = {0.00, 0.03,  0.03,  0.08,  0.19,  0.31,  0.74,  1.71,
-                                    4.66, 11.88, 21.56, 32.41, 41.90, 45.72, 45.72, 45.72};
+constexpr double kTopRate[16] = {0.00, 0.01, 0.01, 0.01,  0.01,  0.03,  0.08,  0.21,
+                                 1.27, 5.89, 9.97, 11.35, 12.14, 12.14, 12.14, 12.14};
+constexpr double kBottomRate[16] = {0.00, 0.03,  0.03,  0.04,  0.11,  0.20,  0.53,  1.45,
+                                    4.38, 11.69, 22.44, 32.43, 45.66, 45.66, 45.66, 45.66};
 // Shares of the salt values from the range end inwards (d_last, d_last-1, d_last-2; d_first, d_first+1).
-constexpr double kTopValue[3] = {61.5, 26.5, 11.9};
-constexpr double kBottomValue[2] = {66.0, 34.0};
+constexpr double kTopValue[3] = {62.5, 25.3, 12.2};
+constexpr double kBottomValue[2] = {66.1, 33.9};
 }  // namespace
 
 double board_salt_rate(int margin, bool top) {
