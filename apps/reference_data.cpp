@@ -89,39 +89,40 @@ const std::vector<Dump>& dumps() {
     // D = 92 builds, D-2 for the others: sgm.d_skip_top) and their zero rows
     // (2r). Penalties: fitted on each dump with the board profile, the figure
     // behind each value in its note (% equal, `agreement --only DUMP --set
-    // sgm.p1=..`, stop 31, sgm.top_pad = wrap); the file names are hints
+    // sgm.p1=..`, stop 31, sgm.top_pad = wrap and sgm.near_lag); the file names are hints
     // only (docs/fidelity.md section 7).
     static const std::vector<Dump> d = {
-        {"disp_im_buffer_teddy_7sr_7ws.png", "Teddy", "teddy_left.ppm", "teddy_right.ppm", 92, 7, 4, 80, 2,
+        {"disp_im_buffer_teddy_7sr_7ws.png", "Teddy", "teddy_left.ppm", "teddy_right.ppm", 92, 7, 4, 72, 2,
          "D=92, 7x7 (max 89, 6 zero rows)",
-         "fitted: P1=1..6 at P2=80: 64.03 74.03 81.41 85.90 81.84 77.82; P2 at P1=4: 16 82.95, 32 84.96, 48 85.60, "
-         "64 85.84, 72 85.89, 80 85.90, 96 85.56"},
+         "fitted: P1=1..6 at P2=72: 64.49 74.61 82.07 86.54 82.45 78.41; P2 at P1=4: 16 83.57, 32 85.65, 48 86.29, "
+         "64 86.50, 72 86.54, 80 86.53, 96 86.16"},
         {"disp_im_buffer_teddy_7sr_7ws_p1_1_8bit.png", "Teddy", "teddy_left.ppm", "teddy_right.ppm", 92, 7, 1, 40, 2,
          "D=92, 7x7, P1=1",
-         "fitted (the name's P1=1 agrees): P1=1..6 at P2=40: 84.22 73.92 67.60 63.69 60.95 59.01; P2 at P1=1: 8 82.46, "
-         "20 83.97, 32 84.19, 40 84.22, 48 84.11, 64 83.86, 96 83.77"},
+         "fitted (the name's P1=1 agrees): P1=1..6 at P2=40: 84.84 74.49 68.03 64.06 61.27 59.29; P2 at P1=1: 8 83.07, "
+         "20 84.57, 32 84.80, 40 84.84, 48 84.72, 64 84.47, 96 84.38"},
         {"disp_im_buffer_books_7sr.png", "Books", nullptr, nullptr, 92, 7, 2, 20, 2, "D=92, 7x7 (max 89)",
-         "fitted: P1=1..6 at P2=20: 69.23 79.67 72.61 67.65 64.33 62.01; P2 at P1=2: 16 79.60, 20 79.67, 24 79.11, "
-         "96 75.96"},
+         "fitted: P1=1..6 at P2=20: 69.73 80.13 73.01 68.00 64.64 62.32; P2 at P1=2: 16 80.09, 20 80.13, 24 79.56, "
+         "96 76.33"},
         {"disp_im_buffer_Dolls.png", "Dolls", nullptr, nullptr, 92, 7, 2, 20, 2, "D=92, 7x7 (max 89, 6 zero rows)",
-         "fitted: P1=1..6 at P2=20: 71.30 83.14 74.86 68.65 64.21 60.92; P2 at P1=2: 16 82.97, 20 83.14, 24 82.64, "
-         "96 79.58"},
+         "fitted: P1=1..6 at P2=20: 71.76 83.61 75.30 69.01 64.54 61.22; P2 at P1=2: 16 83.53, 20 83.61, 24 83.11, "
+         "96 79.82"},
         {"disp_im_buffer_books_7sr_5wins.png", "Books", nullptr, nullptr, 92, 5, 4, 72, 2, "D=92, 5x5 (4 zero rows)",
-         "fitted: P1=1..6 at P2=72: 48.51 60.18 69.76 77.64 71.63 67.10; P2 at P1=4: 20 75.26, 48 77.24, 64 77.46, "
-         "72 77.64, 80 77.58, 96 77.50"},
-        {"disp_im_buffer_books_80sr.png", "Books", nullptr, nullptr, 80, 7, 3, 24, 1, "D=80 (max 78)",
-         "fitted: P1=1..6 at P2=24: 46.58 55.18 58.79 58.37 56.70 54.68; P2 at P1=3: 20 58.46, 24 58.79, 32 58.79"},
+         "fitted: P1=1..6 at P2=72: 48.59 60.25 69.85 77.69 71.70 67.18; P2 at P1=4: 20 75.36, 48 77.29, 64 77.51, "
+         "72 77.69, 80 77.62, 96 77.55"},
+        {"disp_im_buffer_books_80sr.png", "Books", nullptr, nullptr, 80, 7, 3, 32, 1, "D=80 (max 78)",
+         "fitted: P1=1..6 at P2=32: 46.48 55.29 59.07 58.47 56.54 54.68; P2 at P1=3: 20 58.74, 24 58.96, 32 59.07, "
+         "40 58.93"},
         {"disp_im_buffer_books.png", "Books", nullptr, nullptr, 128, 9, 4, 80, 1, "earlier build: D=128 (max 126), 9x9",
-         "fitted: P1=1..6 at P2=80: 60.84 69.76 76.26 80.49 76.68 72.80; P2 at P1=4: 48 80.07, 64 80.34, 72 80.47, "
-         "80 80.49, 96 80.10"},
+         "fitted: P1=1..6 at P2=80: 61.25 70.23 76.73 80.98 77.13 73.20; P2 at P1=4: 48 80.55, 64 80.85, 72 80.94, "
+         "80 80.98, 96 80.58"},
         {"disp_im_buffer_cones.png", "Cones", "cones_left.bmp", "cones_right.bmp", 64, 9, 4, 48, 1,
          "earlier build: D=64 (max 62), 9x9",
-         "fitted: P1=1..6 at P2=48: 67.04 73.63 78.27 80.55 77.11 73.47; P2 at P1=4: 32 79.57, 40 80.47, 48 80.55, "
-         "64 80.14, 96 78.82"},
-        {"disp_im_buffer_art.png", "Art", "art_left.bmp", "art_right.bmp", 64, 9, 4, 48, 1,
+         "fitted: P1=1..6 at P2=48: 67.45 74.15 78.85 81.15 77.68 73.94; P2 at P1=4: 32 80.26, 40 81.11, 48 81.15, "
+         "64 80.62, 96 79.13"},
+        {"disp_im_buffer_art.png", "Art", "art_left.bmp", "art_right.bmp", 64, 9, 4, 40, 1,
          "earlier build: D=64 (max 62), 9x9",
-         "fitted: P1=1..6 at P2=48: 48.92 56.27 61.90 64.32 60.87 56.66; P2 at P1=4: 32 63.20, 40 64.10, 48 64.32, "
-         "64 63.57, 96 61.76"},
+         "fitted: P1=1..6 at P2=40: 50.50 58.04 63.86 66.08 62.59 58.31; P2 at P1=4: 32 65.30, 40 66.08, 48 66.03, "
+         "64 65.03, 96 62.92"},
     };
     return d;
 }

@@ -72,25 +72,30 @@ TEST(ReferenceCommands, AgreementTeddyJsonAndDifferenceImage) {
     fs::remove_all(out);
 }
 
-// sgm.top_pad = wrap (docs/fidelity.md 7.11) against the board's own records:
-// on every dump, with its build keys, the board row agrees better with it than
-// the same row with the SPEC's pad, and on every D = 92 dump the share of the
-// board's salt the model misses falls.
-TEST(ReferenceCommands, TopPadWrapAgreesBetterOnEveryDump) {
+// The board profile's two deterministic rules of stop 31 (docs/fidelity.md
+// 7.11, 7.12) against the board's own records: on every dump, with its build
+// keys, the board row agrees better with it than the same row with the rule
+// at its SPEC value; with sgm.top_pad = wrap the share of the board's salt
+// the model misses falls on every D = 92 dump.
+TEST(ReferenceCommands, BoardRulesAgreeBetterOnEveryDump) {
     NEED_REFERENCE();
-    const Result w = cli("agreement --json"), s = cli("agreement --json --set sgm.top_pad=spec");
+    const Result w = cli("agreement --json");
     ASSERT_EQ(w.rc, 0) << w.err;
-    ASSERT_EQ(s.rc, 0) << s.err;
-    const nlohmann::json jw = nlohmann::json::parse(w.out)["dumps"], js = nlohmann::json::parse(s.out)["dumps"];
-    ASSERT_EQ(jw.size(), js.size());
+    const nlohmann::json jw = nlohmann::json::parse(w.out)["dumps"];
     ASSERT_GE(jw.size(), 9u);
-    for (size_t i = 0; i < jw.size(); ++i) {
-        const std::string f = jw[i]["file"];
-        ASSERT_EQ(f, js[i]["file"].get<std::string>());
-        const double wrap = jw[i]["board"]["all"]["eq_pct"], spec = js[i]["board"]["all"]["eq_pct"];
-        EXPECT_GT(wrap, spec + 0.05) << f << ": wrap " << wrap << " %, spec pad " << spec << " %";
-        if (jw[i]["build"].get<std::string>().rfind("D=92", 0) == 0) {
-            EXPECT_LT(jw[i]["board"]["salt_pct"].get<double>(), js[i]["board"]["salt_pct"].get<double>()) << f;
+    for (const std::string off : {"sgm.top_pad=spec", "sgm.near_lag=false"}) {
+        const Result s = cli("agreement --json --set " + off);
+        ASSERT_EQ(s.rc, 0) << s.err;
+        const nlohmann::json js = nlohmann::json::parse(s.out)["dumps"];
+        ASSERT_EQ(jw.size(), js.size());
+        for (size_t i = 0; i < jw.size(); ++i) {
+            const std::string f = jw[i]["file"];
+            ASSERT_EQ(f, js[i]["file"].get<std::string>());
+            const double on = jw[i]["board"]["all"]["eq_pct"], spec = js[i]["board"]["all"]["eq_pct"];
+            EXPECT_GT(on, spec + 0.03) << f << ": board profile " << on << " %, with " << off << " " << spec << " %";
+            if (off == "sgm.top_pad=spec" && jw[i]["build"].get<std::string>().rfind("D=92", 0) == 0) {
+                EXPECT_LT(jw[i]["board"]["salt_pct"].get<double>(), js[i]["board"]["salt_pct"].get<double>()) << f;
+            }
         }
     }
 }

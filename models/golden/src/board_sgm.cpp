@@ -71,7 +71,7 @@ uint64_t mix(uint64_t z) {
 }  // namespace
 
 // The measured curves (docs/fidelity.md 7.8, re-measured at stop 31 with
-// sgm.top_pad = wrap, which makes part of the top salt itself): % of the
+// sgm.top_pad = wrap and sgm.near_lag, which make part of the salt themselves): % of the
 // interior pixels (x 100..619, y 12..439) the board outputs as top salt
 // (d_last-2..d_last, more than 8 from the model) against the margin M(p) -
 // (C(d_last) >> 2), and as bottom salt (d_first, d_first+1) among the others
@@ -80,12 +80,12 @@ uint64_t mix(uint64_t z) {
 // 1 % of the pixels, a few hundred per dump) the curves hold the pooled value
 // of margins >= 4.
 namespace {
-constexpr double kTopRate[16] = {0.00, 0.01, 0.01, 0.01,  0.01,  0.03,  0.08,  0.21,
-                                 1.27, 5.89, 9.97, 11.35, 12.14, 12.14, 12.14, 12.14};
-constexpr double kBottomRate[16] = {0.00, 0.03,  0.03,  0.04,  0.11,  0.20,  0.53,  1.45,
-                                    4.38, 11.69, 22.44, 32.43, 45.66, 45.66, 45.66, 45.66};
+constexpr double kTopRate[16] = {0.01, 0.01, 0.01,  0.01,  0.01,  0.04,  0.09,  0.22,
+                                 1.28, 5.90, 10.07, 11.35, 12.21, 12.21, 12.21, 12.21};
+constexpr double kBottomRate[16] = {0.01, 0.02,  0.02,  0.04,  0.07,  0.15,  0.37,  1.12,
+                                    4.23, 12.43, 23.26, 33.49, 49.40, 49.40, 49.40, 49.40};
 // Shares of the salt values from the range end inwards (d_last, d_last-1, d_last-2; d_first, d_first+1).
-constexpr double kTopValue[3] = {62.5, 25.3, 12.2};
+constexpr double kTopValue[3] = {62.3, 25.4, 12.3};
 constexpr double kBottomValue[2] = {66.1, 33.9};
 }  // namespace
 
@@ -168,10 +168,12 @@ void board_block(const cv::Mat& left, const cv::Mat& right, const SgmConfig& cfg
             // the d window are those streamed so far in this row, and before
             // the row's first column the code of an all-zero window.
             for (int d = d0; d <= d1; ++d) {
+                // sgm.near_lag: d_first .. d_first + r match the right window of d - 1
+                const int m = cfg.near_lag && d <= d0 + r ? d - 1 : d;
                 if (stream) {
-                    cost[d] = popcount_xor(lcode[c], c - d >= 0 ? rcode[c - d] : zero_window);
+                    cost[d] = popcount_xor(lcode[c], c - m >= 0 ? rcode[c - m] : zero_window);
                 } else {
-                    cost[d] = census_valid && x - d >= r ? popcount_xor(lcode[c], rcode[x - d]) : cmax;
+                    cost[d] = census_valid && x - m >= r ? popcount_xor(lcode[c], rcode[x - m]) : cmax;
                 }
             }
             // SPEC 4: S(d) = sum over the causal neighbours q of T_q(d).

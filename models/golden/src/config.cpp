@@ -49,6 +49,8 @@ const ParamTable<SgmConfig>& SgmConfig::params() {
                           [](TopPad t) { return std::string(t == TopPad::Wrap ? "wrap" : "spec"); },
                           "the d+1 term at the last searched d: the pad never wins (SPEC 4), or pad + P1 and T "
                           "wrap in sgm.cost_bits bits (the board)"),
+        param::flag("sgm.near_lag", &T::near_lag,
+                    "the r+1 lowest searched d take the cost of d-1 (right window one column right; the board)"),
         choice<T, Salt>("sgm.salt", &T::salt, {"off", "stat"},
                         [](const std::string& v) { return v == "stat" ? Salt::Stat : Salt::Off; },
                         [](Salt s) { return std::string(s == Salt::Stat ? "stat" : "off"); },
@@ -156,7 +158,9 @@ void SgmConfig::validate() const {
     if (board_path() && section_overlap != 0)
         throw Error("sgm.section_overlap cannot be combined with the board options (sgm.edges, sgm.shift_scope, "
                     "sgm.d_first, sgm.d_skip_top, sgm.sections, sgm.drop_last_rows, sgm.argmin_visible, sgm.top_pad, "
-                    "sgm.salt)");
+                    "sgm.near_lag, sgm.salt)");
+    if (near_lag && d_first < 1)
+        throw Error("sgm.near_lag needs sgm.d_first >= 1 (the first searched disparity takes the cost of d_first - 1)");
     check_range("sgm.cost_bits", cost_bits, 5, 8);
     if (salt_seed < 0) throw Error("sgm.salt_seed = " + std::to_string(salt_seed) + " is out of range [0, 2147483647]");
     if ((paths & kAllPaths) == 0 || (paths & ~kAllPaths) != 0)
@@ -184,8 +188,8 @@ bool SgmConfig::set(const std::string& key, const std::string& value) {
         return true;
     }
     if (key == "sgm.sections") { sections = choose("spec", "driver") ? Sections::Driver : Sections::Spec; return true; }
-    if (key == "sgm.drop_last_rows" || key == "sgm.argmin_visible") {
-        bool& flag = key == "sgm.drop_last_rows" ? drop_last_rows : argmin_visible;
+    if (key == "sgm.drop_last_rows" || key == "sgm.argmin_visible" || key == "sgm.near_lag") {
+        bool& flag = key == "sgm.drop_last_rows" ? drop_last_rows : key == "sgm.near_lag" ? near_lag : argmin_visible;
         if (value == "true" || value == "1" || value == "yes" || value == "on") flag = true;
         else if (value == "false" || value == "0" || value == "no" || value == "off") flag = false;
         else throw Error(key + ": '" + value + "' is not true or false");

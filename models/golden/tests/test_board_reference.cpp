@@ -33,6 +33,7 @@ struct Options {
     bool drop_last_rows = false;
     bool argmin_visible = false;  // the output's argmin over d <= x (centre column) only
     bool top_wrap = false;        // sgm.top_pad = wrap: pad + P1 and T wrap modulo 2^cost_bits at the last d
+    bool near_lag = false;        // sgm.near_lag: d_first .. d_first + r use the match of d - 1
     int out_col_shift = 0;
     int cost_bits = 8;          // sgm.cost_bits: L <= 2^cost_bits - 1 where the README says 255
     unsigned paths = 0xF;       // sgm.paths: bit n = the n-th neighbour (left, top-left, top, top-right) is summed
@@ -100,6 +101,7 @@ int hamming(const std::vector<int>& a, const std::vector<int>& b) {
 // Matching cost of column c of centre row y at disparity d.
 int cost(const Options& o, const Image& left, const Image& right, const Rows& b, int c, int y, int d) {
     const int r = o.window / 2, cmax = o.window * o.window - 1;
+    if (o.near_lag && d >= o.d_first && d <= o.d_first + r) d -= 1;  // the r + 1 lowest: the window of d - 1
     if (o.stream) {
         // column c works on centre x = c - r; the right window of centre x - d
         // was streamed at column c - d, or not in this row: a window of zeros
@@ -233,6 +235,7 @@ svp::SgmConfig to_config(const bref::Options& o) {
     c.drop_last_rows = o.drop_last_rows;
     c.argmin_visible = o.argmin_visible;
     c.top_pad = o.top_wrap ? svp::SgmConfig::TopPad::Wrap : svp::SgmConfig::TopPad::Spec;
+    c.near_lag = o.near_lag;
     c.out_col_shift = o.out_col_shift;
     c.cost_bits = o.cost_bits;
     c.paths = o.paths;
@@ -244,7 +247,7 @@ std::string describe(const bref::Options& o) {
     s << o.width << "x" << o.height << " D=" << o.disparities << " w=" << o.window << " P1=" << o.p1 << " P2=" << o.p2
       << " N=" << o.blocks << (o.le ? " le" : "") << (o.stream ? " stream" : "") << (o.total ? " total" : "")
       << " d=[" << o.d_first << ", D-1-" << o.d_skip_top << "]" << (o.driver ? " driver F=" + std::to_string(o.filter_size) : "")
-      << (o.drop_last_rows ? " drop" : "") << (o.argmin_visible ? " argmin_visible" : "") << (o.top_wrap ? " top_wrap" : "") << " shift=" << o.out_col_shift << " bits=" << o.cost_bits
+      << (o.drop_last_rows ? " drop" : "") << (o.argmin_visible ? " argmin_visible" : "") << (o.top_wrap ? " top_wrap" : "") << (o.near_lag ? " near_lag" : "") << " shift=" << o.out_col_shift << " bits=" << o.cost_bits
       << " paths=" << svp::paths_text(o.paths);
     return s.str();
 }
@@ -284,6 +287,7 @@ TEST(BoardReference, RandomCasesBitExact) {
         o.drop_last_rows = i % 5 != 4;
         o.argmin_visible = i % 3 == 1;  // (no draw: the other options' cases stay as they were)
         o.top_wrap = i % 4 != 1;        // (no draw either)
+        o.near_lag = o.d_first >= 1 && i % 5 != 2;
         o.out_col_shift = i % 7 == 0 ? uniform(rng, -3, 3) : 0;
         SCOPED_TRACE("case " + std::to_string(i) + ": " + describe(o));
         bref::Image l, r;
@@ -291,7 +295,7 @@ TEST(BoardReference, RandomCasesBitExact) {
         const svp::SgmConfig cfg = to_config(o);
         ASSERT_NO_THROW(cfg.validate());
         ASSERT_TRUE(cfg.board_path() || (!o.stream && !o.total && !o.d_first && !o.d_skip_top && !o.driver && !o.drop_last_rows &&
-                                         !o.argmin_visible && !o.top_wrap));
+                                         !o.argmin_visible && !o.top_wrap && !o.near_lag));
         const cv::Mat got = svp::disparity(to_mat(l, o.width, o.height), to_mat(r, o.width, o.height), cfg, unsigned(i % 3));
         EXPECT_EQ(differing(got, bref::frame(o, l, r), o.width, o.height), 0);
     }
@@ -324,6 +328,7 @@ TEST(BoardReference, ArithmeticKnobsBitExact) {
         o.drop_last_rows = board && i % 7 == 2;
         o.argmin_visible = board && i % 4 == 3;
         o.top_wrap = board && i % 2 == 1;  // with every cost_bits: the modulus is 2^cost_bits
+        o.near_lag = board && o.d_first >= 1 && i % 3 == 1;
         SCOPED_TRACE("case " + std::to_string(i) + ": " + describe(o));
         bref::Image l, r;
         make_pair(rng, o.width, o.height, uniform(rng, 0, o.disparities - 1), l, r);
@@ -429,6 +434,11 @@ TEST(BoardReference, BadCombinationsAreRefused) {
     svp::SgmConfig e;
     e.filter_size = 8;
     EXPECT_THROW(e.validate(), svp::Error);
+    svp::SgmConfig g;
+    g.near_lag = true;  // d_first = 0: no d - 1 below the range
+    EXPECT_THROW(g.validate(), svp::Error);
+    g.d_first = 1;
+    EXPECT_NO_THROW(g.validate());
     svp::SgmConfig f;
     EXPECT_THROW(f.set("sgm.edges", "zero"), svp::Error);
     EXPECT_TRUE(f.set("sgm.shift_scope", "total"));

@@ -93,6 +93,15 @@ struct SgmConfig {
     // docs/fidelity.md 7.11. Key sgm.top_pad = spec | wrap.
     enum class TopPad { Spec, Wrap };
     TopPad top_pad = TopPad::Spec;
+    // The first r + 1 searched disparities, d_first .. d_first + r (r = window/2),
+    // take the matching cost of d - 1: the right window one column to the right
+    // of SPEC 3's (centre x - d + 1), as if the first r + 1 iterations of the
+    // board's d loop read the right codes one step behind. The other d as in
+    // SPEC 3 / sgm.edges. Needs d_first >= 1 (d_first - 1 is a real disparity).
+    // On every one of the 17 dumps tried, +0.04 .. +1.2 points, the optimum at
+    // exactly r + 1 costs for the 5x5, 7x7 and 9x9 builds (docs/fidelity.md 7.12).
+    // Key sgm.near_lag.
+    bool near_lag = false;
     // A statistical stand-in for the board's salt (docs/fidelity.md 7.5, 7.8):
     // no rule found reproduces where the board's outputs jump to the ends of
     // the searched range, so Stat draws them per pixel from a seeded hash at
@@ -134,7 +143,7 @@ struct SgmConfig {
     // True when any board-faithful option above differs from the SPEC.
     bool board_path() const {
         return edges != Edges::Spec || shift_scope != ShiftScope::Smooth || d_first != 0 || d_skip_top != 0 ||
-               sections != Sections::Spec || drop_last_rows || argmin_visible || top_pad != TopPad::Spec ||
+               sections != Sections::Spec || drop_last_rows || argmin_visible || top_pad != TopPad::Spec || near_lag ||
                salt != Salt::Off;
     }
     int d_last() const { return disparities - 1 - d_skip_top; }
