@@ -98,7 +98,7 @@ struct SgmConfig {
     // of SPEC 3's (centre x - d + 1), as if the first r + 1 iterations of the
     // board's d loop read the right codes one step behind. The other d as in
     // SPEC 3 / sgm.edges. Needs d_first >= 1 (d_first - 1 is a real disparity).
-    // On every one of the 17 dumps tried, +0.04 .. +1.2 points, the optimum at
+    // On every one of the 17 dumps tried, +0.10 .. +1.2 points, the optimum at
     // exactly r + 1 costs for the 5x5, 7x7 and 9x9 builds (docs/fidelity.md 7.12).
     // Key sgm.near_lag.
     bool near_lag = false;
