@@ -168,12 +168,12 @@ void board_block(const cv::Mat& left, const cv::Mat& right, const SgmConfig& cfg
             // the d window are those streamed so far in this row, and before
             // the row's first column the code of an all-zero window.
             for (int d = d0; d <= d1; ++d) {
-                // sgm.near_lag: d_first .. d_first + r match the right window of d - 1
-                const int m = cfg.near_lag && d <= d0 + r ? d - 1 : d;
+                // sgm.near_lag: d_first .. d_first + r match the right window of dm = d - 1
+                const int dm = cfg.near_lag && d <= d0 + r ? d - 1 : d;
                 if (stream) {
-                    cost[d] = popcount_xor(lcode[c], c - m >= 0 ? rcode[c - m] : zero_window);
+                    cost[d] = popcount_xor(lcode[c], c - dm >= 0 ? rcode[c - dm] : zero_window);
                 } else {
-                    cost[d] = census_valid && x - m >= r ? popcount_xor(lcode[c], rcode[x - m]) : cmax;
+                    cost[d] = census_valid && x - dm >= r ? popcount_xor(lcode[c], rcode[x - dm]) : cmax;
                 }
             }
             // SPEC 4: S(d) = sum over the causal neighbours q of T_q(d).
