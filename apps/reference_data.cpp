@@ -87,42 +87,44 @@ SceneData load_scene(const fs::path& dir, const MiddleburyScene& s, cv::Size siz
 const std::vector<Dump>& dumps() {
     // Build parameters: the file names, the dumps' maximum value (D-3 for the
     // D = 92 builds, D-2 for the others: sgm.d_skip_top) and their zero rows
-    // (2r). Penalties: fitted on each dump with the board profile, the figure
-    // behind each value in its note (% equal, `agreement --only DUMP --set
-    // sgm.p1=..`, stop 31, sgm.top_pad = wrap and sgm.near_lag); the file names are hints
-    // only (docs/fidelity.md section 7).
+    // (2r). Penalties and the S width: fitted on each dump with the board
+    // profile, the figure behind each value in its note (% equal, `agreement
+    // --only DUMP --set sgm.p1=.. --set sgm.p2=..`, stop 32: sgm.top_pad = wrap,
+    // sgm.near_lag, sgm.sum_bits); the file names are hints only (docs/fidelity.md
+    // section 7). With an 8-bit S a P2 of 64 or more wraps ordinary sums (4 P2 >= 256),
+    // so those builds' P2 scans stop at 63.
     static const std::vector<Dump> d = {
-        {"disp_im_buffer_teddy_7sr_7ws.png", "Teddy", "teddy_left.ppm", "teddy_right.ppm", 92, 7, 4, 72, 2,
+        {"disp_im_buffer_teddy_7sr_7ws.png", "Teddy", "teddy_left.ppm", "teddy_right.ppm", 92, 7, 4, 63, 2, 8,
          "D=92, 7x7 (max 89, 6 zero rows)",
-         "fitted: P1=1..6 at P2=72: 64.49 74.61 82.07 86.54 82.45 78.41; P2 at P1=4: 16 83.57, 32 85.65, 48 86.29, "
-         "64 86.50, 72 86.54, 80 86.53, 96 86.16"},
-        {"disp_im_buffer_teddy_7sr_7ws_p1_1_8bit.png", "Teddy", "teddy_left.ppm", "teddy_right.ppm", 92, 7, 1, 40, 2,
+         "fitted: P1=1..6 at P2=63: 64.51 74.69 82.22 87.36 82.13 78.02; P2 at P1=4: 32 86.46, 48 87.13, 56 87.29, "
+         "60 87.35, 62 87.34, 63 87.36, 64 85.90, 72 86.26; S exact: 86.54 at P2=72"},
+        {"disp_im_buffer_teddy_7sr_7ws_p1_1_8bit.png", "Teddy", "teddy_left.ppm", "teddy_right.ppm", 92, 7, 1, 40, 2, 8,
          "D=92, 7x7, P1=1",
-         "fitted (the name's P1=1 agrees): P1=1..6 at P2=40: 84.84 74.49 68.03 64.06 61.27 59.29; P2 at P1=1: 8 83.07, "
-         "20 84.57, 32 84.80, 40 84.84, 48 84.72, 64 84.47, 96 84.38"},
-        {"disp_im_buffer_books_7sr.png", "Books", nullptr, nullptr, 92, 7, 2, 20, 2, "D=92, 7x7 (max 89)",
-         "fitted: P1=1..6 at P2=20: 69.73 80.13 73.01 68.00 64.64 62.32; P2 at P1=2: 16 80.09, 20 80.13, 24 79.56, "
-         "96 76.33"},
-        {"disp_im_buffer_Dolls.png", "Dolls", nullptr, nullptr, 92, 7, 2, 20, 2, "D=92, 7x7 (max 89, 6 zero rows)",
-         "fitted: P1=1..6 at P2=20: 71.76 83.61 75.30 69.01 64.54 61.22; P2 at P1=2: 16 83.53, 20 83.61, 24 83.11, "
-         "96 79.82"},
-        {"disp_im_buffer_books_7sr_5wins.png", "Books", nullptr, nullptr, 92, 5, 4, 72, 2, "D=92, 5x5 (4 zero rows)",
-         "fitted: P1=1..6 at P2=72: 48.59 60.25 69.85 77.69 71.70 67.18; P2 at P1=4: 20 75.36, 48 77.29, 64 77.51, "
-         "72 77.69, 80 77.62, 96 77.55"},
-        {"disp_im_buffer_books_80sr.png", "Books", nullptr, nullptr, 80, 7, 3, 32, 1, "D=80 (max 78)",
+         "fitted (the name's P1=1 agrees): P1=1..6 at P2=40: 84.84 74.33 67.81 63.71 60.90 59.07; P2 at P1=1: 20 84.57, "
+         "32 84.80, 40 84.84, 48 84.72, 63 84.48; S exact: the same 84.84 (at P1=1 every wrapped sum stays large)"},
+        {"disp_im_buffer_books_7sr.png", "Books", nullptr, nullptr, 92, 7, 2, 20, 2, 8, "D=92, 7x7 (max 89)",
+         "fitted: P1=1..6 at P2=20: 69.73 80.99 72.44 67.46 64.25 62.01; P2 at P1=2: 16 80.98, 20 80.99, 24 80.41, "
+         "32 79.40, 63 77.71; S exact: 80.13"},
+        {"disp_im_buffer_Dolls.png", "Dolls", nullptr, nullptr, 92, 7, 2, 20, 2, 8, "D=92, 7x7 (max 89, 6 zero rows)",
+         "fitted: P1=1..6 at P2=20: 71.76 84.02 74.83 68.50 64.04 60.85; P2 at P1=2: 16 83.94, 20 84.02, 24 83.49, "
+         "32 82.38, 63 80.51; S exact: 83.61"},
+        {"disp_im_buffer_books_7sr_5wins.png", "Books", nullptr, nullptr, 92, 5, 4, 60, 2, 8, "D=92, 5x5 (4 zero rows)",
+         "fitted: P1=1..6 at P2=60: 48.60 60.35 70.16 78.21 71.79 67.36; P2 at P1=4: 20 75.87, 48 77.91, 56 78.07, "
+         "60 78.21, 63 78.18, 64 76.68, 72 77.06; S exact: 77.69 at P2=72"},
+        {"disp_im_buffer_books_80sr.png", "Books", nullptr, nullptr, 80, 7, 3, 32, 1, 0, "D=80 (max 78)",
          "fitted: P1=1..6 at P2=32: 46.48 55.29 59.07 58.47 56.54 54.68; P2 at P1=3: 20 58.74, 24 58.96, 32 59.07, "
-         "40 58.93"},
-        {"disp_im_buffer_books.png", "Books", nullptr, nullptr, 128, 9, 4, 80, 1, "earlier build: D=128 (max 126), 9x9",
-         "fitted: P1=1..6 at P2=80: 61.25 70.23 76.73 80.98 77.13 73.20; P2 at P1=4: 48 80.55, 64 80.85, 72 80.94, "
-         "80 80.98, 96 80.58"},
-        {"disp_im_buffer_cones.png", "Cones", "cones_left.bmp", "cones_right.bmp", 64, 9, 4, 48, 1,
+         "40 58.93; S exact kept: an 8-bit S gives at most 58.66 (P1=3, P2=32; 0.41 lower at every P2 tried)"},
+        {"disp_im_buffer_books.png", "Books", nullptr, nullptr, 128, 9, 4, 63, 1, 8, "earlier build: D=128 (max 126), 9x9",
+         "fitted: P1=1..6 at P2=63: 61.46 70.39 76.92 81.43 76.89 72.82; P2 at P1=4: 48 81.17, 56 81.35, 60 81.39, "
+         "63 81.43, 64 79.69, 80 79.69; S exact: 80.98 at P2=80"},
+        {"disp_im_buffer_cones.png", "Cones", "cones_left.bmp", "cones_right.bmp", 64, 9, 4, 48, 1, 8,
          "earlier build: D=64 (max 62), 9x9",
-         "fitted: P1=1..6 at P2=48: 67.45 74.15 78.85 81.15 77.68 73.94; P2 at P1=4: 32 80.26, 40 81.11, 48 81.15, "
-         "64 80.62, 96 79.13"},
-        {"disp_im_buffer_art.png", "Art", "art_left.bmp", "art_right.bmp", 64, 9, 4, 40, 1,
+         "fitted: P1=1..6 at P2=48: 67.45 74.18 78.98 81.51 77.08 72.78; P2 at P1=4: 32 80.56, 40 81.39, 48 81.51, "
+         "56 81.23, 63 80.94; S exact: 81.15"},
+        {"disp_im_buffer_art.png", "Art", "art_left.bmp", "art_right.bmp", 64, 9, 4, 48, 1, 8,
          "earlier build: D=64 (max 62), 9x9",
-         "fitted: P1=1..6 at P2=40: 50.50 58.04 63.86 66.08 62.59 58.31; P2 at P1=4: 32 65.30, 40 66.08, 48 66.03, "
-         "64 65.03, 96 62.92"},
+         "fitted: P1=1..6 at P2=48: 50.23 58.01 64.02 66.58 61.73 56.43; P2 at P1=4: 32 65.77, 40 66.56, 48 66.58, "
+         "56 66.18, 63 65.65; S exact: 66.08 at P2=40"},
     };
     return d;
 }

@@ -15,5 +15,6 @@ sgm:
   argmin_visible: true   # the output argmin over d <= x only (right centre inside the image); +0.06..+0.24 on every D=92 dump
   top_pad: wrap          # the d+1 term at d = D-3 reads the 255 pad: (255 + P1) mod 256 = P1-1, T mod 256; +0.06..+8.2 on all 17 dumps tried
   near_lag: true         # d = 1 .. r+1 take the cost of d-1 (right window one column right); +0.10..+1.2 on all 17 dumps tried
-  p1: 4                  # calibrated on disp_im_buffer_teddy_7sr_7ws (the D = 92, 7x7 build; P1 scan 2..6)
-  p2: 96
+  sum_bits: 8            # S(d) from an 8-bit adder (wraps): +0.33..+1.55 on all 14 D=92 dumps tried, each at its refitted P2 (0 at P1=1)
+  p1: 4                  # calibrated on disp_im_buffer_teddy_7sr_7ws (the D = 92, 7x7 build; P1 scan 1..6)
+  p2: 63                 # the same dump's fit with the 8-bit S (P2 32..72: 86.46 .. 87.36 at 63; 64 and up wrap ordinary sums)

@@ -136,6 +136,7 @@ void board_block(const cv::Mat& left, const cv::Mat& right, const SgmConfig& cfg
     const bool path_l = cfg.paths & SgmConfig::PathL, path_tl = cfg.paths & SgmConfig::PathTL;
     const bool path_t = cfg.paths & SgmConfig::PathT, path_tr = cfg.paths & SgmConfig::PathTR;
     const bool top_wrap = cfg.top_pad == SgmConfig::TopPad::Wrap;
+    const int sum_mask = cfg.sum_bits ? (1 << cfg.sum_bits) - 1 : 0;
 
     // L(q, .) of the row above and of the current row, one vector per column;
     // entries outside [d0, d1] stay lmax (never computed, like SPEC 4's pads).
@@ -200,6 +201,9 @@ void board_block(const cv::Mat& left, const cv::Mat& right, const SgmConfig& cfg
                 if (path_t) add(&prev[size_t(c) * nd], prev_min[c]);                      // top
                 if (path_tr && c + 1 < w) add(&prev[size_t(c + 1) * nd], prev_min[c + 1]);  // top-right
             }
+            // sgm.sum_bits: S(d) from a B-bit adder (the modulus is applied once, the same as per add)
+            if (sum_mask != 0)
+                for (int d = d0; d <= d1; ++d) sum[d] &= sum_mask;
             int* lp = &cur[size_t(c) * nd];
             int best = d0, m = 256, mv = 256;
             // sgm.argmin_visible: the output's argmin over d <= x only (M over all d)

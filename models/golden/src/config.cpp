@@ -51,6 +51,8 @@ const ParamTable<SgmConfig>& SgmConfig::params() {
                           "wrap in sgm.cost_bits bits (the board)"),
         param::flag("sgm.near_lag", &T::near_lag,
                     "the r+1 lowest searched d take the cost of d-1 (right window one column right; the board)"),
+        param::integer("sgm.sum_bits", &T::sum_bits, 0, 16,
+                       "bits of the path-sum adder S(d): 0 = exact (SPEC 4), else S wraps modulo 2^bits (the board: 8)"),
         choice<T, Salt>("sgm.salt", &T::salt, {"off", "stat"},
                         [](const std::string& v) { return v == "stat" ? Salt::Stat : Salt::Off; },
                         [](Salt s) { return std::string(s == Salt::Stat ? "stat" : "off"); },
@@ -158,10 +160,12 @@ void SgmConfig::validate() const {
     if (board_path() && section_overlap != 0)
         throw Error("sgm.section_overlap cannot be combined with the board options (sgm.edges, sgm.shift_scope, "
                     "sgm.d_first, sgm.d_skip_top, sgm.sections, sgm.drop_last_rows, sgm.argmin_visible, sgm.top_pad, "
-                    "sgm.near_lag, sgm.salt)");
+                    "sgm.near_lag, sgm.sum_bits, sgm.salt)");
     if (near_lag && d_first < 1)
         throw Error("sgm.near_lag needs sgm.d_first >= 1 (the first searched disparity takes the cost of d_first - 1)");
     check_range("sgm.cost_bits", cost_bits, 5, 8);
+    if (sum_bits != 0 && (sum_bits < 4 || sum_bits > 16))
+        throw Error("sgm.sum_bits = " + std::to_string(sum_bits) + " is not 0 (exact) or 4..16");
     if (salt_seed < 0) throw Error("sgm.salt_seed = " + std::to_string(salt_seed) + " is out of range [0, 2147483647]");
     if ((paths & kAllPaths) == 0 || (paths & ~kAllPaths) != 0)
         throw Error("sgm.paths: the set of paths must be a non-empty subset of l, tl, t, tr");
@@ -210,6 +214,7 @@ bool SgmConfig::set(const std::string& key, const std::string& value) {
     else if (key == "sgm.d_skip_top") field = &d_skip_top;
     else if (key == "sgm.filter_size") field = &filter_size;
     else if (key == "sgm.cost_bits") field = &cost_bits;
+    else if (key == "sgm.sum_bits") field = &sum_bits;
     else if (key == "sgm.salt_seed") field = &salt_seed;
     else return false;
     *field = parse_int(value, key);

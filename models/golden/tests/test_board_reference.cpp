@@ -34,6 +34,7 @@ struct Options {
     bool argmin_visible = false;  // the output's argmin over d <= x (centre column) only
     bool top_wrap = false;        // sgm.top_pad = wrap: pad + P1 and T wrap modulo 2^cost_bits at the last d
     bool near_lag = false;        // sgm.near_lag: d_first .. d_first + r use the match of d - 1
+    int sum_bits = 0;             // sgm.sum_bits: S(d) modulo 2^sum_bits (0: exact)
     int out_col_shift = 0;
     int cost_bits = 8;          // sgm.cost_bits: L <= 2^cost_bits - 1 where the README says 255
     unsigned paths = 0xF;       // sgm.paths: bit n = the n-th neighbour (left, top-left, top, top-right) is summed
@@ -153,6 +154,8 @@ std::vector<int> block(const Options& o, const Image& left, const Image& right, 
                     S[d] += t - M;
                 }
             }
+            if (o.sum_bits > 0)  // a sum_bits-bit adder: S(d) is its value modulo 2^sum_bits
+                for (int d = lo; d <= hi; ++d) S[d] %= 1 << o.sum_bits;
             int best = lo, bestL = 1 << 30;
             const int centre = o.stream ? c - r : c;
             for (int d = lo; d <= hi; ++d) {
@@ -236,6 +239,7 @@ svp::SgmConfig to_config(const bref::Options& o) {
     c.argmin_visible = o.argmin_visible;
     c.top_pad = o.top_wrap ? svp::SgmConfig::TopPad::Wrap : svp::SgmConfig::TopPad::Spec;
     c.near_lag = o.near_lag;
+    c.sum_bits = o.sum_bits;
     c.out_col_shift = o.out_col_shift;
     c.cost_bits = o.cost_bits;
     c.paths = o.paths;
@@ -247,7 +251,7 @@ std::string describe(const bref::Options& o) {
     s << o.width << "x" << o.height << " D=" << o.disparities << " w=" << o.window << " P1=" << o.p1 << " P2=" << o.p2
       << " N=" << o.blocks << (o.le ? " le" : "") << (o.stream ? " stream" : "") << (o.total ? " total" : "")
       << " d=[" << o.d_first << ", D-1-" << o.d_skip_top << "]" << (o.driver ? " driver F=" + std::to_string(o.filter_size) : "")
-      << (o.drop_last_rows ? " drop" : "") << (o.argmin_visible ? " argmin_visible" : "") << (o.top_wrap ? " top_wrap" : "") << (o.near_lag ? " near_lag" : "") << " shift=" << o.out_col_shift << " bits=" << o.cost_bits
+      << (o.drop_last_rows ? " drop" : "") << (o.argmin_visible ? " argmin_visible" : "") << (o.top_wrap ? " top_wrap" : "") << (o.near_lag ? " near_lag" : "") << (o.sum_bits ? " sum_bits=" + std::to_string(o.sum_bits) : "") << " shift=" << o.out_col_shift << " bits=" << o.cost_bits
       << " paths=" << svp::paths_text(o.paths);
     return s.str();
 }
@@ -288,6 +292,7 @@ TEST(BoardReference, RandomCasesBitExact) {
         o.argmin_visible = i % 3 == 1;  // (no draw: the other options' cases stay as they were)
         o.top_wrap = i % 4 != 1;        // (no draw either)
         o.near_lag = o.d_first >= 1 && i % 5 != 2;
+        o.sum_bits = i % 3 == 0 ? 8 : i % 9 == 4 ? 7 + i % 4 : 0;  // (no draw); P2 up to 120: S passes 2^8
         o.out_col_shift = i % 7 == 0 ? uniform(rng, -3, 3) : 0;
         SCOPED_TRACE("case " + std::to_string(i) + ": " + describe(o));
         bref::Image l, r;
@@ -295,7 +300,7 @@ TEST(BoardReference, RandomCasesBitExact) {
         const svp::SgmConfig cfg = to_config(o);
         ASSERT_NO_THROW(cfg.validate());
         ASSERT_TRUE(cfg.board_path() || (!o.stream && !o.total && !o.d_first && !o.d_skip_top && !o.driver && !o.drop_last_rows &&
-                                         !o.argmin_visible && !o.top_wrap && !o.near_lag));
+                                         !o.argmin_visible && !o.top_wrap && !o.near_lag && !o.sum_bits));
         const cv::Mat got = svp::disparity(to_mat(l, o.width, o.height), to_mat(r, o.width, o.height), cfg, unsigned(i % 3));
         EXPECT_EQ(differing(got, bref::frame(o, l, r), o.width, o.height), 0);
     }
@@ -329,6 +334,7 @@ TEST(BoardReference, ArithmeticKnobsBitExact) {
         o.argmin_visible = board && i % 4 == 3;
         o.top_wrap = board && i % 2 == 1;  // with every cost_bits: the modulus is 2^cost_bits
         o.near_lag = board && o.d_first >= 1 && i % 3 == 1;
+        o.sum_bits = board && i % 5 == 1 ? 8 : 0;  // with cost_bits < 8 too
         SCOPED_TRACE("case " + std::to_string(i) + ": " + describe(o));
         bref::Image l, r;
         make_pair(rng, o.width, o.height, uniform(rng, 0, o.disparities - 1), l, r);
@@ -439,6 +445,15 @@ TEST(BoardReference, BadCombinationsAreRefused) {
     EXPECT_THROW(g.validate(), svp::Error);
     g.d_first = 1;
     EXPECT_NO_THROW(g.validate());
+    for (const int bad : {1, 3, 17}) {  // 0 (exact) or 4..16
+        svp::SgmConfig s;
+        s.sum_bits = bad;
+        EXPECT_THROW(s.validate(), svp::Error) << bad;
+    }
+    svp::SgmConfig s8;
+    EXPECT_TRUE(s8.set("sgm.sum_bits", "8"));
+    EXPECT_TRUE(s8.board_path());
+    EXPECT_NO_THROW(s8.validate());
     svp::SgmConfig f;
     EXPECT_THROW(f.set("sgm.edges", "zero"), svp::Error);
     EXPECT_TRUE(f.set("sgm.shift_scope", "total"));

@@ -102,6 +102,17 @@ struct SgmConfig {
     // exactly r + 1 costs for the 5x5, 7x7 and 9x9 builds (docs/fidelity.md 7.12).
     // Key sgm.near_lag.
     bool near_lag = false;
+    // Width B of the path-sum accumulator S(d) (SPEC 4's sum of the T_q over
+    // the causal neighbours): 0 = exact (SPEC), else S(d) is kept modulo 2^B,
+    // an adder that wraps. On the board (B = 8) a normal S stays below 256
+    // when 4 * P2 < 256 and the wrap acts only where sgm.top_pad = wrap has
+    // made a neighbour's T_q(d_last) about 2^8: S(d_last) then wraps to a small
+    // value, and d_last wins (a share of the top salt). On all 14 D = 92 dumps
+    // tried, +0.33 .. +1.55 points each at its refitted P2 <= 63 (0 on the two
+    // P1 = 1 builds, where every such T wraps and their sum stays large); the
+    // D = 80 build loses 0.41 at every P2 (its S is wider). docs/fidelity.md 7.13.
+    // Key sgm.sum_bits, 0 or 4..16.
+    int sum_bits = 0;
     // A statistical stand-in for the board's salt (docs/fidelity.md 7.5, 7.8):
     // no rule found reproduces where the board's outputs jump to the ends of
     // the searched range, so Stat draws them per pixel from a seeded hash at
@@ -143,7 +154,7 @@ struct SgmConfig {
     // True when any board-faithful option above differs from the SPEC.
     bool board_path() const {
         return edges != Edges::Spec || shift_scope != ShiftScope::Smooth || d_first != 0 || d_skip_top != 0 ||
-               sections != Sections::Spec || drop_last_rows || argmin_visible || top_pad != TopPad::Spec || near_lag ||
+               sections != Sections::Spec || drop_last_rows || argmin_visible || top_pad != TopPad::Spec || near_lag || sum_bits != 0 ||
                salt != Salt::Off;
     }
     int d_last() const { return disparities - 1 - d_skip_top; }
