@@ -8,7 +8,8 @@
 set_tests_properties(ReferenceCommands.AccuracySearchJsonAndSetKeepsTheProtocol PROPERTIES COST 110)
 set_tests_properties(ReferenceCommands.AgreementBoardRowIsMatchWithItsKeys PROPERTIES COST 23)
 set_tests_properties(ReferenceCommands.AgreementTeddyJsonAndDifferenceImage PROPERTIES COST 9)
-# three `agreement` runs over all nine dumps (the board profile, then each stop-31 rule
-# at its SPEC value): 224 s under ASan in the stop-31 dry run, where it started last; CI's
-# machine has been up to ~1.3x slower than this one, so its timeout is above the other 300 s
-set_tests_properties(ReferenceCommands.BoardRulesAgreeBetterOnEveryDump PROPERTIES COST 225 TIMEOUT 900)
+# four `agreement` runs over all nine dumps (the board profile, then each stop-31/32 rule
+# at its SPEC value): three took 224 s under ASan in the stop-31 dry run, where it started
+# last; CI's machine has been up to ~1.3x slower than this one, so its timeout is above the
+# other 300 s
+set_tests_properties(ReferenceCommands.BoardRulesAgreeBetterOnEveryDump PROPERTIES COST 300 TIMEOUT 1200)

@@ -72,18 +72,21 @@ TEST(ReferenceCommands, AgreementTeddyJsonAndDifferenceImage) {
     fs::remove_all(out);
 }
 
-// The board profile's two deterministic rules of stop 31 (docs/fidelity.md
-// 7.11, 7.12) against the board's own records: on every dump, with its build
-// keys, the board row agrees better with it than the same row with the rule
-// at its SPEC value; with sgm.top_pad = wrap the share of the board's salt
-// the model misses falls on every D = 92 dump.
+// The board profile's deterministic rules of stops 31 and 32 (docs/fidelity.md
+// 7.11, 7.12, 7.13) against the board's own records: on every dump, with its
+// build keys, the board row agrees better with it than the same row with the
+// rule at its SPEC value; with sgm.top_pad = wrap the share of the board's salt
+// the model misses falls on every D = 92 dump. The 8-bit S (sgm.sum_bits) acts
+// only where a wrapped T_q(d_last) enters the sum: on the P1 = 1 build no such
+// sum comes out small, so that dump is the same pixel for pixel, and the one
+// build with an exact S in its keys (books_80sr) is unchanged by construction.
 TEST(ReferenceCommands, BoardRulesAgreeBetterOnEveryDump) {
     NEED_REFERENCE();
     const Result w = cli("agreement --json");
     ASSERT_EQ(w.rc, 0) << w.err;
     const nlohmann::json jw = nlohmann::json::parse(w.out)["dumps"];
     ASSERT_GE(jw.size(), 9u);
-    for (const std::string off : {"sgm.top_pad=spec", "sgm.near_lag=false"}) {
+    for (const std::string off : {"sgm.top_pad=spec", "sgm.near_lag=false", "sgm.sum_bits=0"}) {
         const Result s = cli("agreement --json --set " + off);
         ASSERT_EQ(s.rc, 0) << s.err;
         const nlohmann::json js = nlohmann::json::parse(s.out)["dumps"];
@@ -92,6 +95,12 @@ TEST(ReferenceCommands, BoardRulesAgreeBetterOnEveryDump) {
             const std::string f = jw[i]["file"];
             ASSERT_EQ(f, js[i]["file"].get<std::string>());
             const double on = jw[i]["board"]["all"]["eq_pct"], spec = js[i]["board"]["all"]["eq_pct"];
+            const std::string keys = jw[i]["board_keys"];
+            if (off == "sgm.sum_bits=0" && (keys.find("sgm.sum_bits=0") != std::string::npos ||
+                                            keys.find("sgm.p1=1 ") != std::string::npos)) {
+                EXPECT_EQ(on, spec) << f << ": " << keys;
+                continue;
+            }
             EXPECT_GT(on, spec + 0.03) << f << ": board profile " << on << " %, with " << off << " " << spec << " %";
             if (off == "sgm.top_pad=spec" && jw[i]["build"].get<std::string>().rfind("D=92", 0) == 0) {
                 EXPECT_LT(jw[i]["board"]["salt_pct"].get<double>(), js[i]["board"]["salt_pct"].get<double>()) << f;
