@@ -206,7 +206,9 @@ void add_agreement_command(CLI::App& app) {
             bsets.insert(bsets.end(), build.begin(), build.end());
             for (const std::string& kv : {"sgm.p1=" + std::to_string(d->p1), "sgm.p2=" + std::to_string(d->p2),
                                           "sgm.d_skip_top=" + std::to_string(d->d_skip_top),
-                                          "sgm.sum_bits=" + std::to_string(d->sum_bits), std::string("sgm.blocks=1")})
+                                          "sgm.sum_bits=" + std::to_string(d->sum_bits),
+                                          std::string("sgm.argmin_visible=") + (d->argmin_visible ? "true" : "false"),
+                                          std::string("sgm.blocks=1")})
                 bsets.push_back(kv);
             bsets.insert(bsets.end(), sets->begin(), sets->end());
             const SgmConfig board = sgm_config_from_sets(bsets, fpga.cols, fpga.rows);
@@ -218,7 +220,8 @@ void add_agreement_command(CLI::App& app) {
             json dj = {{"file", d->file}, {"scene", d->scene}, {"input", input}, {"build", d->build},
                        {"penalties", d->penalties}, {"board_keys", "--profile board" + keys}};
             md << "\n### " << d->file << "\n\nInput " << input << "; build " << d->build << "; P1=" << d->p1
-               << ", P2=" << d->p2 << ", S " << (d->sum_bits ? std::to_string(d->sum_bits) + "-bit" : std::string("exact")) << " (" << d->penalties << "). Board row: `stereo-vp match --profile board" << keys
+               << ", P2=" << d->p2 << ", S " << (d->sum_bits ? std::to_string(d->sum_bits) + "-bit" : std::string("exact"))
+               << ", argmin over " << (d->argmin_visible ? "d <= x" : "all d") << " (" << d->penalties << "). Board row: `stereo-vp match --profile board" << keys
                << "`.\n\n| model | " << kRegions[0];
             for (int i = 1; i < kNumRegions; ++i) md << " | " << kRegions[i];
             md << " | interior: board 1 lower / 1 higher / salt % |\n|---";

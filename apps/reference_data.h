@@ -51,6 +51,7 @@ struct Dump {
     const char* input_right;
     int disparities, window, p1, p2, d_skip_top;
     int sum_bits;             // sgm.sum_bits of the build (8: the D = 92 builds; fitted like P1/P2)
+    bool argmin_visible;      // sgm.argmin_visible of the build (fitted; the 7s_7ws and 7sr_5ws builds: false)
     const char* build;        // what the file name and the dump say
     const char* penalties;    // where P1/P2 come from
 };

@@ -13,3 +13,5 @@ set_tests_properties(ReferenceCommands.AgreementTeddyJsonAndDifferenceImage PROP
 # last; CI's machine has been up to ~1.3x slower than this one, so its timeout is above the
 # other 300 s
 set_tests_properties(ReferenceCommands.BoardRulesAgreeBetterOnEveryDump PROPERTIES COST 300 TIMEOUT 1200)
+# three `agreement` runs over all nine dumps (argmin_visible true, false, each build's own)
+set_tests_properties(ReferenceCommands.ArgminVisibleIsEachBuildsOwn PROPERTIES COST 225 TIMEOUT 1200)

@@ -109,6 +109,32 @@ TEST(ReferenceCommands, BoardRulesAgreeBetterOnEveryDump) {
     }
 }
 
+// sgm.argmin_visible is fitted per build (apps/reference_data.cpp, docs/fidelity.md
+// 7.15): every dump agrees better with its build's value than with the other one.
+TEST(ReferenceCommands, ArgminVisibleIsEachBuildsOwn) {
+    NEED_REFERENCE();
+    nlohmann::json by[2];
+    for (int v = 0; v < 2; ++v) {
+        const Result r = cli(std::string("agreement --json --set sgm.argmin_visible=") + (v ? "true" : "false"));
+        ASSERT_EQ(r.rc, 0) << r.err;
+        by[v] = nlohmann::json::parse(r.out)["dumps"];
+    }
+    const Result own = cli("agreement --json");
+    ASSERT_EQ(own.rc, 0) << own.err;
+    const nlohmann::json jo = nlohmann::json::parse(own.out)["dumps"];
+    ASSERT_GE(jo.size(), 9u);
+    int without = 0;
+    for (size_t i = 0; i < jo.size(); ++i) {
+        const std::string keys = jo[i]["board_keys"], f = jo[i]["file"];
+        const bool build = keys.find("sgm.argmin_visible=true") != std::string::npos;
+        without += !build;
+        const double mine = by[build][i]["board"]["all"]["eq_pct"], other = by[!build][i]["board"]["all"]["eq_pct"];
+        EXPECT_EQ(mine, jo[i]["board"]["all"]["eq_pct"].get<double>()) << f;  // --set of the build's own value: no change
+        EXPECT_GT(mine, other + 0.03) << f << ": " << keys;
+    }
+    EXPECT_EQ(without, 2);  // teddy_7sr_7ws and books_7sr_5wins
+}
+
 // The board row of `agreement` is `match --profile board` with the keys it names.
 TEST(ReferenceCommands, AgreementBoardRowIsMatchWithItsKeys) {
     NEED_REFERENCE();
