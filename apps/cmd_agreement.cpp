@@ -221,8 +221,8 @@ void add_agreement_command(CLI::App& app) {
                        {"penalties", d->penalties}, {"board_keys", "--profile board" + keys}};
             md << "\n### " << d->file << "\n\nInput " << input << "; build " << d->build << "; P1=" << d->p1
                << ", P2=" << d->p2 << ", S " << (d->sum_bits ? std::to_string(d->sum_bits) + "-bit" : std::string("exact"))
-               << ", argmin over " << (d->argmin_visible ? "d <= x" : "all d") << " (" << d->penalties << "). Board row: `stereo-vp match --profile board" << keys
-               << "`.\n\n| model | " << kRegions[0];
+               << ", argmin over " << (d->argmin_visible ? "d <= x" : "all d") << " (" << d->penalties
+               << "). Board row: `stereo-vp match --profile board" << keys << "`.\n\n| model | " << kRegions[0];
             for (int i = 1; i < kNumRegions; ++i) md << " | " << kRegions[i];
             md << " | interior: board 1 lower / 1 higher / salt % |\n|---";
             for (int i = 0; i <= kNumRegions; ++i) md << "|---:";

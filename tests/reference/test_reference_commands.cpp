@@ -128,7 +128,8 @@ TEST(ReferenceCommands, ArgminVisibleIsEachBuildsOwn) {
         const std::string keys = jo[i]["board_keys"], f = jo[i]["file"];
         const bool build = keys.find("sgm.argmin_visible=true") != std::string::npos;
         without += !build;
-        const double mine = by[build][i]["board"]["all"]["eq_pct"], other = by[!build][i]["board"]["all"]["eq_pct"];
+        const double mine = by[build][i]["board"]["all"]["eq_pct"];
+        const double other = by[!build][i]["board"]["all"]["eq_pct"];
         EXPECT_EQ(mine, jo[i]["board"]["all"]["eq_pct"].get<double>()) << f;  // --set of the build's own value: no change
         EXPECT_GT(mine, other + 0.03) << f << ": " << keys;
     }

@@ -154,8 +154,8 @@ struct SgmConfig {
     // True when any board-faithful option above differs from the SPEC.
     bool board_path() const {
         return edges != Edges::Spec || shift_scope != ShiftScope::Smooth || d_first != 0 || d_skip_top != 0 ||
-               sections != Sections::Spec || drop_last_rows || argmin_visible || top_pad != TopPad::Spec || near_lag || sum_bits != 0 ||
-               salt != Salt::Off;
+               sections != Sections::Spec || drop_last_rows || argmin_visible || top_pad != TopPad::Spec || near_lag ||
+               sum_bits != 0 || salt != Salt::Off;
     }
     int d_last() const { return disparities - 1 - d_skip_top; }
 
